@@ -18,9 +18,9 @@ export async function loadWasm() {
   return wasm;
 }
 
-/** The toolbox fixtures in /work/shared/fixtures (next to the repo). */
+/** The toolbox fixtures kept in the repository (tests/fixtures, see its README). */
 export function fixture(name) {
-  return JSON.parse(readFileSync(fileURLToPath(new URL(`../../../shared/fixtures/${name}`, import.meta.url)), 'utf8'));
+  return JSON.parse(readFileSync(fileURLToPath(new URL(`../fixtures/${name}`, import.meta.url)), 'utf8'));
 }
 
 export const DEG = 180 / Math.PI;

@@ -1,5 +1,5 @@
 //! Forward kinematics, frames, Jacobian, manipulability and trajectories
-//! against the Robotics Toolbox for Python (shared/fixtures), to 1e-9.
+//! against the Robotics Toolbox for Python (tests/fixtures), to 1e-9.
 
 mod common;
 use common::*;

@@ -17,11 +17,11 @@ fn fixture(name: &str) -> Value {
     let text = match name {
         "fk" => include_str!(concat!(
             env!("CARGO_MANIFEST_DIR"),
-            "/../../../shared/fixtures/fk.json"
+            "/../../tests/fixtures/fk.json"
         )),
         _ => include_str!(concat!(
             env!("CARGO_MANIFEST_DIR"),
-            "/../../../shared/fixtures/traj.json"
+            "/../../tests/fixtures/traj.json"
         )),
     };
     serde_json::from_str(text).unwrap()

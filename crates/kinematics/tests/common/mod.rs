@@ -9,7 +9,7 @@ use serde_json::Value;
 pub fn fk_fixture() -> Value {
     serde_json::from_str(include_str!(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/fixtures/fk.json"
+        "/../../tests/fixtures/fk.json"
     )))
     .expect("fk.json parses")
 }
@@ -18,7 +18,7 @@ pub fn fk_fixture() -> Value {
 pub fn traj_fixture() -> Value {
     serde_json::from_str(include_str!(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/fixtures/traj.json"
+        "/../../tests/fixtures/traj.json"
     )))
     .expect("traj.json parses")
 }
