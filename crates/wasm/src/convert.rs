@@ -1,46 +1,90 @@
-//! Conversions at the JS boundary: numbers in, typed arrays and plain
-//! objects out, core errors to JS `Error`s.
+//! Conversions at the JS boundary: arguments in, plain values out, core
+//! errors to JS `Error`s.
+//!
+//! Every argument arrives as a `JsValue` and is read by `js/boundary.js`
+//! (imported with `catch`) into a fresh `Float64Array` or checked with a
+//! wasm-bindgen intrinsic (`as_string`, `as_f64`, `as_bool`) before it is
+//! used, so nothing a caller passes can throw through Rust frames: a throw
+//! there would skip the destructors that release `&self` borrows and the
+//! shadow stack, and poison the module for good.
+//!
+//! No `format!` here: messages are templates rendered in JavaScript, which
+//! keeps Rust's float formatting (about 20 KB of wasm) out of the module.
 
-use js_sys::{Array, Float64Array, Object, Reflect};
+use js_sys::{Array, Float64Array, JsString, Object, Reflect};
 use puma_kinematics::nalgebra::{Matrix4, Matrix6};
 use puma_kinematics::{row_major, transform_from_row_major, KinematicsError};
-use wasm_bindgen::{JsCast, JsValue};
+use shim::{Field, Parts};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+#[wasm_bindgen(module = "/js/boundary.js")]
+extern "C" {
+    #[wasm_bindgen(catch, js_name = readNumbers)]
+    fn read_numbers(
+        value: &JsValue,
+        what: &str,
+        expected: u32,
+        multiple: u32,
+        max: u32,
+    ) -> Result<Float64Array, JsValue>;
+
+    #[wasm_bindgen(catch, js_name = typeName)]
+    fn js_type_name(value: &JsValue) -> Result<JsValue, JsValue>;
+
+    #[wasm_bindgen(catch, js_name = kinError)]
+    fn kin_error(kind: &str, template: &str, pairs: &Array) -> Result<JsValue, JsValue>;
+}
 
 /// The adapter's result type: errors are already JS `Error`s.
 pub type JsResult<T> = Result<T, JsValue>;
 
-/// A JS `Error` with `message` and a `kind` naming the variant.
-pub fn error(kind: &str, message: &str) -> JsValue {
-    let err = js_sys::Error::new(message);
-    err.set_name("KinematicsError");
-    // Setting a property on a fresh Error object cannot fail.
-    let _ = Reflect::set(&err, &"kind".into(), &kind.into());
-    err.into()
+/// One data field of an error: a number (SI units) or a text.
+pub enum Val<'a> {
+    /// A number, in SI units (m, rad, s) or a 1-based index.
+    Num(f64),
+    /// A name or a given text.
+    Text(&'a str),
 }
 
-/// The variant name of a core error, for JS code that wants to branch on it.
-fn kind(e: &KinematicsError) -> &'static str {
-    use KinematicsError::*;
-    match e {
-        WrongLength { .. } => "WrongLength",
-        NotFinite { .. } => "NotFinite",
-        OutOfLimits { .. } => "OutOfLimits",
-        Unreachable { .. } => "Unreachable",
-        NoSuchConfiguration { .. } => "NoSuchConfiguration",
-        BadConfiguration { .. } => "BadConfiguration",
-        InvalidModel { .. } => "InvalidModel",
-        UnsupportedGeometry { .. } => "UnsupportedGeometry",
-        InvalidTime { .. } => "InvalidTime",
-        NotATransform { .. } => "NotATransform",
-        UnknownPose { .. } => "UnknownPose",
-        Json { .. } => "Json",
-        BadJointIndex { .. } => "BadJointIndex",
+/// A JS `Error` of `kind` whose properties are `fields` and whose message is
+/// `template` rendered with them (see `js/boundary.js`).
+pub fn error(kind: &str, template: &str, fields: &[(&str, Val<'_>)]) -> JsValue {
+    let pairs = Array::new();
+    for (name, value) in fields {
+        pairs.push(&JsValue::from_str(name));
+        pairs.push(&match value {
+            Val::Num(x) => JsValue::from_f64(*x),
+            Val::Text(s) => JsValue::from_str(s),
+        });
     }
+    // kinError only builds an object; were it to throw, its exception is
+    // as good an error as any.
+    kin_error(kind, template, &pairs).unwrap_or_else(|e| e)
 }
 
-/// A core error as a JS `Error` carrying the core's message.
+/// A core error as a JS `Error`: its kind, its data fields and its message.
 pub fn js_err(e: KinematicsError) -> JsValue {
-    error(kind(&e), &e.to_string())
+    let pairs = Array::new();
+    for (name, value) in e.fields() {
+        pairs.push(&JsValue::from_str(name));
+        pairs.push(&match value {
+            Field::Num(x) => JsValue::from_f64(x),
+            Field::Int(i) => JsValue::from_f64(i as f64),
+            Field::Text(s) => JsValue::from_str(&s),
+            Field::List(items) => items
+                .iter()
+                .map(|s| JsValue::from_str(s))
+                .collect::<Array>()
+                .into(),
+        });
+    }
+    kin_error(e.kind(), e.template(), &pairs).unwrap_or_else(|e| e)
+}
+
+/// The kind of a core error.
+pub fn kind_of(e: &KinematicsError) -> &'static str {
+    e.kind()
 }
 
 /// Extension to turn core results into JS results with `?`.
@@ -55,91 +99,137 @@ impl<T> IntoJs<T> for Result<T, KinematicsError> {
     }
 }
 
-/// Reads a list of numbers from a `Float64Array`, any other typed array or a
-/// plain array. Length and finiteness are the core's to check.
-pub fn numbers(what: &str, value: &JsValue) -> JsResult<Vec<f64>> {
-    if let Some(a) = value.dyn_ref::<Float64Array>() {
-        return Ok(a.to_vec());
-    }
-    if Array::is_array(value) {
-        let array: &Array = value.unchecked_ref();
-        return array
-            .iter()
-            .enumerate()
-            .map(|(i, v)| {
-                v.as_f64().ok_or_else(|| {
-                    error(
-                        "WrongType",
-                        &format!(
-                            "{what} element {} is not a number (it is {})",
-                            i + 1,
-                            type_name(&v)
-                        ),
-                    )
-                })
-            })
-            .collect();
-    }
-    // Other typed arrays of numbers convert; BigInt arrays and DataViews
-    // would make the Float64Array constructor throw, so they are refused here.
-    let numeric_view = js_sys::ArrayBuffer::is_view(value)
-        && !value.is_instance_of::<js_sys::DataView>()
-        && !value.is_instance_of::<js_sys::BigInt64Array>()
-        && !value.is_instance_of::<js_sys::BigUint64Array>();
-    if numeric_view {
-        return Ok(Float64Array::new(value).to_vec());
-    }
-    Err(error(
-        "WrongType",
-        &format!(
-            "{what} must be an array of numbers (a Float64Array or a plain array), not {}",
-            type_name(value)
-        ),
-    ))
+/// How many numbers an argument must hold.
+#[derive(Clone, Copy)]
+pub enum Len {
+    /// Exactly this many.
+    Exactly(u32),
+    /// A multiple of the first, at most the second.
+    Multiple(u32, u32),
 }
 
-/// Like [`numbers`], with `undefined`/`null` meaning "not given".
-pub fn optional_numbers(what: &str, value: &JsValue) -> JsResult<Option<Vec<f64>>> {
+/// The most numbers a list argument may hold (1,000,000 joint vectors):
+/// more would grow wasm memory for good (it never shrinks).
+pub const MAX_NUMBERS: u32 = 6_000_000;
+
+/// Reads a list of numbers (a typed array or a plain array of numbers) of
+/// the given length. Finiteness is the core's to check.
+pub fn numbers(what: &str, value: &JsValue, len: Len) -> JsResult<Vec<f64>> {
+    let (expected, multiple, max) = match len {
+        Len::Exactly(n) => (n, 1, n),
+        Len::Multiple(m, max) => (0, m, max),
+    };
+    Ok(read_numbers(value, what, expected, multiple, max)?.to_vec())
+}
+
+/// [`numbers`] with `undefined`/`null` meaning "not given".
+pub fn optional_numbers(what: &str, value: &JsValue, len: Len) -> JsResult<Option<Vec<f64>>> {
     if value.is_undefined() || value.is_null() {
         Ok(None)
     } else {
-        numbers(what, value).map(Some)
+        numbers(what, value, len).map(Some)
     }
 }
 
-/// A short description of a JS value's type for error messages.
-fn type_name(value: &JsValue) -> String {
-    if value.is_null() {
-        "null".into()
-    } else if Array::is_array(value) {
-        "an array".into()
-    } else {
-        value
-            .js_typeof()
-            .as_string()
-            .unwrap_or_else(|| "unknown".into())
-    }
+/// A joint vector: six numbers (rad).
+pub fn joints(what: &str, value: &JsValue) -> JsResult<Vec<f64>> {
+    numbers(what, value, Len::Exactly(6))
 }
 
 /// Reads a rigid 4×4 transform from 16 row-major numbers.
 pub fn transform(what: &str, value: &JsValue) -> JsResult<Matrix4<f64>> {
-    transform_from_row_major(&numbers(what, value)?).js()
+    transform_from_row_major(&numbers(what, value, Len::Exactly(16))?).js()
+}
+
+/// The longest text argument accepted (robot model JSON), in UTF-16 units.
+const MAX_TEXT: u32 = 1 << 20;
+
+/// Reads a string argument (at most 1 Mi characters).
+pub fn string(what: &str, value: &JsValue) -> JsResult<String> {
+    if let Some(s) = value.dyn_ref::<JsString>() {
+        if s.length() > MAX_TEXT {
+            return Err(error(
+                "TooLong",
+                "{what} is longer than {max} characters",
+                &[
+                    ("what", Val::Text(what)),
+                    ("max", Val::Num(MAX_TEXT as f64)),
+                ],
+            ));
+        }
+    }
+    value
+        .as_string()
+        .ok_or_else(|| wrong_type(what, value, "a string"))
+}
+
+/// [`string`] with `undefined`/`null` meaning "not given".
+pub fn optional_string(what: &str, value: &JsValue) -> JsResult<Option<String>> {
+    if value.is_undefined() || value.is_null() {
+        Ok(None)
+    } else {
+        string(what, value).map(Some)
+    }
+}
+
+/// Reads a number argument (finiteness is the caller's to check).
+pub fn number(what: &str, value: &JsValue) -> JsResult<f64> {
+    value
+        .as_f64()
+        .ok_or_else(|| wrong_type(what, value, "a number"))
+}
+
+/// Reads a boolean argument.
+pub fn boolean(what: &str, value: &JsValue) -> JsResult<bool> {
+    value
+        .as_bool()
+        .ok_or_else(|| wrong_type(what, value, "true or false"))
+}
+
+/// A `WrongType` error: `what` must be `expected`, and is not.
+pub fn wrong_type(what: &str, value: &JsValue, expected: &str) -> JsValue {
+    let got = type_name(value);
+    error(
+        "WrongType",
+        "{what} must be {expected}, not {got}",
+        &[
+            ("what", Val::Text(what)),
+            ("expected", Val::Text(expected)),
+            ("got", Val::Text(&got)),
+        ],
+    )
+}
+
+/// A short description of a JS value's type for error messages.
+fn type_name(value: &JsValue) -> String {
+    js_type_name(value)
+        .ok()
+        .and_then(|s| s.as_string())
+        .unwrap_or_default()
+}
+
+/// Numbers as a new `Float64Array` (copied out of wasm memory once).
+pub fn f64s(values: &[f64]) -> Float64Array {
+    Float64Array::from(values)
 }
 
 /// A 4×4 matrix as 16 row-major numbers.
 pub fn matrix4_out(m: &Matrix4<f64>) -> Float64Array {
-    Float64Array::from(&row_major(m)[..])
+    f64s(&row_major(m))
 }
 
 /// A 6×6 matrix as 36 row-major numbers.
 pub fn matrix6_out(m: &Matrix6<f64>) -> Float64Array {
-    let v: Vec<f64> = (0..36).map(|i| m[(i / 6, i % 6)]).collect();
-    Float64Array::from(&v[..])
+    let mut v = [0.0; 36];
+    for (i, x) in v.iter_mut().enumerate() {
+        *x = m[(i / 6, i % 6)];
+    }
+    f64s(&v)
 }
 
 /// Many fixed-size rows flattened into one array.
 pub fn flat<const N: usize>(rows: &[[f64; N]]) -> Float64Array {
-    Float64Array::from(rows.as_flattened())
+    f64s(rows.as_flattened())
 }
 
 /// A builder for plain JS objects.
@@ -160,7 +250,8 @@ impl Obj {
     /// call site of the module.
     #[inline(never)]
     fn set_value(self, key: &str, value: JsValue) -> Self {
-        // Defining a property on a plain object cannot fail.
+        // Reflect.set is imported with `catch`; on a fresh plain object it
+        // cannot fail.
         let _ = Reflect::set(&self.0, &key.into(), &value);
         self
     }
@@ -174,4 +265,57 @@ impl Obj {
 /// A JS array from values.
 pub fn array(values: impl IntoIterator<Item = JsValue>) -> Array {
     values.into_iter().collect()
+}
+
+/// [`error`] from JS values (for `js/puma560.js`, which has no Rust types).
+pub fn raw_error(kind: &JsValue, template: &JsValue, pairs: &JsValue) -> JsValue {
+    let pairs = pairs.dyn_ref::<Array>().cloned().unwrap_or_default();
+    kin_error(
+        &kind.as_string().unwrap_or_default(),
+        &template.as_string().unwrap_or_default(),
+        &pairs,
+    )
+    .unwrap_or_else(|e| e)
+}
+
+/// TEMPORARY until the core's error API lands.
+mod shim {
+    use puma_kinematics::KinematicsError;
+    pub enum Field {
+        Num(f64),
+        Int(usize),
+        Text(String),
+        List(Vec<String>),
+    }
+    pub trait Parts {
+        fn kind(&self) -> &'static str;
+        fn template(&self) -> &'static str;
+        fn fields(&self) -> Vec<(&'static str, Field)>;
+    }
+    impl Parts for KinematicsError {
+        fn kind(&self) -> &'static str {
+            use KinematicsError::*;
+            match self {
+                WrongLength { .. } => "WrongLength",
+                NotFinite { .. } => "NotFinite",
+                OutOfLimits { .. } => "OutOfLimits",
+                Unreachable { .. } => "Unreachable",
+                NoSuchConfiguration { .. } => "NoSuchConfiguration",
+                BadConfiguration { .. } => "BadConfiguration",
+                InvalidModel { .. } => "InvalidModel",
+                UnsupportedGeometry { .. } => "UnsupportedGeometry",
+                InvalidTime { .. } => "InvalidTime",
+                NotATransform { .. } => "NotATransform",
+                UnknownPose { .. } => "UnknownPose",
+                Json { .. } => "Json",
+                BadJointIndex { .. } => "BadJointIndex",
+            }
+        }
+        fn template(&self) -> &'static str {
+            "{message}"
+        }
+        fn fields(&self) -> Vec<(&'static str, Field)> {
+            vec![("message", Field::Text(self.to_string()))]
+        }
+    }
 }

@@ -12,17 +12,25 @@
 //! `kind` property names the error variant (`"OutOfLimits"`, …).
 
 mod convert;
+mod model;
 mod orientation;
 mod robot;
 mod traj;
 mod viewer;
 
 pub use orientation::{eul2tr, rpy2tr, tr2eul, tr2rpy, xyz_rpy2tr};
-pub use robot::{IkSolution, Robot};
-pub use traj::{colon, ctraj, jtraj, time_vector, trapezoidal, JsJointTrajectory};
+pub use robot::Robot;
+pub use traj::{colon, ctraj, jtraj, time_vector, trapezoidal};
 pub use viewer::Viewer;
 
 use wasm_bindgen::prelude::*;
+
+/// Builds one of the module's errors (`kind`, a message template, flat
+/// `[name, value, …]` fields), for the class guards in `js/puma560.js`.
+#[wasm_bindgen(js_name = __makeError, skip_typescript)]
+pub fn make_error(kind: JsValue, template: JsValue, pairs: JsValue) -> JsValue {
+    convert::raw_error(&kind, &template, &pairs)
+}
 
 /// Installs the panic hook, so that a panic (a bug) is printed to the
 /// console with its message instead of an opaque "unreachable".
@@ -58,8 +66,14 @@ export interface Singularities {
 }
 /** A Cartesian trajectory: n poses flattened n×16, velocity/acceleration n×6 (v, ω). */
 export interface CartesianTrajectory { n: number; t: Float64Array; T: Float64Array; s: Float64Array; velocity: Float64Array; acceleration: Float64Array; }
-/** A sample of a Cartesian path the arm cannot follow. */
-export interface SampleProblem { index: number; t: number; kind: string; message: string; }
+/** One inverse-kinematics solution: toolbox letters (shoulder l/r, elbow u/d, wrist n/f, e.g. "lun"), whether every joint is within its limits, whether it is at the wrist singularity (q5 ≈ 0, only q4 + q6 determined), and the joint vector (rad). */
+export interface IkSolution { config: string; withinLimits: boolean; wristSingular: boolean; q: Float64Array; }
+/** A joint-space trajectory: n samples at times t (s); q, qd, qdd flattened n×6 (rad, rad/s, rad/s²). */
+export interface JointTrajectory { n: number; t: Float64Array; q: Float64Array; qd: Float64Array; qdd: Float64Array; }
+/** Every error the module throws: `kind` names it; its data are further fields (SI units). */
+export interface KinematicsError extends Error { kind: string; [field: string]: unknown; }
+/** A sample of a Cartesian path the arm cannot follow: `error` is the KinematicsError it raised. */
+export interface SampleProblem { index: number; t: number; kind: string; error: KinematicsError; }
 /** A Cartesian trajectory converted to joint space by inverse kinematics. */
 export interface CartesianJointPath { n: number; t: Float64Array; q: Float64Array; qd: Float64Array; qdd: Float64Array; T: Float64Array; config: string; problems: SampleProblem[]; }
 "#;

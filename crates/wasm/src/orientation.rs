@@ -4,30 +4,30 @@ use js_sys::Float64Array;
 use puma_kinematics::{self as core, RpyOrder};
 use wasm_bindgen::prelude::*;
 
-use crate::convert::{error, matrix4_out, numbers, transform, IntoJs, JsResult};
+use crate::convert::{
+    error, f64s, matrix4_out, numbers, optional_string, transform, IntoJs, JsResult, Len, Val,
+};
 
-fn order(order: Option<String>) -> JsResult<RpyOrder> {
+/// The RPY order argument: `"zyx"` (default) or `"xyz"`.
+fn order(order: &JsValue) -> JsResult<RpyOrder> {
+    let order = optional_string("roll-pitch-yaw order", order)?;
     order.as_deref().unwrap_or("zyx").parse().js()
 }
 
+/// Reads three finite numbers.
 fn three(what: &str, value: &JsValue) -> JsResult<[f64; 3]> {
-    let v = numbers(what, value)?;
-    let v: [f64; 3] = v.as_slice().try_into().map_err(|_| {
-        error(
-            "WrongLength",
-            &format!("{what} must have 3 elements, but has {}", v.len()),
-        )
-    })?;
+    let v = numbers(what, value, Len::Exactly(3))?;
     match v.iter().position(|x| !x.is_finite()) {
         Some(i) => Err(error(
             "NotFinite",
-            &format!(
-                "{what} element {} is {}; every value must be a finite number",
-                i + 1,
-                v[i]
-            ),
+            "{what} element {index} is {value}; every value must be a finite number",
+            &[
+                ("what", Val::Text(what)),
+                ("index", Val::Num((i + 1) as f64)),
+                ("value", Val::Num(v[i])),
+            ],
         )),
-        None => Ok(v),
+        None => Ok([v[0], v[1], v[2]]),
     }
 }
 
@@ -36,21 +36,21 @@ fn three(what: &str, value: &JsValue) -> JsResult<[f64; 3]> {
 #[wasm_bindgen]
 pub fn tr2rpy(
     #[wasm_bindgen(js_name = T, unchecked_param_type = "Numbers")] t: JsValue,
-    order_: Option<String>,
+    #[wasm_bindgen(unchecked_optional_param_type = "\"zyx\" | \"xyz\"")] order_: JsValue,
 ) -> JsResult<Float64Array> {
     let t = transform("pose T", &t)?;
-    Ok(Float64Array::from(&core::tr2rpy(&t, order(order_)?)[..]))
+    Ok(f64s(&core::tr2rpy(&t, order(&order_)?)))
 }
 
 /// The rotation (as a 4×4 pose, 16 numbers) of roll, pitch, yaw (toolbox `rpy2tr`).
 #[wasm_bindgen]
 pub fn rpy2tr(
     #[wasm_bindgen(unchecked_param_type = "Numbers")] rpy: JsValue,
-    order_: Option<String>,
+    #[wasm_bindgen(unchecked_optional_param_type = "\"zyx\" | \"xyz\"")] order_: JsValue,
 ) -> JsResult<Float64Array> {
     Ok(matrix4_out(&core::rpy2tr(
         three("roll-pitch-yaw angles", &rpy)?,
-        order(order_)?,
+        order(&order_)?,
     )))
 }
 
@@ -60,11 +60,11 @@ pub fn rpy2tr(
 pub fn xyz_rpy2tr(
     #[wasm_bindgen(unchecked_param_type = "Numbers")] xyz: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Numbers")] rpy: JsValue,
-    #[wasm_bindgen(unchecked_optional_param_type = "string")] order_: Option<String>,
+    #[wasm_bindgen(unchecked_optional_param_type = "\"zyx\" | \"xyz\"")] order_: JsValue,
 ) -> JsResult<Float64Array> {
     let xyz = three("position xyz", &xyz)?;
     let rpy = three("roll-pitch-yaw angles", &rpy)?;
-    Ok(matrix4_out(&core::xyz_rpy2tr(xyz, rpy, order(order_)?)))
+    Ok(matrix4_out(&core::xyz_rpy2tr(xyz, rpy, order(&order_)?)))
 }
 
 /// ZYZ Euler angles φ, θ, ψ (rad) of a pose (toolbox `tr2eul`).
@@ -73,7 +73,7 @@ pub fn tr2eul(
     #[wasm_bindgen(js_name = T, unchecked_param_type = "Numbers")] t: JsValue,
 ) -> JsResult<Float64Array> {
     let t = transform("pose T", &t)?;
-    Ok(Float64Array::from(&core::tr2eul(&t)[..]))
+    Ok(f64s(&core::tr2eul(&t)))
 }
 
 /// The rotation (as a 4×4 pose) of ZYZ Euler angles (toolbox `eul2tr`).

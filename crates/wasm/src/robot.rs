@@ -6,8 +6,9 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
 use crate::convert::{
-    array, error, flat, js_err, matrix4_out, matrix6_out, numbers, optional_numbers, transform,
-    IntoJs, JsResult, Obj,
+    array, error, f64s, flat, joints, js_err, matrix4_out, matrix6_out, number, numbers,
+    optional_numbers, optional_string, string, transform, IntoJs, JsResult, Len, Obj, Val,
+    MAX_NUMBERS,
 };
 use crate::traj::{joint_trajectory_obj, time_arg, with_time};
 
@@ -24,48 +25,23 @@ impl Robot {
     }
 }
 
-fn joints(value: &JsValue) -> JsResult<Vec<f64>> {
-    numbers("joint vector q", value)
+/// The joint vector argument `q`.
+fn q_arg(value: &JsValue) -> JsResult<Vec<f64>> {
+    joints("joint vector q", value)
 }
 
 fn joints_out(q: &Joints) -> Float64Array {
-    Float64Array::from(&q[..])
+    f64s(q)
 }
 
-/// One inverse-kinematics solution (a class with read-only properties, so
-/// that eight of them cross the boundary in one call).
-#[wasm_bindgen(inspectable)]
-pub struct IkSolution {
-    inner: core::IkSolution,
-}
-
-#[wasm_bindgen]
-impl IkSolution {
-    /// Joint vector, rad, shifted by 2π into the limits where possible.
-    #[wasm_bindgen(getter)]
-    pub fn q(&self) -> Float64Array {
-        joints_out(&self.inner.q)
-    }
-
-    /// Toolbox letters: shoulder l/r, elbow u/d, wrist n/f, e.g. `"lun"`.
-    #[wasm_bindgen(getter)]
-    pub fn config(&self) -> String {
-        self.inner.config.to_string()
-    }
-
-    /// Whether every joint is within its limits.
-    #[wasm_bindgen(getter, js_name = withinLimits)]
-    pub fn within_limits(&self) -> bool {
-        self.inner.within_limits
-    }
-
-    /// At the wrist singularity (q5 ≈ 0), where only q4 + q6 is determined:
-    /// the no-flip solution keeps q4 at the reference, the flipped one has
-    /// q4 + 180°.
-    #[wasm_bindgen(getter, js_name = wristSingular)]
-    pub fn wrist_singular(&self) -> bool {
-        self.inner.wrist_singular
-    }
+/// One inverse-kinematics solution as a plain object.
+fn solution_obj(s: &core::IkSolution) -> JsValue {
+    Obj::new()
+        .set("config", s.config.to_string())
+        .set("withinLimits", s.within_limits)
+        .set("wristSingular", s.wrist_singular)
+        .set("q", joints_out(&s.q))
+        .build()
 }
 
 #[wasm_bindgen]
@@ -90,29 +66,19 @@ impl Robot {
     /// A robot from JSON text (the form `toJson` writes). Throws on bad JSON
     /// or an invalid model.
     #[wasm_bindgen(js_name = fromJson)]
-    pub fn from_json(text: &str) -> JsResult<Robot> {
-        let json_error = |message: String| js_err(core::KinematicsError::Json { message });
-        let value = js_sys::JSON::parse(text).map_err(|e| {
-            json_error(
-                e.dyn_ref::<js_sys::Error>()
-                    .map_or_else(|| "not JSON".into(), |e| e.message().into()),
-            )
-        })?;
-        let model: core::RobotModel =
-            serde_wasm_bindgen::from_value(value).map_err(|e| json_error(e.to_string()))?;
-        core::Robot::new(model).map(|inner| Robot { inner }).js()
+    pub fn from_json(
+        #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+    ) -> JsResult<Robot> {
+        let text = string("robot model JSON", &text)?;
+        core::Robot::new(crate::model::from_json(&text)?)
+            .map(|inner| Robot { inner })
+            .js()
     }
 
-    /// The model as pretty-printed JSON.
+    /// The model as pretty-printed JSON (the form `fromJson` reads).
     #[wasm_bindgen(js_name = toJson)]
     pub fn to_json(&self) -> JsResult<String> {
-        let value = serde_wasm_bindgen::to_value(&self.inner.model())?;
-        let text = js_sys::JSON::stringify_with_replacer_and_space(
-            &value,
-            &JsValue::NULL,
-            &JsValue::from(2),
-        )?;
-        Ok(text.into())
+        crate::model::to_json(&self.inner.model())
     }
 
     /// Display name.
@@ -150,8 +116,12 @@ impl Robot {
     }
 
     /// The joint vector of a named pose (`"qA"`, `"qB"`, `"qz"`, `"qr"`, `"qs"`, `"qn"`).
-    pub fn named(&self, name: &str) -> JsResult<Float64Array> {
-        self.inner.named(name).map(|q| joints_out(&q)).js()
+    pub fn named(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+    ) -> JsResult<Float64Array> {
+        let name = string("pose name", &name)?;
+        self.inner.named(&name).map(|q| joints_out(&q)).js()
     }
 
     /// Every named pose.
@@ -172,7 +142,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<bool> {
-        let q = core::Robot::joints(&joints(&q)?).js()?;
+        let q = core::Robot::joints(&q_arg(&q)?).js()?;
         Ok(self.inner.within_limits(&q))
     }
 
@@ -183,7 +153,7 @@ impl Robot {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<Float64Array> {
         self.inner
-            .check_limits(&joints(&q)?)
+            .check_limits(&q_arg(&q)?)
             .map(|q| joints_out(&q))
             .js()
     }
@@ -194,7 +164,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<JsValue> {
-        let (q, applied) = self.inner.clamp(&joints(&q)?).js()?;
+        let (q, applied) = self.inner.clamp(&q_arg(&q)?).js()?;
         let qlim = self.inner.qlim();
         let clamped = array(applied.iter().enumerate().filter_map(|(i, a)| {
             a.map(|limit| {
@@ -217,7 +187,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<Float64Array> {
-        self.inner.fkine(&joints(&q)?).map(|t| matrix4_out(&t)).js()
+        self.inner.fkine(&q_arg(&q)?).map(|t| matrix4_out(&t)).js()
     }
 
     /// `fkine` into a caller's `Float64Array(16)` instead of a new one, for
@@ -228,22 +198,27 @@ impl Robot {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: JsValue,
     ) -> JsResult<()> {
+        let what = "the output array out";
         let Some(out) = out.dyn_ref::<Float64Array>() else {
-            return Err(error(
-                "WrongType",
-                "the output array must be a Float64Array of 16 elements",
+            return Err(crate::convert::wrong_type(
+                what,
+                &out,
+                "a Float64Array of 16 elements",
             ));
         };
+        // A detached buffer reads as length 0, so this also guards copy_from.
         if out.length() != 16 {
             return Err(error(
                 "WrongLength",
-                &format!(
-                    "the output array must have 16 elements, but has {}",
-                    out.length()
-                ),
+                "{what} must have {expected} elements, but has {length}",
+                &[
+                    ("what", Val::Text(what)),
+                    ("expected", Val::Num(16.0)),
+                    ("length", Val::Num(out.length() as f64)),
+                ],
             ));
         }
-        let t = self.inner.fkine(&joints(&q)?).js()?;
+        let t = self.inner.fkine(&q_arg(&q)?).js()?;
         out.copy_from(&core::row_major(&t));
         Ok(())
     }
@@ -254,7 +229,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<Float64Array> {
-        let frames = self.inner.fkine_all(&joints(&q)?).js()?;
+        let frames = self.inner.fkine_all(&q_arg(&q)?).js()?;
         let rows: Vec<[f64; 16]> = frames.iter().map(core::row_major).collect();
         Ok(flat(&rows))
     }
@@ -265,7 +240,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] qs: JsValue,
     ) -> JsResult<Float64Array> {
-        let qs = many_joints(&numbers("joint vectors qs", &qs)?)?;
+        let qs = many_joints(&qs)?;
         let mut out = Vec::with_capacity(qs.len() * 16);
         for q in &qs {
             out.extend_from_slice(&core::row_major(&self.inner.fkine_joints(q)));
@@ -279,7 +254,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] qs: JsValue,
     ) -> JsResult<Float64Array> {
-        let qs = many_joints(&numbers("joint vectors qs", &qs)?)?;
+        let qs = many_joints(&qs)?;
         let tips = self.inner.tip_positions(&qs).js()?;
         let rows: Vec<[f64; 3]> = tips.iter().map(|p| [p.x, p.y, p.z]).collect();
         Ok(flat(&rows))
@@ -287,11 +262,17 @@ impl Robot {
 
     /// The link transform A_i(q_i) of joint `i` (1-based), paper equation (1).
     #[wasm_bindgen(js_name = A)]
-    pub fn link_transform(&self, i: f64, qi: f64) -> JsResult<Float64Array> {
+    pub fn link_transform(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] i: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] qi: JsValue,
+    ) -> JsResult<Float64Array> {
+        let (i, qi) = (number("joint index i", &i)?, number("joint value qi", &qi)?);
         if !(i.fract() == 0.0 && (1.0..=NJOINTS as f64).contains(&i)) {
             return Err(error(
                 "BadJointIndex",
-                &format!("joint index {i} is out of range: joints are numbered 1 to 6"),
+                "joint index {index} is out of range: joints are numbered 1 to 6",
+                &[("index", Val::Num(i))],
             ));
         }
         self.inner
@@ -301,19 +282,18 @@ impl Robot {
     }
 
     /// Every inverse-kinematics solution of the pose `T` (16 numbers), inside
-    /// the limits first, then nearest `qref`.
+    /// the limits first, then nearest `qref`: plain objects
+    /// `{config, withinLimits, wristSingular, q}`.
+    #[wasm_bindgen(unchecked_return_type = "IkSolution[]")]
     pub fn ikine(
         &self,
         #[wasm_bindgen(js_name = T, unchecked_param_type = "Numbers")] t: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] qref: JsValue,
-    ) -> JsResult<Vec<IkSolution>> {
+    ) -> JsResult<Array> {
         let target = transform("pose T", &t)?;
-        let qref = numbers("reference qref", &qref)?;
+        let qref = joints("reference qref", &qref)?;
         let solutions = self.inner.ikine(&target, &qref).js()?;
-        Ok(solutions
-            .into_iter()
-            .map(|inner| IkSolution { inner })
-            .collect())
+        Ok(array(solutions.iter().map(solution_obj)))
     }
 
     /// The solution with configuration `config` (toolbox letters, e.g.
@@ -323,12 +303,14 @@ impl Robot {
     pub fn ikine6s(
         &self,
         #[wasm_bindgen(js_name = T, unchecked_param_type = "Numbers")] t: JsValue,
-        #[wasm_bindgen(unchecked_optional_param_type = "string")] config: Option<String>,
+        #[wasm_bindgen(unchecked_optional_param_type = "string")] config: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "Numbers")] qref: JsValue,
     ) -> JsResult<Float64Array> {
         let target = transform("pose T", &t)?;
+        let config = optional_string("configuration", &config)?;
         let config: Configuration = config.as_deref().unwrap_or("lun").parse().js()?;
-        let qref = optional_numbers("reference qref", &qref)?.unwrap_or_else(|| vec![0.0; NJOINTS]);
+        let qref = optional_numbers("reference qref", &qref, Len::Exactly(6))?
+            .unwrap_or_else(|| vec![0.0; NJOINTS]);
         self.inner
             .ikine_config(&target, config, &qref)
             .map(|q| joints_out(&q))
@@ -340,10 +322,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<Float64Array> {
-        self.inner
-            .jacob0(&joints(&q)?)
-            .map(|j| matrix6_out(&j))
-            .js()
+        self.inner.jacob0(&q_arg(&q)?).map(|j| matrix6_out(&j)).js()
     }
 
     /// Yoshikawa's manipulability (toolbox `manipulability`).
@@ -351,7 +330,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<f64> {
-        self.inner.manipulability(&joints(&q)?).js()
+        self.inner.manipulability(&q_arg(&q)?).js()
     }
 
     /// Distances from the wrist (rad), elbow (rad) and shoulder (m) singularities.
@@ -360,7 +339,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<JsValue> {
-        let s = self.inner.singularities(&joints(&q)?).js()?;
+        let s = self.inner.singularities(&q_arg(&q)?).js()?;
         Ok(Obj::new()
             .set("wrist", s.wrist)
             .set("elbow", s.elbow)
@@ -387,7 +366,8 @@ impl Robot {
             transform("start pose T0", &t0)?,
             transform("end pose T1", &t1)?,
         );
-        let qref = optional_numbers("reference qref", &qref)?.unwrap_or_else(|| vec![0.0; NJOINTS]);
+        let qref = optional_numbers("reference qref", &qref, Len::Exactly(6))?
+            .unwrap_or_else(|| vec![0.0; NJOINTS]);
         let time = time_arg(&t)?;
         let path = with_time(&time, |time| self.inner.ctraj_joint(&a, &b, time, &qref))?;
         let poses: Vec<[f64; 16]> = path
@@ -400,12 +380,8 @@ impl Robot {
             Obj::new()
                 .set("index", p.index as f64)
                 .set("t", p.t)
-                .set(
-                    "kind",
-                    js_sys::Reflect::get(&js_err(p.error.clone()), &"kind".into())
-                        .unwrap_or(JsValue::UNDEFINED),
-                )
-                .set("message", p.error.to_string())
+                .set("kind", crate::convert::kind_of(&p.error))
+                .set("error", js_err(p.error.clone()))
                 .build()
         }));
         Ok(joint_trajectory_obj(&path.trajectory)
@@ -416,18 +392,9 @@ impl Robot {
     }
 }
 
-/// Splits a flat n×6 list into joint vectors.
-fn many_joints(values: &[f64]) -> JsResult<Vec<Joints>> {
-    if values.len() % NJOINTS != 0 {
-        return Err(error(
-            "WrongLength",
-            &format!(
-                "joint vectors qs must hold a multiple of 6 numbers (n×6), but has {}",
-                values.len()
-            ),
-        ));
-    }
-    values
+/// Reads a flat n×6 list of joint vectors.
+fn many_joints(value: &JsValue) -> JsResult<Vec<Joints>> {
+    numbers("joint vectors qs", value, Len::Multiple(6, MAX_NUMBERS))?
         .chunks_exact(NJOINTS)
         .map(|c| core::Robot::joints(c).js())
         .collect()

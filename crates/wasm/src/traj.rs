@@ -4,7 +4,10 @@ use js_sys::Float64Array;
 use puma_kinematics::{self as core, JointTrajectory, KinematicsError, Time};
 use wasm_bindgen::prelude::*;
 
-use crate::convert::{error, flat, numbers, optional_numbers, transform, IntoJs, JsResult, Obj};
+use crate::convert::{
+    error, f64s, flat, joints, number, numbers, optional_numbers, transform, IntoJs, JsResult, Len,
+    Obj, Val, MAX_NUMBERS,
+};
 
 /// A time argument as JS gives it: a time vector or a sample count.
 pub(crate) enum TimeArg {
@@ -18,11 +21,13 @@ pub(crate) fn time_arg(t: &JsValue) -> JsResult<TimeArg> {
         Some(n) if n.fract() == 0.0 && (0.0..=1e6).contains(&n) => Ok(TimeArg::Samples(n as usize)),
         Some(n) => Err(error(
             "InvalidTime",
-            &format!(
-                "invalid time: a sample count must be a whole number from 2 to 1000000, got {n}"
-            ),
+            "invalid time: a sample count must be a whole number from 2 to 1000000, not {value}",
+            &[
+                ("problem", Val::Text("BadSampleCount")),
+                ("value", Val::Num(n)),
+            ],
         )),
-        None => numbers("time vector t", t).map(TimeArg::Vector),
+        None => numbers("time vector t", t, Len::Multiple(1, MAX_NUMBERS)).map(TimeArg::Vector),
     }
 }
 
@@ -42,86 +47,46 @@ pub(crate) fn with_time<T>(
 pub(crate) fn joint_trajectory_obj(traj: &JointTrajectory) -> Obj {
     Obj::new()
         .set("n", traj.t.len() as f64)
-        .set("t", Float64Array::from(&traj.t[..]))
+        .set("t", f64s(&traj.t))
         .set("q", flat(&traj.q))
         .set("qd", flat(&traj.qd))
         .set("qdd", flat(&traj.qdd))
 }
 
-/// A joint-space trajectory of `n` samples: `t` (s) and `q`, `qd`, `qdd`
-/// (rad, rad/s, rad/s²) flattened n×6 row-major. Each property read copies
-/// the numbers out, so read each once.
-#[wasm_bindgen(js_name = JointTrajectory, inspectable)]
-pub struct JsJointTrajectory {
-    inner: JointTrajectory,
-}
-
-#[wasm_bindgen(js_class = JointTrajectory)]
-impl JsJointTrajectory {
-    /// Number of samples.
-    #[wasm_bindgen(getter)]
-    pub fn n(&self) -> usize {
-        self.inner.t.len()
-    }
-
-    /// Sample times, s.
-    #[wasm_bindgen(getter)]
-    pub fn t(&self) -> Float64Array {
-        Float64Array::from(&self.inner.t[..])
-    }
-
-    /// Joint positions, n×6, rad.
-    #[wasm_bindgen(getter)]
-    pub fn q(&self) -> Float64Array {
-        flat(&self.inner.q)
-    }
-
-    /// Joint velocities, n×6, rad/s.
-    #[wasm_bindgen(getter)]
-    pub fn qd(&self) -> Float64Array {
-        flat(&self.inner.qd)
-    }
-
-    /// Joint accelerations, n×6, rad/s².
-    #[wasm_bindgen(getter)]
-    pub fn qdd(&self) -> Float64Array {
-        flat(&self.inner.qdd)
-    }
-}
-
 /// Quintic joint trajectory from `q0` to `q1` (toolbox `jtraj`). `t` is a
 /// time vector (s; the motion spans `max(t)`, as in the toolbox) or a number
 /// of samples over normalised time 0…1. Optional start/end velocities (rad/s).
-#[wasm_bindgen]
+/// A plain `{ n, t, q, qd, qdd }`.
+#[wasm_bindgen(unchecked_return_type = "JointTrajectory")]
 pub fn jtraj(
     #[wasm_bindgen(unchecked_param_type = "Numbers")] q0: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Numbers")] q1: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Numbers | number")] t: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "Numbers")] qd0: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "Numbers")] qd1: JsValue,
-) -> JsResult<JsJointTrajectory> {
-    let (q0, q1) = (numbers("start q0", &q0)?, numbers("end q1", &q1)?);
-    let qd0 = optional_numbers("start velocity qd0", &qd0)?;
-    let qd1 = optional_numbers("end velocity qd1", &qd1)?;
+) -> JsResult<JsValue> {
+    let (q0, q1) = (joints("start q0", &q0)?, joints("end q1", &q1)?);
+    let qd0 = optional_numbers("start velocity qd0", &qd0, Len::Exactly(6))?;
+    let qd1 = optional_numbers("end velocity qd1", &qd1, Len::Exactly(6))?;
     let time = time_arg(&t)?;
-    let inner = with_time(&time, |time| {
+    let traj = with_time(&time, |time| {
         core::jtraj(&q0, &q1, time, qd0.as_deref(), qd1.as_deref())
     })?;
-    Ok(JsJointTrajectory { inner })
+    Ok(joint_trajectory_obj(&traj).build())
 }
 
 /// Trapezoidal-velocity joint trajectory (toolbox `mtraj(@trapezoidal, …)`,
 /// default cruise speed 1.5× the mean).
-#[wasm_bindgen]
+#[wasm_bindgen(unchecked_return_type = "JointTrajectory")]
 pub fn trapezoidal(
     #[wasm_bindgen(unchecked_param_type = "Numbers")] q0: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Numbers")] q1: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Numbers | number")] t: JsValue,
-) -> JsResult<JsJointTrajectory> {
-    let (q0, q1) = (numbers("start q0", &q0)?, numbers("end q1", &q1)?);
+) -> JsResult<JsValue> {
+    let (q0, q1) = (joints("start q0", &q0)?, joints("end q1", &q1)?);
     let time = time_arg(&t)?;
-    let inner = with_time(&time, |time| core::trapezoidal(&q0, &q1, time))?;
-    Ok(JsJointTrajectory { inner })
+    let traj = with_time(&time, |time| core::trapezoidal(&q0, &q1, time))?;
+    Ok(joint_trajectory_obj(&traj).build())
 }
 
 /// Cartesian trajectory between two poses (toolbox `ctraj`): straight line,
@@ -141,9 +106,9 @@ pub fn ctraj(
     let poses: Vec<[f64; 16]> = traj.poses.iter().map(core::row_major).collect();
     Ok(Obj::new()
         .set("n", traj.t.len() as f64)
-        .set("t", Float64Array::from(&traj.t[..]))
+        .set("t", f64s(&traj.t))
         .set("T", flat(&poses))
-        .set("s", Float64Array::from(&traj.s[..]))
+        .set("s", f64s(&traj.s))
         .set("velocity", flat(&traj.velocity))
         .set("acceleration", flat(&traj.acceleration))
         .build())
@@ -152,16 +117,20 @@ pub fn ctraj(
 /// MATLAB's `0:step:stop` (s): the paper's `t = 0:0.056:2` is
 /// `colon(0.056, 2)`, 36 samples ending at 1.96 s.
 #[wasm_bindgen]
-pub fn colon(step: f64, stop: f64) -> JsResult<Float64Array> {
-    core::colon(step, stop)
-        .map(|t| Float64Array::from(&t[..]))
-        .js()
+pub fn colon(
+    #[wasm_bindgen(unchecked_param_type = "number")] step: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] stop: JsValue,
+) -> JsResult<Float64Array> {
+    let (step, stop) = (number("step", &step)?, number("stop", &stop)?);
+    core::colon(step, stop).map(|t| f64s(&t)).js()
 }
 
 /// Sample times `0, step, 2·step, …` ending exactly at `duration` (s).
 #[wasm_bindgen(js_name = timeVector)]
-pub fn time_vector(duration: f64, step: f64) -> JsResult<Float64Array> {
-    core::time_vector(duration, step)
-        .map(|t| Float64Array::from(&t[..]))
-        .js()
+pub fn time_vector(
+    #[wasm_bindgen(unchecked_param_type = "number")] duration: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] step: JsValue,
+) -> JsResult<Float64Array> {
+    let (duration, step) = (number("duration", &duration)?, number("step", &step)?);
+    core::time_vector(duration, step).map(|t| f64s(&t)).js()
 }

@@ -6,7 +6,10 @@ use puma_view::{canvas, ArmPose, ViewState};
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
-use crate::convert::{error, numbers, transform, IntoJs, JsResult};
+use crate::convert::{
+    boolean, error, joints, numbers, string, transform, wrong_type, IntoJs, JsResult, Len, Val,
+    MAX_NUMBERS,
+};
 use crate::robot::Robot;
 
 /// A 3D view of the arm drawn on a 2D canvas. Redraws only when something
@@ -24,13 +27,21 @@ impl Viewer {
     /// A viewer drawing on `canvas`, sized from its CSS box and the
     /// device pixel ratio `dpr`.
     #[wasm_bindgen(constructor)]
-    pub fn new(canvas: HtmlCanvasElement, dpr: f64) -> JsResult<Viewer> {
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "HTMLCanvasElement")] canvas: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] dpr: JsValue,
+    ) -> JsResult<Viewer> {
+        let canvas = canvas
+            .dyn_into::<HtmlCanvasElement>()
+            .map_err(|v| wrong_type("the canvas", &v, "a <canvas> element"))?;
+        let dpr = dpr.as_f64().unwrap_or(1.0);
         let ctx = canvas
             .get_context("2d")?
             .ok_or_else(|| {
                 error(
                     "Canvas",
                     "this browser gave no 2D drawing context for the canvas",
+                    &[],
                 )
             })?
             .dyn_into::<CanvasRenderingContext2d>()?;
@@ -50,7 +61,7 @@ impl Viewer {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<()> {
         let core = robot.core();
-        let frames = core.link_frames(&numbers("joint vector q", &q)?).js()?;
+        let frames = core.link_frames(&joints("joint vector q", &q)?).js()?;
         self.state.set_pose(ArmPose {
             base: *core.base(),
             frames,
@@ -86,13 +97,7 @@ impl Viewer {
         &mut self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] points: JsValue,
     ) -> JsResult<()> {
-        let p = numbers("trail points", &points)?;
-        if p.len() % 3 != 0 {
-            return Err(error(
-                "WrongLength",
-                &format!("trail points must hold n×3 numbers, but has {}", p.len()),
-            ));
-        }
+        let p = numbers("trail points", &points, Len::Multiple(3, MAX_NUMBERS))?;
         self.state.clear_trail();
         // More points than the trail holds: keep an even selection, ends included,
         // so a long path keeps its start instead of losing it.
@@ -118,21 +123,32 @@ impl Viewer {
     }
 
     /// Turns the camera by a drag of `dx`, `dy` CSS px.
-    pub fn orbit(&mut self, dx: f64, dy: f64) {
+    pub fn orbit(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] dx: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] dy: JsValue,
+    ) {
+        let (dx, dy) = (dx.as_f64().unwrap_or(0.0), dy.as_f64().unwrap_or(0.0));
         if dx.is_finite() && dy.is_finite() {
             self.state.orbit(dx, dy);
         }
     }
 
     /// Moves the camera's target by a drag of `dx`, `dy` CSS px.
-    pub fn pan(&mut self, dx: f64, dy: f64) {
+    pub fn pan(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number")] dx: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] dy: JsValue,
+    ) {
+        let (dx, dy) = (dx.as_f64().unwrap_or(0.0), dy.as_f64().unwrap_or(0.0));
         if dx.is_finite() && dy.is_finite() {
             self.state.pan(dx, dy);
         }
     }
 
     /// Zooms by `factor` (> 1 moves closer).
-    pub fn zoom(&mut self, factor: f64) {
+    pub fn zoom(&mut self, #[wasm_bindgen(unchecked_param_type = "number")] factor: JsValue) {
+        let factor = factor.as_f64().unwrap_or(1.0);
         if factor.is_finite() && factor > 0.0 {
             self.state.zoom(factor);
         }
@@ -147,10 +163,12 @@ impl Viewer {
     /// The canvas's CSS size changed, or the device pixel ratio did.
     pub fn resize(
         &mut self,
-        #[wasm_bindgen(js_name = cssWidth)] css_width: f64,
-        #[wasm_bindgen(js_name = cssHeight)] css_height: f64,
-        dpr: f64,
+        #[wasm_bindgen(js_name = cssWidth, unchecked_param_type = "number")] css_width: JsValue,
+        #[wasm_bindgen(js_name = cssHeight, unchecked_param_type = "number")] css_height: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] dpr: JsValue,
     ) {
+        let size = |v: &JsValue| v.as_f64().unwrap_or(f64::NAN);
+        let (css_width, css_height, dpr) = (size(&css_width), size(&css_height), size(&dpr));
         if css_width.is_finite() && css_height.is_finite() && css_width >= 1.0 && css_height >= 1.0
         {
             self.state.resize(css_width, css_height, sane_dpr(dpr));
@@ -161,9 +179,15 @@ impl Viewer {
     /// `"shadow"`, `"grid"`, `"floor"`, `"pedestal"`, `"baseFrame"`,
     /// `"toolFrame"`, `"labels"`.
     #[wasm_bindgen(js_name = setVisible)]
-    pub fn set_visible(&mut self, part: &str, visible: bool) -> JsResult<()> {
+    pub fn set_visible(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] part: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "boolean")] visible: JsValue,
+    ) -> JsResult<()> {
+        let part = string("scene part", &part)?;
+        let visible = boolean("visible", &visible)?;
         let mut options = self.state.options().clone();
-        let flag = match part {
+        let flag = match part.as_str() {
             "jointAxes" => &mut options.show_joint_axes,
             "trail" => &mut options.show_trail,
             "shadow" => &mut options.show_shadow,
@@ -176,7 +200,8 @@ impl Viewer {
             _ => {
                 return Err(error(
                     "UnknownPart",
-                    &format!("no scene part called \"{part}\""),
+                    "no scene part called \"{part}\"",
+                    &[("part", Val::Text(&part))],
                 ))
             }
         };

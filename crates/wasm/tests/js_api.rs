@@ -76,7 +76,7 @@ fn assert_js_error(result: Result<impl Sized, JsValue>, needle: &str) {
 #[wasm_bindgen_test]
 fn paper_tb() {
     let robot = Robot::puma560();
-    let qb = robot.named("qB").unwrap();
+    let qb = robot.named("qB".into()).unwrap();
     let tb = robot.fkine(qb.into()).unwrap().to_vec();
     let expected = [
         0.0, 1.0, 0.0, -0.1491, 0.0, 0.0, 1.0, 0.8649, 1.0, 0.0, 0.0, -0.0203, 0.0, 0.0, 0.0, 1.0,
@@ -140,23 +140,21 @@ fn ikine_round_trips() {
     ] {
         let t = robot.fkine(arr(&q)).unwrap();
         let solutions = robot.ikine(t.clone().into(), arr(&q)).unwrap();
-        assert_eq!(solutions.len(), 8);
-        let first = &solutions[0];
+        assert_eq!(solutions.length(), 8);
+        let first = solutions.get(0);
         assert!(
-            max_diff(&first.q().to_vec(), &q) < 1e-9,
+            max_diff(&vec_of(&first, "q"), &q) < 1e-9,
             "nearest the reference first"
         );
-        assert!(first.within_limits());
-        for s in &solutions {
-            let back = robot.fkine(s.q().into()).unwrap().to_vec();
+        assert_eq!(get(&first, "withinLimits"), JsValue::TRUE);
+        for s in solutions.iter() {
+            let back = robot.fkine(get(&s, "q")).unwrap().to_vec();
             assert!(max_diff(&back, &t.to_vec()) < 1e-9);
-            assert_eq!(s.config().len(), 3);
+            assert_eq!(get(&s, "config").as_string().unwrap().len(), 3);
+            assert!(get(&s, "free").is_undefined(), "a plain object");
         }
-        let config = first.config();
-        let q6s = robot
-            .ikine6s(t.into(), Some(config), arr(&q))
-            .unwrap()
-            .to_vec();
+        let config = get(&first, "config");
+        let q6s = robot.ikine6s(t.into(), config, arr(&q)).unwrap().to_vec();
         assert!(max_diff(&q6s, &q) < 1e-9);
     }
 }
@@ -165,7 +163,10 @@ fn ikine_round_trips() {
 fn paper_jtraj_and_trapezoidal() {
     let fx = fixture("traj");
     let robot = Robot::puma560();
-    let (qa, qb) = (robot.named("qA").unwrap(), robot.named("qB").unwrap());
+    let (qa, qb) = (
+        robot.named("qA".into()).unwrap(),
+        robot.named("qB".into()).unwrap(),
+    );
     for (key, traj) in [
         (
             "paper_A_to_B",
@@ -188,15 +189,11 @@ fn paper_jtraj_and_trapezoidal() {
             .unwrap(),
         ),
     ] {
-        assert_eq!(traj.n(), 36);
-        for (field, got) in [
-            ("t", traj.t()),
-            ("q", traj.q()),
-            ("qd", traj.qd()),
-            ("qdd", traj.qdd()),
-        ] {
+        assert_eq!(get(&traj, "n").as_f64(), Some(36.0));
+        assert!(get(&traj, "free").is_undefined(), "a plain object");
+        for field in ["t", "q", "qd", "qdd"] {
             assert!(
-                max_diff(&got.to_vec(), &nums(&fx[key][field])) < 1e-9,
+                max_diff(&vec_of(&traj, field), &nums(&fx[key][field])) < 1e-9,
                 "{key}.{field}"
             );
         }
@@ -209,7 +206,7 @@ fn paper_jtraj_and_trapezoidal() {
         JsValue::NULL,
     )
     .unwrap();
-    let tips = robot.tip_positions(traj.q().into()).unwrap().to_vec();
+    let tips = robot.tip_positions(get(&traj, "q")).unwrap().to_vec();
     assert!(max_diff(&tips, &nums(&fx["paper_A_to_B"]["tip_xyz"])) < 1e-9);
     // A sample count works too.
     let traj = jtraj(
@@ -220,15 +217,19 @@ fn paper_jtraj_and_trapezoidal() {
         JsValue::UNDEFINED,
     )
     .unwrap();
-    assert_eq!(traj.t().to_vec(), vec![0.0, 0.25, 0.5, 0.75, 1.0]);
+    assert_eq!(vec_of(&traj, "t"), vec![0.0, 0.25, 0.5, 0.75, 1.0]);
 }
 
 #[wasm_bindgen_test]
 fn cartesian_paths() {
     let fx = fixture("traj");
     let robot = Robot::puma560();
-    let ta = robot.fkine(robot.named("qA").unwrap().into()).unwrap();
-    let tb = robot.fkine(robot.named("qB").unwrap().into()).unwrap();
+    let ta = robot
+        .fkine(robot.named("qA".into()).unwrap().into())
+        .unwrap();
+    let tb = robot
+        .fkine(robot.named("qB".into()).unwrap().into())
+        .unwrap();
     let t = arr(&nums(&fx["ctraj_A_to_B"]["t"]));
     let cart = ctraj(ta.clone().into(), tb.clone().into(), t.clone()).unwrap();
     assert!(max_diff(&vec_of(&cart, "T"), &nums(&fx["ctraj_A_to_B"]["T"])) < 1e-9);
@@ -242,35 +243,53 @@ fn cartesian_paths() {
 
 #[wasm_bindgen_test]
 fn orientation_round_trips() {
-    let r = rpy2tr(arr(&[0.1, 0.2, 0.3]), None).unwrap();
-    assert!(max_diff(&tr2rpy(r.into(), None).unwrap().to_vec(), &[0.1, 0.2, 0.3]) < 1e-12);
-    let r = rpy2tr(arr(&[0.1, 0.2, 0.3]), Some("xyz".into())).unwrap();
+    let r = rpy2tr(arr(&[0.1, 0.2, 0.3]), JsValue::UNDEFINED).unwrap();
     assert!(
         max_diff(
-            &tr2rpy(r.clone().into(), Some("xyz".into()))
+            &tr2rpy(r.into(), JsValue::UNDEFINED).unwrap().to_vec(),
+            &[0.1, 0.2, 0.3]
+        ) < 1e-12
+    );
+    let r = rpy2tr(arr(&[0.1, 0.2, 0.3]), JsValue::from("xyz")).unwrap();
+    assert!(
+        max_diff(
+            &tr2rpy(r.clone().into(), JsValue::from("xyz"))
                 .unwrap()
                 .to_vec(),
             &[0.1, 0.2, 0.3]
         ) < 1e-12
     );
     assert_eq!(tr2eul(r.into()).unwrap().length(), 3);
-    let p = xyz_rpy2tr(arr(&[0.4, -0.1, 0.25]), arr(&[0.1, 0.2, 0.3]), None)
+    let p = xyz_rpy2tr(
+        arr(&[0.4, -0.1, 0.25]),
+        arr(&[0.1, 0.2, 0.3]),
+        JsValue::UNDEFINED,
+    )
+    .unwrap()
+    .to_vec();
+    let r = rpy2tr(arr(&[0.1, 0.2, 0.3]), JsValue::UNDEFINED)
         .unwrap()
         .to_vec();
-    let r = rpy2tr(arr(&[0.1, 0.2, 0.3]), None).unwrap().to_vec();
     assert_eq!([p[3], p[7], p[11]], [0.4, -0.1, 0.25]);
     assert_eq!([p[0], p[5], p[10]], [r[0], r[5], r[10]]);
     assert_js_error(
-        xyz_rpy2tr(arr(&[0.0, f64::NAN, 0.0]), arr(&[0.0; 3]), None),
+        xyz_rpy2tr(
+            arr(&[0.0, f64::NAN, 0.0]),
+            arr(&[0.0; 3]),
+            JsValue::UNDEFINED,
+        ),
         "position xyz element 2 is NaN",
     );
-    assert_js_error(tr2rpy(arr(&[1.0; 16]), None), "not a rigid-body transform");
     assert_js_error(
-        rpy2tr(arr(&[0.0, 1.0]), Some("xyz".into())),
+        tr2rpy(arr(&[1.0; 16]), JsValue::UNDEFINED),
+        "not a rigid-body transform",
+    );
+    assert_js_error(
+        rpy2tr(arr(&[0.0, 1.0]), JsValue::from("xyz")),
         "must have 3 elements",
     );
     assert_js_error(
-        rpy2tr(arr(&[0.0, 1.0, 2.0]), Some("abc".into())),
+        rpy2tr(arr(&[0.0, 1.0, 2.0]), JsValue::from("abc")),
         "order \"abc\" not understood",
     );
 }
@@ -288,7 +307,7 @@ fn every_bad_input_throws_a_readable_error() {
     );
     assert_js_error(
         robot.fkine(arr(&[0.0, f64::INFINITY, 0.0, 0.0, 0.0, 0.0])),
-        "element 2 is inf",
+        "element 2 is Infinity",
     );
     assert_js_error(
         robot.fkine(JsValue::from_str("0,0,0,0,0,0")),
@@ -298,9 +317,15 @@ fn every_bad_input_throws_a_readable_error() {
     let with_string: Array = [JsValue::from(0.0), JsValue::from("x")]
         .into_iter()
         .collect();
-    assert_js_error(robot.fkine(with_string.into()), "element 2 is not a number");
+    assert_js_error(
+        robot.fkine(with_string.into()),
+        "element 2 must be a number, not a string",
+    );
     assert_js_error(robot.fkine_many(arr(&[0.0; 7])), "multiple of 6");
-    assert_js_error(robot.link_transform(7.0, 0.0), "joints are numbered 1 to 6");
+    assert_js_error(
+        robot.link_transform(JsValue::from(7.0), JsValue::from(0.0)),
+        "joints are numbered 1 to 6",
+    );
     let plain: Array = (0..16).map(|_| JsValue::from(0.0)).collect();
     assert_js_error(
         robot.fkine_into(arr(&[0.0; 6]), plain.into()),
@@ -316,7 +341,7 @@ fn every_bad_input_throws_a_readable_error() {
         .unwrap();
     assert_eq!(out.to_vec(), robot.fkine(arr(&[0.0; 6])).unwrap().to_vec());
     assert_js_error(
-        robot.link_transform(2.5, 0.0),
+        robot.link_transform(JsValue::from(2.5), JsValue::from(0.0)),
         "joint index 2.5 is out of range",
     );
     let big = js_sys::BigInt64Array::new_with_length(6);
@@ -329,10 +354,10 @@ fn every_bad_input_throws_a_readable_error() {
         "other numeric typed arrays convert"
     );
     assert_js_error(
-        robot.link_transform(f64::NAN, 0.0),
+        robot.link_transform(JsValue::from(f64::NAN), JsValue::from(0.0)),
         "joints are numbered 1 to 6",
     );
-    assert_js_error(robot.named("qX"), "no pose named \"qX\"");
+    assert_js_error(robot.named("qX".into()), "no pose named \"qX\"");
     assert_js_error(
         robot.check_limits(arr(&[3.0, 0.0, 0.0, 0.0, 0.0, 0.0])),
         "joint 1 is 171.89°",
@@ -342,25 +367,30 @@ fn every_bad_input_throws_a_readable_error() {
     ];
     assert_js_error(robot.ikine(arr(&far), arr(&[0.0; 6])), "out of reach");
     assert_js_error(
-        robot.ikine6s(arr(&far), None, JsValue::UNDEFINED),
+        robot.ikine6s(arr(&far), JsValue::UNDEFINED, JsValue::UNDEFINED),
         "out of reach",
     );
-    let tb = robot.fkine(robot.named("qB").unwrap().into()).unwrap();
+    let tb = robot
+        .fkine(robot.named("qB".into()).unwrap().into())
+        .unwrap();
     assert_js_error(
-        robot.ikine6s(tb.clone().into(), Some("xyz".into()), JsValue::UNDEFINED),
+        robot.ikine6s(tb.clone().into(), JsValue::from("xyz"), JsValue::UNDEFINED),
         "not understood",
     );
     assert_js_error(
-        Robot::puma560_as_printed().ikine6s(tb.into(), Some("lun".into()), JsValue::UNDEFINED),
+        Robot::puma560_as_printed().ikine6s(tb.into(), JsValue::from("lun"), JsValue::UNDEFINED),
         "outside its limits",
     );
     assert_js_error(
         robot.ikine(arr(&[0.0; 16]), arr(&[0.0; 6])),
         "not a rigid-body transform",
     );
-    assert_js_error(Robot::from_json("{"), "robot model JSON could not be read");
     assert_js_error(
-        Robot::from_json("{\"name\":\"x\",\"links\":[]}"),
+        Robot::from_json("{".into()),
+        "robot model JSON could not be read",
+    );
+    assert_js_error(
+        Robot::from_json("{\"name\":\"x\",\"links\":[]}".into()),
         "exactly 6 links",
     );
     let q = arr(&[0.0; 6]);
@@ -404,14 +434,14 @@ fn every_bad_input_throws_a_readable_error() {
         ),
         "at least 2 samples",
     );
-    assert_js_error(time_vector(2.0, 0.0), "step");
+    assert_js_error(time_vector(2.0.into(), 0.0.into()), "step");
 }
 
 #[wasm_bindgen_test]
 fn json_round_trip_and_model_data() {
     let robot = Robot::puma560();
-    let back = Robot::from_json(&robot.to_json().unwrap()).unwrap();
-    assert!(Robot::from_json("{\"name\": \"x\", \"links\": [], \"colour\": 1}").is_err());
+    let back = Robot::from_json(robot.to_json().unwrap().into()).unwrap();
+    assert!(Robot::from_json("{\"name\": \"x\", \"links\": [], \"colour\": 1}".into()).is_err());
     assert_eq!(back.qlim().to_vec(), robot.qlim().to_vec());
     assert_eq!(robot.qlim().length(), 12);
     assert_eq!(robot.dh_table().length(), 6);
@@ -426,7 +456,7 @@ fn json_round_trip_and_model_data() {
         Some("max")
     );
     let s = robot
-        .singularities(robot.named("qB").unwrap().into())
+        .singularities(robot.named("qB".into()).unwrap().into())
         .unwrap();
     assert_eq!(get(&s, "nearWrist"), JsValue::TRUE);
 }

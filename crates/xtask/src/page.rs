@@ -150,7 +150,25 @@ fn generate_bindings(tools: &WasmBindgen) -> Result<()> {
     run(command(tools.cli())
         .args(["--target", "web", "--out-name", OUT_NAME, "--out-dir"])
         .arg(&out)
-        .arg(&input))
+        .arg(&input))?;
+    install_facade(&out)
+}
+
+/// The hand-written entry module and its types (`crates/wasm/js/`), which
+/// guard the generated classes (see that file): wasm-bindgen's
+/// `puma560.js`/`.d.ts` become `puma560_bindings.*`, and the facade takes
+/// their names, so `puma560.js` and `puma560_bg.wasm` are what users load.
+fn install_facade(out: &Path) -> Result<()> {
+    let js = repo_root().join("crates/wasm/js");
+    for ext in ["js", "d.ts"] {
+        let generated = out.join(format!("{OUT_NAME}.{ext}"));
+        let bindings = out.join(format!("{OUT_NAME}_bindings.{ext}"));
+        std::fs::rename(&generated, &bindings)
+            .context(|| format!("renaming {}", generated.display()))?;
+        std::fs::copy(js.join(format!("{OUT_NAME}.{ext}")), &generated)
+            .context(|| format!("copying the facade to {}", generated.display()))?;
+    }
+    Ok(())
 }
 
 /// Optimises `wasm` in place with binaryen's wasm-opt. Never fails the build:

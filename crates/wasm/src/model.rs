@@ -1,0 +1,241 @@
+//! The robot model's JS form: JSON text parsed by the browser's own
+//! `JSON.parse`, then read field by field into a `RobotModel`, and written
+//! back as plain objects for `JSON.stringify`.
+//!
+//! By hand rather than through serde: serde's error messages format floats
+//! (`invalid type: floating point 1.5`), which alone linked Rust's float
+//! formatting into the module, and with serde-wasm-bindgen the model's
+//! (de)serialisation cost about 9 KB of gzipped wasm (measured against this
+//! file, 2026-12-15). The field names and defaults are those of the serde
+//! derive on `RobotModel`, which native Rust users keep (`Robot::from_json`);
+//! `tests/js_api.rs` checks that both read the same models.
+
+use js_sys::{Array, Object, Reflect, JSON};
+use puma_kinematics::{DhConvention, Link, NamedPose, RobotModel, NJOINTS};
+use wasm_bindgen::{JsCast, JsValue};
+
+use crate::convert::{array, error, JsResult, Obj, Val};
+
+/// A `Json` error naming the field path (`links[2].d`) and what is wrong.
+fn bad(path: &str, problem: &str) -> JsValue {
+    let mut message = String::from(path);
+    message.push(' ');
+    message.push_str(problem);
+    error(
+        "Json",
+        "robot model JSON could not be read: {message}",
+        &[("message", Val::Text(&message)), ("field", Val::Text(path))],
+    )
+}
+
+/// `path.key` or `path[i]`.
+fn join(path: &str, key: &str) -> String {
+    let mut s = String::from(path);
+    if !path.is_empty() {
+        s.push('.');
+    }
+    s.push_str(key);
+    s
+}
+
+fn index(path: &str, i: usize) -> String {
+    let mut s = String::from(path);
+    s.push('[');
+    s.push_str(&i.to_string());
+    s.push(']');
+    s
+}
+
+/// An object's own keys, refusing anything but the allowed ones.
+fn object<'a>(value: &'a JsValue, path: &str, allowed: &[&str]) -> JsResult<&'a Object> {
+    if !value.is_object() || Array::is_array(value) {
+        return Err(bad(path, "must be an object"));
+    }
+    let obj: &Object = value.unchecked_ref();
+    for key in Object::keys(obj).iter() {
+        let key = key.as_string().unwrap_or_default();
+        if !allowed.contains(&key.as_str()) {
+            let mut problem = String::from("has an unknown field \"");
+            problem.push_str(&key);
+            problem.push_str("\"; known fields: ");
+            problem.push_str(&allowed.join(", "));
+            return Err(bad(path, &problem));
+        }
+    }
+    Ok(obj)
+}
+
+/// A field, `None` when absent (or `undefined`).
+fn field(obj: &Object, key: &str) -> Option<JsValue> {
+    // Reflect.get is imported with `catch`; parsed JSON has no getters.
+    Reflect::get(obj, &key.into())
+        .ok()
+        .filter(|v| !v.is_undefined())
+}
+
+fn required(obj: &Object, key: &str, path: &str) -> JsResult<JsValue> {
+    field(obj, key).ok_or_else(|| bad(&join(path, key), "is missing"))
+}
+
+fn number(value: &JsValue, path: &str) -> JsResult<f64> {
+    value.as_f64().ok_or_else(|| bad(path, "must be a number"))
+}
+
+fn text(value: &JsValue, path: &str) -> JsResult<String> {
+    value
+        .as_string()
+        .ok_or_else(|| bad(path, "must be a string"))
+}
+
+fn list<'a>(value: &'a JsValue, path: &str) -> JsResult<&'a Array> {
+    if Array::is_array(value) {
+        Ok(value.unchecked_ref())
+    } else {
+        Err(bad(path, "must be an array"))
+    }
+}
+
+fn numbers<const N: usize>(value: &JsValue, path: &str) -> JsResult<[f64; N]> {
+    let items = list(value, path)?;
+    if items.length() as usize != N {
+        let mut problem = String::from("must have ");
+        problem.push_str(&N.to_string());
+        problem.push_str(" numbers");
+        return Err(bad(path, &problem));
+    }
+    let mut out = [0.0; N];
+    for (i, x) in out.iter_mut().enumerate() {
+        *x = number(&items.get(i as u32), &index(path, i))?;
+    }
+    Ok(out)
+}
+
+fn matrix(value: &JsValue, path: &str) -> JsResult<[[f64; 4]; 4]> {
+    let rows = list(value, path)?;
+    if rows.length() != 4 {
+        return Err(bad(path, "must have 4 rows of 4 numbers"));
+    }
+    let mut out = [[0.0; 4]; 4];
+    for (r, row) in out.iter_mut().enumerate() {
+        *row = numbers(&rows.get(r as u32), &index(path, r))?;
+    }
+    Ok(out)
+}
+
+fn link(value: &JsValue, path: &str) -> JsResult<Link> {
+    let obj = object(value, path, &["alpha", "a", "d", "offset", "qlim"])?;
+    let num = |key: &str| number(&required(obj, key, path)?, &join(path, key));
+    Ok(Link {
+        alpha: num("alpha")?,
+        a: num("a")?,
+        d: num("d")?,
+        offset: match field(obj, "offset") {
+            Some(v) => number(&v, &join(path, "offset"))?,
+            None => 0.0,
+        },
+        qlim: numbers(&required(obj, "qlim", path)?, &join(path, "qlim"))?,
+    })
+}
+
+fn named_pose(value: &JsValue, path: &str) -> JsResult<NamedPose> {
+    let obj = object(value, path, &["name", "description", "q"])?;
+    Ok(NamedPose {
+        name: text(&required(obj, "name", path)?, &join(path, "name"))?,
+        description: match field(obj, "description") {
+            Some(v) => text(&v, &join(path, "description"))?,
+            None => String::new(),
+        },
+        q: numbers::<NJOINTS>(&required(obj, "q", path)?, &join(path, "q"))?,
+    })
+}
+
+/// Reads JSON text into a model (its validation is `Robot::new`'s).
+pub fn from_json(text_: &str) -> JsResult<RobotModel> {
+    let value = JSON::parse(text_).map_err(|e| {
+        let message = e
+            .dyn_ref::<js_sys::Error>()
+            .and_then(|e| e.message().as_string())
+            .unwrap_or_else(|| "not JSON".into());
+        error(
+            "Json",
+            "robot model JSON could not be read: {message}",
+            &[("message", Val::Text(&message))],
+        )
+    })?;
+    let obj = object(
+        &value,
+        "the model",
+        &["name", "convention", "links", "base", "tool", "named"],
+    )?;
+    let convention = match field(obj, "convention") {
+        None => DhConvention::Modified,
+        Some(v) => match text(&v, "convention")?.as_str() {
+            "modified" => DhConvention::Modified,
+            "standard" => DhConvention::Standard,
+            _ => return Err(bad("convention", "must be \"modified\" or \"standard\"")),
+        },
+    };
+    let links = list(&required(obj, "links", "")?, "links")?
+        .iter()
+        .enumerate()
+        .map(|(i, v)| link(&v, &index("links", i)))
+        .collect::<JsResult<Vec<_>>>()?;
+    let transform = |key: &str| match field(obj, key) {
+        Some(v) => matrix(&v, key),
+        None => Ok(RobotModel::IDENTITY_ROWS),
+    };
+    let named = match field(obj, "named") {
+        None => Vec::new(),
+        Some(v) => list(&v, "named")?
+            .iter()
+            .enumerate()
+            .map(|(i, v)| named_pose(&v, &index("named", i)))
+            .collect::<JsResult<Vec<_>>>()?,
+    };
+    Ok(RobotModel {
+        name: text(&required(obj, "name", "")?, "name")?,
+        convention,
+        links,
+        base: transform("base")?,
+        tool: transform("tool")?,
+        named,
+    })
+}
+
+fn rows(m: &[[f64; 4]; 4]) -> Array {
+    array(m.iter().map(|r| array(r.iter().map(|&x| x.into())).into()))
+}
+
+/// The model as pretty-printed JSON (2-space indent), the form `from_json` reads.
+pub fn to_json(model: &RobotModel) -> JsResult<String> {
+    let links = array(model.links.iter().map(|l| {
+        Obj::new()
+            .set("alpha", l.alpha)
+            .set("a", l.a)
+            .set("d", l.d)
+            .set("offset", l.offset)
+            .set("qlim", array([l.qlim[0].into(), l.qlim[1].into()]))
+            .build()
+    }));
+    let named = array(model.named.iter().map(|p| {
+        Obj::new()
+            .set("name", p.name.as_str())
+            .set("description", p.description.as_str())
+            .set("q", array(p.q.iter().map(|&x| x.into())))
+            .build()
+    }));
+    let convention = match model.convention {
+        DhConvention::Modified => "modified",
+        DhConvention::Standard => "standard",
+    };
+    let value = Obj::new()
+        .set("name", model.name.as_str())
+        .set("convention", convention)
+        .set("links", links)
+        .set("base", rows(&model.base))
+        .set("tool", rows(&model.tool))
+        .set("named", named)
+        .build();
+    let text = JSON::stringify_with_replacer_and_space(&value, &JsValue::NULL, &JsValue::from(2))?;
+    Ok(text.into())
+}

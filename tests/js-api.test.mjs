@@ -1,0 +1,335 @@
+// The JS API as a course page uses it, in Node against the built module
+// (web/pkg/puma560.js): results are plain values, nothing a caller passes can
+// break the module, and every refusal is an Error with a `kind` and its data.
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+
+const root = new URL('../', import.meta.url);
+const api = await import(new URL('web/pkg/puma560.js', root).href);
+const exports = await api.default({
+  module_or_path: readFileSync(fileURLToPath(new URL('web/pkg/puma560_bg.wasm', root))),
+});
+const { Robot, Viewer, jtraj, trapezoidal, ctraj, colon, tr2rpy, rpy2tr } = api;
+
+/** Bytes of wasm memory (it only ever grows). */
+const wasmBytes = () => exports.memory.buffer.byteLength;
+
+const QB = [Math.PI / 2, 0, -Math.PI / 2, 0, 0, 0];
+const TB = [0, 1, 0, -0.1491, 0, 0, 1, 0.8649, 1, 0, 0, -0.0203, 0, 0, 0, 1];
+
+function maxDiff(a, b) {
+  assert.equal(a.length, b.length);
+  let m = 0;
+  for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i] - b[i]));
+  return m;
+}
+
+/** The module still works: a new Robot gives the paper's TB. */
+function assertHealthy() {
+  const r = Robot.puma560();
+  assert.ok(maxDiff(r.fkine(QB), TB) < 1e-12, 'fkine(qB) = TB');
+  r.free();
+}
+
+/** `fn` throws a KinematicsError of `kind`; returns it. */
+function throwsKind(fn, kind, fields = {}) {
+  let err;
+  try {
+    fn();
+  } catch (e) {
+    err = e;
+  }
+  assert.ok(err instanceof Error, `expected an Error of kind ${kind}, got ${String(err)}`);
+  assert.equal(err.kind, kind, `kind of "${err.message}"`);
+  assert.equal(typeof err.message, 'string');
+  assert.ok(err.message.length > 10, 'a message a student can read');
+  for (const [k, v] of Object.entries(fields)) assert.deepEqual(err[k], v, `field ${k} of "${err.message}"`);
+  return err;
+}
+
+/** An array whose element 3 throws when read. */
+function throwingArray(value = new Error('x')) {
+  const bad = [0, 0, 0, 0, 0, 0];
+  Object.defineProperty(bad, 3, { get() { throw value; } });
+  return bad;
+}
+
+function detached(n) {
+  const a = new Float64Array(n);
+  structuredClone(a.buffer, { transfer: [a.buffer] });
+  return a;
+}
+
+/** Every number reachable in `value` (typed arrays, arrays, objects). */
+function* numbersIn(value, seen = new Set()) {
+  if (typeof value === 'number') yield value;
+  else if (ArrayBuffer.isView(value)) yield* value;
+  else if (value && typeof value === 'object' && !(value instanceof Error) && !seen.has(value)) {
+    seen.add(value);
+    for (const v of Object.values(value)) yield* numbersIn(v, seen);
+  }
+}
+
+/** No `free` anywhere in a result: it is plain data. */
+function assertPlain(value, path = 'result') {
+  if (value === null || typeof value !== 'object' || ArrayBuffer.isView(value)) return;
+  if (value instanceof Error) return;
+  assert.equal(value.free, undefined, `${path} has no free()`);
+  const proto = Object.getPrototypeOf(value);
+  assert.ok(proto === Object.prototype || proto === Array.prototype, `${path} is a plain object or array`);
+  for (const [k, v] of Object.entries(value)) assertPlain(v, `${path}.${k}`);
+}
+
+test('every result is a plain value with no free()', () => {
+  const r = Robot.puma560();
+  const qA = r.named('qA');
+  const T = r.fkine(QB);
+  const t = colon(0.056, 2);
+  const results = {
+    ikine: r.ikine(T, qA),
+    jtraj: jtraj(qA, QB, t),
+    trapezoidal: trapezoidal(qA, QB, t),
+    ctraj: ctraj(r.fkine(qA), T, t),
+    robotCtraj: r.ctraj(r.fkine(qA), T, t),
+    clamp: r.clamp([9, 9, 9, 9, 9, 9]),
+    singularities: r.singularities(QB),
+    dhTable: r.dhTable(),
+    namedPoses: r.namedPoses(),
+  };
+  for (const [name, value] of Object.entries(results)) assertPlain(value, name);
+  const s = results.ikine[0];
+  assert.deepEqual(Object.keys(s).sort(), ['config', 'q', 'withinLimits', 'wristSingular']);
+  assert.equal(s.config, 'lun');
+  assert.ok(s.q instanceof Float64Array && maxDiff(s.q, QB) < 1e-12);
+  const j = results.jtraj;
+  assert.equal(j.n, 36);
+  for (const k of ['q', 'qd', 'qdd']) assert.ok(j[k] instanceof Float64Array && j[k].length === 36 * 6, k);
+  r.free();
+});
+
+test('200,000 unfreed ikine + jtraj calls leave wasm memory flat', () => {
+  const r = Robot.puma560();
+  const T = r.fkine(QB);
+  const qA = r.named('qA');
+  const t = colon(0.056, 2);
+  for (let i = 0; i < 2000; i++) { r.ikine(T, qA); jtraj(qA, QB, t); }
+  const before = wasmBytes();
+  for (let i = 0; i < 200_000; i++) {
+    r.ikine(T, qA);
+    jtraj(qA, QB, t);
+  }
+  assert.equal(wasmBytes(), before, 'wasm memory did not grow');
+  r.free();
+});
+
+test('an argument that throws while being read poisons nothing', () => {
+  const r = Robot.puma560();
+  const before = wasmBytes();
+  for (let i = 0; i < 5000; i++) {
+    const err = throwsKind(() => r.fkine(throwingArray()), 'Unreadable', { what: 'joint vector q' });
+    assert.equal(err.cause.message, 'x');
+  }
+  throwsKind(() => r.ikine(TB, throwingArray()), 'Unreadable');
+  throwsKind(() => jtraj(throwingArray(), QB, 10), 'Unreadable');
+  const e42 = throwsKind(() => r.fkine(throwingArray(42)), 'Unreadable');
+  assert.equal(e42.cause, 42, 'a thrown 42 is kept as the cause, not rethrown');
+  for (let i = 0; i < 2000; i++) throwsKind(() => r.fkine(detached(6)), 'Unreadable');
+  throwsKind(() => r.fkineInto(QB, detached(16)), 'WrongLength');
+  assert.ok(wasmBytes() - before < 1 << 20, 'no memory leaked per refused call');
+  assert.ok(maxDiff(r.fkine(QB), TB) < 1e-12, 'the same robot still works');
+  r.free(); // not "borrowed"
+  assertHealthy();
+});
+
+test('a proxy or a getter on the array itself cannot break it either', () => {
+  const r = Robot.puma560();
+  const proxy = new Proxy([0, 0, 0, 0, 0, 0], { get(t, k) { if (k === 'length') throw new Error('no'); return t[k]; } });
+  throwsKind(() => r.fkine(proxy), 'Unreadable');
+  const sneaky = new Float64Array(6);
+  Object.defineProperty(sneaky, 'length', { get() { throw new Error('no'); } });
+  throwsKind(() => r.fkine(sneaky), 'Unreadable');
+  r.free();
+  assertHealthy();
+});
+
+test('a non-string where a string belongs is a WrongType error', () => {
+  const r = Robot.puma560();
+  const before = wasmBytes();
+  throwsKind(() => Robot.fromJson(5), 'WrongType', { got: 'a number' });
+  throwsKind(() => Robot.fromJson({ length: 1e8 }), 'WrongType');
+  throwsKind(() => Robot.fromJson(null), 'WrongType');
+  throwsKind(() => Robot.fromJson(undefined), 'WrongType');
+  throwsKind(() => r.named(5), 'WrongType');
+  throwsKind(() => r.named(null), 'WrongType');
+  throwsKind(() => r.ikine6s(TB, 5), 'WrongType');
+  throwsKind(() => tr2rpy(TB, {}), 'WrongType');
+  throwsKind(() => rpy2tr([0, 0, 0], Symbol('s')), 'WrongType');
+  throwsKind(() => Robot.fromJson('x'.repeat((1 << 20) + 1)), 'TooLong');
+  assert.ok(wasmBytes() - before < 4 << 20, 'no memory grown for a refused string');
+  r.free();
+  assertHealthy();
+});
+
+test('a BigInt64Array or a string where a vector belongs is a WrongType error', () => {
+  const r = Robot.puma560();
+  throwsKind(() => r.fkine(new BigInt64Array(6)), 'WrongType');
+  throwsKind(() => r.fkine('0,0,0,0,0,0'), 'WrongType');
+  throwsKind(() => r.fkine({ length: 6 }), 'WrongType');
+  throwsKind(() => r.fkine([0, 0, 0, 0, 0, 1n]), 'WrongType', { index: 6 });
+  throwsKind(() => r.fkine(new Float64Array(1e7)), 'WrongLength', { expected: 6, length: 1e7 });
+  throwsKind(() => r.fkineMany(new Array(7).fill(0)), 'WrongLength');
+  assert.equal(r.fkine(new Float32Array(6)).length, 16, 'other numeric typed arrays convert');
+  r.free();
+});
+
+test('wrong this, a freed object and a freed robot argument are kinds too', () => {
+  const r = Robot.puma560();
+  throwsKind(() => Robot.prototype.fkine.call({}, QB), 'WrongThis');
+  throwsKind(() => Robot.prototype.fkine.call(undefined, QB), 'WrongThis');
+  throwsKind(() => Object.getOwnPropertyDescriptor(Robot.prototype, 'name').get.call(5), 'WrongThis');
+  throwsKind(() => Viewer.prototype.setPose.call({}, r, QB), 'WrongThis');
+  r.free();
+  throwsKind(() => r.fkine(QB), 'Freed');
+  throwsKind(() => r.name, 'Freed');
+  throwsKind(() => r.free(), 'Freed');
+  assert.equal(Robot.prototype[Symbol.dispose], Robot.prototype.free, 'Symbol.dispose frees');
+  assertHealthy();
+});
+
+test('errors carry their data in SI units', () => {
+  const r = Robot.puma560();
+  const lim = throwsKind(() => r.checkLimits([3, 0, 0, 0, 0, 0]), 'OutOfLimits', { joint: 1, value: 3 });
+  assert.ok(Math.abs(lim.max - (160 * Math.PI) / 180) < 1e-15);
+  const far = [1, 0, 0, 2, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+  const reach = throwsKind(() => r.ikine(far, QB), 'Unreachable', { reason: 'TooFar' });
+  assert.ok(reach.by > 1 && reach.by < 2, `by ${reach.by} m`);
+  throwsKind(() => r.fkine([0, 0, 0]), 'WrongLength', { expected: 6, length: 3, what: 'joint vector q' });
+  throwsKind(() => r.fkine([0, NaN, 0, 0, 0, 0]), 'NotFinite', { index: 2 });
+  throwsKind(() => r.named('qX'), 'UnknownPose', { name: 'qX' });
+  const order = throwsKind(() => rpy2tr([0, 0, 0], 'abc'), 'BadOrder');
+  assert.equal(order.given, 'abc');
+  r.free();
+});
+
+test('a huge reference vector returns promptly, and every answer reproduces T', () => {
+  const r = Robot.puma560();
+  const T = r.fkine(QB);
+  for (const big of [6e16, 1e10, 1e16, 6e19, 1e154, 1e300, -6e16]) {
+    let sols;
+    try {
+      sols = r.ikine(T, [0, 0, 0, big, 0, 0]);
+    } catch (e) {
+      assert.equal(typeof e.kind, 'string', `qref4 = ${big}: ${e.message}`);
+      continue;
+    }
+    assert.ok(sols[0].withinLimits, 'inside the limits first');
+    for (const s of sols) assert.ok(maxDiff(r.fkine(s.q), T) < 1e-9, `qref4 = ${big}: ${s.config}`);
+  }
+  r.free();
+});
+
+test('tiny time steps give finite trajectories or an InvalidTime error', () => {
+  const r = Robot.puma560();
+  const q0 = r.named('qz');
+  const ones = [1, 1, 1, 1, 1, 1];
+  for (const t of [[0, 1e-160], [0, 5e-324], [0, 1e-300, 2e-300]]) {
+    for (const f of [() => trapezoidal(q0, ones, t), () => jtraj(q0, ones, t), () => ctraj(TB, TB, t)]) {
+      try {
+        const out = f();
+        for (const x of numbersIn(out)) assert.ok(Number.isFinite(x), `finite output for t = ${t}`);
+      } catch (e) {
+        assert.equal(e.kind, 'InvalidTime', e.message);
+      }
+    }
+  }
+  r.free();
+});
+
+// --- The fuzz: every function and method with hostile values. -------------
+
+/** A fuzz argument for a failure message (some cannot be stringified). */
+function show(value) {
+  try {
+    return typeof value === 'symbol' ? value.toString() : String(value);
+  } catch {
+    return '(an object that cannot be shown)';
+  }
+}
+
+/** A small deterministic PRNG (mulberry32). */
+function rng(seed) {
+  return () => {
+    seed |= 0; seed = (seed + 0x6d2b79f5) | 0;
+    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+const SPECIAL = [NaN, Infinity, -Infinity, -0, 0, 1e308, -1e308, 5e-324, 1e16, 6e16, 1.5, -3];
+
+function hostile(rand) {
+  const pick = (a) => a[Math.floor(rand() * a.length)];
+  const vec = (n) => Array.from({ length: n }, () => (rand() < 0.3 ? pick(SPECIAL) : (rand() - 0.5) * 6));
+  const makers = [
+    () => pick(SPECIAL),
+    () => vec(pick([0, 1, 3, 5, 6, 7, 12, 16, 17, 36])),
+    () => Float64Array.from(vec(pick([3, 6, 16]))),
+    () => vec(6),
+    () => vec(16),
+    () => Array.from(TB),
+    () => [...QB],
+    () => pick(['', 'lun', 'rdf', 'xyz', 'zyx', 'qA', 'qB', 'abc', '{', '{"name":"x"}', '0,0,0,0,0,0']),
+    () => pick([null, undefined, true, false, {}, [], () => 1, Symbol('s'), 10n, new Date(0)]),
+    () => throwingArray(pick([new Error('x'), 42, undefined])),
+    () => detached(pick([0, 6, 16])),
+    () => new BigInt64Array(6),
+    () => new Proxy([0, 0, 0, 0, 0, 0], { get() { throw new Error('proxy'); } }),
+    () => ({ length: pick([6, 1e8, -1, NaN]) }),
+    () => pick([2, 10, 0, 1, 2.5, 1e6, 1e7, -5]),
+  ];
+  return pick(makers)();
+}
+
+test('fuzz: every call ends in a clean Error with a kind or a finite answer, and the module stays healthy', () => {
+  const rand = rng(560);
+  const robot = Robot.puma560();
+  const methods = Object.getOwnPropertyNames(Robot.prototype).filter(
+    (k) => !['constructor', 'free'].includes(k) && !k.startsWith('__') && typeof Object.getOwnPropertyDescriptor(Robot.prototype, k).value === 'function',
+  );
+  const functions = Object.entries(api).filter(([k, v]) => typeof v === 'function' && !/^[A-Z_]|^default$|^initSync$/.test(k));
+  const statics = ['puma560', 'puma560AsPrinted', 'fromJson'];
+  const calls = [
+    ...methods.map((m) => [`robot.${m}`, (args) => robot[m](...args)]),
+    ...functions.map(([k, f]) => [k, (args) => f(...args)]),
+    ...statics.map((s) => [`Robot.${s}`, (args) => Robot[s](...args)]),
+  ];
+  assert.ok(calls.length > 30, `${calls.length} entry points`);
+  let answers = 0;
+  let refusals = 0;
+  for (let i = 0; i < 30_000; i++) {
+    const [name, call] = calls[Math.floor(rand() * calls.length)];
+    const args = Array.from({ length: Math.floor(rand() * 5) }, () => hostile(rand));
+    let out;
+    try {
+      out = call(args);
+    } catch (e) {
+      assert.ok(e instanceof Error, `${name}: threw a non-Error ${String(e)}`);
+      assert.equal(typeof e.kind, 'string', `${name}: an Error without kind: ${e.message}`);
+      assert.ok(!/\{\w+(:\w+)?\}/.test(e.message), `${name}: a placeholder left in "${e.message}"`);
+      refusals++;
+      continue;
+    }
+    answers++;
+    if (out instanceof Robot) { out.free(); continue; }
+    for (const x of numbersIn(out)) if (!Number.isFinite(x)) assert.fail(`${name}(${args.map(show)}) gave ${x}`);
+    assertPlain(out, name);
+    if (i % 1000 === 0) assertHealthy();
+  }
+  assert.ok(answers > 1000 && refusals > 1000, `${answers} answers, ${refusals} refusals`);
+  robot.free();
+  assertHealthy();
+});
