@@ -1,12 +1,205 @@
-//! The crate's one error type.
+//! The crate's one error type, as data.
+//!
+//! An error carries numbers as numbers and text only for names, paths and
+//! text the user gave: no variant holds a message built by formatting a
+//! float, so a caller that never uses [`Display`](fmt::Display) (the wasm
+//! adapter, which renders messages in JavaScript) does not link Rust's float
+//! formatting.
+//!
+//! Each error describes itself in three parts:
+//!
+//! * [`KinematicsError::kind`]: the variant name, e.g. `"OutOfLimits"`;
+//! * [`KinematicsError::fields`]: its data as `(name, Field)` pairs, names in
+//!   camelCase (they become properties of a JS `Error`), indices 1-based;
+//! * [`KinematicsError::template`]: an English message with `{placeholders}`.
+//!
+//! [`render`] fills a template with fields; `Display` is
+//! `render(template(), fields())`.
+//!
+//! # Template grammar
+//!
+//! A placeholder is `{name}` or `{name:unit}`, `name` an ASCII letter
+//! followed by ASCII letters or digits, naming a field of the error. It is
+//! replaced by the field's value:
+//!
+//! | placeholder | field | text |
+//! |---|---|---|
+//! | `{name}` | [`Field::Num`] | the shortest text that reads back as the same number, as JS `String(x)` writes it (`0.1`, `1e-7`, `1e+21`, `NaN`, `Infinity`, `-Infinity`; `-0` as `0`) |
+//! | `{name}` | [`Field::Int`] | decimal digits |
+//! | `{name}` | [`Field::Text`] | the text |
+//! | `{name}` | [`Field::List`] | the items joined with `", "` |
+//! | `{name:deg}` | [`Field::Num`], rad | `x * 180 / π` (evaluated left to right in f64, as JS `x * 180 / Math.PI`) with 2 decimals, then `°` |
+//! | `{name:rad}` | [`Field::Num`], rad | `x` with 4 decimals |
+//! | `{name:mm}` | [`Field::Num`], m | `x * 1000` with 1 decimal |
+//!
+//! "With n decimals" is JS `Number.prototype.toFixed(n)`: the decimal nearest
+//! the exact binary value, a tie rounded away from zero, a `-` for any
+//! negative value (so `-0.001` gives `-0.00`), and `String(x)` for NaN,
+//! infinities and magnitudes of 1e21 or more. A unit on a field that is not
+//! a number is ignored. Anything else — a `{` that does not start a
+//! placeholder, an unknown field name or unit — is copied as it stands.
 
 use std::fmt;
 
+/// Defines a fieldless code enum with `ALL` and `code()`.
+macro_rules! codes {
+    ($(#[$m:meta])* $name:ident { $($(#[$vm:meta])* $v:ident,)+ }) => {
+        $(#[$m])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        pub enum $name {
+            $($(#[$vm])* $v,)+
+        }
+
+        impl $name {
+            /// Every value, in declaration order.
+            pub const ALL: &'static [Self] = &[$(Self::$v,)+];
+
+            /// The value's name, as errors report it in their `problem` or
+            /// `reason` field (e.g. for a page's message catalogue).
+            pub fn code(self) -> &'static str {
+                match self {
+                    $(Self::$v => stringify!($v),)+
+                }
+            }
+        }
+    };
+}
+
+codes! {
+    /// Why a pose is out of reach ([`KinematicsError::Unreachable`]'s `reason`).
+    UnreachableReason {
+        /// `"TooFar"`: the wrist centre is farther from the shoulder than the
+        /// stretched arm.
+        TooFar,
+        /// `"TooClose"`: the wrist centre is closer to the shoulder than the
+        /// folded arm allows.
+        TooClose,
+        /// `"InsideShoulderOffset"`: the wrist centre lies inside the cylinder
+        /// swept by the shoulder offset around the waist axis.
+        InsideShoulderOffset,
+    }
+}
+
+codes! {
+    /// What is wrong with a robot model ([`KinematicsError::InvalidModel`]'s
+    /// `problem`). The meaning of the error's `value` and `limit` is given
+    /// per code.
+    ModelProblem {
+        /// `"WrongLinkCount"`: `field` is `"links"`, `value` the number of
+        /// links given, `limit` the number required (6).
+        WrongLinkCount,
+        /// `"NotFinite"`: `value` is NaN or ±∞; `limit` the largest magnitude
+        /// the field may have (m or rad).
+        NotFinite,
+        /// `"TooLarge"`: |`value`| exceeds `limit` (m for lengths and
+        /// translations, rad for angles).
+        TooLarge,
+        /// `"ReversedLimits"`: `field` is a joint's `qlim`, `value` its lower
+        /// and `limit` its upper limit (rad), and not `value < limit`.
+        ReversedLimits,
+        /// `"LimitSpanTooLarge"`: `field` is a joint's `qlim`, `value` the
+        /// span `max − min` (rad), more than `limit` (two turns, 4π).
+        LimitSpanTooLarge,
+        /// `"BadLastRow"`: `field` is an element of the last row of the base
+        /// or tool transform, `value` the element, which differs from 0 (or 1
+        /// for the corner) by more than `limit`.
+        BadLastRow,
+        /// `"NotOrthonormal"`: `field` is `"base"` or `"tool"`; `value` is the
+        /// largest element of `RᵀR − I`, more than `limit`.
+        NotOrthonormal,
+        /// `"Reflection"`: `field` is `"base"` or `"tool"`; its rotation part
+        /// has determinant `value` < 0 (`limit` is 0).
+        Reflection,
+    }
+}
+
+codes! {
+    /// Why the closed-form inverse kinematics does not apply to an arm
+    /// ([`KinematicsError::UnsupportedGeometry`]'s `problem`). `parameter` is
+    /// the model field path, `value` its value and `required` what it must
+    /// be, per code.
+    GeometryProblem {
+        /// `"WrongTwist"`: a twist (`value`, rad) must equal `required` (rad)
+        /// or differ from it by π.
+        WrongTwist,
+        /// `"AxesDoNotIntersect"`: a link length (`value`, m) must be
+        /// `required` (0) for consecutive joint axes to intersect.
+        AxesDoNotIntersect,
+        /// `"WristOffset"`: d5 (`value`, m) must be `required` (0) for the
+        /// three wrist axes to meet in one point.
+        WristOffset,
+        /// `"ZeroUpperArm"`: the upper-arm length |a2| (`value`, m) must be at
+        /// least `required` (m).
+        ZeroUpperArm,
+        /// `"ZeroForearm"`: the forearm length `sqrt(a3² + d4²)` (`value`, m)
+        /// must be at least `required` (m).
+        ZeroForearm,
+    }
+}
+
+codes! {
+    /// What is wrong with a time specification
+    /// ([`KinematicsError::InvalidTime`]'s `problem`). `index` is a 1-based
+    /// sample number where one is named, else 0; the meaning of `value` and
+    /// `limit` is given per code (seconds unless said otherwise).
+    TimeProblem {
+        /// `"TooFewSamples"`: `value` samples given, at least `limit` (2)
+        /// needed.
+        TooFewSamples,
+        /// `"TooManySamples"`: `value` samples asked for, at most `limit`.
+        TooManySamples,
+        /// `"StepTooSmall"`: a step of `value` would make more samples than
+        /// allowed; `limit` is the smallest step that does not.
+        StepTooSmall,
+        /// `"Negative"`: sample `index` is at `value` < 0.
+        Negative,
+        /// `"NotIncreasing"`: sample `index` is at `value`, not after the one
+        /// before it at `limit`.
+        NotIncreasing,
+        /// `"SamplesTooClose"`: sample `index` comes only `value` after the one
+        /// before it; samples must be at least `limit` apart.
+        SamplesTooClose,
+        /// `"TooShort"`: the motion lasts `value`, less than `limit`.
+        TooShort,
+        /// `"TooLong"`: the motion lasts `value`, more than `limit`.
+        TooLong,
+        /// `"BadStep"`: the step `value` is not a finite number of at least
+        /// `limit`.
+        BadStep,
+        /// `"BadDuration"`: the duration (or stop time) `value` is not a finite
+        /// number at least as long as the step `limit`.
+        BadDuration,
+    }
+}
+
+codes! {
+    /// Why a 4×4 matrix is not a rigid-body transform
+    /// ([`KinematicsError::NotATransform`]'s `problem`). `index` is the
+    /// 1-based row-major element number (1…16) where one element is at fault,
+    /// else 0.
+    TransformProblem {
+        /// `"NotFinite"`: element `index` is `value`, NaN or ±∞.
+        NotFinite,
+        /// `"BadLastRow"`: element `index` of the last row is `value`, more
+        /// than `limit` from 0 (or from 1 for element 16).
+        BadLastRow,
+        /// `"NotOrthonormal"`: the largest element of `RᵀR − I` is `value`,
+        /// more than `limit`.
+        NotOrthonormal,
+        /// `"Reflection"`: the rotation part has determinant `value` < 0
+        /// (`limit` is 0).
+        Reflection,
+        /// `"TooFar"`: translation element `index` is `value` m, more than
+        /// `limit` m from the origin.
+        TooFar,
+    }
+}
+
 /// Every way a kinematic computation can refuse its input.
 ///
-/// Each variant carries the data a student needs to see what went wrong; the
-/// [`Display`](fmt::Display) text is written for them (degrees are shown next
-/// to radians where an angle is involved).
+/// Every variant is plain data (see the [module documentation](self) for its
+/// message template and the field names it reports). Indices (`index`,
+/// `joint`) are 1-based, as a student counts.
 #[derive(Debug, Clone, PartialEq)]
 pub enum KinematicsError {
     /// An array had the wrong number of elements.
@@ -16,16 +209,28 @@ pub enum KinematicsError {
         /// The number of elements required.
         expected: usize,
         /// The number of elements given.
-        actual: usize,
+        length: usize,
     },
     /// A value was NaN or infinite.
     NotFinite {
         /// What the value is, e.g. `"joint vector q"`.
         what: &'static str,
-        /// Index of the first offending element.
+        /// 1-based index of the first offending element.
         index: usize,
         /// The offending value.
         value: f64,
+    },
+    /// A finite value is too large in magnitude for the computation to stay
+    /// finite or accurate (e.g. a trajectory's joint vector of 1e300 rad).
+    OutOfRange {
+        /// What the value is, e.g. `"start joint vector q0"`.
+        what: &'static str,
+        /// 1-based index of the first offending element.
+        index: usize,
+        /// The offending value (rad, rad/s, …, as `what` says).
+        value: f64,
+        /// The largest magnitude accepted, same unit.
+        limit: f64,
     },
     /// A joint value lies outside its limits.
     OutOfLimits {
@@ -40,7 +245,8 @@ pub enum KinematicsError {
     },
     /// The target pose cannot be reached by the arm.
     Unreachable {
-        /// Which geometric condition fails.
+        /// Which geometric condition fails (`reason` code: `"TooFar"`,
+        /// `"TooClose"` or `"InsideShoulderOffset"`).
         reason: UnreachableReason,
         /// How far (m) the wrist centre lies outside the reachable region.
         by: f64,
@@ -55,26 +261,59 @@ pub enum KinematicsError {
         /// The string as given.
         given: String,
     },
+    /// A roll-pitch-yaw order was not understood.
+    BadRpyOrder {
+        /// The string as given.
+        given: String,
+    },
     /// The robot model is not valid.
     InvalidModel {
+        /// The model field at fault, as a path into the model's JSON form
+        /// (0-based array indices, e.g. `"links[3].d"`, `"base[0][3]"`,
+        /// `"named[1].q[2]"`).
+        field: String,
         /// What is wrong with it.
-        reason: String,
+        problem: ModelProblem,
+        /// The offending value (see [`ModelProblem`] for each code).
+        value: f64,
+        /// The bound it breaks (see [`ModelProblem`]).
+        limit: f64,
     },
     /// The robot is not of the PUMA family, so the closed-form inverse
     /// kinematics does not apply.
     UnsupportedGeometry {
-        /// Which parameter breaks the PUMA structure.
-        reason: String,
+        /// The model field path of the parameter that breaks the PUMA
+        /// structure, e.g. `"links[4].d"`.
+        parameter: String,
+        /// What is wrong with it.
+        problem: GeometryProblem,
+        /// The parameter's value (m or rad, see [`GeometryProblem`]).
+        value: f64,
+        /// What it must be (see [`GeometryProblem`]).
+        required: f64,
     },
     /// A time vector or duration is unusable.
     InvalidTime {
         /// What is wrong with it.
-        reason: String,
+        problem: TimeProblem,
+        /// 1-based sample number at fault, 0 when none is.
+        index: usize,
+        /// The offending value (see [`TimeProblem`]), usually s.
+        value: f64,
+        /// The bound it breaks (see [`TimeProblem`]).
+        limit: f64,
     },
     /// A 4×4 matrix is not a rigid-body transform.
     NotATransform {
         /// What is wrong with it.
-        reason: String,
+        problem: TransformProblem,
+        /// 1-based row-major element number at fault, 0 when no single
+        /// element is.
+        index: usize,
+        /// The offending value (see [`TransformProblem`]).
+        value: f64,
+        /// The tolerance or bound it breaks.
+        limit: f64,
     },
     /// A named pose does not exist.
     UnknownPose {
@@ -95,106 +334,506 @@ pub enum KinematicsError {
     },
 }
 
-/// Why a pose is out of reach.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum UnreachableReason {
-    /// The wrist centre is farther from the shoulder than the stretched arm.
-    TooFar,
-    /// The wrist centre is closer to the shoulder than the folded arm allows.
-    TooClose,
-    /// The wrist centre lies inside the cylinder swept by the shoulder offset
-    /// around the waist axis.
-    InsideShoulderOffset,
+/// One field of an error, for [`KinematicsError::fields`] and [`render`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum Field {
+    /// A number (its unit is the field's, documented on the variant).
+    Num(f64),
+    /// A count or a 1-based index.
+    Int(usize),
+    /// A name, path, code or text the user gave.
+    Text(String),
+    /// A list of names.
+    List(Vec<String>),
 }
 
 /// The crate's result type.
 pub type Result<T> = std::result::Result<T, KinematicsError>;
 
-impl fmt::Display for KinematicsError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl KinematicsError {
+    /// The variant name, e.g. `"OutOfLimits"`.
+    pub fn kind(&self) -> &'static str {
         use KinematicsError::*;
+        match self {
+            WrongLength { .. } => "WrongLength",
+            NotFinite { .. } => "NotFinite",
+            OutOfRange { .. } => "OutOfRange",
+            OutOfLimits { .. } => "OutOfLimits",
+            Unreachable { .. } => "Unreachable",
+            NoSuchConfiguration { .. } => "NoSuchConfiguration",
+            BadConfiguration { .. } => "BadConfiguration",
+            BadRpyOrder { .. } => "BadRpyOrder",
+            InvalidModel { .. } => "InvalidModel",
+            UnsupportedGeometry { .. } => "UnsupportedGeometry",
+            InvalidTime { .. } => "InvalidTime",
+            NotATransform { .. } => "NotATransform",
+            UnknownPose { .. } => "UnknownPose",
+            Json { .. } => "Json",
+            BadJointIndex { .. } => "BadJointIndex",
+        }
+    }
+
+    /// The English message with placeholders for [`Self::fields`] (grammar in
+    /// the [module documentation](self)). It depends on the variant and, for
+    /// variants with a `problem` or `reason`, on that code.
+    pub fn template(&self) -> &'static str {
+        use KinematicsError::*;
+        match self {
+            WrongLength { .. } => "{what} must have {expected} elements, but has {length}",
+            NotFinite { .. } => {
+                "{what} element {index} is {value}; every value must be a finite number"
+            }
+            OutOfRange { .. } => {
+                "{what} element {index} is {value}, but its magnitude may be at most {limit}"
+            }
+            OutOfLimits { .. } => {
+                "joint {joint} is {value:deg} ({value:rad} rad), outside its limits {min:deg}…{max:deg}"
+            }
+            Unreachable { reason, .. } => match reason {
+                UnreachableReason::TooFar => {
+                    "target is out of reach: the wrist centre is farther than the stretched \
+                     arm reaches, by {by:mm} mm"
+                }
+                UnreachableReason::TooClose => {
+                    "target is out of reach: the wrist centre is closer to the shoulder than \
+                     the folded arm allows, by {by:mm} mm"
+                }
+                UnreachableReason::InsideShoulderOffset => {
+                    "target is out of reach: the wrist centre is inside the circle swept by \
+                     the shoulder offset around the waist axis, by {by:mm} mm"
+                }
+            },
+            NoSuchConfiguration { .. } => {
+                "no inverse-kinematics solution has configuration \"{config}\" for this target"
+            }
+            BadConfiguration { .. } => {
+                "configuration \"{given}\" not understood: use letters l/r (shoulder \
+                 left/right), u/d (elbow up/down) and n/f (wrist no-flip/flip), e.g. \"lun\""
+            }
+            BadRpyOrder { .. } => {
+                "roll-pitch-yaw order \"{given}\" not understood: use \"zyx\" or \"xyz\""
+            }
+            InvalidModel { problem, .. } => match problem {
+                ModelProblem::WrongLinkCount => {
+                    "invalid robot model: a robot needs exactly {limit} links, this model \
+                     has {value}"
+                }
+                ModelProblem::NotFinite => {
+                    "invalid robot model: {field} is {value}; it must be a finite number"
+                }
+                ModelProblem::TooLarge => {
+                    "invalid robot model: {field} is {value}, but its magnitude may be at \
+                     most {limit}"
+                }
+                ModelProblem::ReversedLimits => {
+                    "invalid robot model: the joint limits {field} must satisfy min < max, \
+                     but are {value:deg}…{limit:deg}"
+                }
+                ModelProblem::LimitSpanTooLarge => {
+                    "invalid robot model: the joint limits {field} span {value:deg}, more \
+                     than the two full turns ({limit:deg}) allowed"
+                }
+                ModelProblem::BadLastRow => {
+                    "invalid robot model: {field} is {value}, but the last row of a \
+                     transform must be [0, 0, 0, 1]"
+                }
+                ModelProblem::NotOrthonormal => {
+                    "invalid robot model: the {field} transform is not rigid: its rotation \
+                     part is not orthonormal (error {value})"
+                }
+                ModelProblem::Reflection => {
+                    "invalid robot model: the {field} transform is not rigid: its rotation \
+                     part is a reflection (determinant {value})"
+                }
+            },
+            UnsupportedGeometry { problem, .. } => match problem {
+                GeometryProblem::WrongTwist => {
+                    "closed-form inverse kinematics needs a PUMA-type arm: the twist \
+                     {parameter} is {value:deg}, but must be {required:deg} or differ from it \
+                     by 180°"
+                }
+                GeometryProblem::AxesDoNotIntersect => {
+                    "closed-form inverse kinematics needs a PUMA-type arm: the link length \
+                     {parameter} is {value} m, but must be 0 so that the axes intersect"
+                }
+                GeometryProblem::WristOffset => {
+                    "closed-form inverse kinematics needs a PUMA-type arm: the wrist offset d5 \
+                     ({parameter}) is {value} m, but must be 0 for the three wrist axes to meet \
+                     in one point"
+                }
+                GeometryProblem::ZeroUpperArm => {
+                    "closed-form inverse kinematics needs a PUMA-type arm: the upper arm \
+                     length {parameter} is {value} m, but must be at least {required} m"
+                }
+                GeometryProblem::ZeroForearm => {
+                    "closed-form inverse kinematics needs a PUMA-type arm: the forearm length \
+                     from {parameter} is {value} m, but must be at least {required} m"
+                }
+            },
+            InvalidTime { problem, .. } => match problem {
+                TimeProblem::TooFewSamples => {
+                    "invalid time: a trajectory needs at least {limit} samples, got {value}"
+                }
+                TimeProblem::TooManySamples => {
+                    "invalid time: {value} samples is too many; at most {limit} are allowed"
+                }
+                TimeProblem::StepTooSmall => {
+                    "invalid time: a step of {value} s makes too many samples; use a step of \
+                     at least {limit} s"
+                }
+                TimeProblem::Negative => {
+                    "invalid time: times must not be negative, but sample {index} is {value} s"
+                }
+                TimeProblem::NotIncreasing => {
+                    "invalid time: times must increase, but sample {index} ({value} s) is not \
+                     after the sample before it ({limit} s)"
+                }
+                TimeProblem::SamplesTooClose => {
+                    "invalid time: samples must be at least {limit} s apart, but sample \
+                     {index} comes only {value} s after the sample before it"
+                }
+                TimeProblem::TooShort => {
+                    "invalid time: the motion lasts {value} s, but must last at least {limit} s"
+                }
+                TimeProblem::TooLong => {
+                    "invalid time: the motion lasts {value} s, but may last at most {limit} s"
+                }
+                TimeProblem::BadStep => {
+                    "invalid time: the step must be a number of seconds no smaller than \
+                     {limit}, got {value}"
+                }
+                TimeProblem::BadDuration => {
+                    "invalid time: the duration must be a finite number of seconds no shorter \
+                     than the step ({limit} s), got {value}"
+                }
+            },
+            NotATransform { problem, .. } => match problem {
+                TransformProblem::NotFinite => {
+                    "not a rigid-body transform: element {index} is {value}; every element \
+                     must be a finite number"
+                }
+                TransformProblem::BadLastRow => {
+                    "not a rigid-body transform: its last row must be [0, 0, 0, 1], but \
+                     element {index} is {value}"
+                }
+                TransformProblem::NotOrthonormal => {
+                    "not a rigid-body transform: its rotation part is not orthonormal \
+                     (error {value})"
+                }
+                TransformProblem::Reflection => {
+                    "not a rigid-body transform: its rotation part is a reflection \
+                     (determinant {value})"
+                }
+                TransformProblem::TooFar => {
+                    "not a rigid-body transform: its translation element {index} is {value} m, \
+                     farther than the {limit} m allowed"
+                }
+            },
+            UnknownPose { .. } => "no pose named \"{name}\"; known poses: {known}",
+            Json { .. } => "robot model JSON could not be read: {message}",
+            BadJointIndex { .. } => {
+                "joint index {index} is out of range: joints are numbered 1 to 6"
+            }
+        }
+    }
+
+    /// The error's data as `(name, value)` pairs, names in camelCase (they
+    /// become properties of a JS `Error`). Codes (`problem`, `reason`) are
+    /// [`Field::Text`]; every variant reports all of its fields.
+    pub fn fields(&self) -> Vec<(&'static str, Field)> {
+        use Field::{Int, List, Num, Text};
+        use KinematicsError::*;
+        let text = |s: &str| Text(s.to_owned());
         match self {
             WrongLength {
                 what,
                 expected,
-                actual,
-            } => {
-                write!(f, "{what} must have {expected} elements, but has {actual}")
-            }
-            NotFinite { what, index, value } => write!(
-                f,
-                "{what} element {} is {value}; every value must be a finite number",
-                index + 1
-            ),
+                length,
+            } => vec![
+                ("what", text(what)),
+                ("expected", Int(*expected)),
+                ("length", Int(*length)),
+            ],
+            NotFinite { what, index, value } => vec![
+                ("what", text(what)),
+                ("index", Int(*index)),
+                ("value", Num(*value)),
+            ],
+            OutOfRange {
+                what,
+                index,
+                value,
+                limit,
+            } => vec![
+                ("what", text(what)),
+                ("index", Int(*index)),
+                ("value", Num(*value)),
+                ("limit", Num(*limit)),
+            ],
             OutOfLimits {
                 joint,
                 value,
                 min,
                 max,
-            } => write!(
-                f,
-                "joint {joint} is {:.2}° ({value:.4} rad), outside its limits {:.1}°…{:.1}°",
-                value.to_degrees(),
-                min.to_degrees(),
-                max.to_degrees()
-            ),
+            } => vec![
+                ("joint", Int(*joint)),
+                ("value", Num(*value)),
+                ("min", Num(*min)),
+                ("max", Num(*max)),
+            ],
             Unreachable { reason, by } => {
-                let what = match reason {
-                    UnreachableReason::TooFar => "farther than the stretched arm reaches",
-                    UnreachableReason::TooClose => {
-                        "closer to the shoulder than the folded arm allows"
-                    }
-                    UnreachableReason::InsideShoulderOffset => {
-                        "inside the circle swept by the shoulder offset around the waist axis"
-                    }
-                };
-                write!(
-                    f,
-                    "target is out of reach: the wrist centre is {what}, by {:.1} mm",
-                    by * 1000.0
-                )
+                vec![("reason", text(reason.code())), ("by", Num(*by))]
             }
-            NoSuchConfiguration { config } => write!(
-                f,
-                "no inverse-kinematics solution has configuration \"{config}\" for this target"
-            ),
-            BadConfiguration { given } => write!(
-                f,
-                "configuration \"{given}\" not understood: use letters l/r (shoulder left/right), \
-                 u/d (elbow up/down) and n/f (wrist no-flip/flip), e.g. \"lun\""
-            ),
-            InvalidModel { reason } => write!(f, "invalid robot model: {reason}"),
-            UnsupportedGeometry { reason } => write!(
-                f,
-                "closed-form inverse kinematics needs a PUMA-type arm: {reason}"
-            ),
-            InvalidTime { reason } => write!(f, "invalid time: {reason}"),
-            NotATransform { reason } => write!(f, "not a rigid-body transform: {reason}"),
-            UnknownPose { name, known } => write!(
-                f,
-                "no pose named \"{name}\"; known poses: {}",
-                known.join(", ")
-            ),
-            Json { message } => write!(f, "robot model JSON could not be read: {message}"),
-            BadJointIndex { index } => {
-                write!(
-                    f,
-                    "joint index {index} is out of range: joints are numbered 1 to 6"
-                )
+            NoSuchConfiguration { config } => vec![("config", text(config))],
+            BadConfiguration { given } | BadRpyOrder { given } => vec![("given", text(given))],
+            InvalidModel {
+                field,
+                problem,
+                value,
+                limit,
+            } => vec![
+                ("field", text(field)),
+                ("problem", text(problem.code())),
+                ("value", Num(*value)),
+                ("limit", Num(*limit)),
+            ],
+            UnsupportedGeometry {
+                parameter,
+                problem,
+                value,
+                required,
+            } => vec![
+                ("parameter", text(parameter)),
+                ("problem", text(problem.code())),
+                ("value", Num(*value)),
+                ("required", Num(*required)),
+            ],
+            InvalidTime {
+                problem,
+                index,
+                value,
+                limit,
+            } => vec![
+                ("problem", text(problem.code())),
+                ("index", Int(*index)),
+                ("value", Num(*value)),
+                ("limit", Num(*limit)),
+            ],
+            NotATransform {
+                problem,
+                index,
+                value,
+                limit,
+            } => vec![
+                ("problem", text(problem.code())),
+                ("index", Int(*index)),
+                ("value", Num(*value)),
+                ("limit", Num(*limit)),
+            ],
+            UnknownPose { name, known } => {
+                vec![("name", text(name)), ("known", List(known.clone()))]
             }
+            Json { message } => vec![("message", text(message))],
+            BadJointIndex { index } => vec![("index", Int(*index))],
         }
+    }
+}
+
+impl fmt::Display for KinematicsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&render(self.template(), &self.fields()))
     }
 }
 
 impl std::error::Error for KinematicsError {}
 
+/// Fills `template`'s placeholders with `fields` (grammar in the [module
+/// documentation](self)). The JS side implements the same function.
+pub fn render(template: &str, fields: &[(&str, Field)]) -> String {
+    let mut out = String::with_capacity(template.len() + 16);
+    let mut rest = template;
+    while let Some(open) = rest.find('{') {
+        out.push_str(&rest[..open]);
+        let after = &rest[open + 1..];
+        match placeholder(after).and_then(|(name, unit, len)| {
+            let (_, field) = fields.iter().find(|(n, _)| *n == name)?;
+            Some((field_text(field, unit)?, len))
+        }) {
+            Some((text, len)) => {
+                out.push_str(&text);
+                rest = &after[len + 1..];
+            }
+            None => {
+                out.push('{');
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The placeholder names a template uses, in order (for tests and
+/// catalogues): every `{name}` or `{name:unit}` that [`render`] would fill
+/// given a field of that name.
+pub fn placeholders(template: &str) -> Vec<&str> {
+    let mut names = Vec::new();
+    let mut rest = template;
+    while let Some(open) = rest.find('{') {
+        let after = &rest[open + 1..];
+        match placeholder(after) {
+            Some((name, _, len)) => {
+                names.push(name);
+                rest = &after[len + 1..];
+            }
+            None => rest = after,
+        }
+    }
+    names
+}
+
+/// A unit a placeholder may carry.
+#[derive(Clone, Copy)]
+enum Unit {
+    Plain,
+    Deg,
+    Rad,
+    Mm,
+}
+
+/// Parses `name}` or `name:unit}` at the start of `s` (just after a `{`):
+/// the name, the unit and the length up to, not including, the `}`.
+fn placeholder(s: &str) -> Option<(&str, Unit, usize)> {
+    let close = s.find('}')?;
+    let inner = &s[..close];
+    let (name, unit) = match inner.split_once(':') {
+        Some((name, "deg")) => (name, Unit::Deg),
+        Some((name, "rad")) => (name, Unit::Rad),
+        Some((name, "mm")) => (name, Unit::Mm),
+        Some(_) => return None,
+        None => (inner, Unit::Plain),
+    };
+    let mut chars = name.chars();
+    let first_ok = chars.next().is_some_and(|c| c.is_ascii_alphabetic());
+    (first_ok && chars.all(|c| c.is_ascii_alphanumeric())).then_some((name, unit, close))
+}
+
+fn field_text(field: &Field, unit: Unit) -> Option<String> {
+    Some(match (field, unit) {
+        (Field::Num(x), Unit::Plain) => js_number(*x),
+        (Field::Num(x), Unit::Deg) => to_fixed(*x * 180.0 / std::f64::consts::PI, 2) + "°",
+        (Field::Num(x), Unit::Rad) => to_fixed(*x, 4),
+        (Field::Num(x), Unit::Mm) => to_fixed(*x * 1000.0, 1),
+        (Field::Int(i), _) => i.to_string(),
+        (Field::Text(s), _) => s.clone(),
+        (Field::List(items), _) => items.join(", "),
+    })
+}
+
+/// `x` as JS `String(x)` writes it (ECMAScript Number::toString): the
+/// shortest round-trip digits, plain for decimal exponents −7 < e < 21,
+/// otherwise as `d.ddde±n`.
+pub fn js_number(x: f64) -> String {
+    if x.is_nan() {
+        return "NaN".into();
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "Infinity" } else { "-Infinity" }.into();
+    }
+    let sign = if x < 0.0 { "-" } else { "" };
+    // Shortest round-trip digits d.ddd and exponent: "1.2345e3", "5e-324".
+    let sci = format!("{:e}", x.abs());
+    let (mantissa, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
+    let digits: String = mantissa.chars().filter(|c| *c != '.').collect();
+    let k = digits.len() as i64;
+    // x = 0.digits × 10^n.
+    let n = exp.parse::<i64>().unwrap_or(0) + 1;
+    let body = if k <= n && n <= 21 {
+        digits + &"0".repeat((n - k) as usize)
+    } else if 0 < n && n <= 21 {
+        let (int, frac) = digits.split_at(n as usize);
+        format!("{int}.{frac}")
+    } else if -6 < n && n <= 0 {
+        format!("0.{}{digits}", "0".repeat((-n) as usize))
+    } else {
+        let e = n - 1;
+        let e_sign = if e < 0 { '-' } else { '+' };
+        let (first, more) = digits.split_at(1);
+        let dot = if more.is_empty() { "" } else { "." };
+        format!("{first}{dot}{more}e{e_sign}{}", e.abs())
+    };
+    format!("{sign}{body}")
+}
+
+/// `x` with `decimals` digits after the point, as JS `x.toFixed(decimals)`:
+/// the nearest decimal to the exact binary value, ties away from zero.
+pub fn to_fixed(x: f64, decimals: usize) -> String {
+    if !x.is_finite() || x.abs() >= 1e21 {
+        return js_number(x);
+    }
+    // Every double's exact decimal expansion has at most 1074 fractional
+    // digits, so this is exact and the rounding below sees the true digits.
+    let exact = format!("{:.1100}", x.abs());
+    let (int, frac) = exact.split_once('.').unwrap_or((&exact, ""));
+    let frac = frac.as_bytes();
+    let mut digits: Vec<u8> = int
+        .bytes()
+        .chain(frac[..decimals].iter().copied())
+        .collect();
+    if frac[decimals] >= b'5' {
+        // Round up: carry through the nines.
+        let mut i = digits.len();
+        loop {
+            if i == 0 {
+                digits.insert(0, b'1');
+                break;
+            }
+            i -= 1;
+            if digits[i] == b'9' {
+                digits[i] = b'0';
+            } else {
+                digits[i] += 1;
+                break;
+            }
+        }
+    }
+    let split = digits.len() - decimals;
+    let mut out = String::with_capacity(digits.len() + 2);
+    if x < 0.0 {
+        out.push('-');
+    }
+    out.push_str(std::str::from_utf8(&digits[..split]).unwrap_or("0"));
+    if decimals > 0 {
+        out.push('.');
+        out.push_str(std::str::from_utf8(&digits[split..]).unwrap_or("0"));
+    }
+    out
+}
+
 /// Checks that `values` are all finite.
 pub(crate) fn check_finite(what: &'static str, values: &[f64]) -> Result<()> {
     match values.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(KinematicsError::NotFinite {
+        Some(i) => Err(KinematicsError::NotFinite {
             what,
-            index,
-            value: values[index],
+            index: i + 1,
+            value: values[i],
+        }),
+        None => Ok(()),
+    }
+}
+
+/// Checks that `values` are all finite and at most `limit` in magnitude.
+pub(crate) fn check_range(what: &'static str, values: &[f64], limit: f64) -> Result<()> {
+    check_finite(what, values)?;
+    match values.iter().position(|v| v.abs() > limit) {
+        Some(i) => Err(KinematicsError::OutOfRange {
+            what,
+            index: i + 1,
+            value: values[i],
+            limit,
         }),
         None => Ok(()),
     }
@@ -207,8 +846,71 @@ pub(crate) fn to_array<const N: usize>(what: &'static str, values: &[f64]) -> Re
         .map_err(|_| KinematicsError::WrongLength {
             what,
             expected: N,
-            actual: values.len(),
+            length: values.len(),
         })?;
     check_finite(what, &arr)?;
     Ok(arr)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn js_number_matches_ecmascript() {
+        // Expected strings are what V8's String(x) gives.
+        let cases: &[(f64, &str)] = &[
+            (0.0, "0"),
+            (-0.0, "0"),
+            (1.0, "1"),
+            (-2.5, "-2.5"),
+            (0.1, "0.1"),
+            (0.1 + 0.2, "0.30000000000000004"),
+            (123456789.0, "123456789"),
+            (1e21, "1e+21"),
+            (1.5e21, "1.5e+21"),
+            (1e20, "100000000000000000000"),
+            (123e18, "123000000000000000000"),
+            (1e-6, "0.000001"),
+            (1.5e-6, "0.0000015"),
+            (1e-7, "1e-7"),
+            (-1.25e-7, "-1.25e-7"),
+            (5e-324, "5e-324"),
+            (f64::MAX, "1.7976931348623157e+308"),
+            (f64::NAN, "NaN"),
+            (f64::INFINITY, "Infinity"),
+            (f64::NEG_INFINITY, "-Infinity"),
+            (std::f64::consts::PI, "3.141592653589793"),
+            (1000000.0, "1000000"),
+        ];
+        for &(x, s) in cases {
+            assert_eq!(js_number(x), s, "{x:e}");
+        }
+    }
+
+    #[test]
+    fn to_fixed_matches_ecmascript() {
+        let cases: &[(f64, usize, &str)] = &[
+            (0.125, 2, "0.13"), // an exact tie: away from zero
+            (-0.125, 2, "-0.13"),
+            (0.375, 2, "0.38"),
+            (1.005, 2, "1.00"), // 1.00499999999999989…
+            (2.5, 0, "3"),
+            (-2.5, 0, "-3"),
+            (9.995, 2, "9.99"), // 9.99499999999999921…
+            (9.9951, 2, "10.00"),
+            (99.96, 1, "100.0"),
+            (-0.001, 2, "-0.00"),
+            (-0.0, 2, "0.00"),
+            (0.0, 4, "0.0000"),
+            (57.29577951308232, 2, "57.30"),
+            (5e-324, 4, "0.0000"),
+            (1e21, 2, "1e+21"),
+            (f64::NAN, 2, "NaN"),
+            (f64::NEG_INFINITY, 1, "-Infinity"),
+        ];
+        for &(x, d, s) in cases {
+            assert_eq!(to_fixed(x, d), s, "{x:e} to {d}");
+        }
+    }
 }

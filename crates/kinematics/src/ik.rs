@@ -24,10 +24,10 @@ use std::str::FromStr;
 
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
-use crate::error::{KinematicsError, Result, UnreachableReason};
+use crate::error::{GeometryProblem, KinematicsError, Result, UnreachableReason};
 use crate::math::{atan2, floor};
 use crate::robot::{DhConvention, Joints, Robot, NJOINTS};
-use crate::transform::{is_rigid, Frame};
+use crate::transform::{is_rigid, Frame, NotRigid};
 
 /// Shoulder configuration (toolbox letters `l`/`r`).
 ///
@@ -202,9 +202,22 @@ pub(crate) struct PumaGeometry {
     offset: [f64; NJOINTS],
 }
 
-fn unsupported(reason: String) -> KinematicsError {
-    KinematicsError::UnsupportedGeometry { reason }
+fn unsupported(
+    parameter: String,
+    problem: GeometryProblem,
+    value: f64,
+    required: f64,
+) -> KinematicsError {
+    KinematicsError::UnsupportedGeometry {
+        parameter,
+        problem,
+        value,
+        required,
+    }
 }
+
+/// Below this (m) the upper arm or the forearm counts as having no length.
+const MIN_ARM_LENGTH: f64 = 1e-9;
 
 fn rot_x(angle: f64) -> Frame {
     let (s, c) = angle.sin_cos();
@@ -268,6 +281,12 @@ impl PumaGeometry {
         let base = Frame::from_matrix(robot.base())
             .compose(&trans(quads[0].1, 0.0, 0.0))
             .compose(&rot_x(quads[0].0));
+        // The model field that holds quads[i]'s twist or length ("alpha"/"a"):
+        // link i's own in modified DH, link i−1's in standard DH.
+        let fixed_path = |i: usize, name: &str| match robot.convention() {
+            DhConvention::Modified => format!("links[{i}].{name}"),
+            DhConvention::Standard => format!("links[{}].{name}", i - 1),
+        };
         let mut sign = [1.0; NJOINTS];
         let mut flipped = false;
         for i in 1..NJOINTS {
@@ -276,31 +295,50 @@ impl PumaGeometry {
             if same_angle(alpha, canonical + PI) {
                 flipped = !flipped;
             } else if !same_angle(alpha, canonical) {
-                return Err(unsupported(format!(
-                    "the twist before joint {} is {:.1}°, but must be ±{:.0}°",
-                    i + 1,
-                    alpha.to_degrees(),
-                    canonical.abs().to_degrees()
-                )));
+                return Err(unsupported(
+                    fixed_path(i, "alpha"),
+                    GeometryProblem::WrongTwist,
+                    alpha,
+                    canonical,
+                ));
             }
             if matches!(i, 1 | 4 | 5) && a.abs() > 1e-12 {
-                return Err(unsupported(format!(
-                    "the link length before joint {} is {a} m, but must be 0 so that the axes intersect",
-                    i + 1
-                )));
+                return Err(unsupported(
+                    fixed_path(i, "a"),
+                    GeometryProblem::AxesDoNotIntersect,
+                    a,
+                    0.0,
+                ));
             }
             sign[i] = if flipped { -1.0 } else { 1.0 };
         }
         if quads[4].2.abs() > 1e-12 {
-            return Err(unsupported(format!(
-                "d5 is {} m, but must be 0 for the three wrist axes to meet in one point",
-                quads[4].2
-            )));
+            return Err(unsupported(
+                "links[4].d".into(),
+                GeometryProblem::WristOffset,
+                quads[4].2,
+                0.0,
+            ));
         }
         let d = |i: usize| sign[i] * quads[i].2;
         let a2 = quads[2].1;
-        if a2.abs() < 1e-9 {
-            return Err(unsupported("the upper arm length a2 must not be 0".into()));
+        if a2.abs() < MIN_ARM_LENGTH {
+            return Err(unsupported(
+                fixed_path(2, "a"),
+                GeometryProblem::ZeroUpperArm,
+                a2.abs(),
+                MIN_ARM_LENGTH,
+            ));
+        }
+        // Without a forearm the elbow angle is undetermined (0/0 below).
+        let forearm = quads[3].1.hypot(quads[3].2);
+        if forearm < MIN_ARM_LENGTH {
+            return Err(unsupported(
+                format!("{} and links[3].d", fixed_path(3, "a")),
+                GeometryProblem::ZeroForearm,
+                forearm,
+                MIN_ARM_LENGTH,
+            ));
         }
         // d6 commutes with Rot_z(theta6) and joins the tool, as does a pending flip.
         let mut tool = trans(0.0, 0.0, d(5));
@@ -360,7 +398,7 @@ impl Robot {
     /// not of the PUMA family, and the errors of [`Robot::joints`] for `qref`.
     pub fn ikine(&self, target: &Matrix4<f64>, qref: &[f64]) -> Result<Vec<IkSolution>> {
         let qref = Robot::joints(qref)?;
-        is_rigid(target).map_err(|reason| KinematicsError::NotATransform { reason })?;
+        is_rigid(target).map_err(NotRigid::into_error)?;
         let solutions = self.ikine_unsorted(target, &qref)?;
         // Sort key: outside the limits after inside, then squared distance.
         let keys = solutions.each_ref().map(|s| {

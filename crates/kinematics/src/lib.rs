@@ -54,16 +54,23 @@ mod robot;
 pub mod traj;
 mod transform;
 
-pub use error::{KinematicsError, Result, UnreachableReason};
+pub use error::{
+    js_number, placeholders, render, to_fixed, Field, GeometryProblem, KinematicsError,
+    ModelProblem, Result, TimeProblem, TransformProblem, UnreachableReason,
+};
 pub use ik::{Configuration, Elbow, IkSolution, Shoulder, Wrist};
 pub use jacobian::Singularities;
 pub use orientation::{eul2tr, noa, rpy2tr, tr2eul, tr2rpy, xyz_rpy2tr, RpyOrder};
-pub use robot::{DhConvention, Joints, Link, NamedPose, Robot, RobotModel, NJOINTS};
+pub use robot::{
+    DhConvention, Joints, Link, NamedPose, Robot, RobotModel, MAX_JOINT_ANGLE, MAX_LENGTH,
+    MAX_LINK_ANGLE, NJOINTS,
+};
 pub use traj::{
     colon, ctraj, jtraj, time_vector, trapezoidal, CartesianJointPath, CartesianTrajectory,
-    JointTrajectory, SampleProblem, Time,
+    JointTrajectory, SampleProblem, Time, MAX_DURATION, MAX_JOINT_VALUE, MAX_SAMPLES, MIN_DURATION,
+    MIN_STEP,
 };
-pub use transform::{row_major, transform_from_row_major};
+pub use transform::{row_major, transform_from_row_major, MAX_TRANSLATION};
 
 /// The README's Rust examples, compiled and run as doctests.
 #[doc = include_str!("../../../README.md")]

@@ -19,15 +19,14 @@ pub enum RpyOrder {
 
 impl FromStr for RpyOrder {
     type Err = KinematicsError;
-    /// Accepts `"zyx"`/`"vehicle"` and `"xyz"`/`"arm"`.
+    /// Accepts `"zyx"`/`"vehicle"` and `"xyz"`/`"arm"`; anything else is
+    /// [`KinematicsError::BadRpyOrder`].
     fn from_str(s: &str) -> Result<Self, KinematicsError> {
         match s {
             "zyx" | "vehicle" => Ok(Self::Zyx),
             "xyz" | "arm" => Ok(Self::Xyz),
-            _ => Err(KinematicsError::InvalidModel {
-                reason: format!(
-                    "roll-pitch-yaw order \"{s}\" not understood: use \"zyx\" or \"xyz\""
-                ),
+            _ => Err(KinematicsError::BadRpyOrder {
+                given: s.to_owned(),
             }),
         }
     }

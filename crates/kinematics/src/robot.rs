@@ -4,12 +4,27 @@
 use nalgebra::Matrix4;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_finite, to_array, KinematicsError, Result};
+use crate::error::{
+    to_array, GeometryProblem, KinematicsError, ModelProblem, Result, TransformProblem,
+};
 use crate::ik::PumaGeometry;
 use crate::transform::{is_rigid, Frame};
 
 /// Number of joints of every robot this crate models.
 pub const NJOINTS: usize = 6;
+
+/// The largest magnitude (m) of a link length `a`, a link offset `d` and a
+/// base or tool translation: far beyond any arm, and small enough that every
+/// result stays finite.
+pub const MAX_LENGTH: f64 = 100.0;
+
+/// The largest magnitude (rad) of a link twist `alpha` and a joint-angle
+/// `offset`: one turn, 2π.
+pub const MAX_LINK_ANGLE: f64 = std::f64::consts::TAU;
+
+/// The largest magnitude (rad) of a joint limit and of a named pose's joint
+/// value, and the largest span `max − min` of a joint's limits: two turns, 4π.
+pub const MAX_JOINT_ANGLE: f64 = 2.0 * std::f64::consts::TAU;
 
 /// A joint vector: one angle per joint, rad, joint 1 first.
 pub type Joints = [f64; NJOINTS];
@@ -180,20 +195,75 @@ impl From<Robot> for RobotModel {
     }
 }
 
-fn invalid(reason: impl Into<String>) -> KinematicsError {
+fn invalid(field: String, problem: ModelProblem, value: f64, limit: f64) -> KinematicsError {
     KinematicsError::InvalidModel {
-        reason: reason.into(),
+        field,
+        problem,
+        value,
+        limit,
     }
+}
+
+/// Checks that `value` (the model field `field`) is finite and at most
+/// `limit` in magnitude.
+fn check_bounded(field: impl FnOnce() -> String, value: f64, limit: f64) -> Result<()> {
+    if !value.is_finite() {
+        Err(invalid(field(), ModelProblem::NotFinite, value, limit))
+    } else if value.abs() > limit {
+        Err(invalid(field(), ModelProblem::TooLarge, value, limit))
+    } else {
+        Ok(())
+    }
+}
+
+/// Checks a base or tool transform given as rows: finite, translation within
+/// [`MAX_LENGTH`], rigid.
+fn check_frame(what: &str, rows: &[[f64; 4]; 4]) -> Result<()> {
+    for (r, row) in rows.iter().enumerate() {
+        for (c, &v) in row.iter().enumerate() {
+            // Rotation and last-row elements are bounded by the rigidity check.
+            let limit = if r < 3 && c == 3 {
+                MAX_LENGTH
+            } else {
+                f64::MAX
+            };
+            check_bounded(|| format!("{what}[{r}][{c}]"), v, limit)?;
+        }
+    }
+    is_rigid(&matrix_of(rows)).map_err(|e| {
+        let problem = match e.problem {
+            TransformProblem::BadLastRow => ModelProblem::BadLastRow,
+            TransformProblem::Reflection => ModelProblem::Reflection,
+            TransformProblem::NotOrthonormal => ModelProblem::NotOrthonormal,
+            // Excluded above, by finiteness and MAX_LENGTH.
+            TransformProblem::NotFinite => ModelProblem::NotFinite,
+            TransformProblem::TooFar => ModelProblem::TooLarge,
+        };
+        let field = match e.index {
+            0 => what.to_owned(),
+            i => format!("{what}[{}][{}]", (i - 1) / 4, (i - 1) % 4),
+        };
+        invalid(field, problem, e.value, e.limit)
+    })
 }
 
 impl Robot {
     /// Validates `model` and builds the robot.
     ///
+    /// Every parameter is bounded so that every result of a valid robot is
+    /// finite: lengths and translations by [`MAX_LENGTH`], twists and
+    /// offsets by [`MAX_LINK_ANGLE`], limits and named poses by
+    /// [`MAX_JOINT_ANGLE`]. A named pose may lie outside the joint limits: the
+    /// preset [`Robot::puma560_as_printed`] names the paper's pose B, which its
+    /// printed joint-3 limits exclude (SPEC erratum 3), so that the page can
+    /// show the discrepancy.
+    ///
     /// # Errors
-    /// [`KinematicsError::InvalidModel`] when there are not six links, a
-    /// parameter is not finite, a limit pair is not `min < max` or spans more
-    /// than two turns, the base or tool is not a rigid transform, or a named
-    /// pose is not finite.
+    /// [`KinematicsError::InvalidModel`] naming the field (see
+    /// [`ModelProblem`] for the codes) when there are not six links, a
+    /// parameter is not finite or exceeds its bound, a limit pair is not
+    /// `min < max` or spans more than two turns, the base or tool is not a
+    /// rigid transform, or a named pose is not finite or exceeds its bound.
     pub fn new(model: RobotModel) -> Result<Self> {
         let RobotModel {
             name,
@@ -204,56 +274,47 @@ impl Robot {
             named,
         } = model;
         let links: [Link; NJOINTS] = links.try_into().map_err(|l: Vec<Link>| {
-            invalid(format!(
-                "a robot needs exactly {NJOINTS} links, this model has {}",
-                l.len()
-            ))
+            invalid(
+                "links".into(),
+                ModelProblem::WrongLinkCount,
+                l.len() as f64,
+                NJOINTS as f64,
+            )
         })?;
         for (i, link) in links.iter().enumerate() {
-            let j = i + 1;
-            let values = [
-                link.alpha,
-                link.a,
-                link.d,
-                link.offset,
-                link.qlim[0],
-                link.qlim[1],
+            let fields = [
+                ("alpha", link.alpha, MAX_LINK_ANGLE),
+                ("a", link.a, MAX_LENGTH),
+                ("d", link.d, MAX_LENGTH),
+                ("offset", link.offset, MAX_LINK_ANGLE),
+                ("qlim[0]", link.qlim[0], MAX_JOINT_ANGLE),
+                ("qlim[1]", link.qlim[1], MAX_JOINT_ANGLE),
             ];
-            if values.iter().any(|v| !v.is_finite()) {
-                return Err(invalid(format!(
-                    "link {j} has a parameter that is not a finite number"
-                )));
+            for (name, value, limit) in fields {
+                check_bounded(|| format!("links[{i}].{name}"), value, limit)?;
             }
             let [lo, hi] = link.qlim;
+            let field = || format!("links[{i}].qlim");
             if lo >= hi {
-                return Err(invalid(format!(
-                    "joint {j} limits must satisfy min < max, got {:.1}°…{:.1}°",
-                    lo.to_degrees(),
-                    hi.to_degrees()
-                )));
+                return Err(invalid(field(), ModelProblem::ReversedLimits, lo, hi));
             }
-            if hi - lo > 4.0 * std::f64::consts::PI {
-                return Err(invalid(format!(
-                    "joint {j} limits span more than two full turns"
-                )));
+            if hi - lo > MAX_JOINT_ANGLE {
+                return Err(invalid(
+                    field(),
+                    ModelProblem::LimitSpanTooLarge,
+                    hi - lo,
+                    MAX_JOINT_ANGLE,
+                ));
             }
         }
+        check_frame("base", &base)?;
+        check_frame("tool", &tool)?;
         let base = matrix_of(&base);
         let tool = matrix_of(&tool);
-        for (what, m) in [("base", &base), ("tool", &tool)] {
-            if let Err(reason) = is_rigid(m) {
-                return Err(invalid(format!(
-                    "the {what} transform is not rigid: {reason}"
-                )));
+        for (k, pose) in named.iter().enumerate() {
+            for (j, &v) in pose.q.iter().enumerate() {
+                check_bounded(|| format!("named[{k}].q[{j}]"), v, MAX_JOINT_ANGLE)?;
             }
-        }
-        for pose in &named {
-            check_finite("named pose", &pose.q).map_err(|_| {
-                invalid(format!(
-                    "named pose \"{}\" has a value that is not finite",
-                    pose.name
-                ))
-            })?;
         }
         let twist_kind = links.map(|l| TwistKind::of(l.alpha));
         // Exact cosines and sines for the right-angle twists, as the link
@@ -278,8 +339,12 @@ impl Robot {
             named,
             twist_trig,
             twist_kind,
+            // Replaced just below, once the robot exists to be reduced.
             puma: Err(KinematicsError::UnsupportedGeometry {
-                reason: String::new(),
+                parameter: String::new(),
+                problem: GeometryProblem::WrongTwist,
+                value: 0.0,
+                required: 0.0,
             }),
         };
         robot.puma = PumaGeometry::of(&robot);

@@ -4,10 +4,29 @@
 
 use nalgebra::{Matrix4, UnitQuaternion, Vector3};
 
-use crate::error::{check_finite, KinematicsError, Result};
+use crate::error::{check_finite, check_range, to_array, KinematicsError, Result, TimeProblem};
 use crate::ik::Configuration;
 use crate::robot::{Joints, Robot, NJOINTS};
-use crate::transform::{is_rigid, Frame};
+use crate::transform::{is_rigid, Frame, NotRigid};
+
+/// The most samples a trajectory may have (one million).
+pub const MAX_SAMPLES: usize = 1_000_000;
+
+/// The shortest gap between two samples of a time vector, and the smallest
+/// step of [`colon`] and [`time_vector`], s (1 ns).
+pub const MIN_STEP: f64 = 1e-9;
+
+/// The shortest motion a time vector may describe, s (1 µs): below it the
+/// velocities and accelerations of a motion between joint limits overflow.
+pub const MIN_DURATION: f64 = 1e-6;
+
+/// The longest motion a time vector may describe, s (10⁶ s, 11.6 days).
+pub const MAX_DURATION: f64 = 1e6;
+
+/// The largest magnitude of a trajectory's joint values (rad) and joint
+/// velocities (rad/s): far beyond any joint, and small enough that every
+/// result stays finite.
+pub const MAX_JOINT_VALUE: f64 = 1e6;
 
 /// How the samples of a trajectory are placed in time.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,44 +53,65 @@ pub struct JointTrajectory {
     pub qdd: Vec<Joints>,
 }
 
-fn bad_time(reason: impl Into<String>) -> KinematicsError {
+fn bad_time(problem: TimeProblem, index: usize, value: f64, limit: f64) -> KinematicsError {
     KinematicsError::InvalidTime {
-        reason: reason.into(),
+        problem,
+        index,
+        value,
+        limit,
+    }
+}
+
+/// Checks a motion's duration (s) against [`MIN_DURATION`] and [`MAX_DURATION`].
+fn check_duration(duration: f64) -> Result<()> {
+    if duration < MIN_DURATION {
+        Err(bad_time(TimeProblem::TooShort, 0, duration, MIN_DURATION))
+    } else if duration > MAX_DURATION {
+        Err(bad_time(TimeProblem::TooLong, 0, duration, MAX_DURATION))
+    } else {
+        Ok(())
     }
 }
 
 /// Validates a time specification and returns the sample times and the
 /// scale (the duration the motion is stretched over).
 fn samples(time: Time<'_>) -> Result<(Vec<f64>, f64)> {
+    let count = match time {
+        Time::Samples(n) => n,
+        Time::Vector(t) => t.len(),
+    };
+    if count < 2 {
+        return Err(bad_time(TimeProblem::TooFewSamples, 0, count as f64, 2.0));
+    }
+    if count > MAX_SAMPLES {
+        return Err(bad_time(
+            TimeProblem::TooManySamples,
+            0,
+            count as f64,
+            MAX_SAMPLES as f64,
+        ));
+    }
     match time {
-        Time::Samples(n) if n < 2 => Err(bad_time(format!(
-            "a trajectory needs at least 2 samples, got {n}"
-        ))),
         Time::Samples(n) => Ok(((0..n).map(|i| i as f64 / (n - 1) as f64).collect(), 1.0)),
         Time::Vector(t) => {
-            if t.len() < 2 {
-                return Err(bad_time(format!(
-                    "the time vector needs at least 2 values, got {}",
-                    t.len()
-                )));
-            }
             check_finite("time vector", t)?;
             if t[0] < 0.0 {
-                return Err(bad_time(format!(
-                    "times must not be negative, the first is {} s",
-                    t[0]
-                )));
+                return Err(bad_time(TimeProblem::Negative, 1, t[0], 0.0));
             }
-            if let Some(i) = t.windows(2).position(|w| w[1] <= w[0]) {
-                return Err(bad_time(format!(
-                    "times must increase: sample {} ({} s) is not after sample {} ({} s)",
-                    i + 2,
-                    t[i + 1],
+            if let Some(i) = (1..t.len()).find(|&i| t[i] <= t[i - 1]) {
+                return Err(bad_time(TimeProblem::NotIncreasing, i + 1, t[i], t[i - 1]));
+            }
+            let duration = t[t.len() - 1];
+            check_duration(duration)?;
+            if let Some(i) = (1..t.len()).find(|&i| t[i] - t[i - 1] < MIN_STEP) {
+                return Err(bad_time(
+                    TimeProblem::SamplesTooClose,
                     i + 1,
-                    t[i]
-                )));
+                    t[i] - t[i - 1],
+                    MIN_STEP,
+                ));
             }
-            Ok((t.to_vec(), t[t.len() - 1]))
+            Ok((t.to_vec(), duration))
         }
     }
 }
@@ -83,8 +123,9 @@ fn samples(time: Time<'_>) -> Result<(Vec<f64>, f64)> {
 /// rounding.
 ///
 /// # Errors
-/// [`KinematicsError::InvalidTime`] unless `0 < step ≤ stop` (finite) and
-/// there are at most a million samples.
+/// [`KinematicsError::InvalidTime`] unless [`MIN_STEP`] ≤ `step` ≤ `stop`,
+/// [`MIN_DURATION`] ≤ `stop` ≤ [`MAX_DURATION`] and there are fewer than
+/// [`MAX_SAMPLES`] samples.
 pub fn colon(step: f64, stop: f64) -> Result<Vec<f64>> {
     let n = sample_count(stop, step)?;
     let mut t: Vec<f64> = (0..=n).map(|i| i as f64 * step).collect();
@@ -97,31 +138,41 @@ pub fn colon(step: f64, stop: f64) -> Result<Vec<f64>> {
 
 /// The number of whole steps in `duration`, validated.
 fn sample_count(duration: f64, step: f64) -> Result<usize> {
-    if !(duration.is_finite() && step.is_finite() && step > 0.0 && duration >= step) {
-        return Err(bad_time(format!(
-            "need 0 < step ≤ duration, got step {step} s and duration {duration} s"
-        )));
+    if !(step.is_finite() && step >= MIN_STEP) {
+        return Err(bad_time(TimeProblem::BadStep, 0, step, MIN_STEP));
     }
-    let n = (duration / step + 1e-9).floor() as usize;
-    if n > 1_000_000 {
-        return Err(bad_time(format!(
-            "{n} samples is too many; use a larger step"
-        )));
+    if !(duration.is_finite() && duration >= step) {
+        return Err(bad_time(TimeProblem::BadDuration, 0, duration, step));
     }
-    Ok(n)
+    check_duration(duration)?;
+    // At most 1e6 / 1e-9 = 1e15: finite, and exact as an integer.
+    let n = (duration / step + 1e-9).floor();
+    // n + 1 samples, and time_vector may add one more.
+    if n + 2.0 > MAX_SAMPLES as f64 {
+        return Err(bad_time(
+            TimeProblem::StepTooSmall,
+            0,
+            step,
+            duration / (MAX_SAMPLES - 2) as f64,
+        ));
+    }
+    Ok(n as usize)
 }
 
 /// Sample times `0, step, 2·step, …` ending exactly at `duration` (s); the
 /// last step is shorter when `duration` is not a multiple of `step`.
 ///
+/// A remainder shorter than [`MIN_STEP`] (or than 1e-9 of the duration)
+/// lengthens the last step instead, so that the result is a valid time
+/// vector for [`jtraj`].
+///
 /// # Errors
-/// [`KinematicsError::InvalidTime`] unless `0 < step ≤ duration` (finite)
-/// and there are at most a million samples.
+/// As [`colon`].
 pub fn time_vector(duration: f64, step: f64) -> Result<Vec<f64>> {
     let n = sample_count(duration, step)?;
     let mut t: Vec<f64> = (0..=n).map(|i| i as f64 * step).collect();
     let last = t[n];
-    if duration - last > 1e-9 * duration {
+    if duration - last > (1e-9 * duration).max(MIN_STEP) {
         t.push(duration);
     } else {
         t[n] = duration;
@@ -129,9 +180,17 @@ pub fn time_vector(duration: f64, step: f64) -> Result<Vec<f64>> {
     Ok(t)
 }
 
+/// A trajectory's joint vector (rad) or joint velocities (rad/s): six finite
+/// values within ±[`MAX_JOINT_VALUE`].
+fn traj_joints(what: &'static str, v: &[f64]) -> Result<Joints> {
+    let v = to_array(what, v)?;
+    check_range(what, &v, MAX_JOINT_VALUE)?;
+    Ok(v)
+}
+
 fn joints_or_zero(what: &'static str, v: Option<&[f64]>) -> Result<Joints> {
     match v {
-        Some(v) => crate::error::to_array(what, v),
+        Some(v) => traj_joints(what, v),
         None => Ok([0.0; NJOINTS]),
     }
 }
@@ -140,9 +199,16 @@ fn joints_or_zero(what: &'static str, v: Option<&[f64]>) -> Result<Joints> {
 /// with optional start and end velocities `qd0`, `qd1` (rad/s; default 0).
 /// Zero end accelerations. With [`Time::Vector`] the motion spans `max(t)`.
 ///
+/// Every output is finite. Between rest states (`qd0 = qd1 = 0`) no sample
+/// leaves `[min(q0, q1), max(q0, q1)]` per joint, and the last sample is
+/// exactly `q1`.
+///
 /// # Errors
-/// [`KinematicsError::WrongLength`]/[`KinematicsError::NotFinite`] for the
-/// joint vectors, [`KinematicsError::InvalidTime`] for the time.
+/// [`KinematicsError::WrongLength`]/[`KinematicsError::NotFinite`]/
+/// [`KinematicsError::OutOfRange`] (beyond ±[`MAX_JOINT_VALUE`]) for the
+/// joint vectors and velocities, [`KinematicsError::InvalidTime`] for the
+/// time (see [`Time`], [`MAX_SAMPLES`], [`MIN_STEP`], [`MIN_DURATION`],
+/// [`MAX_DURATION`]).
 pub fn jtraj(
     q0: &[f64],
     q1: &[f64],
@@ -150,8 +216,8 @@ pub fn jtraj(
     qd0: Option<&[f64]>,
     qd1: Option<&[f64]>,
 ) -> Result<JointTrajectory> {
-    let q0 = Robot::joints(q0)?;
-    let q1 = Robot::joints(q1)?;
+    let q0 = traj_joints("start joint vector q0", q0)?;
+    let q1 = traj_joints("end joint vector q1", q1)?;
     let qd0 = joints_or_zero("start velocity qd0", qd0)?;
     let qd1 = joints_or_zero("end velocity qd1", qd1)?;
     let (t, tscal) = samples(time)?;
@@ -172,11 +238,15 @@ pub fn jtraj(
         let [ca, cb, cc, ce, cf] = coef[j];
         let s = ti / tscal;
         // The polynomial at τ = 1 is q1 up to rounding; land on it exactly.
-        let p = if s == 1.0 {
+        let mut p = if s == 1.0 {
             q1[j]
         } else {
             (((ca * s + cb) * s + cc) * s * s + ce) * s + cf
         };
+        if qd0[j] == 0.0 && qd1[j] == 0.0 {
+            // Monotone between rest states: rounding must not overshoot.
+            p = p.clamp(q0[j].min(q1[j]), q0[j].max(q1[j]));
+        }
         let v = (((5.0 * ca * s + 4.0 * cb) * s + 3.0 * cc) * s * s + ce) / tscal;
         let a = ((20.0 * ca * s + 12.0 * cb) * s + 6.0 * cc) * s / (tscal * tscal);
         (p, v, a)
@@ -205,72 +275,62 @@ fn sample_joints(t: Vec<f64>, f: impl Fn(f64, usize) -> (f64, f64, f64)) -> Join
 }
 
 /// One scalar trapezoidal (linear segment with parabolic blends) profile from
-/// `p0` to `p1` over `tf`, cruise speed `v` (toolbox `trapezoidal`).
+/// `p0` to `p1` over `tf`, cruise speed 1.5× the mean speed (toolbox
+/// `trapezoidal` with its default), so the blends last `tf / 3`.
+///
+/// Computed in normalised time `τ = t / tf` as `p0 + (p1 − p0) · f(τ)` with
+/// `f` rising from 0 to 1, clamped between the end points and exactly `p1`
+/// from `t = tf` on: mathematically the toolbox's formula, without its
+/// overshoot by rounding and finite for every duration [`samples`] accepts.
 #[derive(Debug, Clone, Copy)]
 struct Trapezoid {
     p0: f64,
     p1: f64,
     tf: f64,
-    v: f64,
-    tb: f64,
-    a: f64,
 }
 
 impl Trapezoid {
-    /// The toolbox default cruise speed is 1.5× the mean speed.
     fn new(p0: f64, p1: f64, tf: f64) -> Self {
-        let v = (p1 - p0) / tf * 1.5;
-        let (tb, a) = if v == 0.0 {
-            (0.0, 0.0)
-        } else {
-            let tb = (p0 - p1 + v * tf) / v;
-            (tb, v / tb)
-        };
-        Self {
-            p0,
-            p1,
-            tf,
-            v,
-            tb,
-            a,
-        }
+        Self { p0, p1, tf }
     }
 
     /// Position, velocity, acceleration at time `t`.
     fn at(&self, t: f64) -> (f64, f64, f64) {
-        let Self {
-            p0,
-            p1,
-            tf,
-            v,
-            tb,
-            a,
-        } = *self;
-        if v == 0.0 {
-            (p0, 0.0, 0.0)
-        } else if t <= tb {
-            (p0 + a / 2.0 * t * t, a * t, a)
-        } else if t <= tf - tb {
-            ((p1 + p0 - v * tf) / 2.0 + v * t, v, 0.0)
-        } else {
-            (
-                p1 - a / 2.0 * tf * tf + a * tf * t - a / 2.0 * t * t,
-                a * (tf - t),
-                -a,
-            )
+        let Self { p0, p1, tf } = *self;
+        if p0 == p1 {
+            return (p0, 0.0, 0.0);
         }
+        let dp = p1 - p0;
+        let tau = t / tf;
+        // f, f' and f'' (per unit τ) of the normalised profile.
+        let (f, fd, fdd) = if tau <= 1.0 / 3.0 {
+            (2.25 * tau * tau, 4.5 * tau, 4.5)
+        } else if tau <= 2.0 / 3.0 {
+            (1.5 * tau - 0.25, 1.5, 0.0)
+        } else {
+            let r = (1.0 - tau).max(0.0);
+            (1.0 - 2.25 * r * r, 4.5 * r, -4.5)
+        };
+        let p = if t >= tf {
+            p1
+        } else {
+            (p0 + dp * f).clamp(p0.min(p1), p0.max(p1))
+        };
+        (p, dp * fd / tf, dp * fdd / (tf * tf))
     }
 }
 
 /// Trapezoidal-velocity joint trajectory from `q0` to `q1` (toolbox
 /// `mtraj(@trapezoidal, q0, q1, t)` with its default cruise speed, 1.5× the
-/// mean speed of each joint). All joints start and stop together.
+/// mean speed of each joint). All joints start and stop together. Every
+/// output is finite, no sample leaves `[min(q0, q1), max(q0, q1)]` per joint,
+/// and the last sample is exactly `q1`.
 ///
 /// # Errors
 /// As [`jtraj`].
 pub fn trapezoidal(q0: &[f64], q1: &[f64], time: Time<'_>) -> Result<JointTrajectory> {
-    let q0 = Robot::joints(q0)?;
-    let q1 = Robot::joints(q1)?;
+    let q0 = traj_joints("start joint vector q0", q0)?;
+    let q1 = traj_joints("end joint vector q1", q1)?;
     let (t, tf) = samples(time)?;
     let profiles: [Trapezoid; NJOINTS] = std::array::from_fn(|j| Trapezoid::new(q0[j], q1[j], tf));
     Ok(sample_joints(t, |ti, j| profiles[j].at(ti)))
@@ -300,7 +360,7 @@ pub struct CartesianTrajectory {
 /// [`KinematicsError::InvalidTime`] for the time.
 pub fn ctraj(t0: &Matrix4<f64>, t1: &Matrix4<f64>, time: Time<'_>) -> Result<CartesianTrajectory> {
     for m in [t0, t1] {
-        is_rigid(m).map_err(|reason| KinematicsError::NotATransform { reason })?;
+        is_rigid(m).map_err(NotRigid::into_error)?;
     }
     let (t, tf) = samples(time)?;
     let profile = Trapezoid::new(0.0, 1.0, tf);

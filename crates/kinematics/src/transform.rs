@@ -3,7 +3,7 @@
 
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
-use crate::error::{to_array, KinematicsError, Result};
+use crate::error::{to_array, KinematicsError, Result, TransformProblem};
 
 /// A rigid frame: rotation `r` (columns are the frame's x, y, z axes) and
 /// origin `p`, both expressed in the parent frame. Metres.
@@ -71,15 +71,76 @@ impl Frame {
 /// Tolerance for a matrix to count as rigid: orthonormality and the last row.
 pub(crate) const RIGID_TOL: f64 = 1e-6;
 
-/// Checks that `m` is a rigid-body transform: a proper rotation (RᵀR = I,
-/// det R = +1, to [`RIGID_TOL`]), last row `[0 0 0 1]`, all finite.
-pub(crate) fn is_rigid(m: &Matrix4<f64>) -> std::result::Result<(), String> {
-    if m.iter().any(|v| !v.is_finite()) {
-        return Err("it has a value that is not a finite number".into());
+/// The largest translation (m) a transform may have: far beyond any arm, and
+/// small enough that every computation on it stays finite.
+pub const MAX_TRANSLATION: f64 = 1e6;
+
+/// Why a matrix is not rigid, as [`KinematicsError::NotATransform`]'s data.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct NotRigid {
+    pub problem: TransformProblem,
+    /// 1-based row-major element number, 0 for the rotation as a whole.
+    pub index: usize,
+    pub value: f64,
+    pub limit: f64,
+}
+
+impl NotRigid {
+    pub fn into_error(self) -> KinematicsError {
+        let NotRigid {
+            problem,
+            index,
+            value,
+            limit,
+        } = self;
+        KinematicsError::NotATransform {
+            problem,
+            index,
+            value,
+            limit,
+        }
     }
-    let last = [m[(3, 0)], m[(3, 1)], m[(3, 2)], m[(3, 3)]];
-    if (0..3).any(|i| last[i].abs() > RIGID_TOL) || (last[3] - 1.0).abs() > RIGID_TOL {
-        return Err(format!("its last row is {last:?}, not [0, 0, 0, 1]"));
+}
+
+/// Checks that `m` is a rigid-body transform: all finite, translation within
+/// [`MAX_TRANSLATION`], last row `[0 0 0 1]` and a proper rotation (RᵀR = I,
+/// det R = +1), both to [`RIGID_TOL`].
+pub(crate) fn is_rigid(m: &Matrix4<f64>) -> std::result::Result<(), NotRigid> {
+    let fault = |problem, r: usize, c: usize, value, limit| NotRigid {
+        problem,
+        index: 4 * r + c + 1,
+        value,
+        limit,
+    };
+    for r in 0..4 {
+        for c in 0..4 {
+            if !m[(r, c)].is_finite() {
+                return Err(fault(TransformProblem::NotFinite, r, c, m[(r, c)], 0.0));
+            }
+        }
+    }
+    for c in 0..4 {
+        let want = if c == 3 { 1.0 } else { 0.0 };
+        if (m[(3, c)] - want).abs() > RIGID_TOL {
+            return Err(fault(
+                TransformProblem::BadLastRow,
+                3,
+                c,
+                m[(3, c)],
+                RIGID_TOL,
+            ));
+        }
+    }
+    for r in 0..3 {
+        if m[(r, 3)].abs() > MAX_TRANSLATION {
+            return Err(fault(
+                TransformProblem::TooFar,
+                r,
+                3,
+                m[(r, 3)],
+                MAX_TRANSLATION,
+            ));
+        }
     }
     // RᵀR − I from the six distinct column dot products.
     let col = |c: usize| Vector3::new(m[(0, c)], m[(1, c)], m[(2, c)]);
@@ -94,13 +155,18 @@ pub(crate) fn is_rigid(m: &Matrix4<f64>) -> std::result::Result<(), String> {
     ]
     .iter()
     .fold(0.0f64, |acc, e| acc.max(e.abs()));
+    let whole = |problem, value, limit| NotRigid {
+        problem,
+        index: 0,
+        value,
+        limit,
+    };
     if err > RIGID_TOL {
-        return Err(format!(
-            "its rotation part is not orthonormal (error {err:.1e})"
-        ));
+        return Err(whole(TransformProblem::NotOrthonormal, err, RIGID_TOL));
     }
-    if x.cross(&y).dot(&z) < 0.0 {
-        return Err("its rotation part is a reflection (determinant −1)".into());
+    let det = x.cross(&y).dot(&z);
+    if det < 0.0 {
+        return Err(whole(TransformProblem::Reflection, det, 0.0));
     }
     Ok(())
 }
@@ -110,11 +176,12 @@ pub(crate) fn is_rigid(m: &Matrix4<f64>) -> std::result::Result<(), String> {
 ///
 /// # Errors
 /// [`KinematicsError::WrongLength`], [`KinematicsError::NotFinite`],
-/// [`KinematicsError::NotATransform`].
+/// [`KinematicsError::NotATransform`] (which includes a translation beyond
+/// [`MAX_TRANSLATION`]).
 pub fn transform_from_row_major(values: &[f64]) -> Result<Matrix4<f64>> {
     let v: [f64; 16] = to_array("4×4 transform", values)?;
     let m = Matrix4::from_fn(|r, c| v[4 * r + c]);
-    is_rigid(&m).map_err(|reason| KinematicsError::NotATransform { reason })?;
+    is_rigid(&m).map_err(NotRigid::into_error)?;
     Ok(m)
 }
 

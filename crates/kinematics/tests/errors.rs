@@ -15,12 +15,12 @@ both! {
 fn wrong_lengths() {
     let robot = Robot::puma560();
     let e = robot.fkine(&[0.0; 5]).unwrap_err();
-    assert_eq!(e, E::WrongLength { what: "joint vector q", expected: 6, actual: 5 });
+    assert_eq!(e, E::WrongLength { what: "joint vector q", expected: 6, length: 5 });
     assert_eq!(msg(&e), "joint vector q must have 6 elements, but has 5");
-    assert!(matches!(robot.fkine_all(&[0.0; 7]), Err(E::WrongLength { actual: 7, .. })));
-    assert!(matches!(robot.jacob0(&[]), Err(E::WrongLength { actual: 0, .. })));
-    assert!(matches!(robot.ikine(&Matrix4::identity(), &[0.0; 3]), Err(E::WrongLength { actual: 3, .. })));
-    assert!(matches!(transform_from_row_major(&[0.0; 12]), Err(E::WrongLength { expected: 16, actual: 12, .. })));
+    assert!(matches!(robot.fkine_all(&[0.0; 7]), Err(E::WrongLength { length: 7, .. })));
+    assert!(matches!(robot.jacob0(&[]), Err(E::WrongLength { length: 0, .. })));
+    assert!(matches!(robot.ikine(&Matrix4::identity(), &[0.0; 3]), Err(E::WrongLength { length: 3, .. })));
+    assert!(matches!(transform_from_row_major(&[0.0; 12]), Err(E::WrongLength { expected: 16, length: 12, .. })));
     let e = jtraj(&[0.0; 6], &[0.0; 6], Time::Samples(10), Some(&[0.0; 2]), None).unwrap_err();
     assert!(msg(&e).contains("start velocity qd0 must have 6 elements"), "{e}");
 }
@@ -32,7 +32,7 @@ fn nan_and_infinity() {
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let q = [0.0, 0.0, bad, 0.0, 0.0, 0.0];
         let e = robot.fkine(&q).unwrap_err();
-        assert!(matches!(e, E::NotFinite { index: 2, .. }), "{e:?}");
+        assert!(matches!(e, E::NotFinite { index: 3, .. }), "{e:?}");
         assert!(msg(&e).starts_with("joint vector q element 3 is"), "{e}");
         assert!(robot.jacob0(&q).is_err());
         assert!(robot.manipulability(&q).is_err());
@@ -54,7 +54,7 @@ fn out_of_limits() {
     let q = [0.0, 0.0, 1.0, 0.0, 0.0, 0.0]; // 57.3° > 45°
     let e = robot.check_limits(&q).unwrap_err();
     assert!(matches!(e, E::OutOfLimits { joint: 3, .. }), "{e:?}");
-    assert_eq!(msg(&e), "joint 3 is 57.30° (1.0000 rad), outside its limits -225.0°…45.0°");
+    assert_eq!(msg(&e), "joint 3 is 57.30° (1.0000 rad), outside its limits -225.00°…45.00°");
     let (clamped, applied) = robot.clamp(&q).unwrap();
     assert_eq!(clamped[2], 45f64.to_radians());
     assert_eq!(applied[2], Some(45f64.to_radians()));
@@ -124,7 +124,7 @@ fn bad_model_json() {
     // Limits the wrong way round, and a non-rigid base.
     let mut model = Robot::puma560().model();
     model.links[1].qlim = [1.0, -1.0];
-    assert!(msg(&Robot::new(model).unwrap_err()).contains("joint 2 limits must satisfy min < max"));
+    assert!(msg(&Robot::new(model).unwrap_err()).contains("the joint limits links[1].qlim must satisfy min < max, but are 57.30°…-57.30°"));
     let mut model = Robot::puma560().model();
     model.base[0][0] = 3.0;
     assert!(msg(&Robot::new(model).unwrap_err()).contains("base transform is not rigid"));
@@ -161,9 +161,9 @@ both! {
 fn bad_times() {
     let q = [0.0; 6];
     let cases: [(&[f64], &str); 5] = [
-        (&[], "at least 2 values"),
-        (&[0.0], "at least 2 values"),
-        (&[0.0, 0.5, 0.4], "sample 3 (0.4 s) is not after sample 2 (0.5 s)"),
+        (&[], "at least 2 samples"),
+        (&[0.0], "at least 2 samples"),
+        (&[0.0, 0.5, 0.4], "sample 3 (0.4 s) is not after the sample before it (0.5 s)"),
         (&[0.0, 0.0], "must increase"),
         (&[-1.0, 0.0], "must not be negative"),
     ];
@@ -192,5 +192,199 @@ fn unknown_names_and_indices() {
     // ikine_config on a solution outside the limits says which joint.
     let e = printed.ikine_config(&tb, "lun".parse().unwrap(), &[0.0; 6]).unwrap_err();
     assert!(matches!(e, E::OutOfLimits { joint: 3, .. }), "{e:?}");
+}
+}
+
+both! {
+fn render_fills_each_placeholder_kind() {
+    use puma_kinematics::{render, Field};
+    let fields = [
+        ("x", Field::Num(0.1 + 0.2)),
+        ("big", Field::Num(1e21)),
+        ("tiny", Field::Num(-1.5e-7)),
+        ("nan", Field::Num(f64::NAN)),
+        ("inf", Field::Num(f64::NEG_INFINITY)),
+        ("angle", Field::Num(1.0)),
+        ("tie", Field::Num(0.125)),
+        ("m", Field::Num(0.01234)),
+        ("n", Field::Int(42)),
+        ("s", Field::Text("lun".into())),
+        ("l", Field::List(vec!["qA".into(), "qB".into()])),
+        ("e", Field::List(vec![])),
+    ];
+    let r = |t: &str| render(t, &fields);
+    // Num: shortest round trip as JS String(x).
+    assert_eq!(r("{x}|{big}|{tiny}|{nan}|{inf}"), "0.30000000000000004|1e+21|-1.5e-7|NaN|-Infinity");
+    // Units: degrees with 2 decimals and °, radians with 4, millimetres with 1.
+    assert_eq!(r("{angle:deg}|{angle:rad}|{m:mm}"), "57.30°|1.0000|12.3");
+    assert_eq!(r("{x:deg}"), "17.19°");
+    // toFixed rounding: an exact tie goes away from zero; NaN passes through.
+    assert_eq!(r("{tie:rad}|{nan:deg}"), "0.1250|NaN°");
+    assert_eq!(render("{v:rad}", &[("v", Field::Num(0.00005))]), "0.0001");
+    assert_eq!(render("{v:mm}", &[("v", Field::Num(-0.00004))]), "-0.0");
+    assert_eq!(render("{v:deg}", &[("v", Field::Num(std::f64::consts::PI))]), "180.00°");
+    // Int, Text, List (joined with ", "); units on them are ignored.
+    assert_eq!(r("{n} {s} [{l}] [{e}] {n:deg}"), "42 lun [qA, qB] [] 42");
+    // Not placeholders: copied as they stand.
+    assert_eq!(r("{missing} {x:km} {1x} { n} {n"), "{missing} {x:km} {1x} { n} {n");
+    assert_eq!(r("{{n}}"), "{42}");
+    assert_eq!(r("no fields"), "no fields");
+}
+}
+
+/// One value of every variant and every problem or reason code.
+fn every_error() -> Vec<E> {
+    use puma_kinematics::{GeometryProblem, ModelProblem, TimeProblem, TransformProblem};
+    let mut all = vec![
+        E::WrongLength {
+            what: "joint vector q",
+            expected: 6,
+            length: 5,
+        },
+        E::NotFinite {
+            what: "joint vector q",
+            index: 3,
+            value: f64::NAN,
+        },
+        E::OutOfRange {
+            what: "start joint vector q0",
+            index: 1,
+            value: 1e300,
+            limit: 1e6,
+        },
+        E::OutOfLimits {
+            joint: 3,
+            value: 1.0,
+            min: -1.0,
+            max: 0.5,
+        },
+        E::NoSuchConfiguration {
+            config: "lun".into(),
+        },
+        E::BadConfiguration { given: "x".into() },
+        E::BadRpyOrder {
+            given: "yxz".into(),
+        },
+        E::UnknownPose {
+            name: "qX".into(),
+            known: vec!["qA".into()],
+        },
+        E::Json {
+            message: "EOF".into(),
+        },
+        E::BadJointIndex { index: 7 },
+    ];
+    all.extend(
+        UnreachableReason::ALL
+            .iter()
+            .map(|&reason| E::Unreachable { reason, by: 0.01 }),
+    );
+    all.extend(ModelProblem::ALL.iter().map(|&problem| E::InvalidModel {
+        field: "links[3].d".into(),
+        problem,
+        value: 1e3,
+        limit: 100.0,
+    }));
+    all.extend(
+        GeometryProblem::ALL
+            .iter()
+            .map(|&problem| E::UnsupportedGeometry {
+                parameter: "links[4].d".into(),
+                problem,
+                value: 0.05,
+                required: 0.0,
+            }),
+    );
+    all.extend(TimeProblem::ALL.iter().map(|&problem| E::InvalidTime {
+        problem,
+        index: 2,
+        value: 0.5,
+        limit: 1.0,
+    }));
+    all.extend(
+        TransformProblem::ALL
+            .iter()
+            .map(|&problem| E::NotATransform {
+                problem,
+                index: 5,
+                value: 2.0,
+                limit: 1e-6,
+            }),
+    );
+    all
+}
+
+/// A reminder: a new variant must be added to `every_error`.
+fn variant_is_listed(e: &E) -> bool {
+    match e {
+        E::WrongLength { .. }
+        | E::NotFinite { .. }
+        | E::OutOfRange { .. }
+        | E::OutOfLimits { .. }
+        | E::Unreachable { .. }
+        | E::NoSuchConfiguration { .. }
+        | E::BadConfiguration { .. }
+        | E::BadRpyOrder { .. }
+        | E::InvalidModel { .. }
+        | E::UnsupportedGeometry { .. }
+        | E::InvalidTime { .. }
+        | E::NotATransform { .. }
+        | E::UnknownPose { .. }
+        | E::Json { .. }
+        | E::BadJointIndex { .. } => true,
+    }
+}
+
+both! {
+fn every_template_names_only_fields_it_has() {
+    use puma_kinematics::placeholders;
+    let all = every_error();
+    let mut kinds: Vec<&str> = all.iter().map(|e| e.kind()).collect();
+    kinds.dedup();
+    assert_eq!(kinds.len(), 15, "one of each variant: {kinds:?}");
+    for e in &all {
+        assert!(variant_is_listed(e));
+        let fields = e.fields();
+        let names: Vec<&str> = fields.iter().map(|(n, _)| *n).collect();
+        for p in placeholders(e.template()) {
+            assert!(names.contains(&p), "{}: template names {p}, fields are {names:?}", e.kind());
+        }
+        // camelCase names, no duplicates.
+        for (i, n) in names.iter().enumerate() {
+            assert!(n.chars().next().unwrap().is_ascii_lowercase() && n.chars().all(|c| c.is_ascii_alphanumeric()), "{n}");
+            assert!(!names[..i].contains(n), "{}: {n} twice", e.kind());
+        }
+        // Every placeholder is filled: no braces are left in the message.
+        let text = e.to_string();
+        assert!(!text.contains('{') && !text.contains('}'), "{}: {text}", e.kind());
+        // The codes are reported as text.
+        for key in ["problem", "reason"] {
+            if let Some((_, f)) = fields.iter().find(|(n, _)| *n == key) {
+                assert!(matches!(f, puma_kinematics::Field::Text(t) if t.chars().next().unwrap().is_ascii_uppercase()));
+            }
+        }
+    }
+}
+}
+
+both! {
+fn kinds_and_fields_of_real_errors() {
+    use puma_kinematics::Field;
+    let robot = Robot::puma560();
+    let e = robot.check_limits(&[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]).unwrap_err();
+    assert_eq!(e.kind(), "OutOfLimits");
+    assert_eq!(e.fields()[0], ("joint", Field::Int(3)));
+    let e = robot.fkine(&[0.0, f64::NAN, 0.0, 0.0, 0.0, 0.0]).unwrap_err();
+    assert_eq!(e.kind(), "NotFinite");
+    assert_eq!(e.fields()[1], ("index", Field::Int(2)), "1-based");
+    let e = robot.named("qX").unwrap_err();
+    assert_eq!(e.fields()[1].1, Field::List(vec!["qA", "qB", "qz", "qr", "qs", "qn"].into_iter().map(String::from).collect()));
+    let e = "yxz".parse::<puma_kinematics::RpyOrder>().unwrap_err();
+    assert_eq!(e.kind(), "BadRpyOrder");
+    let mut t = Matrix4::identity();
+    t[(3, 1)] = 0.5;
+    let e = transform_from_row_major(&puma_kinematics::row_major(&t)).unwrap_err();
+    assert_eq!(e, E::NotATransform { problem: puma_kinematics::TransformProblem::BadLastRow, index: 14, value: 0.5, limit: 1e-6 });
+    assert_eq!(msg(&e), "not a rigid-body transform: its last row must be [0, 0, 0, 1], but element 14 is 0.5");
 }
 }

@@ -310,6 +310,6 @@ fn other_geometries_are_refused() {
     let mut model = Robot::puma560().model();
     model.links[2].alpha = 0.3;
     let robot = Robot::new(model).unwrap();
-    assert!(robot.ikine(&t, &[0.0; 6]).unwrap_err().to_string().contains("twist before joint 3"));
+    assert!(robot.ikine(&t, &[0.0; 6]).unwrap_err().to_string().contains("the twist links[2].alpha is 17.19°, but must be 0.00° or differ from it by 180°"));
 }
 }

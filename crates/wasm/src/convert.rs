@@ -18,29 +18,9 @@ pub fn error(kind: &str, message: &str) -> JsValue {
     err.into()
 }
 
-/// The variant name of a core error, for JS code that wants to branch on it.
-fn kind(e: &KinematicsError) -> &'static str {
-    use KinematicsError::*;
-    match e {
-        WrongLength { .. } => "WrongLength",
-        NotFinite { .. } => "NotFinite",
-        OutOfLimits { .. } => "OutOfLimits",
-        Unreachable { .. } => "Unreachable",
-        NoSuchConfiguration { .. } => "NoSuchConfiguration",
-        BadConfiguration { .. } => "BadConfiguration",
-        InvalidModel { .. } => "InvalidModel",
-        UnsupportedGeometry { .. } => "UnsupportedGeometry",
-        InvalidTime { .. } => "InvalidTime",
-        NotATransform { .. } => "NotATransform",
-        UnknownPose { .. } => "UnknownPose",
-        Json { .. } => "Json",
-        BadJointIndex { .. } => "BadJointIndex",
-    }
-}
-
 /// A core error as a JS `Error` carrying the core's message.
 pub fn js_err(e: KinematicsError) -> JsValue {
-    error(kind(&e), &e.to_string())
+    error(e.kind(), &e.to_string())
 }
 
 /// Extension to turn core results into JS results with `?`.

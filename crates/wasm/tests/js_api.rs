@@ -372,7 +372,7 @@ fn every_bad_input_throws_a_readable_error() {
             JsValue::UNDEFINED,
             JsValue::UNDEFINED,
         ),
-        "at least 2 values",
+        "at least 2 samples",
     );
     assert_js_error(
         jtraj(
