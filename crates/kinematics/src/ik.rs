@@ -400,13 +400,19 @@ impl Robot {
         let qref = Robot::joints(qref)?;
         is_rigid(target).map_err(NotRigid::into_error)?;
         let solutions = self.ikine_unsorted(target, &qref)?;
-        // Sort key: outside the limits after inside, then squared distance.
+        // Inside the limits before outside, then by squared distance. Not one
+        // key with a penalty added: for a huge qref every distance is ∞ and
+        // the penalty would vanish in it.
         let keys = solutions.each_ref().map(|s| {
             let dist: f64 = s.q.iter().zip(&qref).map(|(a, b)| (a - b) * (a - b)).sum();
-            dist + if s.within_limits { 0.0 } else { f64::MAX / 2.0 }
+            (!s.within_limits, dist)
         });
         let mut order: [usize; 8] = std::array::from_fn(|i| i);
-        order.sort_unstable_by(|&a, &b| keys[a].total_cmp(&keys[b]).then(a.cmp(&b)));
+        order.sort_unstable_by(|&a, &b| {
+            (keys[a].0.cmp(&keys[b].0))
+                .then(keys[a].1.total_cmp(&keys[b].1))
+                .then(a.cmp(&b))
+        });
         Ok(order.iter().map(|&i| solutions[i]).collect())
     }
 
@@ -576,7 +582,16 @@ impl Robot {
                 let theta5 = atan2(s5abs, w[2][2]);
                 let singular = s5abs < WRIST_SINGULAR_EPS;
                 let theta4 = if singular {
-                    g.canonical(3, qref[3])
+                    // The reference, reduced to one turn when it is larger: q4
+                    // lands nearest qref[3] in the shift into the limits below,
+                    // and a huge angle would lose its last digits there (or, past
+                    // 2⁵³ turns, never finish shifting).
+                    let t = g.canonical(3, qref[3]);
+                    if t.abs() > PI {
+                        wrap_pi(t)
+                    } else {
+                        t
+                    }
                 } else {
                     atan2(-w[1][2], -w[0][2])
                 };
