@@ -124,7 +124,8 @@ fn samples(time: Time<'_>) -> Result<(Vec<f64>, f64)> {
 ///
 /// # Errors
 /// [`KinematicsError::InvalidTime`] unless [`MIN_STEP`] ≤ `step` ≤ `stop`,
-/// [`MIN_DURATION`] ≤ `stop` ≤ [`MAX_DURATION`] and there are fewer than
+/// [`MIN_DURATION`] ≤ `stop` ≤ [`MAX_DURATION`] (and the last sample is
+/// no earlier than [`MIN_DURATION`]) and there are fewer than
 /// [`MAX_SAMPLES`] samples.
 pub fn colon(step: f64, stop: f64) -> Result<Vec<f64>> {
     let n = sample_count(stop, step)?;
@@ -133,6 +134,8 @@ pub fn colon(step: f64, stop: f64) -> Result<Vec<f64>> {
     if t[n] > stop {
         t[n] = stop;
     }
+    // The motion ends at the last sample, which may fall short of stop.
+    check_duration(t[n])?;
     Ok(t)
 }
 

@@ -109,3 +109,382 @@ fn huge_ik_references_give_exact_solutions_promptly() {
     assert!(start.elapsed().as_secs_f64() < 20.0, "took {:?}", start.elapsed());
 }
 }
+
+fn all_finite<'a>(rows: impl IntoIterator<Item = &'a [f64; 6]>) -> bool {
+    rows.into_iter().all(|r| r.iter().all(|v| v.is_finite()))
+}
+
+fn finite_joint_traj(tr: &puma_kinematics::JointTrajectory) -> bool {
+    all_finite(&tr.q)
+        && all_finite(&tr.qd)
+        && all_finite(&tr.qdd)
+        && tr.t.iter().all(|t| t.is_finite())
+}
+
+fn is_invalid_time<T>(r: &Result<T, E>) -> bool {
+    matches!(r, Err(E::InvalidTime { .. }))
+}
+
+both! {
+fn tiny_durations_are_refused_not_nan() {
+    use puma_kinematics::{ctraj, jtraj, trapezoidal, Time};
+    let robot = Robot::puma560();
+    let (qz, ones) = ([0.0; 6], [1.0; 6]);
+    let r = trapezoidal(&qz, &ones, Time::Vector(&[0.0, 1e-160]));
+    assert!(is_invalid_time(&r), "{r:?}");
+    let (q0, q1) = (robot.named("qA").unwrap(), robot.named("qB").unwrap());
+    let r = jtraj(&q0, &q1, Time::Vector(&[0.0, 5e-324]), None, None);
+    assert!(is_invalid_time(&r), "{r:?}");
+    let (ta, tb) = (robot.fkine(&q0).unwrap(), robot.fkine(&q1).unwrap());
+    let r = ctraj(&ta, &tb, Time::Vector(&[0.0, 5e-324]));
+    assert!(is_invalid_time(&r), "{r:?}");
+    let r = robot.ctraj_joint(&ta, &tb, Time::Vector(&[0.0, 1e-300, 1.0]), &q0);
+    assert!(is_invalid_time(&r), "{r:?}");
+}
+}
+
+both! {
+fn random_time_vectors_give_finite_output_or_invalid_time() {
+    use puma_kinematics::{ctraj, jtraj, trapezoidal, Time};
+    let robot = Robot::puma560();
+    let lim = robot.qlim();
+    let (ta, tb) = (
+        robot.fkine(&robot.named("qA").unwrap()).unwrap(),
+        robot.fkine(&robot.named("qn").unwrap()).unwrap(),
+    );
+    let mut rng = Rng::new(2);
+    let (mut accepted, mut refused) = (0, 0);
+    for round in 0..3000 {
+        // Log-uniform steps from subnormal to 1e300 s, sometimes all alike.
+        let n = 2 + (rng.next_u64() % 6) as usize;
+        // A third over the whole range, the rest around the plausible.
+        let scale = if round % 3 == 1 {
+            10f64.powf(rng.uniform(-320.0, 300.0))
+        } else {
+            10f64.powf(rng.uniform(-10.0, 6.0))
+        };
+        let mut t = vec![if rng.uniform(0.0, 1.0) < 0.5 { 0.0 } else { scale * rng.uniform(0.0, 1.0) }];
+        for _ in 1..n {
+            let step = if round % 3 == 0 { scale } else { scale * 10f64.powf(rng.uniform(-3.0, 3.0)) };
+            let next = t[t.len() - 1] + step;
+            t.push(next);
+        }
+        let q0: [f64; 6] = std::array::from_fn(|i| rng.uniform(lim[i][0], lim[i][1]));
+        let q1: [f64; 6] = std::array::from_fn(|i| rng.uniform(lim[i][0], lim[i][1]));
+        let qd: [f64; 6] = std::array::from_fn(|_| rng.uniform(-10.0, 10.0));
+        let time = Time::Vector(&t);
+        for r in [jtraj(&q0, &q1, time, None, None), jtraj(&q0, &q1, time, Some(&qd), Some(&qd)), trapezoidal(&q0, &q1, time)] {
+            match &r {
+                Ok(tr) => {
+                    assert!(finite_joint_traj(tr), "t = {t:?}");
+                    accepted += 1;
+                }
+                Err(E::InvalidTime { .. } | E::NotFinite { .. }) => refused += 1,
+                Err(e) => panic!("t = {t:?}: {e:?}"),
+            }
+        }
+        match ctraj(&ta, &tb, time) {
+            Ok(c) => {
+                assert!(c.s.iter().all(|s| (0.0..=1.0).contains(s)), "t = {t:?}");
+                assert!(c.velocity.iter().chain(&c.acceleration).all(|v| v.iter().all(|x| x.is_finite())), "t = {t:?}");
+                assert!(c.poses.iter().all(|p| p.iter().all(|x| x.is_finite())), "t = {t:?}");
+            }
+            Err(E::InvalidTime { .. } | E::NotFinite { .. }) => {}
+            Err(e) => panic!("t = {t:?}: {e:?}"),
+        }
+        if round % 20 == 0 {
+            match robot.ctraj_joint(&ta, &tb, time, &q0) {
+                Ok(p) => assert!(finite_joint_traj(&p.trajectory), "t = {t:?}"),
+                Err(E::InvalidTime { .. } | E::NotFinite { .. }) => {}
+                Err(e) => panic!("t = {t:?}: {e:?}"),
+            }
+        }
+    }
+    assert!(accepted > 1000 && refused > 1000, "{accepted} accepted, {refused} refused");
+    // Huge joint vectors and velocities are refused rather than overflowing.
+    let big = [1e308; 6];
+    let neg = [-1e308; 6];
+    assert!(matches!(jtraj(&big, &neg, Time::Samples(3), None, None), Err(E::OutOfRange { index: 1, .. })));
+    assert!(matches!(trapezoidal(&big, &neg, Time::Samples(3)), Err(E::OutOfRange { .. })));
+    let r = jtraj(&[0.0; 6], &[1.0; 6], Time::Vector(&[0.0, 1e5]), Some(&[1e300; 6]), None);
+    assert!(matches!(r, Err(E::OutOfRange { .. })), "{r:?}");
+    // colon and time_vector: whatever they accept is a valid time vector.
+    for _ in 0..3000 {
+        let duration = 10f64.powf(rng.uniform(-12.0, 12.0));
+        // Down to 1e-4 of the duration (1e4 samples), and now and then far
+        // smaller, which must be refused without building the vector.
+        let ratio = if rng.uniform(0.0, 1.0) < 0.1 { rng.uniform(-300.0, -7.0) } else { rng.uniform(-4.0, 1.0) };
+        let step = duration * 10f64.powf(ratio);
+        for t in [puma_kinematics::colon(step, duration), puma_kinematics::time_vector(duration, step)] {
+            match t {
+                Ok(t) => {
+                    let tr = jtraj(&[0.0; 6], &[1.0; 6], Time::Vector(&t), None, None)
+                        .unwrap_or_else(|e| panic!("duration {duration:e}, step {step:e}: {e}"));
+                    assert!(finite_joint_traj(&tr));
+                }
+                Err(E::InvalidTime { .. }) => {}
+                Err(e) => panic!("{e:?}"),
+            }
+        }
+    }
+}
+}
+
+both! {
+fn huge_sample_counts_are_refused_promptly() {
+    use puma_kinematics::{colon, jtraj, time_vector, trapezoidal, Time};
+    #[cfg(not(target_arch = "wasm32"))]
+    let start = std::time::Instant::now();
+    assert!(is_invalid_time(&colon(5e-324, 1.0)));
+    assert!(is_invalid_time(&colon(1e-9, 1e5)), "1e14 samples");
+    assert!(is_invalid_time(&time_vector(1.0, 1e-300)));
+    assert!(is_invalid_time(&time_vector(1e6, 1e-3)), "1e9 samples");
+    let q = [0.0; 6];
+    for n in [usize::MAX, 1 << 40, 1_000_001] {
+        assert!(is_invalid_time(&jtraj(&q, &q, Time::Samples(n), None, None)), "{n}");
+        assert!(is_invalid_time(&trapezoidal(&q, &q, Time::Samples(n))), "{n}");
+    }
+    // The largest allowed counts still work.
+    assert_eq!(colon(1e-6, 0.5).unwrap().len(), 500_001);
+    assert_eq!(jtraj(&q, &q, Time::Samples(1_000_000), None, None).unwrap().t.len(), 1_000_000);
+    #[cfg(not(target_arch = "wasm32"))]
+    assert!(start.elapsed().as_secs_f64() < 20.0, "took {:?}", start.elapsed());
+}
+}
+
+both! {
+fn trapezoidal_and_jtraj_end_exactly_and_never_overshoot() {
+    use puma_kinematics::{jtraj, time_vector, trapezoidal, Time};
+    let robot = Robot::puma560();
+    let lim = robot.qlim();
+    let mut rng = Rng::new(98);
+    for round in 0..3000 {
+        let q0: [f64; 6] = std::array::from_fn(|i| rng.uniform(lim[i][0], lim[i][1]));
+        let q1: [f64; 6] = std::array::from_fn(|i| rng.uniform(lim[i][0], lim[i][1]));
+        let duration = rng.uniform(0.1, 10.0);
+        let n = 2 + (rng.next_u64() % 60) as usize;
+        let t: Vec<f64> = if round % 2 == 0 {
+            (0..n).map(|i| duration * i as f64 / (n - 1) as f64).collect()
+        } else {
+            time_vector(duration, rng.uniform(0.01, duration)).unwrap()
+        };
+        for tr in [trapezoidal(&q0, &q1, Time::Vector(&t)).unwrap(), jtraj(&q0, &q1, Time::Vector(&t), None, None).unwrap()] {
+            assert_eq!(tr.q[0], q0);
+            assert_eq!(*tr.q.last().unwrap(), q1, "ends exactly at q1");
+            for q in &tr.q {
+                for j in 0..6 {
+                    assert!(q0[j].min(q1[j]) <= q[j] && q[j] <= q0[j].max(q1[j]), "joint {}: {} outside {}…{}", j + 1, q[j], q0[j], q1[j]);
+                }
+            }
+        }
+    }
+    // Between the two limit poses every sample stays within the limits.
+    let lo: [f64; 6] = std::array::from_fn(|i| lim[i][0]);
+    let hi: [f64; 6] = std::array::from_fn(|i| lim[i][1]);
+    for (a, b) in [(lo, hi), (hi, lo)] {
+        for samples in [2, 3, 36, 101, 1000] {
+            for tr in [trapezoidal(&a, &b, Time::Samples(samples)).unwrap(), jtraj(&a, &b, Time::Samples(samples), None, None).unwrap()] {
+                assert!(tr.q.iter().all(|q| robot.within_limits(q)), "{samples} samples");
+                assert_eq!(*tr.q.last().unwrap(), b);
+            }
+        }
+    }
+}
+}
+
+fn model_error(json_edit: impl FnOnce(&mut puma_kinematics::RobotModel)) -> E {
+    let mut model = Robot::puma560().model();
+    json_edit(&mut model);
+    // Both doors: the Rust constructor and the JSON reader.
+    let text = serde_json::to_string(&model).unwrap();
+    let from_json = Robot::from_json(&text);
+    let e = Robot::new(model).unwrap_err();
+    if !matches!(
+        e,
+        E::InvalidModel {
+            problem: puma_kinematics::ModelProblem::NotFinite,
+            ..
+        }
+    ) {
+        assert_eq!(from_json.unwrap_err(), e);
+    }
+    e
+}
+
+both! {
+fn extreme_models_are_refused_with_the_field() {
+    use puma_kinematics::ModelProblem as P;
+    let field_of = |e: &E| match e {
+        E::InvalidModel { field, problem, .. } => (field.clone(), *problem),
+        other => panic!("{other:?}"),
+    };
+    let e = model_error(|m| m.base[0][3] = 1.7e308);
+    assert_eq!(field_of(&e), ("base[0][3]".into(), P::TooLarge));
+    assert_eq!(e.to_string(), "invalid robot model: base[0][3] is 1.7e+308, but its magnitude may be at most 100");
+    assert_eq!(field_of(&model_error(|m| m.tool[2][3] = -101.0)), ("tool[2][3]".into(), P::TooLarge));
+    assert_eq!(field_of(&model_error(|m| m.links[2].offset = 1e308)), ("links[2].offset".into(), P::TooLarge));
+    assert_eq!(field_of(&model_error(|m| m.links[3].d = 1e200)), ("links[3].d".into(), P::TooLarge));
+    assert_eq!(field_of(&model_error(|m| m.links[1].a = -1e3)), ("links[1].a".into(), P::TooLarge));
+    assert_eq!(field_of(&model_error(|m| m.links[4].alpha = 1e10)), ("links[4].alpha".into(), P::TooLarge));
+    let two55 = 2f64.powi(55);
+    assert_eq!(field_of(&model_error(|m| m.links[0].qlim = [two55, two55 + 8.0])), ("links[0].qlim[0]".into(), P::TooLarge));
+    assert_eq!(field_of(&model_error(|m| m.links[5].qlim = [-12.0, 12.0])), ("links[5].qlim".into(), P::LimitSpanTooLarge));
+    assert_eq!(field_of(&model_error(|m| m.named[1].q[2] = 1e300)), ("named[1].q[2]".into(), P::TooLarge));
+    assert_eq!(field_of(&model_error(|m| m.named[0].q[5] = f64::NAN)), ("named[0].q[5]".into(), P::NotFinite));
+    assert_eq!(field_of(&model_error(|m| m.links[0].d = f64::INFINITY)), ("links[0].d".into(), P::NotFinite));
+    assert_eq!(field_of(&model_error(|m| m.links.pop().map(|_| ()).unwrap())), ("links".into(), P::WrongLinkCount));
+    let e = model_error(|m| m.tool[0][0] = 2.0);
+    assert!(matches!(e, E::InvalidModel { problem: P::NotOrthonormal, .. }), "{e:?}");
+    let e = model_error(|m| {
+        m.tool[0][0] = -1.0;
+        m.tool[1][1] = 1.0;
+        m.tool[2][2] = 1.0;
+        m.tool[1][0] = 0.0;
+    });
+    // diag(−1, 1, 1): orthonormal, a reflection.
+    assert!(matches!(e, E::InvalidModel { problem: P::Reflection, .. }), "{e:?}");
+    let e = model_error(|m| m.base[3][0] = 0.5);
+    assert_eq!(field_of(&e), ("base[3][0]".into(), P::BadLastRow));
+    // At the bounds: accepted.
+    let mut model = Robot::puma560().model();
+    model.base[0][3] = 100.0;
+    model.links[2].offset = std::f64::consts::TAU;
+    model.links[5].qlim = [-2.0 * std::f64::consts::TAU, 0.0];
+    assert!(Robot::new(model).is_ok());
+    // A named pose outside the limits but bounded is accepted: the printed
+    // Table 1 names pose B, which its joint-3 limits exclude (erratum 3).
+    let printed = Robot::puma560_as_printed();
+    assert!(!printed.within_limits(&printed.named("qB").unwrap()));
+    // A forearm of no length: refused by the IK, not NaN.
+    let mut model = Robot::puma560().model();
+    model.links[3].a = 0.0;
+    model.links[3].d = 0.0;
+    let robot = Robot::new(model).unwrap();
+    let t = robot.fkine(&[0.1; 6]).unwrap();
+    let e = robot.ikine(&t, &[0.0; 6]).unwrap_err();
+    assert!(matches!(e, E::UnsupportedGeometry { problem: puma_kinematics::GeometryProblem::ZeroForearm, .. }), "{e:?}");
+}
+}
+
+/// A random model inside every bound: lengths up to 100 m (some zero, some
+/// tiny), offsets up to a turn, limits up to two turns, base and tool
+/// anywhere within 100 m; PUMA-type twists most of the time.
+fn random_model(rng: &mut Rng) -> puma_kinematics::RobotModel {
+    use puma_kinematics::{rpy2tr, DhConvention, Link, RobotModel, RpyOrder};
+    use std::f64::consts::{FRAC_PI_2, PI, TAU};
+    let length = |rng: &mut Rng| match rng.next_u64() % 4 {
+        0 => 0.0,
+        1 => rng.uniform(-100.0, 100.0),
+        _ => 10f64.powf(rng.uniform(-12.0, 2.0)) * if rng.next_u64() % 2 == 0 { 1.0 } else { -1.0 },
+    };
+    let standard = rng.next_u64() % 2 == 0;
+    // PUMA-type twists, and zero lengths where the closed form needs them.
+    let (twists, zero_a) = if standard {
+        (
+            [-FRAC_PI_2, 0.0, -FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, 0.0],
+            [0, 3, 4],
+        )
+    } else {
+        (
+            [0.0, -FRAC_PI_2, 0.0, -FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2],
+            [1, 4, 5],
+        )
+    };
+    let general = rng.next_u64() % 5 == 0;
+    let links = (0..6)
+        .map(|i| {
+            let alpha = if general {
+                rng.uniform(-TAU, TAU)
+            } else {
+                twists[i] + if rng.next_u64() % 4 == 0 { PI } else { 0.0 }
+            };
+            let lo = rng.uniform(-2.0 * TAU, 2.0 * TAU - 0.1);
+            let hi = rng.uniform(lo + 1e-6, (lo + 2.0 * TAU).min(2.0 * TAU));
+            let (mut a, mut d) = (length(rng), length(rng));
+            if !general && zero_a.contains(&i) {
+                a = 0.0;
+            }
+            if !general && i == 4 {
+                d = 0.0;
+            }
+            Link {
+                alpha,
+                a,
+                d,
+                offset: rng.uniform(-TAU, TAU),
+                qlim: [lo, hi],
+            }
+        })
+        .collect();
+    let frame = |rng: &mut Rng| {
+        let m = rpy2tr(
+            [
+                rng.uniform(-PI, PI),
+                rng.uniform(-PI, PI),
+                rng.uniform(-PI, PI),
+            ],
+            RpyOrder::Zyx,
+        );
+        let mut rows: [[f64; 4]; 4] = std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)]));
+        for row in rows.iter_mut().take(3) {
+            row[3] = rng.uniform(-100.0, 100.0);
+        }
+        rows
+    };
+    let (base, tool) = (frame(rng), frame(rng));
+    let convention = if standard {
+        DhConvention::Standard
+    } else {
+        DhConvention::Modified
+    };
+    RobotModel {
+        name: "random".into(),
+        convention,
+        links,
+        base,
+        tool,
+        named: vec![],
+    }
+}
+
+both! {
+fn every_accepted_model_gives_finite_results() {
+    let mut rng = Rng::new(308);
+    let mut solved = 0;
+    for _ in 0..400 {
+        let robot = Robot::new(random_model(&mut rng)).expect("inside every bound");
+        let lim = robot.qlim();
+        for k in 0..10 {
+            let q: [f64; 6] = match k {
+                0 => [1e300; 6],
+                1 => [-1e17; 6],
+                _ => std::array::from_fn(|i| rng.uniform(lim[i][0], lim[i][1])),
+            };
+            let t = robot.fkine(&q).unwrap();
+            assert!(t.iter().all(|v| v.is_finite()), "{q:?}");
+            assert!(robot.fkine_all(&q).unwrap().iter().all(|m| m.iter().all(|v| v.is_finite())));
+            assert!(robot.jacob0(&q).unwrap().iter().all(|v| v.is_finite()));
+            assert!(robot.manipulability(&q).unwrap().is_finite());
+            match robot.singularities(&q) {
+                Ok(s) => assert!(s.wrist.is_finite() && s.elbow.is_finite() && s.shoulder.is_finite()),
+                Err(E::UnsupportedGeometry { .. }) => {}
+                Err(e) => panic!("{e:?}"),
+            }
+            for qref in [q, [0.0; 6], [1e300; 6]] {
+                match robot.ikine(&t, &qref) {
+                    Ok(solutions) => {
+                        solved += 1;
+                        for s in solutions {
+                            assert!(s.q.iter().all(|v| v.is_finite()), "{:?}", s.q);
+                            assert!(robot.fkine(&s.q).unwrap().iter().all(|v| v.is_finite()));
+                        }
+                    }
+                    Err(E::UnsupportedGeometry { .. } | E::Unreachable { .. }) => {}
+                    Err(e) => panic!("{e:?}"),
+                }
+            }
+        }
+    }
+    assert!(solved > 1000, "{solved}");
+}
+}
