@@ -13,8 +13,7 @@
 
 use js_sys::{Array, Float64Array, JsString, Object, Reflect};
 use puma_kinematics::nalgebra::{Matrix4, Matrix6};
-use puma_kinematics::{row_major, transform_from_row_major, KinematicsError};
-use shim::{Field, Parts};
+use puma_kinematics::{row_major, transform_from_row_major, Field, KinematicsError};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
@@ -278,44 +277,3 @@ pub fn raw_error(kind: &JsValue, template: &JsValue, pairs: &JsValue) -> JsValue
     .unwrap_or_else(|e| e)
 }
 
-/// TEMPORARY until the core's error API lands.
-mod shim {
-    use puma_kinematics::KinematicsError;
-    pub enum Field {
-        Num(f64),
-        Int(usize),
-        Text(String),
-        List(Vec<String>),
-    }
-    pub trait Parts {
-        fn kind(&self) -> &'static str;
-        fn template(&self) -> &'static str;
-        fn fields(&self) -> Vec<(&'static str, Field)>;
-    }
-    impl Parts for KinematicsError {
-        fn kind(&self) -> &'static str {
-            use KinematicsError::*;
-            match self {
-                WrongLength { .. } => "WrongLength",
-                NotFinite { .. } => "NotFinite",
-                OutOfLimits { .. } => "OutOfLimits",
-                Unreachable { .. } => "Unreachable",
-                NoSuchConfiguration { .. } => "NoSuchConfiguration",
-                BadConfiguration { .. } => "BadConfiguration",
-                InvalidModel { .. } => "InvalidModel",
-                UnsupportedGeometry { .. } => "UnsupportedGeometry",
-                InvalidTime { .. } => "InvalidTime",
-                NotATransform { .. } => "NotATransform",
-                UnknownPose { .. } => "UnknownPose",
-                Json { .. } => "Json",
-                BadJointIndex { .. } => "BadJointIndex",
-            }
-        }
-        fn template(&self) -> &'static str {
-            "{message}"
-        }
-        fn fields(&self) -> Vec<(&'static str, Field)> {
-            vec![("message", Field::Text(self.to_string()))]
-        }
-    }
-}
