@@ -208,7 +208,7 @@ test('errors carry their data in SI units', () => {
   assert.ok(reach.by > 1 && reach.by < 2, `by ${reach.by} m`);
   throwsKind(() => r.fkine([0, 0, 0]), 'WrongLength', { expected: 6, length: 3, what: 'joint vector q' });
   throwsKind(() => r.fkine([0, NaN, 0, 0, 0, 0]), 'NotFinite', { index: 2 });
-  throwsKind(() => r.named('qX'), 'UnknownPose', { name: 'qX' });
+  throwsKind(() => r.named('qX'), 'UnknownPose', { pose: 'qX' });
   const order = throwsKind(() => rpy2tr([0, 0, 0], 'abc'), 'BadOrder');
   assert.equal(order.given, 'abc');
   r.free();

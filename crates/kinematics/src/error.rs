@@ -529,8 +529,8 @@ impl KinematicsError {
                      farther than the {limit} m allowed"
                 }
             },
-            UnknownPose { .. } => "no pose named \"{name}\"; known poses: {known}",
-            Json { .. } => "robot model JSON could not be read: {message}",
+            UnknownPose { .. } => "no pose named \"{pose}\"; known poses: {known}",
+            Json { .. } => "robot model JSON could not be read: {detail}",
             BadJointIndex { .. } => {
                 "joint index {index} is out of range: joints are numbered 1 to 6"
             }
@@ -631,9 +631,9 @@ impl KinematicsError {
                 ("limit", Num(*limit)),
             ],
             UnknownPose { name, known } => {
-                vec![("name", text(name)), ("known", List(known.clone()))]
+                vec![("pose", text(name)), ("known", List(known.clone()))]
             }
-            Json { message } => vec![("message", text(message))],
+            Json { message } => vec![("detail", text(message))],
             BadJointIndex { index } => vec![("index", Int(*index))],
         }
     }

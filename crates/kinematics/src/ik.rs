@@ -357,12 +357,7 @@ impl PumaGeometry {
             a3: quads[3].1,
             d4: d(3),
             sign,
-            offset: quads
-                .iter()
-                .map(|q| q.3)
-                .collect::<Vec<_>>()
-                .try_into()
-                .expect("six joints"),
+            offset: std::array::from_fn(|i| quads[i].3),
         })
     }
 
@@ -497,7 +492,8 @@ impl Robot {
                 by: near - rho,
             });
         }
-        let k = k.clamp(-forearm, forearm);
+        // max/min, not f64::clamp: its panic message formats floats (see presets.rs).
+        let k = k.max(-forearm).min(forearm);
         let sk = (forearm2 - k * k).max(0.0).sqrt();
 
         // Joint 3 does not depend on the shoulder branch: both elbow

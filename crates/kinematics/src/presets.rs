@@ -88,12 +88,12 @@ fn table1(name: &str, limits_deg: [[f64; 2]; 6]) -> Robot {
         tool: RobotModel::IDENTITY_ROWS,
         named: named_poses(),
     };
-    // Not `expect`, which prints the error with `Debug` and so brings the
-    // derived `Debug` of every variant into the wasm module; `Display` is
-    // there anyway.
+    // Neither `expect` (the error's `Debug`) nor `{e}` (its `Display`):
+    // either would link Rust's float formatting (~20 KB) into the wasm
+    // module, which otherwise never formats a float. The tests cover it.
     match Robot::new(model) {
         Ok(robot) => robot,
-        Err(e) => panic!("Table 1 is a valid model: {e}"),
+        Err(_) => panic!("Table 1 is a valid model"),
     }
 }
 

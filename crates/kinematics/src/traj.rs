@@ -248,7 +248,8 @@ pub fn jtraj(
         };
         if qd0[j] == 0.0 && qd1[j] == 0.0 {
             // Monotone between rest states: rounding must not overshoot.
-            p = p.clamp(q0[j].min(q1[j]), q0[j].max(q1[j]));
+            // max/min, not f64::clamp, whose panic message formats floats.
+            p = p.max(q0[j].min(q1[j])).min(q0[j].max(q1[j]));
         }
         let v = (((5.0 * ca * s + 4.0 * cb) * s + 3.0 * cc) * s * s + ce) / tscal;
         let a = ((20.0 * ca * s + 12.0 * cb) * s + 6.0 * cc) * s / (tscal * tscal);
@@ -317,7 +318,7 @@ impl Trapezoid {
         let p = if t >= tf {
             p1
         } else {
-            (p0 + dp * f).clamp(p0.min(p1), p0.max(p1))
+            (p0 + dp * f).max(p0.min(p1)).min(p0.max(p1))
         };
         (p, dp * fd / tf, dp * fdd / (tf * tf))
     }

@@ -1,6 +1,7 @@
 //! The orbit camera: a perspective camera looking at a target point from a distance, an
 //! azimuth and an elevation, world z up.
 
+use crate::clamp;
 use nalgebra::Vector3;
 
 /// A perspective orbit camera around a target point, world z up.
@@ -208,7 +209,7 @@ impl Camera {
     pub fn resize(&mut self, css_width: f64, css_height: f64, dpr: f64) {
         let clean = |v: f64, lo: f64, hi: f64, dflt: f64| {
             if v.is_finite() {
-                v.clamp(lo, hi)
+                clamp(v, lo, hi)
             } else {
                 dflt
             }
@@ -280,7 +281,7 @@ impl Camera {
     /// [`Camera::MIN_DISTANCE`]..=[`Camera::MAX_DISTANCE`]; NaN is ignored.
     pub fn set_distance(&mut self, d: f64) {
         if !d.is_nan() {
-            self.distance = d.clamp(Self::MIN_DISTANCE, Self::MAX_DISTANCE);
+            self.distance = clamp(d, Self::MIN_DISTANCE, Self::MAX_DISTANCE);
         }
     }
 
@@ -311,7 +312,7 @@ impl Camera {
     /// Set the elevation (radians), clamped to ±[`Camera::MAX_ELEVATION`]; NaN is ignored.
     pub fn set_elevation(&mut self, el: f64) {
         if !el.is_nan() {
-            self.elevation = el.clamp(-Self::MAX_ELEVATION, Self::MAX_ELEVATION);
+            self.elevation = clamp(el, -Self::MAX_ELEVATION, Self::MAX_ELEVATION);
         }
     }
 
@@ -324,7 +325,7 @@ impl Camera {
     /// Set the vertical field of view (radians), clamped to 5°–120°; NaN is ignored.
     pub fn set_fov_y(&mut self, fov: f64) {
         if !fov.is_nan() {
-            self.fov_y = fov.clamp(5f64.to_radians(), 120f64.to_radians());
+            self.fov_y = clamp(fov, 5f64.to_radians(), 120f64.to_radians());
         }
     }
 

@@ -1,5 +1,6 @@
 //! Colours and the default palette.
 
+use crate::clamp;
 use core::fmt;
 
 /// An sRGB colour with straight (non-premultiplied) alpha, 8 bits per channel.
@@ -56,11 +57,11 @@ impl Rgba {
     #[must_use]
     pub fn scaled(self, k: f64) -> Self {
         let k = if k.is_finite() {
-            k.clamp(0.0, 1.6)
+            clamp(k, 0.0, 1.6)
         } else {
             1.0
         };
-        let ch = |c: u8| (f64::from(c) * k).round().clamp(0.0, 255.0) as u8;
+        let ch = |c: u8| clamp((f64::from(c) * k).round(), 0.0, 255.0) as u8;
         Self {
             r: ch(self.r),
             g: ch(self.g),
@@ -81,7 +82,8 @@ impl Rgba {
         let ch = |s: u8, u: u8| {
             ((f64::from(s) * a + f64::from(u) * ub * (1.0 - a)) / out_a)
                 .round()
-                .clamp(0.0, 255.0) as u8
+                .max(0.0)
+                .min(255.0) as u8
         };
         Self {
             r: ch(self.r, under.r),
@@ -94,7 +96,7 @@ impl Rgba {
     /// Linear blend towards `other` by `t` in `0..=1` (alpha included).
     #[must_use]
     pub fn mix(self, other: Self, t: f64) -> Self {
-        let t = t.clamp(0.0, 1.0);
+        let t = clamp(t, 0.0, 1.0);
         let ch = |a: u8, b: u8| (f64::from(a) + (f64::from(b) - f64::from(a)) * t).round() as u8;
         Self {
             r: ch(self.r, other.r),
@@ -111,8 +113,11 @@ impl fmt::Display for Rgba {
         if self.a == 255 {
             write!(f, "rgb({},{},{})", self.r, self.g, self.b)
         } else {
-            let a = f64::from(self.a) / 255.0;
-            write!(f, "rgba({},{},{},{:.3})", self.r, self.g, self.b, a)
+            // Alpha in thousandths with integer arithmetic: `{:.3}` of an f64
+            // would link Rust's float formatting (~20 KB) into the wasm
+            // module. a·1000/255 is never a tie, so this rounds as `{:.3}` did.
+            let milli = (u32::from(self.a) * 1000 + 127) / 255;
+            write!(f, "rgba({},{},{},0.{milli:03})", self.r, self.g, self.b)
         }
     }
 }

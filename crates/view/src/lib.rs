@@ -26,6 +26,13 @@
 //! Layers: this crate imports only nalgebra (and web-sys/wasm-bindgen behind `canvas`); it knows
 //! nothing of the kinematics crate or the wasm adapter above it.
 
+/// `x` limited to `lo..=hi` (`lo` for NaN). Not `f64::clamp`: its panic
+/// message formats floats, which links Rust's float formatting (~20 KB) into
+/// the wasm module.
+pub(crate) fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
+    x.max(lo).min(hi)
+}
+
 mod camera;
 mod color;
 mod display;

@@ -84,7 +84,9 @@ impl Styles {
     fn font<C: Canvas2d + ?Sized>(&mut self, c: &mut C, size: f64) {
         if self.font_size != size {
             self.buf.clear();
-            let _ = write!(self.buf, "{size:.1}px {FONT_FAMILY}");
+            // Tenths by integer arithmetic, not `{:.1}` (see Rgba's Display).
+            let tenths = (size.max(0.0) * 10.0).round() as u64;
+            let _ = write!(self.buf, "{}.{}px {FONT_FAMILY}", tenths / 10, tenths % 10);
             c.set_font(&self.buf);
             self.font_size = size;
         }

@@ -197,7 +197,7 @@ const LIGHT_GAIN: f64 = 1.2;
 /// `normal` and `light` need not be unit length; a zero vector gives `ambient`.
 #[must_use]
 pub fn lambert(normal: &Vector3<f64>, light: &Vector3<f64>, ambient: f64) -> f64 {
-    let ambient = ambient.clamp(0.0, 1.0);
+    let ambient = crate::clamp(ambient, 0.0, 1.0);
     let nl = normal.norm() * light.norm();
     let c = if nl > 0.0 {
         (normal.dot(light) / nl).max(0.0)

@@ -276,4 +276,3 @@ pub fn raw_error(kind: &JsValue, template: &JsValue, pairs: &JsValue) -> JsValue
     )
     .unwrap_or_else(|e| e)
 }
-

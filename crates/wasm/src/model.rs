@@ -23,8 +23,8 @@ fn bad(path: &str, problem: &str) -> JsValue {
     message.push_str(problem);
     error(
         "Json",
-        "robot model JSON could not be read: {message}",
-        &[("message", Val::Text(&message)), ("field", Val::Text(path))],
+        "robot model JSON could not be read: {detail}",
+        &[("detail", Val::Text(&message)), ("field", Val::Text(path))],
     )
 }
 
@@ -158,8 +158,8 @@ pub fn from_json(text_: &str) -> JsResult<RobotModel> {
             .unwrap_or_else(|| "not JSON".into());
         error(
             "Json",
-            "robot model JSON could not be read: {message}",
-            &[("message", Val::Text(&message))],
+            "robot model JSON could not be read: {detail}",
+            &[("detail", Val::Text(&message))],
         )
     })?;
     let obj = object(
