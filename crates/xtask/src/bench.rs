@@ -2,7 +2,7 @@
 //! module timed in Node, then the page timed in Chromium.
 
 use crate::browser::BrowserSession;
-use crate::cli::StepOptions;
+use crate::cli::BenchOptions;
 use crate::page;
 use crate::report::Report;
 use crate::util::{cargo, command, run, Result};
@@ -11,15 +11,12 @@ use crate::util::{cargo, command, run, Result};
 pub const STEPS: [&str; 4] = ["cargo", "build", "wasm", "page"];
 
 /// Runs the selected benchmark steps and returns the report.
-pub fn bench(opts: &StepOptions) -> Result<Report> {
-    opts.run_steps(
-        &STEPS,
-        |step, report| {
-            let needs_build = step == "wasm" || step == "page";
-            (needs_build && opts.build_failed(report)).then_some("the build failed")
-        },
-        run_step,
-    )
+pub fn bench(opts: &BenchOptions) -> Report {
+    let blocked = |step: &str, report: &Report| {
+        let needs_build = step == "wasm" || step == "page";
+        (needs_build && report.build_failed(&opts.only)).then_some("the build failed")
+    };
+    Report::steps(&opts.only, &STEPS, blocked, run_step)
 }
 
 /// Runs one named step.

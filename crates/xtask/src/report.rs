@@ -29,7 +29,40 @@ pub struct Report {
     rows: Vec<Row>,
 }
 
+/// Whether `--only` (empty: everything) selects `step`.
+pub fn selected(only: &[String], step: &str) -> bool {
+    only.is_empty() || only.iter().any(|s| s == step)
+}
+
 impl Report {
+    /// Runs `steps` in order and reports on each: a step `only` leaves out,
+    /// or one that `blocked` gives a reason against (given the report so far,
+    /// e.g. "the build failed"), is skipped; the others run `run_step`.
+    pub fn steps(
+        only: &[String],
+        steps: &[&str],
+        blocked: impl Fn(&str, &Report) -> Option<&'static str>,
+        run_step: impl Fn(&str) -> Result<()>,
+    ) -> Report {
+        let mut report = Report::default();
+        for &step in steps {
+            if !selected(only, step) {
+                report.skip(step, "not selected by --only");
+            } else if let Some(why) = blocked(step, &report) {
+                report.skip(step, why);
+            } else {
+                report.run(step, || run_step(step));
+            }
+        }
+        report
+    }
+
+    /// Whether the build was selected and did not pass (steps that need it
+    /// are then skipped).
+    pub fn build_failed(&self, only: &[String]) -> bool {
+        selected(only, "build") && !self.passed("build")
+    }
+
     /// Runs `step` under `name`, recording whether it passed and how long it took.
     pub fn run(&mut self, name: &str, step: impl FnOnce() -> Result<()>) -> &Outcome {
         println!();

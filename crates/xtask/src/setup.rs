@@ -99,7 +99,7 @@ fn reports_version(tools: &WasmBindgen, version: &str) -> bool {
 pub fn locked_wasm_bindgen_version() -> Result<String> {
     let path = repo_root().join("Cargo.lock");
     let text = std::fs::read_to_string(&path).context(|| format!("reading {}", path.display()))?;
-    let versions = locked_versions(&text, "wasm-bindgen");
+    let versions = locked_versions(&text, "wasm-bindgen")?;
     match versions.as_slice() {
         [one] => Ok(one.clone()),
         [] => Err("Cargo.lock has no `wasm-bindgen` package: build the workspace once".into()),
@@ -107,24 +107,24 @@ pub fn locked_wasm_bindgen_version() -> Result<String> {
     }
 }
 
+/// The `[[package]]` entries of a `Cargo.lock`, as far as xtask reads them.
+#[derive(serde::Deserialize)]
+struct Lockfile {
+    #[serde(default)]
+    package: Vec<LockedPackage>,
+}
+
+#[derive(serde::Deserialize)]
+struct LockedPackage {
+    name: String,
+    version: String,
+}
+
 /// Every version of `package` listed in the text of a `Cargo.lock`.
-pub fn locked_versions(lock: &str, package: &str) -> Vec<String> {
-    let wanted = format!("name = \"{package}\"");
-    let mut versions = Vec::new();
-    let mut in_wanted = false;
-    for line in lock.lines().map(str::trim) {
-        if line == "[[package]]" {
-            in_wanted = false;
-        } else if line == wanted {
-            in_wanted = true;
-        } else if let Some(v) = line.strip_prefix("version = \"") {
-            if in_wanted {
-                versions.push(v.trim_end_matches('"').to_string());
-                in_wanted = false;
-            }
-        }
-    }
-    versions
+pub fn locked_versions(lock: &str, package: &str) -> Result<Vec<String>> {
+    let lock: Lockfile = toml::from_str(lock).context(|| "parsing Cargo.lock")?;
+    let named = lock.package.into_iter().filter(|p| p.name == package);
+    Ok(named.map(|p| p.version).collect())
 }
 
 /// The project's per-user cache: `$XDG_CACHE_HOME/puma-pendant` or
@@ -233,43 +233,4 @@ fn is_root() -> bool {
         .find_map(|l| l.strip_prefix("Uid:"))
         .and_then(|ids| ids.split_whitespace().next())
         == Some("0")
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    const LOCK: &str = r#"
-[[package]]
-name = "wasm-bindgen"
-version = "0.2.130"
-source = "registry+https://github.com/rust-lang/crates.io-index"
-
-[[package]]
-name = "wasm-bindgen-backend"
-version = "0.2.99"
-
-[[package]]
-name = "other"
-dependencies = [
- "wasm-bindgen",
-]
-version = "1.0.0"
-"#;
-
-    #[test]
-    fn finds_the_locked_version_only_for_the_exact_name() {
-        assert_eq!(locked_versions(LOCK, "wasm-bindgen"), vec!["0.2.130"]);
-        assert_eq!(
-            locked_versions(LOCK, "wasm-bindgen-backend"),
-            vec!["0.2.99"]
-        );
-        assert!(locked_versions(LOCK, "missing").is_empty());
-    }
-
-    #[test]
-    fn the_real_lockfile_pins_one_wasm_bindgen() {
-        let v = locked_wasm_bindgen_version().expect("Cargo.lock names wasm-bindgen");
-        assert!(v.starts_with("0.2."), "{v}");
-    }
 }

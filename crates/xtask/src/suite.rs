@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use crate::browser::BrowserSession;
-use crate::cli::StepOptions;
+use crate::cli::TestOptions;
 use crate::page;
 use crate::report::Report;
 use crate::setup::{self, WASM_TARGET};
@@ -20,16 +20,13 @@ const BROWSER_TEST_TIMEOUT_MS: u32 = 120_000;
 pub const STEPS: [&str; 6] = ["fmt", "clippy", "test", "wasm-test", "build", "browser"];
 
 /// Runs the selected steps and returns the report (the caller prints it).
-pub fn test(opts: &StepOptions) -> Result<Report> {
-    opts.run_steps(
-        &STEPS,
-        |step, report| match step {
-            "browser" if opts.skip_browser => Some("--skip-browser"),
-            "browser" if opts.build_failed(report) => Some("the build failed"),
-            _ => None,
-        },
-        run_step,
-    )
+pub fn test(opts: &TestOptions) -> Report {
+    let blocked = |step: &str, report: &Report| match step {
+        "browser" if opts.skip_browser => Some("--skip-browser"),
+        "browser" if report.build_failed(&opts.only) => Some("the build failed"),
+        _ => None,
+    };
+    Report::steps(&opts.only, &STEPS, blocked, run_step)
 }
 
 /// Runs one named step.
