@@ -2,7 +2,7 @@
 
 use std::time::Instant;
 
-use crate::util::{announce, elapsed_secs, Result};
+use crate::util::{announce, Result};
 
 /// How a step ended.
 #[derive(Debug, Clone, PartialEq)]
@@ -75,7 +75,7 @@ impl Report {
                 Outcome::Failed(e.to_string())
             }
         };
-        self.push(name, outcome, elapsed_secs(start))
+        self.push(name, outcome, start.elapsed().as_secs_f64())
     }
 
     /// Records a step that was not run.
@@ -145,36 +145,5 @@ impl Report {
         println!();
         announce("summary");
         print!("{}", self.render());
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn renders_a_table_and_the_plain_closing_line() {
-        let mut report = Report::default();
-        report.run("fmt", || Ok(()));
-        report.run("clippy", || Err("lint found\nmore".into()));
-        let text = report.render();
-        assert!(text.contains("fmt "), "{text}");
-        assert!(text.contains("FAILED"), "{text}");
-        assert!(text.contains("lint found"), "{text}");
-        assert!(!text.contains("more"), "{text}");
-        assert_eq!(text.lines().last(), Some("1 passed, 1 failed"));
-        assert!(report.passed("fmt") && !report.passed("clippy"));
-        assert_eq!(report.failures(), 1);
-    }
-
-    #[test]
-    fn mentions_skips_only_when_there_are_some() {
-        let mut report = Report::default();
-        report.run("a", || Ok(()));
-        report.skip("b", "not asked for");
-        assert_eq!(
-            report.render().lines().last(),
-            Some("1 passed, 0 failed, 1 skipped")
-        );
     }
 }

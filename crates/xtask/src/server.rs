@@ -20,7 +20,7 @@ use std::time::{Duration, UNIX_EPOCH};
 
 use http_body_util::{Either, Full};
 use hyper::body::{Bytes, Incoming};
-use hyper::header::{self, HeaderMap, HeaderValue};
+use hyper::header::{self, HeaderMap, HeaderName, HeaderValue};
 use hyper::{Method, Request, Response, StatusCode};
 use hyper_util::rt::{TokioIo, TokioTimer};
 use percent_encoding::percent_decode_str;
@@ -221,21 +221,20 @@ async fn respond(mounts: &[Mount], log: Log, request: Request<Incoming>) -> Resp
     let (method, path) = (request.method().clone(), request.uri().path().to_string());
     let target = request.uri().path_and_query().map_or("/", |t| t.as_str());
     let mut response = if method != Method::GET && method != Method::HEAD {
-        let mut response = text(StatusCode::METHOD_NOT_ALLOWED, "only GET and HEAD");
-        let allow = HeaderValue::from_static("GET, HEAD");
-        response.headers_mut().insert(header::ALLOW, allow);
-        response
+        let allow = [(header::ALLOW, "GET, HEAD")];
+        text(StatusCode::METHOD_NOT_ALLOWED, "only GET and HEAD", &allow)
     } else {
         match resolve(mounts, target) {
             Resolved::File(file) => serve_file(&file, request).await,
             Resolved::Redirect(to) => {
-                let mut response = text(StatusCode::MOVED_PERMANENTLY, &format!("see {to}"));
-                if let Ok(to) = HeaderValue::from_str(&to) {
-                    response.headers_mut().insert(header::LOCATION, to);
-                }
-                response
+                let location = [(header::LOCATION, to.as_str())];
+                text(
+                    StatusCode::MOVED_PERMANENTLY,
+                    &format!("see {to}"),
+                    &location,
+                )
             }
-            Resolved::NotFound => text(StatusCode::NOT_FOUND, "not found"),
+            Resolved::NotFound => text(StatusCode::NOT_FOUND, "not found", &[]),
         }
     };
     add_site_headers(response.headers_mut());
@@ -300,13 +299,10 @@ async fn serve_file(file: &Path, mut request: Request<Incoming>) -> Response<Bod
     let etag = etag(file);
     if let (Some(tag), Some(wanted)) = (&etag, request.headers().get(header::IF_NONE_MATCH)) {
         let wanted = wanted.to_str().unwrap_or("");
-        if wanted
-            .split(',')
-            .any(|t| [tag.as_str(), "*"].contains(&t.trim()))
-        {
-            let mut response = Response::new(Either::Right(Full::default()));
-            *response.status_mut() = StatusCode::NOT_MODIFIED;
-            set_etag(response.headers_mut(), tag);
+        if wanted.split(',').any(|t| [tag, "*"].contains(&t.trim())) {
+            let mut response = text(StatusCode::NOT_MODIFIED, "", &[(header::ETAG, tag)]);
+            *response.body_mut() = Either::Right(Full::default());
+            response.headers_mut().remove(header::CONTENT_TYPE);
             return response;
         }
         // RFC 9110 13.1.3: with If-None-Match, If-Modified-Since is ignored
@@ -315,10 +311,11 @@ async fn serve_file(file: &Path, mut request: Request<Incoming>) -> Response<Bod
     }
     let mut response = match ServeFile::new(file).try_call(request).await {
         Ok(response) => response.map(Either::Left),
-        Err(e) => return text(StatusCode::INTERNAL_SERVER_ERROR, &e.to_string()),
+        Err(e) => return text(StatusCode::INTERNAL_SERVER_ERROR, &e.to_string(), &[]),
     };
-    if let (Some(tag), true) = (&etag, response.status().is_success()) {
-        set_etag(response.headers_mut(), tag);
+    let tag = etag.and_then(|tag| HeaderValue::from_str(&tag).ok());
+    if let (Some(tag), true) = (tag, response.status().is_success()) {
+        response.headers_mut().insert(header::ETAG, tag);
     }
     response
 }
@@ -330,18 +327,16 @@ fn etag(file: &Path) -> Option<String> {
     Some(format!("\"{:x}-{:x}\"", meta.len(), modified.as_nanos()))
 }
 
-fn set_etag(headers: &mut HeaderMap, tag: &str) {
-    if let Ok(tag) = HeaderValue::from_str(tag) {
-        headers.insert(header::ETAG, tag);
-    }
-}
-
-/// A plain-text response of our own.
-fn text(status: StatusCode, message: &str) -> Response<Body> {
+/// A plain-text response of our own, with `headers` added.
+fn text(status: StatusCode, message: &str, headers: &[(HeaderName, &str)]) -> Response<Body> {
     let mut response = Response::new(Either::Right(Full::from(format!("{message}\n"))));
     *response.status_mut() = status;
-    let plain = HeaderValue::from_static("text/plain; charset=utf-8");
-    response.headers_mut().insert(header::CONTENT_TYPE, plain);
+    let plain = (header::CONTENT_TYPE, "text/plain; charset=utf-8");
+    for (name, value) in std::iter::once(&plain).chain(headers) {
+        if let Ok(value) = HeaderValue::from_str(value) {
+            response.headers_mut().insert(name, value);
+        }
+    }
     response
 }
 
@@ -349,15 +344,13 @@ fn text(status: StatusCode, message: &str) -> Response<Body> {
 /// (every file of the page is UTF-8), and `.mjs`, which mime_guess calls
 /// `application/javascript`, is sent as `text/javascript` like `.js`.
 fn add_site_headers(headers: &mut HeaderMap) {
-    headers.insert(
-        header::CONTENT_SECURITY_POLICY,
-        HeaderValue::from_static(CSP),
-    );
-    headers.insert(
-        header::X_CONTENT_TYPE_OPTIONS,
-        HeaderValue::from_static("nosniff"),
-    );
-    headers.insert(header::CACHE_CONTROL, HeaderValue::from_static("no-cache"));
+    for (name, value) in [
+        (header::CONTENT_SECURITY_POLICY, CSP),
+        (header::X_CONTENT_TYPE_OPTIONS, "nosniff"),
+        (header::CACHE_CONTROL, "no-cache"),
+    ] {
+        headers.insert(name, HeaderValue::from_static(value));
+    }
     let kind = headers
         .get(header::CONTENT_TYPE)
         .and_then(|v| v.to_str().ok());

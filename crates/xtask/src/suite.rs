@@ -82,16 +82,11 @@ fn browser_tests() -> Result<()> {
 /// The browser test files, `tests/*.test.mjs`, sorted.
 fn browser_test_files() -> Result<Vec<PathBuf>> {
     let dir = repo_root().join("tests");
-    let mut files = Vec::new();
-    for entry in std::fs::read_dir(&dir).context(|| format!("reading {}", dir.display()))? {
-        let path = entry
-            .context(|| format!("reading {}", dir.display()))?
-            .path();
-        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
-        if name.ends_with(".test.mjs") && path.is_file() {
-            files.push(path);
-        }
-    }
+    let entries = std::fs::read_dir(&dir).context(|| format!("reading {}", dir.display()))?;
+    let mut files: Vec<PathBuf> = entries
+        .filter_map(|entry| Some(entry.ok()?.path()))
+        .filter(|path| path.is_file() && path.to_string_lossy().ends_with(".test.mjs"))
+        .collect();
     files.sort();
     if files.is_empty() {
         return Err(format!("no *.test.mjs files in {}", dir.display()).into());

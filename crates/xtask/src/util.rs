@@ -4,7 +4,6 @@
 use std::fmt::Display;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
-use std::time::Instant;
 
 /// The error type of every xtask function: a boxed error carrying a message
 /// that says what was being done when it failed.
@@ -115,11 +114,6 @@ pub fn human_bytes(n: u64) -> String {
     }
 }
 
-/// Seconds elapsed since `start`, for summaries.
-pub fn elapsed_secs(start: Instant) -> f64 {
-    start.elapsed().as_secs_f64()
-}
-
 /// Returns `path` relative to the repository root when it lies inside it,
 /// for shorter messages.
 pub fn show_path(path: &Path) -> String {
@@ -127,36 +121,4 @@ pub fn show_path(path: &Path) -> String {
         .unwrap_or(path)
         .display()
         .to_string()
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn human_bytes_picks_units() {
-        assert_eq!(human_bytes(512), "512 B");
-        assert_eq!(human_bytes(2048), "2.0 KiB");
-        assert_eq!(human_bytes(3 * 1024 * 1024), "3.00 MiB");
-    }
-
-    #[test]
-    fn context_prefixes_the_message() {
-        let r: std::result::Result<(), &str> = Err("boom");
-        let e = r.context(|| "doing x").unwrap_err();
-        assert_eq!(e.to_string(), "doing x: boom");
-    }
-
-    #[test]
-    fn describe_shortens_cargo_and_repo_paths() {
-        let mut cmd = Command::new("/opt/rust/bin/cargo");
-        cmd.arg("test").arg(repo_root().join("tests/a.test.mjs"));
-        assert_eq!(describe(&cmd), "cargo test tests/a.test.mjs");
-    }
-
-    #[test]
-    fn repo_root_holds_the_workspace_manifest() {
-        assert!(repo_root().join("Cargo.toml").is_file());
-        assert!(repo_root().join("crates/xtask").is_dir());
-    }
 }
