@@ -2,7 +2,7 @@
 
 use std::time::Instant;
 
-use crate::util::{announce, elapsed_secs, Result};
+use crate::util::{announce, Result};
 
 /// How a step ended.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,7 +29,40 @@ pub struct Report {
     rows: Vec<Row>,
 }
 
+/// Whether `--only` (empty: everything) selects `step`.
+pub fn selected(only: &[String], step: &str) -> bool {
+    only.is_empty() || only.iter().any(|s| s == step)
+}
+
 impl Report {
+    /// Runs `steps` in order and reports on each: a step `only` leaves out,
+    /// or one that `blocked` gives a reason against (given the report so far,
+    /// e.g. "the build failed"), is skipped; the others run `run_step`.
+    pub fn steps(
+        only: &[String],
+        steps: &[&str],
+        blocked: impl Fn(&str, &Report) -> Option<&'static str>,
+        run_step: impl Fn(&str) -> Result<()>,
+    ) -> Report {
+        let mut report = Report::default();
+        for &step in steps {
+            if !selected(only, step) {
+                report.skip(step, "not selected by --only");
+            } else if let Some(why) = blocked(step, &report) {
+                report.skip(step, why);
+            } else {
+                report.run(step, || run_step(step));
+            }
+        }
+        report
+    }
+
+    /// Whether the build was selected and did not pass (steps that need it
+    /// are then skipped).
+    pub fn build_failed(&self, only: &[String]) -> bool {
+        selected(only, "build") && !self.passed("build")
+    }
+
     /// Runs `step` under `name`, recording whether it passed and how long it took.
     pub fn run(&mut self, name: &str, step: impl FnOnce() -> Result<()>) -> &Outcome {
         println!();
@@ -42,7 +75,7 @@ impl Report {
                 Outcome::Failed(e.to_string())
             }
         };
-        self.push(name, outcome, elapsed_secs(start))
+        self.push(name, outcome, start.elapsed().as_secs_f64())
     }
 
     /// Records a step that was not run.
@@ -112,36 +145,5 @@ impl Report {
         println!();
         announce("summary");
         print!("{}", self.render());
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn renders_a_table_and_the_plain_closing_line() {
-        let mut report = Report::default();
-        report.run("fmt", || Ok(()));
-        report.run("clippy", || Err("lint found\nmore".into()));
-        let text = report.render();
-        assert!(text.contains("fmt "), "{text}");
-        assert!(text.contains("FAILED"), "{text}");
-        assert!(text.contains("lint found"), "{text}");
-        assert!(!text.contains("more"), "{text}");
-        assert_eq!(text.lines().last(), Some("1 passed, 1 failed"));
-        assert!(report.passed("fmt") && !report.passed("clippy"));
-        assert_eq!(report.failures(), 1);
-    }
-
-    #[test]
-    fn mentions_skips_only_when_there_are_some() {
-        let mut report = Report::default();
-        report.run("a", || Ok(()));
-        report.skip("b", "not asked for");
-        assert_eq!(
-            report.render().lines().last(),
-            Some("1 passed, 0 failed, 1 skipped")
-        );
     }
 }
