@@ -643,7 +643,7 @@ test('a plot library that throws is reported in the plots, not as an unhandled r
   await withPage('/', async ({ page }) => {
     await page.waitForFunction(() => document.querySelectorAll('.plot-host.plot-error').length === 3);
     for (const text of await page.$$eval('.plot-host', (hs) => hs.map((h) => h.textContent))) {
-      assert.equal(text, 'Could not draw the plots: broken build');
+      assert.equal(text, 'Could not draw the plots: Broken build.');
     }
     // The rest of the page works: the trajectory still plans and plays its samples.
     await page.click('#traj-paper');

@@ -7,6 +7,7 @@
 import { tr2rpy, xyzRpy2tr } from './pkg/puma560.js';
 import { ANGLE, LENGTH, fmt, fmtInput, matrixText, parseNumber, parseNumberList, setText } from './format.js';
 import { describeClamps } from './presets.js';
+import { t, describeError } from './i18n/index.js';
 
 const SHOULDER = { l: 'shoulder left', r: 'shoulder right' };
 const ELBOW = { u: 'elbow up', d: 'elbow down' };
@@ -113,10 +114,6 @@ function solutionRow(s, { index, unit, current, outside, onApply }) {
   return tr;
 }
 
-function capital(s) {
-  return s.charAt(0).toUpperCase() + s.slice(1);
-}
-
 // --- the panel --------------------------------------------------------------------
 
 /**
@@ -206,17 +203,14 @@ export function createIkPanel(root, { state, prefs, notices, flush, view }) {
     try {
       T = readTarget();
     } catch (e) {
-      fail(`${why}${e.message}`);
+      fail(`${why}${describeError(e, prefs)}`);
       return;
     }
     try {
       solutions = state.robot.ikine(T, state.q);
     } catch (e) {
-      const msg = e?.message ?? String(e);
-      const hint = e?.kind === 'NotATransform'
-        ? ' Rotation entries need about 7 significant digits; or type x, y, z and RPY instead.'
-        : '';
-      fail(`${why}${capital(msg)}.${hint}`);
+      const hint = e?.kind === 'NotATransform' ? ` ${t('ik.notTransformHint')}` : '';
+      fail(`${why}${describeError(e, prefs)}${hint}`);
       return;
     }
     updateGhost();

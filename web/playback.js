@@ -12,6 +12,7 @@
 import { colon, jtraj, trapezoidal, timeVector } from './pkg/puma560.js';
 import { ANGLE, fmt, parseNumber, setText } from './format.js';
 import { PRESETS } from './presets.js';
+import { t as msg, describeError } from './i18n/index.js';
 
 const DENSE_RATE_HZ = 120;
 const MAX_SAMPLES = 5000;
@@ -32,10 +33,10 @@ const PROFILES = {
 function parseTiming(durationText, stepText) {
   const duration = parseNumber(durationText);
   const step = parseNumber(stepText);
-  if (!(duration > 0)) throw new Error('Duration must be a positive number of seconds.');
-  if (!(step > 0)) throw new Error('Step must be a positive number of seconds.');
-  if (step > duration) throw new Error('Step must not be longer than the duration.');
-  if (duration / step > MAX_SAMPLES) throw new Error(`That is more than ${MAX_SAMPLES} samples; use a longer step.`);
+  if (!(duration > 0)) throw new Error(msg('traj.durationPositive'));
+  if (!(step > 0)) throw new Error(msg('traj.stepPositive'));
+  if (step > duration) throw new Error(msg('traj.stepTooLong'));
+  if (duration / step > MAX_SAMPLES) throw new Error(msg('traj.tooMany', { max: MAX_SAMPLES }));
   return { duration, step };
 }
 
@@ -60,7 +61,7 @@ export function thinTipPath(robot, qs, max = MAX_TRAIL) {
  * for (plots, scrubber, CSV) and a dense trajectory over the same span
  * (playback, tip path). Throws an Error when the wasm module refuses.
  */
-function planMotion(robot, { qa, qb, duration, step, time, profile }) {
+function planMotion(robot, { qa, qb, duration, step, time, profile }, prefs) {
   const { gen } = PROFILES[profile];
   let coarse;
   let dense;
@@ -71,7 +72,7 @@ function planMotion(robot, { qa, qb, duration, step, time, profile }) {
     const denseStep = Math.max(tmax / MAX_DENSE, Math.min(1 / DENSE_RATE_HZ, tmax));
     dense = gen(qa, qb, timeVector(tmax, denseStep), undefined, undefined);
   } catch (e) {
-    throw new Error(`Could not plan the motion: ${e.message}.`);
+    throw new Error(msg('traj.planFailed', { detail: describeError(e, prefs) }));
   }
   const q = coarse.q;
   const t = coarse.t;
@@ -381,9 +382,9 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
         ...timing,
         time: timeSelect.value,
         profile: profileSelect.value === 'trapezoidal' ? 'trapezoidal' : 'quintic',
-      });
+      }, prefs);
     } catch (e) {
-      setWarning(e.message);
+      setWarning(describeError(e, prefs));
       return false;
     }
     const name = (which) => (ends[which].select.value === 'custom' ? which.toUpperCase() : ends[which].select.value);

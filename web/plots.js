@@ -8,6 +8,7 @@
 
 import { ANGLE, LENGTH, fmt, DASH } from './format.js';
 import { JOINT_COLORS, XYZ_COLORS } from './palette.js';
+import { t as msg, describeError } from './i18n/index.js';
 
 const HEIGHT = 170;
 
@@ -61,8 +62,8 @@ export function createPlots(root, { prefs, onScrub }) {
         build();
       })
       .catch((e) => {
-        const what = uPlot ? 'Could not draw the plots' : `Could not load the plot library (${UPLOT_SRC.slice(2)})`;
-        report(`${what}: ${e?.message ?? e}`);
+        const detail = describeError(e, prefs);
+        report(uPlot ? msg('plots.drawFailed', { detail }) : msg('plots.loadFailed', { file: UPLOT_SRC.slice(2), detail }));
       });
     return loading;
   }
@@ -72,7 +73,7 @@ export function createPlots(root, { prefs, onScrub }) {
     try {
       build();
     } catch (e) {
-      report(`Could not draw the plots: ${e.message}`);
+      report(msg('plots.drawFailed', { detail: describeError(e, prefs) }));
     }
   }
 
@@ -97,11 +98,11 @@ export function createPlots(root, { prefs, onScrub }) {
       return out;
     });
     return [
-      { key: 'q', yLabel: `joint angle (${aUnit})`, names: ['q1', 'q2', 'q3', 'q4', 'q5', 'q6'],
+      { key: 'q', yLabel: msg('plots.jointAngle', { unit: aUnit }), names: ['q1', 'q2', 'q3', 'q4', 'q5', 'q6'],
         colors: JOINT_COLORS, cols: joints(data.q), digits: aDigits },
-      { key: 'qd', yLabel: `joint velocity (${aUnit}/s)`, names: ['qd1', 'qd2', 'qd3', 'qd4', 'qd5', 'qd6'],
+      { key: 'qd', yLabel: msg('plots.jointVelocity', { unit: aUnit }), names: ['qd1', 'qd2', 'qd3', 'qd4', 'qd5', 'qd6'],
         colors: JOINT_COLORS, cols: joints(data.qd), digits: aDigits },
-      { key: 'xyz', yLabel: `tip position (${lu.symbol})`, names: ['x', 'y', 'z'],
+      { key: 'xyz', yLabel: msg('plots.tip', { unit: lu.symbol }), names: ['x', 'y', 'z'],
         colors: XYZ_COLORS, cols: xyz, digits: lu.digits },
     ].map((s) => ({ ...s, t }));
   }

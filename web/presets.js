@@ -3,6 +3,7 @@
 
 import { Robot } from './pkg/puma560.js';
 import { ANGLE, fmt, fmtAngle, setText } from './format.js';
+import { t } from './i18n/index.js';
 
 /** Button labels for the named poses, in display order. */
 export const PRESETS = [
@@ -22,7 +23,7 @@ export const MODELS = {
 /** Explains each clamped joint: "J3 clamped to −45.0° (its lower limit)". */
 export function describeClamps(clamped, unit) {
   return clamped
-    .map((c) => `J${c.joint} clamped to ${fmtAngle(c.limit, unit, unit.id === 'deg' ? 1 : 3)} (its ${c.bound === 'min' ? 'lower' : 'upper'} limit)`)
+    .map((c) => t('joints.clamped', { joint: c.joint, limit: fmtAngle(c.limit, unit, unit.id === 'deg' ? 1 : 3), bound: c.bound }))
     .join(', ');
 }
 

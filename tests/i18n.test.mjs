@@ -1,0 +1,94 @@
+// The message catalogue and describeError, in Node: every error kind of the
+// wasm module has a text in every catalogue, the texts use the page's
+// units, and an error without the fields (today's module, or the page's
+// own) falls back to its message. The page's modules show errors only
+// through describeError.
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readdir, readFile } from 'node:fs/promises';
+
+import { CATALOGUES, ERROR_FIELDS, describeError, t } from '../web/i18n/index.js';
+import en from '../web/i18n/en.js';
+
+/** An Error as the wasm module throws it: name, kind, message and fields. */
+function kinematicsError(kind, fields, message = `english ${kind} message`) {
+  return Object.assign(new Error(message), { name: 'KinematicsError', kind, ...fields });
+}
+
+const DEG = { angle: 'deg', length: 'm' };
+
+test('every catalogue has a text for every error kind and every page string of English', () => {
+  for (const [code, cat] of Object.entries(CATALOGUES)) {
+    assert.equal(cat.lang, code);
+    assert.deepEqual(Object.keys(cat.errors).sort(), Object.keys(ERROR_FIELDS).sort(), `${code} errors`);
+    assert.deepEqual(Object.keys(cat.text).sort(), Object.keys(en.text).sort(), `${code} text`);
+  }
+});
+
+test('Unreachable says "by" in the page\u2019s length unit', () => {
+  const e = kinematicsError('Unreachable', { reason: 'TooFar', by: 1.14159 }, 'target is out of reach: …, by 1141.6 mm');
+  assert.equal(describeError(e, { angle: 'deg', length: 'm' }),
+    'The target is out of reach: the wrist centre is farther from the shoulder than the stretched arm reaches, by 1.1416 m.');
+  assert.match(describeError(e, { angle: 'deg', length: 'mm' }), /, by 1141\.6 mm\.$/);
+  assert.match(describeError(kinematicsError('Unreachable', { reason: 'TooClose', by: 0.01 }), DEG), /closer to the shoulder/);
+  assert.match(describeError(kinematicsError('Unreachable', { reason: 'InsideShoulderOffset', by: 0.01 }), DEG),
+    /inside the circle swept by the shoulder offset/);
+});
+
+test('OutOfLimits shows the value and the limits in the page\u2019s angle unit; joints are 1-based', () => {
+  const e = kinematicsError('OutOfLimits', { joint: 3, value: 1.2, min: -225 / 57.29577951308232, max: Math.PI / 4 });
+  assert.equal(describeError(e, { angle: 'deg', length: 'm' }), 'J3 at 68.75° is outside its limits \u2212225.0° … 45.0°.');
+  assert.equal(describeError(e, { angle: 'rad', length: 'm' }), 'J3 at 1.2000 rad is outside its limits \u22123.927 rad … 0.785 rad.');
+});
+
+test('NotFinite says the value in words, never NaN; index is 1-based as given', () => {
+  const nan = describeError(kinematicsError('NotFinite', { what: 'joint vector q', index: 6, value: NaN }), DEG);
+  assert.equal(nan, 'Joint vector q: value 6 is not a number; every value must be a finite number.');
+  const inf = describeError(kinematicsError('NotFinite', { what: 'T', index: 1, value: -Infinity }), DEG);
+  assert.match(inf, /value 1 is minus infinity/);
+  assert.doesNotMatch(nan + inf, /NaN|Infinity/);
+});
+
+test('the other kinds', () => {
+  const say = (kind, fields) => describeError(kinematicsError(kind, fields), DEG);
+  assert.equal(say('WrongLength', { what: 'joint vector q', expected: 6, length: 5 }), 'Joint vector q needs 6 values, but has 5.');
+  assert.match(say('NoSuchConfiguration', { config: 'rdf' }), /configuration “rdf”/);
+  assert.match(say('BadConfiguration', { given: 'xyz' }), /“xyz” not understood/);
+  assert.equal(say('UnknownPose', { name: 'qq', known: ['qA', 'qB'] }), 'There is no pose named “qq”; the known poses are qA, qB.');
+  assert.equal(say('BadJointIndex', { index: 7 }), 'There is no joint 7: the joints are numbered 1 to 6.');
+  assert.match(say('Json', { message: 'expected value at line 1' }), /JSON could not be read: expected value at line 1\.$/);
+  assert.match(say('InvalidModel', { field: 'qlim', problem: 'has min above max' }), /not valid: qlim has min above max\.$/);
+  assert.match(say('InvalidTime', { problem: 'times must increase', index: 3, value: 0.1 }), /not usable: times must increase \(t = 0\.100 s\)\.$/);
+  assert.match(say('NotATransform', { problem: 'the rotation is not orthonormal' }), /not a rigid-body transform: the rotation/);
+  assert.match(say('UnsupportedGeometry', { parameter: 'alpha3', problem: 'must be 0' }), /PUMA-type arm: alpha3 must be 0\.$/);
+  assert.equal(say('WrongType', { what: 'q', expected: 'an array of numbers', got: 'a string' }), 'Q must be an array of numbers, not a string.');
+});
+
+test('without the fields, an unknown kind or an unknown code: the message, as a sentence', () => {
+  // Today's module: kind and message, no fields.
+  const today = kinematicsError('Unreachable', {}, 'target is out of reach: the wrist centre is …, by 1141.6 mm');
+  assert.equal(describeError(today, DEG), 'Target is out of reach: the wrist centre is …, by 1141.6 mm.');
+  assert.equal(describeError(kinematicsError('Unreachable', { reason: 'Elsewhere', by: 1 }, 'msg'), DEG), 'Msg.');
+  assert.equal(describeError(kinematicsError('Unreachable', { reason: 'TooFar', by: '1' }, 'msg'), DEG), 'Msg.');
+  assert.equal(describeError(kinematicsError('SomethingNew', { x: 1 }, 'new thing happened'), DEG), 'New thing happened.');
+  assert.equal(describeError(kinematicsError('InvalidTime', { problem: 'NotIncreasing' }, 'invalid time: not increasing'), DEG),
+    'Invalid time: not increasing.');
+  assert.equal(describeError(new Error('Step must be a positive number of seconds.'), DEG), 'Step must be a positive number of seconds.');
+  assert.equal(describeError('plain text', DEG), 'Plain text.');
+  assert.equal(describeError(undefined, DEG), `${t('error.unknown')}.`);
+  // The page's prefs store works as well as a plain object.
+  const store = { get: (k) => ({ angle: 'rad', length: 'mm' })[k] };
+  assert.match(describeError(kinematicsError('Unreachable', { reason: 'TooFar', by: 0.5 }), store), /by 500\.0 mm\.$/);
+});
+
+test('the page shows errors only through describeError (no raw e.message in web/)', async () => {
+  const dir = new URL('../web/', import.meta.url);
+  const files = (await readdir(dir)).filter((f) => f.endsWith('.js'));
+  for (const f of files) {
+    const src = await readFile(new URL(f, dir), 'utf8');
+    // main.js reports a module that failed to load, before the catalogue exists.
+    if (f === 'main.js') continue;
+    assert.doesNotMatch(src, /\be(rr)?\??\.message\b/, `${f} shows an error's message directly`);
+  }
+});

@@ -1,0 +1,103 @@
+// The page's words: one catalogue per language with the same keys
+// (en.js now; a zh.js later is one more import in CATALOGUES), `t(key,
+// args)` for the page's own strings and `describeError(err, prefs)` for
+// every error the page shows.
+//
+// Errors thrown by the wasm module carry `kind` and data fields in SI units
+// (rad, m). ERROR_FIELDS below says which fields each kind needs and of
+// what type; a catalogue turns them into words in the page's units. When a
+// kind is unknown or its fields are missing (an older module, or an error
+// from the page itself), describeError falls back to the Error's message.
+
+import en from './en.js';
+
+/** Every catalogue, by language code. A new language adds one line here. */
+export const CATALOGUES = { en };
+
+let current = en;
+
+/** Switches the language of the strings built from now on (unknown codes keep the current one). */
+export function setLanguage(code) {
+  if (CATALOGUES[code]) current = CATALOGUES[code];
+  return current.lang;
+}
+
+/** The code of the current language, e.g. "en". */
+export function language() {
+  return current.lang;
+}
+
+/**
+ * The fields each error kind of the wasm module carries and their types
+ * ('string', 'number' — which may be NaN or ±Infinity —, 'integer',
+ * 'string[]'). Every catalogue has an entry in `errors` for each kind here.
+ */
+export const ERROR_FIELDS = {
+  WrongLength: { what: 'string', expected: 'integer', length: 'integer' },
+  NotFinite: { what: 'string', index: 'integer', value: 'number' },
+  OutOfLimits: { joint: 'integer', value: 'number', min: 'number', max: 'number' },
+  Unreachable: { reason: 'string', by: 'number' },
+  NoSuchConfiguration: { config: 'string' },
+  BadConfiguration: { given: 'string' },
+  UnknownPose: { name: 'string', known: 'string[]' },
+  BadJointIndex: { index: 'integer' },
+  Json: { message: 'string' },
+  InvalidModel: { field: 'string', problem: 'string' },
+  InvalidTime: { problem: 'string' },
+  NotATransform: { problem: 'string' },
+  UnsupportedGeometry: { parameter: 'string', problem: 'string' },
+  WrongType: { what: 'string', expected: 'string', got: 'string' },
+};
+
+const CHECK = {
+  string: (v) => typeof v === 'string',
+  number: (v) => typeof v === 'number',
+  integer: (v) => Number.isInteger(v),
+  'string[]': (v) => Array.isArray(v) && v.every((x) => typeof x === 'string'),
+};
+
+/** The unit preferences as plain values, from the page's prefs store or a plain object. */
+function unitPrefs(prefs) {
+  if (prefs && typeof prefs.get === 'function') return { angle: prefs.get('angle'), length: prefs.get('length') };
+  return { angle: prefs?.angle === 'rad' ? 'rad' : 'deg', length: prefs?.length === 'mm' ? 'mm' : 'm' };
+}
+
+/** "target is out of reach" → "Target is out of reach." */
+function sentence(text) {
+  const s = String(text).trim();
+  if (s === '') return s;
+  const first = s.charAt(0).toUpperCase() + s.slice(1);
+  return /[.!?…]$/.test(first) ? first : `${first}.`;
+}
+
+/**
+ * The text the page shows for `err` (a thrown value) in the current
+ * language and the page's units (`prefs`: the prefs store, or
+ * {angle: 'deg'|'rad', length: 'm'|'mm'}). Always a sentence; never throws.
+ */
+export function describeError(err, prefs) {
+  const p = unitPrefs(prefs);
+  const kind = err?.kind;
+  const spec = typeof kind === 'string' && Object.hasOwn(ERROR_FIELDS, kind) ? ERROR_FIELDS[kind] : null;
+  const say = spec ? current.errors[kind] ?? en.errors[kind] : null;
+  if (say && Object.entries(spec).every(([name, type]) => CHECK[type](err[name]))) {
+    try {
+      const text = say(err, p);
+      if (typeof text === 'string' && text !== '') return sentence(text);
+    } catch {
+      /* a field the catalogue could not use: the message below */
+    }
+  }
+  const message = err?.message ?? (err == null ? '' : String(err));
+  return sentence(message || t('error.unknown'));
+}
+
+/**
+ * The page's own string `key` ("joints.clamped", …) with `args`, in the
+ * current language (English when the current catalogue lacks the key).
+ */
+export function t(key, args = {}) {
+  const entry = current.text[key] ?? en.text[key];
+  if (entry === undefined) return key;
+  return typeof entry === 'function' ? entry(args) : entry;
+}
