@@ -73,18 +73,21 @@ test('loads under the CSP with six sliders spanning the model limits', async () 
     assert.match(csp, /style-src 'self'/);
     assert.equal(await page.title(), 'PUMA560 teach pendant');
 
+    // Each slider is an index over its joint's limits, one step per 0.1° (its ends are the limits).
     const sliders = await page.$$eval('input[type=range].joint-slider', (els) =>
-      els.map((e) => ({ min: Number(e.min), max: Number(e.max), label: e.labels[0]?.textContent })),
+      els.map((e) => ({ min: Number(e.min), max: Number(e.max), step: e.step, label: e.labels[0]?.textContent })),
     );
     assert.equal(sliders.length, 6);
     const robot = P.Robot.puma560();
     const qlim = Array.from(robot.qlim(), (v) => v * DEG);
     robot.free();
     sliders.forEach((s, i) => {
-      assert.ok(Math.abs(s.min - qlim[2 * i]) < 1e-9, `J${i + 1} min ${s.min} vs ${qlim[2 * i]}`);
-      assert.ok(Math.abs(s.max - qlim[2 * i + 1]) < 1e-9, `J${i + 1} max ${s.max} vs ${qlim[2 * i + 1]}`);
-      assert.ok(Math.abs(s.min - LIMITS_DEG[2 * i]) < 1e-9 && Math.abs(s.max - LIMITS_DEG[2 * i + 1]) < 1e-9);
+      assert.ok(Math.abs(qlim[2 * i] - LIMITS_DEG[2 * i]) < 1e-9 && Math.abs(qlim[2 * i + 1] - LIMITS_DEG[2 * i + 1]) < 1e-9);
+      assert.equal(s.min, 0);
+      assert.equal(s.max, Math.round((LIMITS_DEG[2 * i + 1] - LIMITS_DEG[2 * i]) / 0.1), `J${i + 1} steps`);
+      assert.equal(s.step, '1');
       assert.match(s.label, new RegExp(`J${i + 1}`));
+      assert.ok(s.label.endsWith(`${shown(LIMITS_DEG[2 * i], 0)} … ${shown(LIMITS_DEG[2 * i + 1], 0)}°`), s.label);
     });
     // The initial pose is the paper's pose A, and the readout says so.
     assert.deepEqual(await readout(page), expectedReadout([0, 0, 0, 0, 0, 0]));
@@ -463,7 +466,8 @@ test('?q= opens that pose (clamped with a notice); ?embed=1 shows only the view 
   });
   await withPage('/?q=0,-1.5708,-1.5708,0,0,0&unit=rad', async ({ page }) => {
     assert.deepEqual(await jointBoxes(page), ['0.0000', '-1.5708', '-1.5708', '0.0000', '0.0000', '0.0000']);
-    assert.equal(await page.locator('#joint-1-slider').getAttribute('step'), '0.002');
+    // In radians a slider step is about 0.002 rad.
+    assert.equal(await page.locator('#joint-1-slider').getAttribute('max'), String(Math.round((320 / DEG) / 0.002)));
   });
   await withPage('/?q=200,0,0,0,0,0', async ({ page }) => {
     assert.equal((await jointBoxes(page))[0], '160.00');
@@ -496,8 +500,13 @@ test('the model selector rebuilds the sliders with the printed limits and clamps
   await withPage('/', async ({ page }) => {
     await page.click('button[data-pose="qB"]');
     await page.selectOption('#model', 'printed');
-    const j3 = await page.$eval('#joint-3-slider', (e) => [Number(e.min), Number(e.max)]);
-    assert.deepEqual(j3, [-45, 225]);
+    const j3 = await page.$eval('#joint-3-slider', (e) => [Number(e.max), e.labels[0].textContent]);
+    assert.equal(j3[0], 2700);
+    assert.ok(j3[1].endsWith('\u221245 … 225°'), j3[1]);
+    await page.locator('#joint-3-slider').focus();
+    await page.keyboard.press('End');
+    assert.equal((await jointBoxes(page))[2], '225.00');
+    await page.click('button[data-pose="qB"]');
     assert.equal((await jointBoxes(page))[2], '-45.00');
     assert.ok((await noticeTexts(page)).some((t) => t.includes('J3 clamped to \u221245.0° (its lower limit)')));
     // The trajectory panel flags that the paper's motion leaves these limits.
@@ -522,9 +531,9 @@ test('units: radians and millimetres', async () => {
   await withPage('/', async ({ page }) => {
     await page.click('button[data-pose="qB"]');
     await page.click('label[for="unit-rad"]');
-    const s1 = await page.$eval('#joint-1-slider', (e) => [Number(e.min), Number(e.max), e.step]);
-    assert.ok(Math.abs(s1[0] + 160 / DEG) < 1e-12 && Math.abs(s1[1] - 160 / DEG) < 1e-12);
-    assert.equal(s1[2], '0.002');
+    const s1 = await page.$eval('#joint-1-slider', (e) => [Number(e.min), Number(e.max), e.labels[0].textContent]);
+    assert.deepEqual(s1.slice(0, 2), [0, Math.round((320 / DEG) / 0.002)]);
+    assert.ok(s1[2].endsWith('\u22122.793 … 2.793 rad'), s1[2]);
     assert.deepEqual(await jointBoxes(page), ['1.5708', '0.0000', '-1.5708', '0.0000', '0.0000', '0.0000']);
     assert.match(await page.locator('#orient-value-1').textContent(), /^−1\.5708 rad$/);
     await page.click('label[for="unit-mm"]');

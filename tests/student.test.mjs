@@ -69,6 +69,90 @@ async function dragPastEnd(page, j, toRight) {
   await page.mouse.up();
 }
 
+for (const unit of ['rad', 'deg']) {
+  test(`sliders reach both limits exactly, by mouse and by Home/End (${unit})`, async () => {
+    const qlim = limits();
+    await withPage('/', async ({ page }) => {
+      await setUnit(page, unit);
+      for (let j = 1; j <= 6; j++) {
+        const lo = qlim[2 * j - 2];
+        const hi = qlim[2 * j - 1];
+        await dragPastEnd(page, j, true);
+        assert.equal((await getQ(page))[j - 1], hi, `J${j} dragged to its upper limit`);
+        await dragPastEnd(page, j, false);
+        assert.equal((await getQ(page))[j - 1], lo, `J${j} dragged to its lower limit`);
+        const slider = page.locator(`#joint-${j}-slider`);
+        await slider.focus();
+        await page.keyboard.press('End');
+        assert.equal((await getQ(page))[j - 1], hi, `J${j} End`);
+        const u = unit === 'deg' ? DEG : 1;
+        assert.equal((await jointBoxes(page))[j - 1], shownInput(hi * u, unit === 'deg' ? 2 : 4));
+        // The native track tint follows: the thumb is at the right end.
+        assert.equal(await slider.evaluate((s) => s.value === s.max), true);
+        await page.keyboard.press('Home');
+        assert.equal((await getQ(page))[j - 1], lo, `J${j} Home`);
+        assert.equal(await slider.evaluate((s) => s.value === s.min), true);
+      }
+      // J1, J4, J6 were the ones that could not reach their upper limit in radians.
+      assert.deepEqual(await brokenText(page), []);
+    });
+  });
+
+  test(`a step and its reverse restore q exactly, on sliders and boxes (${unit})`, async () => {
+    const qlim = limits();
+    await withPage('/', async ({ page }) => {
+      await setUnit(page, unit);
+      await page.click('button[data-pose="qB"]');
+      const qB = await getQ(page);
+      assert.equal(qB[0], Math.PI / 2);
+      const step = unit === 'deg' ? 0.1 / DEG : 0.002;
+
+      const slider = page.locator('#joint-1-slider');
+      await slider.focus();
+      await page.keyboard.press('ArrowRight');
+      const stepped = (await getQ(page))[0];
+      assert.ok(Math.abs(stepped - (Math.PI / 2 + step)) < 1e-12, `one step right: ${stepped}`);
+      await page.keyboard.press('ArrowLeft');
+      assert.equal((await getQ(page))[0], Math.PI / 2, 'ArrowRight then ArrowLeft returns to π/2');
+
+      // Several steps, mixed sizes, undone in reverse order.
+      const keys = ['ArrowRight', 'ArrowRight', 'Shift+ArrowUp', 'PageUp', 'ArrowUp'];
+      const back = { ArrowRight: 'ArrowLeft', ArrowUp: 'ArrowDown', 'Shift+ArrowUp': 'Shift+ArrowDown', PageUp: 'PageDown' };
+      for (const k of keys) await page.keyboard.press(k);
+      assert.notEqual((await getQ(page))[0], Math.PI / 2);
+      for (const k of [...keys].reverse()) await page.keyboard.press(back[k]);
+      assert.deepEqual(await getQ(page), qB, 'back at qB exactly');
+
+      // At a limit the step that was clamped is undone to where it started.
+      await page.locator('#joint-6-slider').focus();
+      await page.keyboard.press('End');
+      await page.keyboard.press('ArrowLeft');
+      await page.keyboard.press('ArrowRight');
+      assert.equal((await getQ(page))[5], qlim[11]);
+      await page.keyboard.press('ArrowRight'); // clamped: no move
+      await page.keyboard.press('ArrowLeft');
+      await page.keyboard.press('ArrowRight');
+      assert.equal((await getQ(page))[5], qlim[11]);
+
+      // The number box's arrow keys step the same way.
+      const box = page.locator('#joint-3-value');
+      await box.focus();
+      await page.keyboard.press('ArrowUp');
+      await page.keyboard.press('ArrowUp');
+      assert.ok(Math.abs((await getQ(page))[2] - (-Math.PI / 2 + 2 * step)) < 1e-12);
+      await page.keyboard.press('ArrowDown');
+      await page.keyboard.press('ArrowDown');
+      assert.equal((await getQ(page))[2], -Math.PI / 2, 'box ArrowUp ×2, ArrowDown ×2 returns exactly');
+      assert.equal((await jointBoxes(page))[2], unit === 'deg' ? '-90.00' : '-1.5708');
+      // A typed value is stepped from what was typed.
+      await box.fill(unit === 'deg' ? '10' : '0.5');
+      await page.keyboard.press('ArrowUp');
+      assert.equal((await jointBoxes(page))[2], unit === 'deg' ? '10.10' : '0.5020');
+      assert.deepEqual(await brokenText(page), []);
+    });
+  });
+}
+
 test('IK errors are worded by the page in its units (describeError), not the module\u2019s English', async () => {
   const robot = P.Robot.puma560();
   try {

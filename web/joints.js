@@ -1,10 +1,36 @@
 // The joint panel: for each joint a slider over the model's limits, a
 // number box and the unit. Values go through the state module, which
 // clamps them; the panel only converts units and reports what was clamped.
+//
+// A range input snaps its value to min + k·step, so a slider over
+// −160°…160° in steps of 0.002 rad could not reach +160°, and stepping
+// through that grid could not come back to π/2. So each slider is an
+// integer index 0…n over the limits, mapped to q here with exact ends
+// (k = 0 is the lower limit, k = n the upper one), and its keys step q
+// itself: a step followed by the opposite step restores the value from
+// before it exactly.
 
 import { ANGLE, fmt, fmtInput, fmtAngle, parseNumber, setText } from './format.js';
 import { JOINT_COLORS, JOINT_NAMES } from './palette.js';
 import { describeClamps } from './presets.js';
+import { t } from './i18n/index.js';
+
+/** Steps remembered per joint for exact reversal. */
+const MAX_UNDO = 1000;
+
+/** q (rad) of slider index k over `grid` {lo, hi, n}: the ends are the limits exactly. */
+function fromIndex(grid, k) {
+  if (!(k > 0)) return grid.lo;
+  if (k >= grid.n) return grid.hi;
+  return grid.lo + ((grid.hi - grid.lo) * k) / grid.n;
+}
+
+/** The slider index nearest to q (rad). */
+function toIndex(grid, q) {
+  if (!(grid.hi > grid.lo)) return 0;
+  const k = Math.round(((q - grid.lo) / (grid.hi - grid.lo)) * grid.n);
+  return Math.max(0, Math.min(grid.n, k));
+}
 
 /**
  * @param {HTMLElement} root container for the rows
@@ -43,6 +69,8 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
     slider.id = `joint-${n}-slider`;
     slider.className = 'joint-slider';
     slider.dataset.joint = String(n);
+    slider.min = '0';
+    slider.step = '1';
 
     const box = document.createElement('input');
     box.type = 'text';
@@ -59,12 +87,13 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
 
     row.append(label, slider, box, unitEl);
     root.append(row);
-    const r = { slider, box, unitEl, limits, dirty: false };
+    const r = { slider, box, unitEl, limits, dirty: false, grid: { lo: 0, hi: 0, n: 1 }, undo: [] };
     rows.push(r);
 
     slider.addEventListener('input', () => {
       performance.mark('pendant:input');
-      state.setJoint(i, unit().toRad(slider.valueAsNumber), 'slider');
+      r.undo.length = 0;
+      state.setJoint(i, fromIndex(r.grid, slider.valueAsNumber), 'slider');
       if (flush()) performance.measure('pendant:input-to-frame', 'pendant:input');
       performance.clearMarks('pendant:input');
       trimMeasures();
@@ -72,14 +101,22 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
 
     slider.addEventListener('keydown', (e) => {
       const u = unit();
+      const up = e.key === 'ArrowUp' || e.key === 'ArrowRight';
+      const down = e.key === 'ArrowDown' || e.key === 'ArrowLeft';
+      if (e.key === 'Home' || e.key === 'End') {
+        e.preventDefault();
+        r.undo.length = 0;
+        state.setJoint(i, e.key === 'Home' ? r.grid.lo : r.grid.hi, 'slider');
+        flush();
+        return;
+      }
       let delta = 0;
       if (e.key === 'PageUp') delta = u.bigStep;
       else if (e.key === 'PageDown') delta = -u.bigStep;
-      else if (e.shiftKey && (e.key === 'ArrowUp' || e.key === 'ArrowRight')) delta = u.fineStep;
-      else if (e.shiftKey && (e.key === 'ArrowDown' || e.key === 'ArrowLeft')) delta = -u.fineStep;
+      else if (up || down) delta = (e.shiftKey ? u.fineStep : u.step) * (up ? 1 : -1);
       if (!delta) return;
       e.preventDefault();
-      state.setJoint(i, state.q[i] + u.toRad(delta), 'slider');
+      stepJoint(i, delta);
       flush();
     });
 
@@ -92,20 +129,25 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
         show(state.q);
         box.select();
       } else if (e.key === 'ArrowUp' || e.key === 'ArrowDown') {
-        // Step like the slider, from the box's own value if it is valid.
+        // Step like the slider: from q while the box shows it, else from the typed value.
         e.preventDefault();
         const u = unit();
+        const step = (e.shiftKey ? u.fineStep : u.step) * (e.key === 'ArrowUp' ? 1 : -1);
         const typed = parseNumber(box.value);
-        const base = Number.isNaN(typed) ? u.fromRad(state.q[i]) : typed;
-        const step = e.shiftKey ? u.fineStep : u.step;
-        commit(i, base + (e.key === 'ArrowUp' ? step : -step));
+        if (r.dirty && !Number.isNaN(typed)) {
+          commit(i, typed + step);
+          return;
+        }
+        r.dirty = false;
+        stepJoint(i, step);
+        show(state.q);
+        flush();
       }
     });
     box.addEventListener('change', () => {
       const typed = parseNumber(box.value);
       if (Number.isNaN(typed)) {
-        const shown = box.value.trim() === '' ? 'an empty box' : `“${box.value.trim().slice(0, 24)}”`;
-        notices.warn(`J${n}: ${shown} is not a number; kept ${fmtAngle(state.q[i], unit())}.`);
+        notices.warn(t('joints.notNumber', { joint: n, typed: box.value.trim().slice(0, 24), kept: fmtAngle(state.q[i], unit()) }));
         r.dirty = false;
         show(state.q);
         return;
@@ -118,11 +160,36 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
     });
   }
 
+  /**
+   * Moves joint i by `delta` (in the shown unit) from its current value,
+   * clamped into the limits. When the joint's last step was the opposite
+   * one and q is still where that step left it, q returns to the value
+   * from before that step exactly.
+   */
+  function stepJoint(i, delta) {
+    const r = rows[i];
+    const q = state.q[i];
+    const last = r.undo[r.undo.length - 1];
+    if (last && last.after !== q) r.undo.length = 0; // q was moved some other way since
+    if (last && last.after === q && last.delta === -delta) {
+      r.undo.pop();
+      state.setJoint(i, last.before, 'slider');
+      return;
+    }
+    state.setJoint(i, q + unit().toRad(delta), 'slider');
+    const after = state.q[i];
+    if (after !== q) {
+      r.undo.push({ before: q, after, delta });
+      if (r.undo.length > MAX_UNDO) r.undo.shift();
+    }
+  }
+
   function commit(i, typedInUnit) {
     const u = unit();
     rows[i].dirty = false;
+    rows[i].undo.length = 0;
     const clamped = state.setJoint(i, u.toRad(typedInUnit), 'box');
-    if (clamped.length > 0) notices.warn(`${describeClamps(clamped, u)}.`);
+    if (clamped.length > 0) notices.warn(t('joints.clampedNotice', { list: describeClamps(clamped, u) }));
     show(state.q); // also when clamping left q unchanged
     flush();
   }
@@ -132,21 +199,23 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
     if (++measures % 1000 === 0) performance.clearMeasures('pendant:input-to-frame');
   }
 
-  /** Sets slider ranges, steps and unit labels from the model and unit. */
+  /** Sets slider grids and unit labels from the model and unit. */
   function configure() {
     const u = unit();
     const qlim = state.robot.qlim();
     rows.forEach((r, i) => {
-      const lo = u.fromRad(qlim[2 * i]);
-      const hi = u.fromRad(qlim[2 * i + 1]);
-      r.slider.min = String(lo);
-      r.slider.max = String(hi);
-      r.slider.step = String(u.step);
+      const lo = qlim[2 * i];
+      const hi = qlim[2 * i + 1];
+      // About one unit step per index; a whole number of steps when the span is one (0.1° over 320°).
+      const n = Math.max(1, Math.round((u.fromRad(hi) - u.fromRad(lo)) / u.step));
+      r.grid = { lo, hi, n };
+      r.undo.length = 0;
+      r.slider.max = String(n);
       setText(r.unitEl, u.symbol);
       const d = u.id === 'deg' ? 0 : 3;
-      setText(r.limits, `${fmt(lo, d)} … ${fmt(hi, d)}${u.id === 'deg' ? '°' : ' rad'}`);
-      r.box.setAttribute('aria-label', `J${i + 1} ${JOINT_NAMES[i]} value in ${u.name}`);
-      r.slider.setAttribute('aria-label', `J${i + 1} ${JOINT_NAMES[i]} (${u.name})`);
+      setText(r.limits, `${fmt(u.fromRad(lo), d)} … ${fmt(u.fromRad(hi), d)}${u.id === 'deg' ? '°' : ' rad'}`);
+      r.box.setAttribute('aria-label', t('joints.boxLabel', { joint: i + 1, name: JOINT_NAMES[i], unit: u.name }));
+      r.slider.setAttribute('aria-label', t('joints.sliderLabel', { joint: i + 1, name: JOINT_NAMES[i], unit: u.name }));
     });
     show(state.q, true);
   }
@@ -155,13 +224,13 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
   function show(q, force = false) {
     const u = unit();
     rows.forEach((r, i) => {
-      const v = u.fromRad(q[i]);
-      if (force || r.slider.valueAsNumber !== v) r.slider.value = String(v);
+      const k = toIndex(r.grid, q[i]);
+      if (force || r.slider.valueAsNumber !== k) r.slider.value = String(k);
       const vt = fmtAngle(q[i], u);
       if (r.slider.getAttribute('aria-valuetext') !== vt) r.slider.setAttribute('aria-valuetext', vt);
       const editing = r.dirty && document.activeElement === r.box;
       if (!editing) {
-        const text = fmtInput(v, u.digits);
+        const text = fmtInput(u.fromRad(q[i]), u.digits);
         if (r.box.value !== text) r.box.value = text;
       }
     });
