@@ -153,6 +153,41 @@ for (const unit of ['rad', 'deg']) {
   });
 }
 
+test('the loop shows B (the last sample) before it starts again from A', async () => {
+  await withPage('/', async ({ page }) => {
+    await page.click('#traj-paper');
+    await page.evaluate(() => {
+      window.__shown = [];
+      const out = document.getElementById('traj-time-readout');
+      new MutationObserver(() => {
+        window.__shown.push({ text: out.textContent, q: Array.from(window.pendant.getQ()),
+          playing: document.querySelector('#traj-play').textContent.includes('Pause') });
+      }).observe(out, { childList: true, characterData: true, subtree: true });
+    });
+    await page.selectOption('#traj-speed', '2');
+    await page.check('#traj-loop');
+    await page.click('#traj-play');
+    // One pass at 2× is about 1 s; wait for the wrap after B.
+    await page.waitForFunction(() => {
+      const s = window.__shown;
+      const atB = s.findIndex((e) => e.text.includes('sample 36 of 36'));
+      return atB >= 0 && s.slice(atB + 1).some((e) => /sample [12] of 36/.test(e.text));
+    }, null, { timeout: 10_000 });
+    const shownStates = await page.evaluate(() => window.__shown);
+    const atB = shownStates.find((e) => e.text.includes('sample 36 of 36'));
+    assert.match(atB.text, /^t = 1\.960 s of 1\.960 s/);
+    assert.ok(atB.playing, 'still playing when B is shown');
+    const robot = P.Robot.puma560();
+    const qB = Array.from(robot.named('qB'));
+    robot.free();
+    atB.q.forEach((v, i) => assert.ok(Math.abs(v - qB[i]) < 1e-12, `q${i + 1} at B: ${v}`));
+    // After B the loop restarts at the start, not at one step in.
+    const after = shownStates[shownStates.indexOf(atB) + 1];
+    assert.match(after.text, /^t = 0\.0\d\d s .* sample 1 of 36/);
+    assert.match(await page.locator('#traj-play').textContent(), /Pause/);
+  });
+});
+
 test('IK errors are worded by the page in its units (describeError), not the module\u2019s English', async () => {
   const robot = P.Robot.puma560();
   try {

@@ -17,6 +17,8 @@ import { t as msg, describeError } from './i18n/index.js';
 const DENSE_RATE_HZ = 120;
 const MAX_SAMPLES = 5000;
 const MAX_DENSE = 20000;
+/** How long a looping playback stays at B before it starts again from A (ms of wall time). */
+const LOOP_HOLD_MS = 400;
 /** The Viewer keeps at most this many trail points. */
 export const MAX_TRAIL = 2000;
 
@@ -183,6 +185,7 @@ function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub, timeOu
   let shownT = 0;
   let anchor = null; // {wall, t} while playing
   let removeTicker = null;
+  let holdUntil = null; // wall time (ms) until which a loop stays at B
 
   function showTime(t, k) {
     setText(timeOut, `t = ${fmt(t, 3)} s of ${fmt(plan?.tmax, 3)} s · sample ${k + 1} of ${plan?.n ?? 0}`);
@@ -218,17 +221,24 @@ function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub, timeOu
   function tick(now) {
     if (!playing) return;
     if (!anchor.wall) anchor.wall = now;
-    const speed = Number(speedSelect.value) || 1;
-    let t = anchor.t + Math.max(0, now - anchor.wall) / 1000 * speed;
-    if (t >= plan.tmax) {
-      if (loopBox.checked) {
-        t %= plan.tmax;
-        anchor = { wall: now, t };
-      } else {
-        showAt(plan.tmax);
+    if (holdUntil !== null) {
+      // At B in loop mode: hold the last sample, then start over from A.
+      if (now < holdUntil) return;
+      holdUntil = null;
+      if (!loopBox.checked) {
         pause();
         return;
       }
+      anchor = { wall: now, t: 0 };
+    }
+    const speed = Number(speedSelect.value) || 1;
+    const t = anchor.t + Math.max(0, now - anchor.wall) / 1000 * speed;
+    if (t >= plan.tmax) {
+      // The last sample is always shown, looping or not: it is B.
+      showAt(plan.tmax);
+      if (loopBox.checked) holdUntil = now + LOOP_HOLD_MS;
+      else pause();
+      return;
     }
     showAt(t);
   }
@@ -237,6 +247,7 @@ function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub, timeOu
     if (!plan) return;
     if (shownT >= plan.tmax - 1e-12) shownT = 0;
     playing = true;
+    holdUntil = null;
     anchor = { wall: 0, t: shownT };
     setPlayButton();
     removeTicker = view.addTicker(tick);
