@@ -153,6 +153,80 @@ for (const unit of ['rad', 'deg']) {
   });
 }
 
+/**
+ * Counts the tick labels uPlot drew on each axis of each figure, from the
+ * canvas pixels: runs of dark (text-coloured) pixels beside the plot area,
+ * separated by gaps, along the axis. Returns [{x, y}] per figure.
+ */
+function countTickLabels(page) {
+  return page.$$eval('.plot-host', (hosts) =>
+    hosts.map((host) => {
+      const canvas = host.querySelector('canvas');
+      const over = host.querySelector('.u-over');
+      const cr = canvas.getBoundingClientRect();
+      const or = over.getBoundingClientRect();
+      const sx = canvas.width / cr.width;
+      const sy = canvas.height / cr.height;
+      const ctx = canvas.getContext('2d');
+      const dark = (d, i) => d[i + 3] > 128 && d[i] < 150 && d[i + 1] < 150 && d[i + 2] < 150;
+      /** Clusters of inked lines along one direction of a rectangle (canvas px). */
+      function clusters(x0, y0, w, h, alongY, minGap) {
+        const img = ctx.getImageData(x0, y0, w, h).data;
+        const len = alongY ? h : w;
+        const other = alongY ? w : h;
+        let n = 0;
+        let gap = Infinity;
+        for (let a = 0; a < len; a++) {
+          let ink = false;
+          for (let b = 0; b < other && !ink; b++) {
+            const px = alongY ? b : a;
+            const py = alongY ? a : b;
+            ink = dark(img, (py * w + px) * 4);
+          }
+          if (ink) {
+            if (gap >= minGap) n++;
+            gap = 0;
+          } else gap++;
+        }
+        return n;
+      }
+      const left = Math.round((or.left - cr.left) * sx);
+      const top = Math.round((or.top - cr.top) * sy);
+      const right = Math.round((or.right - cr.left) * sx);
+      const bottom = Math.round((or.bottom - cr.top) * sy);
+      const label = Math.round(20 * sx); // the rotated axis label's strip on the left, the x label at the bottom
+      const pad = Math.round(8 * sy);
+      const y = clusters(label, Math.max(0, top - pad), left - label, bottom - top + 2 * pad, true, Math.round(4 * sy));
+      const x = clusters(Math.max(0, left - Math.round(15 * sx)), bottom + 1,
+        right - left + Math.round(30 * sx), canvas.height - bottom - label - 1, false, Math.round(8 * sx));
+      return { x, y };
+    }));
+}
+
+for (const [unit, length] of [['deg', 'm'], ['rad', 'm'], ['rad', 'mm'], ['deg', 'mm']]) {
+  test(`every axis of Figures 5–7 has at least three tick labels (${unit}, ${length})`, async () => {
+    for (const viewport of [DESKTOP, PHONE]) {
+      await withPage('/', async ({ page }) => {
+        await page.click('#traj-paper');
+        await page.waitForFunction(() => document.querySelectorAll('.plot-host canvas').length === 3);
+        await setUnit(page, unit);
+        await setUnit(page, length);
+        await page.locator('#fig7-plot').scrollIntoViewIfNeeded();
+        await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+        const counts = await countTickLabels(page);
+        assert.equal(counts.length, 3);
+        counts.forEach(({ x, y }, i) => {
+          assert.ok(y >= 3, `Figure ${5 + i} y axis: ${y} tick labels (${unit}, ${length}, ${viewport.width}px)`);
+          assert.ok(x >= 3, `Figure ${5 + i} time axis: ${x} tick labels (${unit}, ${length}, ${viewport.width}px)`);
+        });
+        if (viewport === DESKTOP && length === 'm') {
+          await page.locator('#plots').screenshot({ path: join(SHOTS, `plots-${unit}.png`) });
+        }
+      }, { viewport });
+    }
+  });
+}
+
 test('the loop shows B (the last sample) before it starts again from A', async () => {
   await withPage('/', async ({ page }) => {
     await page.click('#traj-paper');

@@ -10,7 +10,17 @@ import { ANGLE, LENGTH, fmt, DASH } from './format.js';
 import { JOINT_COLORS, XYZ_COLORS } from './palette.js';
 import { t as msg, describeError } from './i18n/index.js';
 
-const HEIGHT = 170;
+const HEIGHT = 190;
+
+/**
+ * The least spacing (CSS px) between tick labels along an axis of `dim`
+ * px: uPlot's own (30 px up the side, 50 px along time) unless that leaves
+ * fewer than three ticks. uPlot picks the smallest increment from 1, 2,
+ * 2.5, 5 × 10ⁿ that keeps this spacing; the next one up is at most twice
+ * the last, so a spacing of dim/6 gives an increment of at most a third
+ * of the range, hence at least three labelled ticks.
+ */
+const tickSpace = (preferred) => (_u, _axis, _min, _max, dim) => Math.min(preferred, dim / 6);
 
 /**
  * @param {HTMLElement} root contains the three `.plot-host` elements (#fig5-plot …)
@@ -124,8 +134,8 @@ export function createPlots(root, { prefs, onScrub }) {
           height: HEIGHT,
           scales: { x: { time: false } },
           axes: [
-            { ...axis, label: 'time (s)', labelSize: 18, size: 34 },
-            { ...axis, label: s.yLabel, labelSize: 18, size: 52 },
+            { ...axis, label: msg('plots.time'), labelSize: 18, size: 34, space: tickSpace(50) },
+            { ...axis, label: s.yLabel, labelSize: 18, size: 52, space: tickSpace(30) },
           ],
           series: [
             { label: 't (s)', value: (_, v) => (v == null ? DASH : fmt(v, 3)) },
