@@ -262,6 +262,40 @@ test('the loop shows B (the last sample) before it starts again from A', async (
   });
 });
 
+test('manipulability below 1e-12 is shown as 0 and flagged singular', async () => {
+  const robot = P.Robot.puma560();
+  const q = [1.2, -225 / DEG, 0, 0, 0, 0];
+  const m = robot.manipulability(Float64Array.from(q));
+  const mn = robot.manipulability(robot.named('qn'));
+  robot.free();
+  assert.ok(m > 0 && m < 1e-12, `the case is rounding noise: ${m}`);
+  await withPage('/', async ({ page }) => {
+    // J1 typed in radians, J2 in degrees, as a student switching units would.
+    await setUnit(page, 'rad');
+    await page.locator('#joint-1-value').fill('1.2');
+    await page.locator('#joint-1-value').press('Enter');
+    await setUnit(page, 'deg');
+    await page.locator('#joint-2-value').fill('-225');
+    await page.locator('#joint-2-value').press('Enter');
+    const got = await getQ(page);
+    q.forEach((v, i) => assert.ok(Math.abs(got[i] - v) < 1e-12, `q${i + 1}`));
+    assert.equal(await page.locator('#manipulability').textContent(), '0');
+    const flag = page.locator('#manip-singular');
+    assert.ok(await flag.isVisible());
+    assert.equal(await flag.textContent(), 'singular');
+    assert.doesNotMatch(await page.locator('.manip').textContent(), /10[⁻⁰¹²³⁴⁵⁶⁷⁸⁹]/);
+
+    // A pose clear of every singularity shows the value, without the flag.
+    await page.click('button[data-pose="qn"]');
+    assert.equal(await page.locator('#manipulability').textContent(), mn.toFixed(Math.max(0, 2 - Math.floor(Math.log10(mn)))));
+    assert.equal(await flag.isVisible(), false);
+    // qA is exactly singular: 0 and flagged too.
+    await page.click('button[data-pose="qA"]');
+    assert.equal(await page.locator('#manipulability').textContent(), '0');
+    assert.ok(await flag.isVisible());
+  });
+});
+
 test('IK errors are worded by the page in its units (describeError), not the module\u2019s English', async () => {
   const robot = P.Robot.puma560();
   try {

@@ -6,6 +6,10 @@
 
 import { tr2rpy, tr2eul } from './pkg/puma560.js';
 import { ANGLE, LENGTH, fmt, fmtAngle, fmtSig, matrixText, setText } from './format.js';
+import { t } from './i18n/index.js';
+
+/** Manipulability below this is rounding noise: shown as 0 and flagged singular. */
+export const SINGULAR_MANIP = 1e-12;
 
 const ORIENTATIONS = {
   'rpy-zyx': { labels: ['roll', 'pitch', 'yaw'], note: 'RPY, zyx order: R = Rz(yaw)·Ry(pitch)·Rx(roll)' },
@@ -85,6 +89,9 @@ export function createReadout(root, { state, prefs, notices }) {
       for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) setText(noaCells[r][c], fmt(T[4 * r + c], 4));
     } else {
       const ang = form === 'eul' ? tr2eul(T) : tr2rpy(T, form === 'rpy-xyz' ? 'xyz' : 'zyx');
+  const manipFlag = $('manip-singular');
+  setText(manipFlag, t('readout.singular'));
+  manipFlag.title = t('readout.singularTitle');
       ORIENTATIONS[form].labels.forEach((l, i) => setText(orientLabels[i], l));
       orientValues.forEach((el, i) => setText(el, fmtAngle(ang[i], au)));
     }
@@ -93,7 +100,9 @@ export function createReadout(root, { state, prefs, notices }) {
     for (let k = 0; k < 16; k++) setText(cells[k], fmt(T[k], 4));
 
     const m = robot.manipulability(q);
-    setText(manip, fmtSig(m, 3));
+    const singular = Math.abs(m) < SINGULAR_MANIP;
+    setText(manip, singular ? '0' : fmtSig(m, 3));
+    manipFlag.hidden = !singular;
     showSingularities(robot.singularities(q), au, lu);
   }
 
@@ -119,6 +128,8 @@ export function createReadout(root, { state, prefs, notices }) {
       'When the wrist centre is in the shoulder plane (the vertical plane through the J1 axis along the '
         + 'shoulder offset), shoulder left and shoulder right meet and J1 cannot move the wrist centre '
         + 'sideways. The number is the wrist centre\u2019s horizontal distance from that plane (not from the J1 axis).');
+    // |det J| of a singular pose comes out as rounding noise (3.8e-20 at
+    // q5 = 0): below SINGULAR_MANIP it is shown as 0, flagged singular.
   }
 
   function chip(el, near, detail, why) {
