@@ -262,6 +262,35 @@ test('the loop shows B (the last sample) before it starts again from A', async (
   });
 });
 
+test('T is a table of four rows, each with a row header and four cells', async () => {
+  await withPage('/', async ({ page }) => {
+    await page.click('button[data-pose="qB"]');
+    const table = page.getByRole('table', { name: 'Homogeneous transform T, 4 by 4, row by row' });
+    const rows = table.getByRole('row');
+    assert.equal(await rows.count(), 5, 'a header row and four matrix rows');
+    assert.deepEqual(await table.getByRole('columnheader').allTextContents(), ['n', 'o', 'a', 'p']);
+    const TB = [0, 1, 0, -0.1491, 0, 0, 1, 0.8649, 1, 0, 0, -0.0203, 0, 0, 0, 1];
+    for (let r = 0; r < 4; r++) {
+      const row = rows.nth(r + 1);
+      assert.equal(await row.getByRole('rowheader').count(), 1);
+      assert.deepEqual(await row.getByRole('cell').allTextContents(), TB.slice(4 * r, 4 * r + 4).map((v) => shown(v, 4)));
+    }
+    // Chromium's own accessibility tree agrees.
+    const cdp = await page.context().newCDPSession(page);
+    const { root } = await cdp.send('DOM.getDocument', { depth: 0 });
+    const { nodeId } = await cdp.send('DOM.querySelector', { nodeId: root.nodeId, selector: '#pose-matrix' });
+    const count = async (role) => (await cdp.send('Accessibility.queryAXTree', { nodeId, role })).nodes.length;
+    assert.equal(await count('row'), 5);
+    assert.equal(await count('rowheader'), 4);
+    assert.equal(await count('columnheader'), 4);
+    assert.equal(await count('cell'), 17, 'the 16 numbers and the empty corner above the row headers');
+    // The headers are for assistive technology: on screen the matrix looks as before.
+    for (const size of await page.$$eval('#pose-matrix th', (ths) => ths.map((th) => th.getBoundingClientRect().width))) {
+      assert.ok(size <= 1, `a header ${size}px wide`);
+    }
+  });
+});
+
 test('manipulability below 1e-12 is shown as 0 and flagged singular', async () => {
   const robot = P.Robot.puma560();
   const q = [1.2, -225 / DEG, 0, 0, 0, 0];

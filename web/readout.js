@@ -50,18 +50,48 @@ export function createReadout(root, { state, prefs, notices }) {
     noaCells.push(cells);
   }
   const orientNote = $('orient-note');
+  // T as a real table, so assistive technology can say "row 2, column o":
+  // column headers n, o, a, p and row headers, visually hidden (and left out
+  // of a text selection, so the Copy fallback selects only the numbers).
   const matrix = $('pose-matrix');
-  const cells = [];
-  for (let k = 0; k < 16; k++) {
-    const cell = document.createElement('span');
-    cell.className = 'm-cell num';
-    cell.setAttribute('role', 'cell');
-    if (k % 4 === 3) cell.classList.add('m-trans');
-    if (k >= 12) cell.classList.add('m-last');
-    matrix.append(cell);
-    cells.push(cell);
+  matrix.setAttribute('aria-label', t('readout.matrixLabel'));
+  const head = document.createElement('thead');
+  const headRow = document.createElement('tr');
+  const corner = document.createElement('td');
+  corner.className = 'visually-hidden';
+  headRow.append(corner);
+  for (const name of t('readout.matrixCols')) {
+    const th = document.createElement('th');
+    th.scope = 'col';
+    th.className = 'visually-hidden';
+    th.textContent = name;
+    headRow.append(th);
   }
+  head.append(headRow);
+  const body = document.createElement('tbody');
+  const cells = [];
+  t('readout.matrixRows').forEach((name, r) => {
+    const tr = document.createElement('tr');
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.className = 'visually-hidden';
+    th.textContent = name;
+    tr.append(th);
+    for (let c = 0; c < 4; c++) {
+      const td = document.createElement('td');
+      td.className = 'm-cell num';
+      if (c === 3) td.classList.add('m-trans');
+      if (r === 3) td.classList.add('m-last');
+      tr.append(td);
+      cells.push(td);
+    }
+    body.append(tr);
+  });
+  matrix.append(head, body);
   const manip = $('manipulability');
+  const manipFlag = $('manip-singular');
+  setText(manipFlag, t('readout.singular'));
+  manipFlag.title = t('readout.singularTitle');
   const sing = {
     wrist: $('sing-wrist'),
     elbow: $('sing-elbow'),
@@ -89,9 +119,6 @@ export function createReadout(root, { state, prefs, notices }) {
       for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) setText(noaCells[r][c], fmt(T[4 * r + c], 4));
     } else {
       const ang = form === 'eul' ? tr2eul(T) : tr2rpy(T, form === 'rpy-xyz' ? 'xyz' : 'zyx');
-  const manipFlag = $('manip-singular');
-  setText(manipFlag, t('readout.singular'));
-  manipFlag.title = t('readout.singularTitle');
       ORIENTATIONS[form].labels.forEach((l, i) => setText(orientLabels[i], l));
       orientValues.forEach((el, i) => setText(el, fmtAngle(ang[i], au)));
     }
@@ -99,6 +126,8 @@ export function createReadout(root, { state, prefs, notices }) {
 
     for (let k = 0; k < 16; k++) setText(cells[k], fmt(T[k], 4));
 
+    // |det J| of a singular pose comes out as rounding noise (3.8e-20 at
+    // q5 = 0): below SINGULAR_MANIP it is shown as 0, flagged singular.
     const m = robot.manipulability(q);
     const singular = Math.abs(m) < SINGULAR_MANIP;
     setText(manip, singular ? '0' : fmtSig(m, 3));
@@ -128,8 +157,6 @@ export function createReadout(root, { state, prefs, notices }) {
       'When the wrist centre is in the shoulder plane (the vertical plane through the J1 axis along the '
         + 'shoulder offset), shoulder left and shoulder right meet and J1 cannot move the wrist centre '
         + 'sideways. The number is the wrist centre\u2019s horizontal distance from that plane (not from the J1 axis).');
-    // |det J| of a singular pose comes out as rounding noise (3.8e-20 at
-    // q5 = 0): below SINGULAR_MANIP it is shown as 0, flagged singular.
   }
 
   function chip(el, near, detail, why) {
