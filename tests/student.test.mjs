@@ -13,6 +13,7 @@ import { fileURLToPath } from 'node:url';
 import { launchBrowser, openPage } from './support/browser.mjs';
 import { loadWasm, DEG, shown, shownInput, ready, jointBoxes, noticeTexts, brokenText } from './support/pendant.mjs';
 import { describeError } from '../web/i18n/index.js';
+import { LIFETIME_MS } from '../web/notices.js';
 
 const SHOTS = join(dirname(fileURLToPath(import.meta.url)), 'screenshots');
 const PHONE = { width: 390, height: 844 };
@@ -291,6 +292,92 @@ test('T is a table of four rows, each with a row header and four cells', async (
   });
 });
 
+/** Rectangles of the visible controls outside the notices, and of the notices. */
+function layout(page) {
+  return page.evaluate(() => {
+    const box = (el) => {
+      const r = el.getBoundingClientRect();
+      return { left: r.left, top: r.top, right: r.right, bottom: r.bottom, what: el.id || el.className || el.tagName };
+    };
+    const visible = (el) => {
+      const r = el.getBoundingClientRect();
+      return r.width > 0 && r.height > 0 && getComputedStyle(el).visibility !== 'hidden';
+    };
+    const controls = [...document.querySelectorAll('input, select, button, textarea, canvas, .chip, .m-cell, summary')]
+      .filter((el) => !el.closest('.notice') && visible(el) && !el.closest('.segmented input'));
+    return {
+      controls: controls.map(box),
+      notices: [...document.querySelectorAll('.notice')].filter(visible).map(box),
+      // Each control's centre is not under something else (a notice).
+      covered: controls
+        .filter((el) => {
+          const r = el.getBoundingClientRect();
+          const x = r.left + r.width / 2;
+          const y = r.top + r.height / 2;
+          if (x < 0 || y < 0 || x >= innerWidth || y >= innerHeight) return false;
+          const hit = document.elementFromPoint(x, y);
+          return hit && hit.closest('.notice');
+        })
+        .map((el) => el.id || el.className),
+    };
+  });
+}
+
+const overlaps = (a, b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
+
+for (const viewport of [DESKTOP, PHONE]) {
+  test(`notices cover no control, go by themselves and can be dismissed (${viewport.width}×${viewport.height})`, async () => {
+    await withPage('/', async ({ page }) => {
+      await page.click('button[data-pose="qB"]');
+      const j1 = page.locator('#joint-1-value');
+      await j1.scrollIntoViewIfNeeded();
+      await j1.fill('500');
+      await j1.press('Enter');
+      const j2 = page.locator('#joint-2-value');
+      await j2.fill('abc');
+      await j2.press('Enter');
+      await page.click('#copy-matrix'); // a notice in the readout panel (copied, or refused)
+      await page.waitForFunction(() => document.querySelectorAll('#readout-notices .notice').length === 1);
+      const notes = await noticeTexts(page);
+      assert.ok(notes.some((t) => t.includes('J1 clamped to 160.0° (its upper limit)')), JSON.stringify(notes));
+      assert.ok(notes.some((t) => t.startsWith('J2: “abc” is not a number')));
+      assert.ok(notes.length >= 3);
+
+      for (const scroll of [false, true]) {
+        if (scroll) await page.locator('#sing-wrist').scrollIntoViewIfNeeded();
+        const { controls, notices, covered } = await layout(page);
+        assert.ok(notices.length >= 3);
+        for (const n of notices) {
+          for (const c of controls) assert.ok(!overlaps(n, c), `a notice overlaps ${c.what}`);
+        }
+        assert.deepEqual(covered, []);
+      }
+      // The rows just edited and the singularity chips are on screen, uncovered.
+      await j1.scrollIntoViewIfNeeded();
+      for (const sel of ['#joint-1-value', '#joint-2-value', '#joint-1-slider']) {
+        const hit = await page.locator(sel).evaluate((el) => {
+          const r = el.getBoundingClientRect();
+          return document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2) === el;
+        });
+        assert.ok(hit, `${sel} is not covered`);
+      }
+      if (viewport === PHONE) await page.screenshot({ path: join(SHOTS, 'notices-390x844.png') });
+      else await page.screenshot({ path: join(SHOTS, 'notices-1280x800.png') });
+
+      // × dismisses one; the rest go by themselves within their lifetime.
+      const count = await page.locator('.notice').count();
+      await page.locator('.notice').first().getByRole('button', { name: 'Dismiss notice' }).click();
+      assert.equal(await page.locator('.notice').count(), count - 1);
+      await page.mouse.move(0, 0);
+      await page.waitForFunction(() => document.querySelectorAll('.notice').length === 0, null,
+        { timeout: LIFETIME_MS.warn + 1000 });
+      assert.ok(LIFETIME_MS.warn <= 6000 && LIFETIME_MS.error <= 8000);
+      // An empty area takes no room.
+      assert.equal(await page.locator('#joints-notices').evaluate((el) => el.getBoundingClientRect().height), 0);
+    }, { viewport });
+  });
+}
+
 test('manipulability below 1e-12 is shown as 0 and flagged singular', async () => {
   const robot = P.Robot.puma560();
   const q = [1.2, -225 / DEG, 0, 0, 0, 0];
@@ -359,3 +446,23 @@ test('IK errors are worded by the page in its units (describeError), not the mod
   }
 });
 
+test('screenshots in both units at 1280×800 and 390×844', async () => {
+  for (const viewport of [DESKTOP, PHONE]) {
+    for (const unit of ['deg', 'rad']) {
+      await withPage('/', async ({ page }) => {
+        await setUnit(page, unit);
+        await page.click('#traj-paper');
+        await page.waitForFunction(() => document.querySelectorAll('.plot-host canvas').length === 3);
+        await page.locator('#traj-scrub').focus();
+        await page.keyboard.press('Home');
+        for (let i = 0; i < 18; i++) await page.keyboard.press('ArrowRight');
+        await page.locator('#traj-scrub').blur();
+        const name = `student-${viewport.width}x${viewport.height}-${unit}`;
+        await page.screenshot({ path: join(SHOTS, `${name}.png`) });
+        await page.screenshot({ path: join(SHOTS, `${name}-full.png`), fullPage: true });
+        const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+        assert.ok(overflow <= 0, `horizontal overflow ${overflow}px`);
+      }, { viewport });
+    }
+  }
+});

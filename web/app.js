@@ -34,14 +34,16 @@ export function start(pkg, status) {
   const view = createView($('view'), state);
   const flush = view.flush;
 
-  createJointPanel($('joint-rows'), { state, prefs, notices, flush });
-  createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices, flush });
-  createReadout($('readout-panel'), { state, prefs, notices });
-  createIkPanel($('ik-panel'), { state, prefs, notices, flush, view });
+  // Each panel's notices appear in its own area, below its controls.
+  const jointNotices = notices.at($('joints-notices'));
+  createJointPanel($('joint-rows'), { state, prefs, notices: jointNotices, flush });
+  createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices: jointNotices, flush });
+  createReadout($('readout-panel'), { state, prefs, notices: notices.at($('readout-notices')) });
+  createIkPanel($('ik-panel'), { state, prefs, notices: notices.at($('ik-notices')), flush, view });
 
   let playback = null;
   const plots = createPlots($('plots'), { prefs, onScrub: (k) => playback?.scrubTo(k) });
-  playback = createPlayback($('traj-panel'), { state, prefs, notices, view, plots });
+  playback = createPlayback($('traj-panel'), { state, prefs, notices: notices.at($('traj-notices')), view, plots });
 
   // View options and reset.
   for (const box of document.querySelectorAll('.view-toolbar input[data-part]')) {

@@ -65,20 +65,20 @@ export async function readout(page) {
   }));
 }
 
-/** Texts of the notices on screen. */
+/** Texts of the notices on screen (the page's area and the panels'). */
 export async function noticeTexts(page) {
-  return page.$$eval('#notices .notice-text', (els) => els.map((e) => e.textContent));
+  return page.$$eval('.notice .notice-text', (els) => els.map((e) => e.textContent));
 }
 
 /** Visible text of the page that looks like a broken number. */
 export async function brokenText(page, { exceptNotices = false } = {}) {
   const text = await page.evaluate((skip) => {
     if (!skip) return document.body.innerText;
-    const notices = document.getElementById('notices');
-    const saved = notices.hidden;
-    notices.hidden = true;
+    const areas = [...document.querySelectorAll('.notices')];
+    const saved = areas.map((a) => a.hidden);
+    areas.forEach((a) => (a.hidden = true));
     const t = document.body.innerText;
-    notices.hidden = saved;
+    areas.forEach((a, i) => (a.hidden = saved[i]));
     return t;
   }, exceptNotices);
   return text.match(/.{0,30}\b(NaN|undefined|null|Infinity)\b.{0,30}/g) ?? [];
