@@ -14,6 +14,7 @@ import { createPresets, describeClamps } from './presets.js';
 import { createIkPanel } from './ik.js';
 import { createPlayback } from './playback.js';
 import { createPlots } from './plots.js';
+import { t } from './i18n/index.js';
 
 export function start(pkg, status) {
   const $ = (id) => document.getElementById(id);
@@ -71,7 +72,7 @@ export function start(pkg, status) {
   for (const p of query.problems) notices.warn(p);
   if (query.q) {
     const clamped = state.set(query.q, 'url');
-    if (clamped.length > 0) notices.warn(`The pose in the link was outside the joint limits: ${describeClamps(clamped, ANGLE[prefs.get('angle')])}.`);
+    if (clamped.length > 0) notices.warn(t('url.clamped', { list: describeClamps(clamped, ANGLE[prefs.get('angle')]) }));
   }
   flush();
 

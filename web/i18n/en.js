@@ -73,6 +73,9 @@ const text = {
   'notice.dismiss': 'Dismiss notice',
   'notices.label': 'Notices',
 
+  // the page's link (?q=)
+  'url.clamped': ({ list }) => `The pose in the link was outside the joint limits: ${list}.`,
+
   // joints panel
   'joints.clamped': ({ joint, limit, bound }) => `J${joint} clamped to ${limit} (its ${bound === 'min' ? 'lower' : 'upper'} limit)`,
   'joints.notNumber': ({ joint, typed, kept }) =>
