@@ -12,10 +12,13 @@
 import { colon, jtraj, trapezoidal, timeVector } from './pkg/puma560.js';
 import { ANGLE, fmt, parseNumber, setText } from './format.js';
 import { PRESETS } from './presets.js';
+import { t as msg, describeError } from './i18n/index.js';
 
 const DENSE_RATE_HZ = 120;
 const MAX_SAMPLES = 5000;
 const MAX_DENSE = 20000;
+/** How long a looping playback stays at B before it starts again from A (ms of wall time). */
+const LOOP_HOLD_MS = 400;
 /** The Viewer keeps at most this many trail points. */
 export const MAX_TRAIL = 2000;
 
@@ -32,10 +35,10 @@ const PROFILES = {
 function parseTiming(durationText, stepText) {
   const duration = parseNumber(durationText);
   const step = parseNumber(stepText);
-  if (!(duration > 0)) throw new Error('Duration must be a positive number of seconds.');
-  if (!(step > 0)) throw new Error('Step must be a positive number of seconds.');
-  if (step > duration) throw new Error('Step must not be longer than the duration.');
-  if (duration / step > MAX_SAMPLES) throw new Error(`That is more than ${MAX_SAMPLES} samples; use a longer step.`);
+  if (!(duration > 0)) throw new Error(msg('traj.durationPositive'));
+  if (!(step > 0)) throw new Error(msg('traj.stepPositive'));
+  if (step > duration) throw new Error(msg('traj.stepTooLong'));
+  if (duration / step > MAX_SAMPLES) throw new Error(msg('traj.tooMany', { max: MAX_SAMPLES }));
   return { duration, step };
 }
 
@@ -60,7 +63,7 @@ export function thinTipPath(robot, qs, max = MAX_TRAIL) {
  * for (plots, scrubber, CSV) and a dense trajectory over the same span
  * (playback, tip path). Throws an Error when the wasm module refuses.
  */
-function planMotion(robot, { qa, qb, duration, step, time, profile }) {
+function planMotion(robot, { qa, qb, duration, step, time, profile }, prefs) {
   const { gen } = PROFILES[profile];
   let coarse;
   let dense;
@@ -71,7 +74,7 @@ function planMotion(robot, { qa, qb, duration, step, time, profile }) {
     const denseStep = Math.max(tmax / MAX_DENSE, Math.min(1 / DENSE_RATE_HZ, tmax));
     dense = gen(qa, qb, timeVector(tmax, denseStep), undefined, undefined);
   } catch (e) {
-    throw new Error(`Could not plan the motion: ${e.message}.`);
+    throw new Error(msg('traj.planFailed', { detail: describeError(e, prefs) }));
   }
   const q = coarse.q;
   const t = coarse.t;
@@ -182,6 +185,7 @@ function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub, timeOu
   let shownT = 0;
   let anchor = null; // {wall, t} while playing
   let removeTicker = null;
+  let holdUntil = null; // wall time (ms) until which a loop stays at B
 
   function showTime(t, k) {
     setText(timeOut, `t = ${fmt(t, 3)} s of ${fmt(plan?.tmax, 3)} s · sample ${k + 1} of ${plan?.n ?? 0}`);
@@ -217,17 +221,24 @@ function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub, timeOu
   function tick(now) {
     if (!playing) return;
     if (!anchor.wall) anchor.wall = now;
-    const speed = Number(speedSelect.value) || 1;
-    let t = anchor.t + Math.max(0, now - anchor.wall) / 1000 * speed;
-    if (t >= plan.tmax) {
-      if (loopBox.checked) {
-        t %= plan.tmax;
-        anchor = { wall: now, t };
-      } else {
-        showAt(plan.tmax);
+    if (holdUntil !== null) {
+      // At B in loop mode: hold the last sample, then start over from A.
+      if (now < holdUntil) return;
+      holdUntil = null;
+      if (!loopBox.checked) {
         pause();
         return;
       }
+      anchor = { wall: now, t: 0 };
+    }
+    const speed = Number(speedSelect.value) || 1;
+    const t = anchor.t + Math.max(0, now - anchor.wall) / 1000 * speed;
+    if (t >= plan.tmax) {
+      // The last sample is always shown, looping or not: it is B.
+      showAt(plan.tmax);
+      if (loopBox.checked) holdUntil = now + LOOP_HOLD_MS;
+      else pause();
+      return;
     }
     showAt(t);
   }
@@ -236,6 +247,7 @@ function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub, timeOu
     if (!plan) return;
     if (shownT >= plan.tmax - 1e-12) shownT = 0;
     playing = true;
+    holdUntil = null;
     anchor = { wall: 0, t: shownT };
     setPlayButton();
     removeTicker = view.addTicker(tick);
@@ -381,9 +393,9 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
         ...timing,
         time: timeSelect.value,
         profile: profileSelect.value === 'trapezoidal' ? 'trapezoidal' : 'quintic',
-      });
+      }, prefs);
     } catch (e) {
-      setWarning(e.message);
+      setWarning(describeError(e, prefs));
       return false;
     }
     const name = (which) => (ends[which].select.value === 'custom' ? which.toUpperCase() : ends[which].select.value);

@@ -8,8 +8,19 @@
 
 import { ANGLE, LENGTH, fmt, DASH } from './format.js';
 import { JOINT_COLORS, XYZ_COLORS } from './palette.js';
+import { t as msg, describeError } from './i18n/index.js';
 
-const HEIGHT = 170;
+const HEIGHT = 190;
+
+/**
+ * The least spacing (CSS px) between tick labels along an axis of `dim`
+ * px: uPlot's own (30 px up the side, 50 px along time) unless that leaves
+ * fewer than three ticks. uPlot picks the smallest increment from 1, 2,
+ * 2.5, 5 × 10ⁿ that keeps this spacing; the next one up is at most twice
+ * the last, so a spacing of dim/6 gives an increment of at most a third
+ * of the range, hence at least three labelled ticks.
+ */
+const tickSpace = (preferred) => (_u, _axis, _min, _max, dim) => Math.min(preferred, dim / 6);
 
 /**
  * @param {HTMLElement} root contains the three `.plot-host` elements (#fig5-plot …)
@@ -61,8 +72,8 @@ export function createPlots(root, { prefs, onScrub }) {
         build();
       })
       .catch((e) => {
-        const what = uPlot ? 'Could not draw the plots' : `Could not load the plot library (${UPLOT_SRC.slice(2)})`;
-        report(`${what}: ${e?.message ?? e}`);
+        const detail = describeError(e, prefs);
+        report(uPlot ? msg('plots.drawFailed', { detail }) : msg('plots.loadFailed', { file: UPLOT_SRC.slice(2), detail }));
       });
     return loading;
   }
@@ -72,7 +83,7 @@ export function createPlots(root, { prefs, onScrub }) {
     try {
       build();
     } catch (e) {
-      report(`Could not draw the plots: ${e.message}`);
+      report(msg('plots.drawFailed', { detail: describeError(e, prefs) }));
     }
   }
 
@@ -97,11 +108,11 @@ export function createPlots(root, { prefs, onScrub }) {
       return out;
     });
     return [
-      { key: 'q', yLabel: `joint angle (${aUnit})`, names: ['q1', 'q2', 'q3', 'q4', 'q5', 'q6'],
+      { key: 'q', yLabel: msg('plots.jointAngle', { unit: aUnit }), names: ['q1', 'q2', 'q3', 'q4', 'q5', 'q6'],
         colors: JOINT_COLORS, cols: joints(data.q), digits: aDigits },
-      { key: 'qd', yLabel: `joint velocity (${aUnit}/s)`, names: ['qd1', 'qd2', 'qd3', 'qd4', 'qd5', 'qd6'],
+      { key: 'qd', yLabel: msg('plots.jointVelocity', { unit: aUnit }), names: ['qd1', 'qd2', 'qd3', 'qd4', 'qd5', 'qd6'],
         colors: JOINT_COLORS, cols: joints(data.qd), digits: aDigits },
-      { key: 'xyz', yLabel: `tip position (${lu.symbol})`, names: ['x', 'y', 'z'],
+      { key: 'xyz', yLabel: msg('plots.tip', { unit: lu.symbol }), names: ['x', 'y', 'z'],
         colors: XYZ_COLORS, cols: xyz, digits: lu.digits },
     ].map((s) => ({ ...s, t }));
   }
@@ -123,8 +134,8 @@ export function createPlots(root, { prefs, onScrub }) {
           height: HEIGHT,
           scales: { x: { time: false } },
           axes: [
-            { ...axis, label: 'time (s)', labelSize: 18, size: 34 },
-            { ...axis, label: s.yLabel, labelSize: 18, size: 52 },
+            { ...axis, label: msg('plots.time'), labelSize: 18, size: 34, space: tickSpace(50) },
+            { ...axis, label: s.yLabel, labelSize: 18, size: 52, space: tickSpace(30) },
           ],
           series: [
             { label: 't (s)', value: (_, v) => (v == null ? DASH : fmt(v, 3)) },

@@ -6,6 +6,10 @@
 
 import { tr2rpy, tr2eul } from './pkg/puma560.js';
 import { ANGLE, LENGTH, fmt, fmtAngle, fmtSig, matrixText, setText } from './format.js';
+import { t } from './i18n/index.js';
+
+/** Manipulability below this is rounding noise: shown as 0 and flagged singular. */
+export const SINGULAR_MANIP = 1e-12;
 
 const ORIENTATIONS = {
   'rpy-zyx': { labels: ['roll', 'pitch', 'yaw'], note: 'RPY, zyx order: R = Rz(yaw)·Ry(pitch)·Rx(roll)' },
@@ -46,18 +50,48 @@ export function createReadout(root, { state, prefs, notices }) {
     noaCells.push(cells);
   }
   const orientNote = $('orient-note');
+  // T as a real table, so assistive technology can say "row 2, column o":
+  // column headers n, o, a, p and row headers, visually hidden (and left out
+  // of a text selection, so the Copy fallback selects only the numbers).
   const matrix = $('pose-matrix');
-  const cells = [];
-  for (let k = 0; k < 16; k++) {
-    const cell = document.createElement('span');
-    cell.className = 'm-cell num';
-    cell.setAttribute('role', 'cell');
-    if (k % 4 === 3) cell.classList.add('m-trans');
-    if (k >= 12) cell.classList.add('m-last');
-    matrix.append(cell);
-    cells.push(cell);
+  matrix.setAttribute('aria-label', t('readout.matrixLabel'));
+  const head = document.createElement('thead');
+  const headRow = document.createElement('tr');
+  const corner = document.createElement('td');
+  corner.className = 'visually-hidden';
+  headRow.append(corner);
+  for (const name of t('readout.matrixCols')) {
+    const th = document.createElement('th');
+    th.scope = 'col';
+    th.className = 'visually-hidden';
+    th.textContent = name;
+    headRow.append(th);
   }
+  head.append(headRow);
+  const body = document.createElement('tbody');
+  const cells = [];
+  t('readout.matrixRows').forEach((name, r) => {
+    const tr = document.createElement('tr');
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.className = 'visually-hidden';
+    th.textContent = name;
+    tr.append(th);
+    for (let c = 0; c < 4; c++) {
+      const td = document.createElement('td');
+      td.className = 'm-cell num';
+      if (c === 3) td.classList.add('m-trans');
+      if (r === 3) td.classList.add('m-last');
+      tr.append(td);
+      cells.push(td);
+    }
+    body.append(tr);
+  });
+  matrix.append(head, body);
   const manip = $('manipulability');
+  const manipFlag = $('manip-singular');
+  setText(manipFlag, t('readout.singular'));
+  manipFlag.title = t('readout.singularTitle');
   const sing = {
     wrist: $('sing-wrist'),
     elbow: $('sing-elbow'),
@@ -92,8 +126,12 @@ export function createReadout(root, { state, prefs, notices }) {
 
     for (let k = 0; k < 16; k++) setText(cells[k], fmt(T[k], 4));
 
+    // |det J| of a singular pose comes out as rounding noise (3.8e-20 at
+    // q5 = 0): below SINGULAR_MANIP it is shown as 0, flagged singular.
     const m = robot.manipulability(q);
-    setText(manip, fmtSig(m, 3));
+    const singular = Math.abs(m) < SINGULAR_MANIP;
+    setText(manip, singular ? '0' : fmtSig(m, 3));
+    manipFlag.hidden = !singular;
     showSingularities(robot.singularities(q), au, lu);
   }
 
