@@ -240,7 +240,7 @@ fn huge_sample_counts_are_refused_promptly() {
     assert!(is_invalid_time(&time_vector(1.0, 1e-300)));
     assert!(is_invalid_time(&time_vector(1e6, 1e-3)), "1e9 samples");
     let q = [0.0; 6];
-    for n in [usize::MAX, 1 << 40, 1_000_001] {
+    for n in [usize::MAX, usize::MAX / 2, 1_000_001] {
         assert!(is_invalid_time(&jtraj(&q, &q, Time::Samples(n), None, None)), "{n}");
         assert!(is_invalid_time(&trapezoidal(&q, &q, Time::Samples(n))), "{n}");
     }

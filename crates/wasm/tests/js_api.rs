@@ -288,7 +288,7 @@ fn every_bad_input_throws_a_readable_error() {
     );
     assert_js_error(
         robot.fkine(arr(&[0.0, f64::INFINITY, 0.0, 0.0, 0.0, 0.0])),
-        "element 2 is inf",
+        "element 2 is Infinity",
     );
     assert_js_error(
         robot.fkine(JsValue::from_str("0,0,0,0,0,0")),
