@@ -16,28 +16,7 @@
 //! [`render`] fills a template with fields; `Display` is
 //! `render(template(), fields())`.
 //!
-//! # Template grammar
-//!
-//! A placeholder is `{name}` or `{name:unit}`, `name` an ASCII letter
-//! followed by ASCII letters or digits, naming a field of the error. It is
-//! replaced by the field's value:
-//!
-//! | placeholder | field | text |
-//! |---|---|---|
-//! | `{name}` | [`Field::Num`] | the shortest text that reads back as the same number, as JS `String(x)` writes it (`0.1`, `1e-7`, `1e+21`, `NaN`, `Infinity`, `-Infinity`; `-0` as `0`) |
-//! | `{name}` | [`Field::Int`] | decimal digits |
-//! | `{name}` | [`Field::Text`] | the text |
-//! | `{name}` | [`Field::List`] | the items joined with `", "` |
-//! | `{name:deg}` | [`Field::Num`], rad | `x * 180 / π` (evaluated left to right in f64, as JS `x * 180 / Math.PI`) with 2 decimals, then `°` |
-//! | `{name:rad}` | [`Field::Num`], rad | `x` with 4 decimals |
-//! | `{name:mm}` | [`Field::Num`], m | `x * 1000` with 1 decimal |
-//!
-//! "With n decimals" is JS `Number.prototype.toFixed(n)`: the decimal nearest
-//! the exact binary value, a tie rounded away from zero, a `-` for any
-//! negative value (so `-0.001` gives `-0.00`), and `String(x)` for NaN,
-//! infinities and magnitudes of 1e21 or more. A unit on a field that is not
-//! a number is ignored. Anything else — a `{` that does not start a
-//! placeholder, an unknown field name or unit — is copied as it stands.
+//! The template grammar is documented on [`render`].
 
 use std::fmt;
 
@@ -197,8 +176,9 @@ codes! {
 
 /// Every way a kinematic computation can refuse its input.
 ///
-/// Every variant is plain data (see the [module documentation](self) for its
-/// message template and the field names it reports). Indices (`index`,
+/// Every variant is plain data: [`KinematicsError::fields`] reports it,
+/// [`KinematicsError::template`] words it and [`render`] puts the two
+/// together. Indices (`index`,
 /// `joint`) are 1-based, as a student counts.
 #[derive(Debug, Clone, PartialEq)]
 pub enum KinematicsError {
@@ -373,8 +353,8 @@ impl KinematicsError {
         }
     }
 
-    /// The English message with placeholders for [`Self::fields`] (grammar in
-    /// the [module documentation](self)). It depends on the variant and, for
+    /// The English message with placeholders for [`Self::fields`] (grammar
+    /// on [`render`]). It depends on the variant and, for
     /// variants with a `problem` or `reason`, on that code.
     pub fn template(&self) -> &'static str {
         use KinematicsError::*;
@@ -647,8 +627,32 @@ impl fmt::Display for KinematicsError {
 
 impl std::error::Error for KinematicsError {}
 
-/// Fills `template`'s placeholders with `fields` (grammar in the [module
-/// documentation](self)). The JS side implements the same function.
+/// Fills `template`'s placeholders with `fields`. The JS side implements the
+/// same function, so the grammar below is exact.
+///
+/// # Grammar
+///
+/// A placeholder is `{name}` or `{name:unit}`, `name` an ASCII letter
+/// followed by ASCII letters or digits, naming a field of the error. It is
+/// replaced by the field's value:
+///
+/// | placeholder | field | text |
+/// |---|---|---|
+/// | `{name}` | [`Field::Num`] | the shortest text that reads back as the same number, as JS `String(x)` writes it (`0.1`, `1e-7`, `1e+21`, `NaN`, `Infinity`, `-Infinity`; `-0` as `0`) |
+/// | `{name}` | [`Field::Int`] | decimal digits |
+/// | `{name}` | [`Field::Text`] | the text |
+/// | `{name}` | [`Field::List`] | the items joined with `", "` |
+/// | `{name:deg}` | [`Field::Num`], rad | `x * 180 / π` (evaluated left to right in f64, as JS `x * 180 / Math.PI`) with 2 decimals, then `°` |
+/// | `{name:rad}` | [`Field::Num`], rad | `x` with 4 decimals |
+/// | `{name:mm}` | [`Field::Num`], m | `x * 1000` with 1 decimal |
+///
+/// "With n decimals" is JS `Number.prototype.toFixed(n)`: the decimal nearest
+/// the exact binary value, a tie rounded away from zero, a `-` for any
+/// negative value (so `-0.001` gives `-0.00`), and `String(x)` for NaN,
+/// infinities and magnitudes of 1e21 or more. A unit on a field that is not
+/// a number is ignored. Anything else — a `{` that does not start a
+/// placeholder, an unknown field name or unit — is copied as it stands, and
+/// scanning resumes just after that `{` (so `{{n}}` gives `{42}` for n = 42).
 pub fn render(template: &str, fields: &[(&str, Field)]) -> String {
     let mut out = String::with_capacity(template.len() + 16);
     let mut rest = template;

@@ -389,7 +389,8 @@ impl Robot {
     /// frame): up to eight, one per [`Configuration`], sorted with the
     /// solutions inside the joint limits first and, within each group, nearest
     /// `qref` first (Euclidean distance in joint space). `qref` also fixes `q4`
-    /// at the wrist singularity and picks between two legal 2π shifts.
+    /// at the wrist singularity (modulo 2π when beyond ±π, so that any finite
+    /// reference gives exact solutions) and picks between two legal 2π shifts.
     ///
     /// # Errors
     /// [`KinematicsError::NotATransform`] if `target` is not rigid,

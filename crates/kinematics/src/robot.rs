@@ -159,8 +159,9 @@ fn matrix_of(rows: &[[f64; 4]; 4]) -> Matrix4<f64> {
 ///
 /// Build one with [`Robot::puma560`], [`Robot::puma560_as_printed`],
 /// [`Robot::new`] from a [`RobotModel`], or [`Robot::from_json`]. A `Robot`
-/// is always valid: every parameter finite, limits ordered, base and tool
-/// rigid. The kinematics are methods in [`crate::fk`], [`crate::ik`] and
+/// is always valid: every parameter finite and bounded (see [`Robot::new`]),
+/// limits ordered, base and tool rigid, so that every kinematic result for a
+/// finite joint vector is finite. The kinematics are methods in [`crate::fk`], [`crate::ik`] and
 /// [`crate::jacobian`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "RobotModel", into = "RobotModel")]
