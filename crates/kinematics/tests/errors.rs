@@ -388,3 +388,38 @@ fn kinds_and_fields_of_real_errors() {
     assert_eq!(msg(&e), "not a rigid-body transform: its last row must be [0, 0, 0, 1], but element 14 is 0.5");
 }
 }
+
+both! {
+fn number_formatting_round_trips() {
+    use puma_kinematics::{js_number, to_fixed};
+    let mut rng = common::Rng::new(21);
+    for i in 0..20_000 {
+        // Random bit patterns (every exponent) and random plain numbers.
+        let x = if i % 2 == 0 {
+            f64::from_bits(rng.next_u64())
+        } else {
+            rng.uniform(-1e4, 1e4)
+        };
+        if !x.is_finite() {
+            continue;
+        }
+        let s = js_number(x);
+        assert_eq!(s.parse::<f64>().unwrap(), x, "{s}");
+        // JS layout: exponent form outside 1e-6 ≤ |x| < 1e21, with a sign.
+        let plain = x == 0.0 || (1e-6..1e21).contains(&x.abs());
+        assert_eq!(!s.contains('e'), plain, "{s}");
+        if s.contains('e') {
+            assert!(s.contains("e+") || s.contains("e-"), "{s}");
+        }
+        if x.abs() < 1e15 {
+            for d in [1, 2, 4] {
+                let f = to_fixed(x, d);
+                let back: f64 = f.parse().unwrap();
+                assert!((back - x).abs() <= 0.5 * 10f64.powi(-(d as i32)) * (1.0 + 1e-12) + x.abs() * 1e-15, "{x} → {f}");
+                assert_eq!(f.split_once('.').unwrap().1.len(), d, "{f}");
+                assert_eq!(f.starts_with('-'), x < 0.0, "{x} → {f}");
+            }
+        }
+    }
+}
+}
