@@ -55,13 +55,16 @@ test('the other kinds', () => {
   assert.equal(say('WrongLength', { what: 'joint vector q', expected: 6, length: 5 }), 'Joint vector q needs 6 values, but has 5.');
   assert.match(say('NoSuchConfiguration', { config: 'rdf' }), /configuration “rdf”/);
   assert.match(say('BadConfiguration', { given: 'xyz' }), /“xyz” not understood/);
-  assert.equal(say('UnknownPose', { name: 'qq', known: ['qA', 'qB'] }), 'There is no pose named “qq”; the known poses are qA, qB.');
+  assert.equal(say('UnknownPose', { pose: 'qq', known: ['qA', 'qB'] }), 'There is no pose named “qq”; the known poses are qA, qB.');
   assert.equal(say('BadJointIndex', { index: 7 }), 'There is no joint 7: the joints are numbered 1 to 6.');
-  assert.match(say('Json', { message: 'expected value at line 1' }), /JSON could not be read: expected value at line 1\.$/);
-  assert.match(say('InvalidModel', { field: 'qlim', problem: 'has min above max' }), /not valid: qlim has min above max\.$/);
-  assert.match(say('InvalidTime', { problem: 'times must increase', index: 3, value: 0.1 }), /not usable: times must increase \(t = 0\.100 s\)\.$/);
-  assert.match(say('NotATransform', { problem: 'the rotation is not orthonormal' }), /not a rigid-body transform: the rotation/);
-  assert.match(say('UnsupportedGeometry', { parameter: 'alpha3', problem: 'must be 0' }), /PUMA-type arm: alpha3 must be 0\.$/);
+  assert.match(say('Json', { detail: 'expected value at line 1' }), /JSON could not be read: expected value at line 1\.$/);
+  assert.match(say('InvalidModel', { field: 'links[1].qlim', problem: 'ReversedLimits', value: 1, limit: 0 }),
+    /not valid: the joint limits links\[1\]\.qlim must have min below max, but are 57\.3° … 0\.0°\.$/);
+  assert.match(say('InvalidTime', { problem: 'NotIncreasing', index: 3, value: 0.1, limit: 0.2 }),
+    /not usable: sample 3 \(0\.1 s\) is not after the one before it \(0\.2 s\)\.$/);
+  assert.match(say('NotATransform', { problem: 'NotOrthonormal', index: 0, value: 0.1 }), /not a rigid-body transform: its rotation/);
+  assert.match(say('UnsupportedGeometry', { parameter: 'links[3].alpha', problem: 'WrongTwist', value: 0.5, required: 0 }),
+    /PUMA-type arm: the twist links\[3\]\.alpha is 28\.6° but must be 0\.0°/);
   assert.equal(say('WrongType', { what: 'q', expected: 'an array of numbers', got: 'a string' }), 'Q must be an array of numbers, not a string.');
 });
 
@@ -80,6 +83,56 @@ test('without the fields, an unknown kind or an unknown code: the message, as a 
   // The page's prefs store works as well as a plain object.
   const store = { get: (k) => ({ angle: 'rad', length: 'mm' })[k] };
   assert.match(describeError(kinematicsError('Unreachable', { reason: 'TooFar', by: 0.5 }), store), /by 500\.0 mm\.$/);
+});
+
+test('the real module\u2019s errors are all worded by the catalogue, none by its fallback', async () => {
+  const { readFileSync } = await import('node:fs');
+  const api = await import(new URL('../web/pkg/puma560.js', import.meta.url).href);
+  await api.default({ module_or_path: readFileSync(new URL('../web/pkg/puma560_bg.wasm', import.meta.url)) });
+  const r = api.Robot.puma560();
+  const far = [1, 0, 0, 2, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
+  const model = JSON.parse(r.toJson());
+  const withModel = (edit) => { const m = structuredClone(model); edit(m); return JSON.stringify(m); };
+  const calls = {
+    WrongLength: () => r.fkine([0, 0]),
+    NotFinite: () => r.fkine([0, NaN, 0, 0, 0, 0]),
+    OutOfLimits: () => r.checkLimits([3, 0, 0, 0, 0, 0]),
+    Unreachable: () => r.ikine(far, [0, 0, 0, 0, 0, 0]),
+    BadConfiguration: () => r.ikine6s(r.fkine(r.named('qB')), 'xyz'),
+    NoSuchConfiguration: () => api.Robot.puma560AsPrinted().ikine6s(r.fkine(r.named('qB')), 'lun'),
+    UnknownPose: () => r.named('qX'),
+    BadJointIndex: () => r.A(7, 0),
+    Json: () => api.Robot.fromJson('{'),
+    'Json field': () => api.Robot.fromJson(withModel((m) => { m.links[2].d = 'x'; })),
+    InvalidModel: () => api.Robot.fromJson(withModel((m) => { m.links[2].qlim = [1, 0]; })),
+    'InvalidModel size': () => api.Robot.fromJson(withModel((m) => { m.links[2].d = 1e200; })),
+    UnsupportedGeometry: () => api.Robot.fromJson(withModel((m) => { m.links[4].d = 0.1; })).ikine(far, [0, 0, 0, 0, 0, 0]),
+    InvalidTime: () => api.jtraj(r.named('qA'), r.named('qB'), [0, 1, 0.5]),
+    'InvalidTime tiny': () => api.trapezoidal(r.named('qA'), r.named('qB'), [0, 1e-160]),
+    'InvalidTime count': () => api.jtraj(r.named('qA'), r.named('qB'), 2.5),
+    NotATransform: () => r.ikine(new Array(16).fill(0), [0, 0, 0, 0, 0, 0]),
+    'NotATransform rotation': () => r.ikine([1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], [0, 0, 0, 0, 0, 0]),
+    OutOfRange: () => api.jtraj([0, 0, 0, 0, 0, 1e300], r.named('qB'), 10),
+    BadRpyOrder: () => api.rpy2tr([0, 0, 0], 'abc'),
+    WrongType: () => r.fkine('0,0,0,0,0,0'),
+    Unreadable: () => { const a = [0, 0, 0, 0, 0, 0]; Object.defineProperty(a, 2, { get() { throw 1; } }); r.fkine(a); },
+    TooLong: () => api.Robot.fromJson(' '.repeat(2 ** 20 + 1)),
+    WrongThis: () => api.Robot.prototype.fkine.call({}, [0, 0, 0, 0, 0, 0]),
+    Freed: () => { const x = api.Robot.puma560(); x.free(); x.fkine([0, 0, 0, 0, 0, 0]); },
+  };
+  for (const [name, call] of Object.entries(calls)) {
+    let err;
+    try { call(); } catch (e) { err = e; }
+    assert.ok(err?.kind, `${name} threw a kind'd error`);
+    for (const prefs of [DEG, { angle: 'rad', length: 'mm' }]) {
+      const text = describeError(err, prefs);
+      // The same error with another message: the catalogue does not read it.
+      const copy = Object.assign(new Error('FALLBACK'), err);
+      assert.equal(describeError(copy, prefs), text, `${name} (${err.kind}) is worded by the catalogue: ${text}`);
+      assert.doesNotMatch(text, /undefined|NaN|\{\w+\}/, `${name}: ${text}`);
+    }
+  }
+  r.free();
 });
 
 test('the page shows errors only through describeError (no raw e.message in web/)', async () => {

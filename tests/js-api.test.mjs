@@ -209,7 +209,7 @@ test('errors carry their data in SI units', () => {
   throwsKind(() => r.fkine([0, 0, 0]), 'WrongLength', { expected: 6, length: 3, what: 'joint vector q' });
   throwsKind(() => r.fkine([0, NaN, 0, 0, 0, 0]), 'NotFinite', { index: 2 });
   throwsKind(() => r.named('qX'), 'UnknownPose', { pose: 'qX' });
-  const order = throwsKind(() => rpy2tr([0, 0, 0], 'abc'), 'BadOrder');
+  const order = throwsKind(() => rpy2tr([0, 0, 0], 'abc'), 'BadRpyOrder');
   assert.equal(order.given, 'abc');
   r.free();
 });

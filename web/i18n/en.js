@@ -25,12 +25,62 @@ const nonFinite = (v) => {
   return fmt(v, 4);
 };
 
-/** Problems reported as codes; a problem given as a sentence is shown as it is. */
-const PROBLEMS = {};
-const problem = (code) => {
-  if (Object.hasOwn(PROBLEMS, code)) return PROBLEMS[code];
-  if (/\s/.test(code)) return code;
-  throw new Error(`no text for problem ${code}`);
+/** A plain number for a message (seconds, counts): "0.056", "1e-7", "not a number". */
+const num = (v) => {
+  if (typeof v !== 'number') throw new Error('missing number');
+  return Number.isFinite(v) ? String(v) : nonFinite(v);
+};
+/** A 1-based index; a missing one makes describeError fall back to the message. */
+const int = (v) => {
+  if (!Number.isInteger(v)) throw new Error('missing index');
+  return String(v);
+};
+/** A name or path. */
+const str = (v) => {
+  if (typeof v !== 'string') throw new Error('missing text');
+  return v;
+};
+
+/**
+ * The `problem` codes of InvalidModel, InvalidTime, NotATransform and
+ * UnsupportedGeometry, each worded from the error's fields (`value`,
+ * `limit`, `index`, `required`, `field`, `parameter`) in the page's units.
+ */
+const PROBLEMS = {
+  // InvalidModel
+  WrongLinkCount: (e) => `a robot needs exactly ${num(e.limit)} links, this model has ${num(e.value)}`,
+  NotFinite: (e) => (e.field ? `${str(e.field)} is ${nonFinite(e.value)}; it must be a finite number`
+    : `element ${int(e.index)} is ${nonFinite(e.value)}; every element must be a finite number`),
+  TooLarge: (e) => `${str(e.field)} is ${num(e.value)}, but its magnitude may be at most ${num(e.limit)}`,
+  ReversedLimits: (e, p) => `the joint limits ${str(e.field)} must have min below max, but are ${angle(e.value, p)} … ${angle(e.limit, p)}`,
+  LimitSpanTooLarge: (e, p) => `the joint limits ${str(e.field)} span ${angle(e.value, p)}, more than two full turns`,
+  BadLastRow: (e) => `the last row of a transform must be 0, 0, 0, 1 (${e.field ?? `element ${int(e.index)}`} is ${num(e.value)})`,
+  NotOrthonormal: () => 'its rotation part is not orthonormal',
+  Reflection: () => 'its rotation part is a mirror image (determinant −1)',
+  // InvalidTime
+  TooFewSamples: (e) => `a trajectory needs at least ${num(e.limit)} samples, not ${num(e.value)}`,
+  TooManySamples: (e) => `${num(e.value)} samples are too many; at most ${num(e.limit)}`,
+  StepTooSmall: (e) => `a step of ${num(e.value)} s makes too many samples; use at least ${num(e.limit)} s`,
+  Negative: (e) => `sample ${int(e.index)} is at ${num(e.value)} s; times must not be negative`,
+  NotIncreasing: (e) => `sample ${int(e.index)} (${num(e.value)} s) is not after the one before it (${num(e.limit)} s)`,
+  SamplesTooClose: (e) => `sample ${int(e.index)} comes only ${num(e.value)} s after the one before it; at least ${num(e.limit)} s`,
+  TooShort: (e) => `the motion lasts ${num(e.value)} s; it must last at least ${num(e.limit)} s`,
+  TooLong: (e) => `the motion lasts ${num(e.value)} s; it may last at most ${num(e.limit)} s`,
+  BadStep: (e) => `the step must be at least ${num(e.limit)} s, not ${num(e.value)}`,
+  BadDuration: (e) => `the duration must be a finite number of seconds, at least the step (${num(e.limit)} s), not ${num(e.value)}`,
+  BadSampleCount: (e) => `a sample count must be a whole number from 2 to 1000000, not ${num(e.value)}`,
+  // NotATransform
+  TooFar: (e, p) => `its translation (element ${int(e.index)}) is ${length(e.value, p)}, farther than ${length(e.limit, p)}`,
+  // UnsupportedGeometry
+  WrongTwist: (e, p) => `the twist ${str(e.parameter)} is ${angle(e.value, p)} but must be ${angle(e.required, p)} (or 180° from it)`,
+  AxesDoNotIntersect: (e, p) => `the link length ${str(e.parameter)} is ${length(e.value, p)} but must be 0 so that the axes meet`,
+  WristOffset: (e, p) => `the wrist offset ${str(e.parameter)} is ${length(e.value, p)} but must be 0 for the wrist axes to meet`,
+  ZeroUpperArm: (e, p) => `the upper arm ${str(e.parameter)} is ${length(e.value, p)}, too short`,
+  ZeroForearm: (e, p) => `the forearm from ${str(e.parameter)} is ${length(e.value, p)}, too short`,
+};
+const problem = (e, p) => {
+  if (Object.hasOwn(PROBLEMS, e.problem)) return PROBLEMS[e.problem](e, p);
+  throw new Error(`no text for problem ${e.problem}`);
 };
 
 const REACH = {
@@ -52,18 +102,20 @@ const errors = {
   BadConfiguration: (e) =>
     `Configuration “${e.given}” not understood: use l/r (shoulder left/right), u/d (elbow up/down) `
     + 'and n/f (wrist no flip/flipped), e.g. “lun”',
-  UnknownPose: (e) => `There is no pose named “${e.name}”; the known poses are ${e.known.join(', ')}`,
+  UnknownPose: (e) => `There is no pose named “${e.pose}”; the known poses are ${e.known.join(', ')}`,
   BadJointIndex: (e) => `There is no joint ${e.index}: the joints are numbered 1 to 6`,
-  Json: (e) => `The robot model’s JSON could not be read: ${e.message}`,
-  InvalidModel: (e) => `The robot model is not valid: ${e.field} ${problem(e.problem)}`,
-  InvalidTime: (e) => {
-    const at = Number.isFinite(e.value) ? ` (t = ${fmt(e.value, 3)} s)` : '';
-    return `The time vector is not usable: ${problem(e.problem)}${at}`;
-  },
-  NotATransform: (e) => `That matrix is not a rigid-body transform: ${problem(e.problem)}`,
-  UnsupportedGeometry: (e) =>
-    `Closed-form inverse kinematics needs a PUMA-type arm: ${e.parameter} ${problem(e.problem)}`,
+  Json: (e) => `The robot model’s JSON could not be read: ${e.detail}`,
+  InvalidModel: (e, p) => `The robot model is not valid: ${problem(e, p)}`,
+  InvalidTime: (e, p) => `The times are not usable: ${problem(e, p)}`,
+  NotATransform: (e, p) => `That matrix is not a rigid-body transform: ${problem(e, p)}`,
+  UnsupportedGeometry: (e, p) => `Closed-form inverse kinematics needs a PUMA-type arm: ${problem(e, p)}`,
+  OutOfRange: (e) => `${e.what}: value ${e.index} is ${num(e.value)}, larger than the ${num(e.limit)} allowed`,
+  BadRpyOrder: (e) => `Roll-pitch-yaw order “${e.given}” not understood: use “zyx” or “xyz”`,
   WrongType: (e) => `${e.what} must be ${e.expected}, not ${e.got}`,
+  Unreadable: (e) => `${e.what} could not be read`,
+  TooLong: (e) => `${e.what} is longer than ${e.max} characters`,
+  WrongThis: (e) => `${e.what} must be a ${e.className}`,
+  Freed: (e) => `${e.what} has been freed and cannot be used any more`,
 };
 
 const text = {

@@ -39,14 +39,20 @@ export const ERROR_FIELDS = {
   Unreachable: { reason: 'string', by: 'number' },
   NoSuchConfiguration: { config: 'string' },
   BadConfiguration: { given: 'string' },
-  UnknownPose: { name: 'string', known: 'string[]' },
+  UnknownPose: { pose: 'string', known: 'string[]' },
   BadJointIndex: { index: 'integer' },
-  Json: { message: 'string' },
-  InvalidModel: { field: 'string', problem: 'string' },
+  Json: { detail: 'string' },
+  InvalidModel: { problem: 'string' },
   InvalidTime: { problem: 'string' },
   NotATransform: { problem: 'string' },
   UnsupportedGeometry: { parameter: 'string', problem: 'string' },
+  OutOfRange: { what: 'string', index: 'integer', value: 'number', limit: 'number' },
+  BadRpyOrder: { given: 'string' },
   WrongType: { what: 'string', expected: 'string', got: 'string' },
+  Unreadable: { what: 'string' },
+  TooLong: { what: 'string', max: 'integer' },
+  WrongThis: { what: 'string', className: 'string' },
+  Freed: { what: 'string', className: 'string' },
 };
 
 const CHECK = {

@@ -80,10 +80,11 @@ impl Rgba {
             return Self::default();
         }
         let ch = |s: u8, u: u8| {
-            ((f64::from(s) * a + f64::from(u) * ub * (1.0 - a)) / out_a)
-                .round()
-                .max(0.0)
-                .min(255.0) as u8
+            clamp(
+                ((f64::from(s) * a + f64::from(u) * ub * (1.0 - a)) / out_a).round(),
+                0.0,
+                255.0,
+            ) as u8
         };
         Self {
             r: ch(self.r, under.r),

@@ -225,6 +225,7 @@ impl Viewer {
 fn sane_dpr(dpr: f64) -> f64 {
     if dpr.is_finite() && dpr > 0.0 {
         // max/min, not f64::clamp, whose panic message formats floats.
+        #[allow(clippy::manual_clamp)]
         dpr.max(0.5).min(4.0)
     } else {
         1.0
