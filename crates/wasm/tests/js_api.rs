@@ -314,8 +314,14 @@ fn every_bad_input_throws_a_readable_error() {
         "must be an array of numbers",
     );
     assert_js_error(robot.fkine(JsValue::NULL), "not null");
-    let with_string: Array = [JsValue::from(0.0), JsValue::from("x")]
-        .into_iter()
+    let with_string: Array = (0..6)
+        .map(|i| {
+            if i == 1 {
+                JsValue::from("x")
+            } else {
+                JsValue::from(0.0)
+            }
+        })
         .collect();
     assert_js_error(
         robot.fkine(with_string.into()),
