@@ -175,23 +175,23 @@ pub fn from_json(text_: &str) -> JsResult<RobotModel> {
             _ => return Err(bad("convention", "must be \"modified\" or \"standard\"")),
         },
     };
-    let links = list(&required(obj, "links", "")?, "links")?
+    let mut links = Vec::new();
+    for (i, v) in list(&required(obj, "links", "")?, "links")?
         .iter()
         .enumerate()
-        .map(|(i, v)| link(&v, &index("links", i)))
-        .collect::<JsResult<Vec<_>>>()?;
+    {
+        links.push(link(&v, &index("links", i))?);
+    }
     let transform = |key: &str| match field(obj, key) {
         Some(v) => matrix(&v, key),
         None => Ok(RobotModel::IDENTITY_ROWS),
     };
-    let named = match field(obj, "named") {
-        None => Vec::new(),
-        Some(v) => list(&v, "named")?
-            .iter()
-            .enumerate()
-            .map(|(i, v)| named_pose(&v, &index("named", i)))
-            .collect::<JsResult<Vec<_>>>()?,
-    };
+    let mut named = Vec::new();
+    if let Some(v) = field(obj, "named") {
+        for (i, v) in list(&v, "named")?.iter().enumerate() {
+            named.push(named_pose(&v, &index("named", i))?);
+        }
+    }
     Ok(RobotModel {
         name: text(&required(obj, "name", "")?, "name")?,
         convention,

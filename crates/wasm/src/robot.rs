@@ -394,8 +394,10 @@ impl Robot {
 
 /// Reads a flat n×6 list of joint vectors.
 fn many_joints(value: &JsValue) -> JsResult<Vec<Joints>> {
-    numbers("joint vectors qs", value, Len::Multiple(6, MAX_NUMBERS))?
-        .chunks_exact(NJOINTS)
-        .map(|c| core::Robot::joints(c).js())
-        .collect()
+    let flat = numbers("joint vectors qs", value, Len::Multiple(6, MAX_NUMBERS))?;
+    let mut qs = Vec::with_capacity(flat.len() / NJOINTS);
+    for c in flat.chunks_exact(NJOINTS) {
+        qs.push(core::Robot::joints(c).js()?);
+    }
+    Ok(qs)
 }
