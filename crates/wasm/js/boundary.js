@@ -7,7 +7,10 @@
 // unwind through wasm frames and leave the module poisoned.
 //
 // Rendering messages here keeps Rust's float formatting (~20 KB of wasm)
-// out of the module.
+// out of the module. And results are built here from typed arrays with
+// literal keys: every &str that crosses from Rust is decoded by a
+// TextDecoder (~0.4 µs each in V8), which made eight IK solutions built
+// with Reflect.set cost 18 µs; built here, they cost ~3 µs.
 
 const TYPED = /^\[object (Float(32|64)|(Ui|I)nt(8|16|32)|Uint8Clamped)Array\]$/;
 
@@ -67,31 +70,61 @@ export function kinError(kind, template, pairs) {
   return err;
 }
 
-function wrongType(what, got, expected) {
-  return kinError('WrongType', '{what} must be {expected}, not {got}',
-    ['what', what, 'expected', expected, 'got', got]);
+function wrongType(got, expected) {
+  return pending('WrongType', '{what} must be {expected}, not {got}', ['expected', expected, 'got', got]);
+}
+
+/** Errors thrown by readNumbers before they know what was read, with their template and fields. */
+const unnamed = new WeakMap();
+
+/** An error whose message will name `what` once `nameError` is told it. */
+function pending(kind, template, pairs) {
+  const err = kinError(kind, template, pairs);
+  unnamed.set(err, { template, pairs });
+  return err;
 }
 
 /**
- * Reads a list of numbers into a new Float64Array: a Float64Array or any
- * other typed array of numbers, or a plain array whose elements are numbers.
- * `expected` > 0 demands that length; otherwise the length must be a multiple
- * of `multiple` and at most `max`. Finiteness is the kinematics' to check.
- * Throws a `WrongType`, `WrongLength` or `Unreadable` error.
+ * Completes an error from readNumbers with what was being read ("joint
+ * vector q"): readNumbers is called without it, so that the hot path passes
+ * no string across the boundary.
  */
-export function readNumbers(value, what, expected, multiple, max) {
+export function nameError(err, what) {
+  const p = unnamed.get(err);
+  if (!p) return err;
+  unnamed.delete(err);
+  const named = kinError(err.kind, p.template, ['what', what, ...p.pairs]);
+  if ('cause' in err) named.cause = err.cause;
+  return named;
+}
+
+/**
+ * Reads a list of numbers: a Float64Array or any other typed array of
+ * numbers, or a plain array whose elements are numbers, as a Float64Array
+ * (the argument itself when it is a genuine Float64Array, since reading one
+ * cannot throw). `expected` > 0 demands that length; otherwise the length
+ * must be a multiple of `multiple` and at most `max`. Finiteness is the
+ * kinematics' to check. Throws a `WrongType`, `WrongLength` or `Unreadable`
+ * error, to be completed by `nameError`.
+ */
+export function readNumbers(value, expected, multiple, max) {
   try {
-    return readNumbersUnguarded(value, what, expected, multiple, max);
+    return readNumbersUnguarded(value, expected, multiple, max);
   } catch (cause) {
-    if (cause instanceof Error && typeof cause.kind === 'string') throw cause;
-    throw unreadable(what, cause);
+    if (unnamed.has(cause)) throw cause;
+    throw unreadable(cause);
   }
 }
 
-function readNumbersUnguarded(value, what, expected, multiple, max) {
+function readNumbersUnguarded(value, expected, multiple, max) {
+  // A genuine Float64Array (isView cannot be faked; its length getter cannot throw).
+  if (ArrayBuffer.isView(value) && value instanceof Float64Array && value.length > 0
+    && (expected > 0 ? value.length === expected : value.length % multiple === 0 && value.length <= max)) {
+    return value;
+  }
   const typed = value !== null && typeof value === 'object' && TYPED.test(Object.prototype.toString.call(value));
   if (!typed && !Array.isArray(value)) {
-    throw wrongType(what, typeName(value), 'an array of numbers (a Float64Array or a plain array)');
+    throw wrongType(typeName(value), 'an array of numbers (a Float64Array or a plain array)');
   }
   let length;
   try {
@@ -99,15 +132,15 @@ function readNumbersUnguarded(value, what, expected, multiple, max) {
     // A detached typed array reads as empty; say what happened instead.
     if (typed && length === 0) new Uint8Array(value.buffer, 0, 0);
   } catch (cause) {
-    throw unreadable(what, cause);
+    throw unreadable(cause);
   }
-  if (typeof length !== 'number' || !(length >= 0)) throw unreadable(what, undefined);
+  if (typeof length !== 'number' || !(length >= 0)) throw unreadable(undefined);
   if (expected > 0 ? length !== expected : length % multiple !== 0 || length > max) {
     throw expected > 0
-      ? kinError('WrongLength', '{what} must have {expected} elements, but has {length}',
-        ['what', what, 'expected', expected, 'length', length])
-      : kinError('WrongLength', '{what} must hold a multiple of {multiple} numbers, at most {max}, but has {length}',
-        ['what', what, 'multiple', multiple, 'max', max, 'length', length]);
+      ? pending('WrongLength', '{what} must have {expected} elements, but has {length}',
+        ['expected', expected, 'length', length])
+      : pending('WrongLength', '{what} must hold a multiple of {multiple} numbers, at most {max}, but has {length}',
+        ['multiple', multiple, 'max', max, 'length', length]);
   }
   const out = new Float64Array(length);
   try {
@@ -119,20 +152,88 @@ function readNumbersUnguarded(value, what, expected, multiple, max) {
     for (let i = 0; i < length; i++) {
       const x = value[i];
       if (typeof x !== 'number') {
-        throw kinError('WrongType', '{what} element {index} must be a number, not {got}',
-          ['what', what, 'index', i + 1, 'expected', 'a number', 'got', typeName(x)]);
+        throw pending('WrongType', '{what} element {index} must be a number, not {got}',
+          ['index', i + 1, 'expected', 'a number', 'got', typeName(x)]);
       }
       out[i] = x;
     }
   } catch (cause) {
-    if (cause instanceof Error && typeof cause.kind === 'string') throw cause;
-    throw unreadable(what, cause);
+    if (unnamed.has(cause)) throw cause;
+    throw unreadable(cause);
   }
   return out;
 }
 
-function unreadable(what, cause) {
-  const err = kinError('Unreadable', '{what} could not be read (reading it threw, or its buffer was detached)', ['what', what]);
+function unreadable(cause) {
+  const err = pending('Unreadable', '{what} could not be read (reading it threw, or its buffer was detached)', []);
   err.cause = cause;
   return err;
+}
+
+// --- Results as plain values ----------------------------------------------
+// Rust passes slices, which arrive as views into wasm memory valid only
+// during the call: every array kept is a copy. The arrays of one result
+// share one new buffer: V8 spends ~1 µs allocating each typed array's
+// backing store, which made four separate copies 45% of a jtraj call.
+function copies(...views) {
+  let n = 0;
+  for (const v of views) n += v.length;
+  const all = new Float64Array(n);
+  const out = [];
+  let at = 0;
+  for (const v of views) {
+    all.set(v, at);
+    out.push(all.subarray(at, at + v.length));
+    at += v.length;
+  }
+  return out;
+}
+
+function sixAt(data, at) {
+  const q = new Float64Array(6);
+  for (let i = 0; i < 6; i++) q[i] = data[at + i];
+  return q;
+}
+
+export function ikSolutions(data, configs) {
+  const out = [];
+  for (let k = 0; 7 * k < data.length; k++) {
+    const flags = data[7 * k + 6];
+    out.push({
+      config: configs.slice(3 * k, 3 * k + 3),
+      withinLimits: (flags & 1) !== 0,
+      wristSingular: (flags & 2) !== 0,
+      q: sixAt(data, 7 * k),
+    });
+  }
+  return out;
+}
+
+/** A joint trajectory `{n, t, q, qd, qdd}` (q, qd, qdd n×6). */
+export function jointTrajectory(t, q, qd, qdd) {
+  const [tc, qc, qdc, qddc] = copies(t, q, qd, qdd);
+  return { n: t.length, t: tc, q: qc, qd: qdc, qdd: qddc };
+}
+
+/** A Cartesian trajectory `{n, t, T, s, velocity, acceleration}`. */
+export function cartesianTrajectory(t, T, s, velocity, acceleration) {
+  const [tc, Tc, sc, v, a] = copies(t, T, s, velocity, acceleration);
+  return { n: t.length, t: tc, T: Tc, s: sc, velocity: v, acceleration: a };
+}
+
+/** Distances from the singularities (rad, rad, m) and which are near (flags 1, 2, 4). */
+export function singularities(wrist, elbow, shoulder, near) {
+  return {
+    wrist, elbow, shoulder,
+    nearWrist: (near & 1) !== 0, nearElbow: (near & 2) !== 0, nearShoulder: (near & 4) !== 0,
+  };
+}
+
+/** Robot.clamp's result: `applied` holds [joint (1-based), 1 = max / 0 = min, limit] per clamped joint. */
+export function clampResult(q, applied) {
+  const clamped = [];
+  for (let i = 0; i + 2 < applied.length; i += 3) {
+    clamped.push({ joint: applied[i], bound: applied[i + 1] ? 'max' : 'min', limit: applied[i + 2] });
+  }
+  return { q: copies(q)[0], clamped };
 }

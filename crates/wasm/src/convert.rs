@@ -22,11 +22,34 @@ extern "C" {
     #[wasm_bindgen(catch, js_name = readNumbers)]
     fn read_numbers(
         value: &JsValue,
-        what: &str,
         expected: u32,
         multiple: u32,
         max: u32,
     ) -> Result<Float64Array, JsValue>;
+
+    #[wasm_bindgen(js_name = nameError)]
+    fn name_error(err: &JsValue, what: &str) -> JsValue;
+
+    #[wasm_bindgen(js_name = ikSolutions)]
+    pub fn ik_solutions(data: &[f64], configs: &str) -> JsValue;
+
+    #[wasm_bindgen(js_name = jointTrajectory)]
+    pub fn joint_trajectory(t: &[f64], q: &[f64], qd: &[f64], qdd: &[f64]) -> JsValue;
+
+    #[wasm_bindgen(js_name = cartesianTrajectory)]
+    pub fn cartesian_trajectory(
+        t: &[f64],
+        poses: &[f64],
+        s: &[f64],
+        velocity: &[f64],
+        acceleration: &[f64],
+    ) -> JsValue;
+
+    #[wasm_bindgen(js_name = singularities)]
+    pub fn singularities_obj(wrist: f64, elbow: f64, shoulder: f64, near: u32) -> JsValue;
+
+    #[wasm_bindgen(js_name = clampResult)]
+    pub fn clamp_result(q: &[f64], applied: &[f64]) -> JsValue;
 
     #[wasm_bindgen(catch, js_name = typeName)]
     fn js_type_name(value: &JsValue) -> Result<JsValue, JsValue>;
@@ -118,7 +141,11 @@ pub fn numbers(what: &str, value: &JsValue, len: Len) -> JsResult<Vec<f64>> {
         Len::Exactly(n) => (n, 1, n),
         Len::Multiple(m, max) => (0, m, max),
     };
-    Ok(read_numbers(value, what, expected, multiple, max)?.to_vec())
+    match read_numbers(value, expected, multiple, max) {
+        Ok(a) => Ok(a.to_vec()),
+        // Only now, on the cold path, does `what` cross as a string.
+        Err(e) => Err(name_error(&e, what)),
+    }
 }
 
 /// [`numbers`] with `undefined`/`null` meaning "not given".
@@ -238,6 +265,11 @@ impl Obj {
     /// An empty object.
     pub fn new() -> Self {
         Self(Object::new())
+    }
+
+    /// An object made elsewhere (by a helper in js/boundary.js), to add to.
+    pub fn extend(object: JsValue) -> Self {
+        Self(object.unchecked_into())
     }
 
     /// Sets `key` to `value`.

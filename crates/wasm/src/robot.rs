@@ -34,14 +34,19 @@ fn joints_out(q: &Joints) -> Float64Array {
     f64s(q)
 }
 
-/// One inverse-kinematics solution as a plain object.
-fn solution_obj(s: &core::IkSolution) -> JsValue {
-    Obj::new()
-        .set("config", s.config.to_string())
-        .set("withinLimits", s.within_limits)
-        .set("wristSingular", s.wrist_singular)
-        .set("q", joints_out(&s.q))
-        .build()
+/// The IK solutions as plain objects, built in JS from one array of numbers
+/// and one string of labels (see `ikSolutions` in js/boundary.js).
+fn solutions_out(solutions: &[core::IkSolution]) -> JsValue {
+    let mut data = Vec::with_capacity(7 * solutions.len());
+    let mut configs = String::with_capacity(3 * solutions.len());
+    for s in solutions {
+        data.extend_from_slice(&s.q);
+        data.push(f64::from(
+            u8::from(s.within_limits) | (u8::from(s.wrist_singular) << 1),
+        ));
+        configs.push_str(&s.config.to_string());
+    }
+    crate::convert::ik_solutions(&data, &configs)
 }
 
 #[wasm_bindgen]
@@ -166,20 +171,15 @@ impl Robot {
     ) -> JsResult<JsValue> {
         let (q, applied) = self.inner.clamp(&q_arg(&q)?).js()?;
         let qlim = self.inner.qlim();
-        let clamped = array(applied.iter().enumerate().filter_map(|(i, a)| {
-            a.map(|limit| {
-                let bound = if limit == qlim[i][0] { "min" } else { "max" };
-                Obj::new()
-                    .set("joint", (i + 1) as f64)
-                    .set("bound", bound)
-                    .set("limit", limit)
-                    .build()
-            })
-        }));
-        Ok(Obj::new()
-            .set("q", joints_out(&q))
-            .set("clamped", clamped)
-            .build())
+        // [joint (1-based), 1 = max / 0 = min, limit] per clamped joint.
+        let mut clamped = Vec::new();
+        for (i, a) in applied.iter().enumerate() {
+            if let Some(limit) = *a {
+                let max = if limit == qlim[i][0] { 0.0 } else { 1.0 };
+                clamped.extend_from_slice(&[(i + 1) as f64, max, limit]);
+            }
+        }
+        Ok(crate::convert::clamp_result(&q, &clamped))
     }
 
     /// Tool pose T = base · A1…A6 · tool (paper equation 3), 16 numbers row-major.
@@ -289,11 +289,11 @@ impl Robot {
         &self,
         #[wasm_bindgen(js_name = T, unchecked_param_type = "Numbers")] t: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] qref: JsValue,
-    ) -> JsResult<Array> {
+    ) -> JsResult<JsValue> {
         let target = transform("pose T", &t)?;
         let qref = joints("reference qref", &qref)?;
         let solutions = self.inner.ikine(&target, &qref).js()?;
-        Ok(array(solutions.iter().map(solution_obj)))
+        Ok(solutions_out(&solutions))
     }
 
     /// The solution with configuration `config` (toolbox letters, e.g.
@@ -340,14 +340,12 @@ impl Robot {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<JsValue> {
         let s = self.inner.singularities(&q_arg(&q)?).js()?;
-        Ok(Obj::new()
-            .set("wrist", s.wrist)
-            .set("elbow", s.elbow)
-            .set("shoulder", s.shoulder)
-            .set("nearWrist", s.near_wrist())
-            .set("nearElbow", s.near_elbow())
-            .set("nearShoulder", s.near_shoulder())
-            .build())
+        let near = u32::from(s.near_wrist())
+            | u32::from(s.near_elbow()) << 1
+            | u32::from(s.near_shoulder()) << 2;
+        Ok(crate::convert::singularities_obj(
+            s.wrist, s.elbow, s.shoulder, near,
+        ))
     }
 
     /// Cartesian trajectory from `T0` to `T1` (toolbox `ctraj`) converted to
@@ -384,7 +382,7 @@ impl Robot {
                 .set("error", js_err(p.error.clone()))
                 .build()
         }));
-        Ok(joint_trajectory_obj(&path.trajectory)
+        Ok(Obj::extend(joint_trajectory_obj(&path.trajectory))
             .set("T", flat(&poses))
             .set("config", path.config.to_string())
             .set("problems", problems)

@@ -5,8 +5,8 @@ use puma_kinematics::{self as core, JointTrajectory, KinematicsError, Time};
 use wasm_bindgen::prelude::*;
 
 use crate::convert::{
-    error, f64s, flat, joints, number, numbers, optional_numbers, transform, IntoJs, JsResult, Len,
-    Obj, Val, MAX_NUMBERS,
+    error, f64s, joints, number, numbers, optional_numbers, transform, IntoJs, JsResult, Len, Val,
+    MAX_NUMBERS,
 };
 
 /// A time argument as JS gives it: a time vector or a sample count.
@@ -44,13 +44,13 @@ pub(crate) fn with_time<T>(
 }
 
 /// `{ n, t, q, qd, qdd }` with n×6 row-major arrays, as a plain object.
-pub(crate) fn joint_trajectory_obj(traj: &JointTrajectory) -> Obj {
-    Obj::new()
-        .set("n", traj.t.len() as f64)
-        .set("t", f64s(&traj.t))
-        .set("q", flat(&traj.q))
-        .set("qd", flat(&traj.qd))
-        .set("qdd", flat(&traj.qdd))
+pub(crate) fn joint_trajectory_obj(traj: &JointTrajectory) -> JsValue {
+    crate::convert::joint_trajectory(
+        &traj.t,
+        traj.q.as_flattened(),
+        traj.qd.as_flattened(),
+        traj.qdd.as_flattened(),
+    )
 }
 
 /// Quintic joint trajectory from `q0` to `q1` (toolbox `jtraj`). `t` is a
@@ -72,7 +72,7 @@ pub fn jtraj(
     let traj = with_time(&time, |time| {
         core::jtraj(&q0, &q1, time, qd0.as_deref(), qd1.as_deref())
     })?;
-    Ok(joint_trajectory_obj(&traj).build())
+    Ok(joint_trajectory_obj(&traj))
 }
 
 /// Trapezoidal-velocity joint trajectory (toolbox `mtraj(@trapezoidal, …)`,
@@ -86,7 +86,7 @@ pub fn trapezoidal(
     let (q0, q1) = (joints("start q0", &q0)?, joints("end q1", &q1)?);
     let time = time_arg(&t)?;
     let traj = with_time(&time, |time| core::trapezoidal(&q0, &q1, time))?;
-    Ok(joint_trajectory_obj(&traj).build())
+    Ok(joint_trajectory_obj(&traj))
 }
 
 /// Cartesian trajectory between two poses (toolbox `ctraj`): straight line,
@@ -104,14 +104,13 @@ pub fn ctraj(
     let time = time_arg(&t)?;
     let traj = with_time(&time, |time| core::ctraj(&a, &b, time))?;
     let poses: Vec<[f64; 16]> = traj.poses.iter().map(core::row_major).collect();
-    Ok(Obj::new()
-        .set("n", traj.t.len() as f64)
-        .set("t", f64s(&traj.t))
-        .set("T", flat(&poses))
-        .set("s", f64s(&traj.s))
-        .set("velocity", flat(&traj.velocity))
-        .set("acceleration", flat(&traj.acceleration))
-        .build())
+    Ok(crate::convert::cartesian_trajectory(
+        &traj.t,
+        poses.as_flattened(),
+        &traj.s,
+        traj.velocity.as_flattened(),
+        traj.acceleration.as_flattened(),
+    ))
 }
 
 /// MATLAB's `0:step:stop` (s): the paper's `t = 0:0.056:2` is
