@@ -1,0 +1,111 @@
+//! Interleaved timing of `puma-kinematics` against `rs-opw-kinematics` on the
+//! same random poses inside the limits, one run: each round times ours and
+//! the peer's over the whole set, in alternating order, and the medians of
+//! the per-pose times over the rounds are printed with their ratio.
+//!
+//! `cargo run --release -p puma-peer-bench -- [rounds=41] [poses=4000]`
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use puma_kinematics::{Joints, Robot};
+use puma_peer_bench::{compare, peer, random_joints, to_pose, SEED};
+use rs_opw_kinematics::kinematic_traits::Kinematics;
+
+/// Nanoseconds per pose of one pass of `f` over the set.
+fn per_pose(n: usize, f: &mut dyn FnMut()) -> f64 {
+    let start = Instant::now();
+    f();
+    start.elapsed().as_nanos() as f64 / n as f64
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let m = v.len() / 2;
+    if v.len() % 2 == 1 {
+        v[m]
+    } else {
+        0.5 * (v[m - 1] + v[m])
+    }
+}
+
+/// Times `ours` and `theirs` in `rounds` interleaved rounds; prints a line.
+fn duel(name: &str, rounds: usize, n: usize, ours: &mut dyn FnMut(), theirs: &mut dyn FnMut()) {
+    // One untimed pass of each first: caches, branch predictors, page faults.
+    ours();
+    theirs();
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for round in 0..rounds {
+        if round % 2 == 0 {
+            a.push(per_pose(n, ours));
+            b.push(per_pose(n, theirs));
+        } else {
+            b.push(per_pose(n, theirs));
+            a.push(per_pose(n, ours));
+        }
+    }
+    let ratios: Vec<f64> = a.iter().zip(&b).map(|(x, y)| y / x).collect();
+    let (ma, mb) = (median(a), median(b));
+    println!(
+        "{name:<8} ours {ma:>8.1} ns   peer {mb:>8.1} ns   peer/ours {:>5.2}x (median of round ratios {:.2}x)",
+        mb / ma,
+        median(ratios)
+    );
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let mut arg = |default: usize| {
+        args.next()
+            .map(|a| a.parse().expect("a whole number"))
+            .unwrap_or(default)
+    };
+    let rounds = arg(41);
+    let n = arg(4000);
+
+    let robot = Robot::puma560();
+    let opw = peer();
+    let qs: Vec<Joints> = random_joints(&robot, n, SEED);
+    let agreement = compare(&robot, &opw, &qs);
+    println!(
+        "{n} random poses inside the limits (seed {SEED:#x}), {rounds} rounds; \
+         agreement: fkine {:.1e}, ikine {:.1e} rad, {} mismatched sets",
+        agreement.fkine, agreement.ikine, agreement.mismatched
+    );
+    assert_eq!(agreement.mismatched, 0, "the peer solves a different arm");
+
+    let targets: Vec<_> = qs.iter().map(|q| robot.fkine(q).expect("finite")).collect();
+    let poses: Vec<_> = targets.iter().map(to_pose).collect();
+    let qref = [0.0; 6];
+
+    duel(
+        "fkine",
+        rounds,
+        n,
+        &mut || {
+            for q in &qs {
+                black_box(robot.fkine(black_box(q)).expect("finite"));
+            }
+        },
+        &mut || {
+            for q in &qs {
+                black_box(opw.forward(black_box(q)));
+            }
+        },
+    );
+    duel(
+        "ikine",
+        rounds,
+        n,
+        &mut || {
+            for t in &targets {
+                black_box(robot.ikine(black_box(t), &qref).expect("reachable"));
+            }
+        },
+        &mut || {
+            for p in &poses {
+                black_box(opw.inverse(black_box(p)));
+            }
+        },
+    );
+}
