@@ -1,11 +1,78 @@
 //! Criterion benchmarks of the calls the page makes on every frame.
 //!
 //! Run with `cargo bench -p puma-kinematics` (or `cargo xtask bench`).
+//! `random_poses_4000/*` go through 4,000 random joint vectors inside the
+//! limits per iteration (criterion prints poses per second; time ÷ 4,000 is
+//! per pose); the others time one pose, `qn`, as the wasm bench's
+//! counterparts. The comparison with rs-opw-kinematics on the same poses is
+//! `cargo run --release -p puma-peer-bench`.
 
-use criterion::{criterion_group, criterion_main, Criterion};
-use puma_kinematics::{jtraj, Robot, Time};
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use puma_kinematics::{jtraj, Joints, Robot, Time};
 use std::hint::black_box;
 
+/// How many random poses the per-pose benches go through.
+const POSES: usize = 4000;
+
+/// `n` joint vectors uniformly inside the limits, from SplitMix64 with a
+/// fixed seed (as tests/common), so every run and machine times the same set.
+fn random_joints(robot: &Robot, n: usize) -> Vec<Joints> {
+    let mut state: u64 = 0x5EED_0560;
+    let mut uniform = |lo: f64, hi: f64| {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
+    };
+    let lim = robot.qlim();
+    (0..n)
+        .map(|_| std::array::from_fn(|i| uniform(lim[i][0], lim[i][1])))
+        .collect()
+}
+
+fn per_pose(c: &mut Criterion) {
+    let robot = Robot::puma560();
+    let qs = random_joints(&robot, POSES);
+    let targets: Vec<_> = qs.iter().map(|q| robot.fkine(q).expect("fkine")).collect();
+    let qref = [0.0; 6];
+    // Throughput in elements: criterion reports poses per second, and the
+    // time per iteration divided by POSES is the time per pose.
+    let mut g = c.benchmark_group("random_poses_4000");
+    g.throughput(Throughput::Elements(POSES as u64));
+    g.bench_function("fkine", |b| {
+        b.iter(|| {
+            for q in &qs {
+                black_box(robot.fkine(black_box(q)).expect("finite"));
+            }
+        })
+    });
+    g.bench_function("fkine_all", |b| {
+        b.iter(|| {
+            for q in &qs {
+                black_box(robot.fkine_all(black_box(q)).expect("finite"));
+            }
+        })
+    });
+    g.bench_function("ikine_all", |b| {
+        b.iter(|| {
+            for t in &targets {
+                black_box(robot.ikine(black_box(t), &qref).expect("reachable"));
+            }
+        })
+    });
+    g.bench_function("jacob0", |b| {
+        b.iter(|| {
+            for q in &qs {
+                black_box(robot.jacob0(black_box(q)).expect("finite"));
+            }
+        })
+    });
+    g.finish();
+}
+
+/// One pose, `qn`: the names tests/bench-wasm.mjs divides its JS figures by.
 fn benches(c: &mut Criterion) {
     let robot = Robot::puma560();
     let q = robot.named("qn").expect("qn exists");
@@ -55,6 +122,6 @@ fn benches(c: &mut Criterion) {
 criterion_group! {
     name = kinematics;
     config = Criterion::default().warm_up_time(std::time::Duration::from_millis(500)).measurement_time(std::time::Duration::from_secs(2));
-    targets = benches
+    targets = per_pose, benches
 }
 criterion_main!(kinematics);
