@@ -8,35 +8,37 @@
 /// in three parts, good to 2⁻¹¹⁸) and the classic minimax kernels on
 /// [−π/4, π/4] (the coefficients of Sun's fdlibm) compute both at the price
 /// of one libm call. Huge or non-finite arguments go to the standard library.
-#[inline]
+///
+/// Without a branch on the argument: the quadrant's swap and signs are
+/// selected from the quotient's bits, so random joint angles cost no
+/// mispredictions and six calls side by side can share vector registers.
+#[inline(always)]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
-    const FRAC_PI_4: f64 = std::f64::consts::FRAC_PI_4;
-    if x.abs() <= FRAC_PI_4 {
-        return (kernel_sin(x, 0.0), kernel_cos(x, 0.0));
-    }
-    if !x.is_finite() || x.abs() >= 1.0e5 {
+    if x.is_nan() || x.abs() >= 1.0e5 {
         return x.sin_cos();
     }
     let (n, y0, y1) = rem_pio2(x);
     let (s, c) = (kernel_sin(y0, y1), kernel_cos(y0, y1));
-    match n & 3 {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
-    }
+    // Quadrant n: (s, c), (c, −s), (−s, −c), (−c, s).
+    let odd = n & 1 != 0;
+    let (s, c) = (if odd { c } else { s }, if odd { s } else { c });
+    let sign = |v: f64, bit: u64| f64::from_bits(v.to_bits() ^ ((bit & 2) << 62));
+    (sign(s, n), sign(c, n.wrapping_add(1)))
 }
 
-/// `x = n·π/2 + (y0 + y1)` with |y0 + y1| ≤ π/4, for |x| < 1e5.
-#[inline]
+/// `x = n·π/2 + (y0 + y1)` with |y0 + y1| ≤ π/4, for |x| < 1e5; `n` as the
+/// low bits of a two's complement integer (only `n mod 4` is used).
+#[inline(always)]
 #[allow(clippy::excessive_precision)] // the published constants, digit for digit
-fn rem_pio2(x: f64) -> (i64, f64, f64) {
+fn rem_pio2(x: f64) -> (u64, f64, f64) {
     const PIO2_1: f64 = 1.570_796_326_734_125_614_17e0; // first 33 bits of π/2
     const PIO2_2: f64 = 6.077_100_506_303_965_976_60e-11; // next 33 bits
     const PIO2_2T: f64 = 2.022_266_248_795_950_631_54e-21; // π/2 − (PIO2_1 + PIO2_2)
-                                                           // Round to nearest by the 1.5·2⁵² trick (no libm call on baseline x86-64).
+                                                           // Round to nearest by the 1.5·2⁵² trick (no libm call on baseline
+                                                           // x86-64): the sum's last mantissa bits are then n itself.
     const TO_INT: f64 = 6_755_399_441_055_744.0;
-    let f = (x * std::f64::consts::FRAC_2_PI + TO_INT) - TO_INT;
+    let big = x * std::f64::consts::FRAC_2_PI + TO_INT;
+    let f = big - TO_INT;
     let r = x - f * PIO2_1; // exact: f has at most 17 bits
                             // Subtract the next 33 bits; w keeps the rest of π/2 and the rounding
                             // error of the subtraction, 2⁻¹¹⁸ in all: far below any remainder a
@@ -47,11 +49,11 @@ fn rem_pio2(x: f64) -> (i64, f64, f64) {
     let w = f * PIO2_2T - ((t - r) - w);
     let y0 = r - w;
     let y1 = (r - y0) - w;
-    (f as i64, y0, y1)
+    (big.to_bits(), y0, y1)
 }
 
 /// sin(x + y) for |x + y| ≤ π/4, y a tail below half an ulp of x.
-#[inline]
+#[inline(always)]
 #[allow(clippy::excessive_precision)]
 fn kernel_sin(x: f64, y: f64) -> f64 {
     const S1: f64 = -1.666_666_666_666_663_243_48e-1;
@@ -67,7 +69,7 @@ fn kernel_sin(x: f64, y: f64) -> f64 {
 }
 
 /// cos(x + y) for |x + y| ≤ π/4, y a tail below half an ulp of x.
-#[inline]
+#[inline(always)]
 #[allow(clippy::excessive_precision)]
 fn kernel_cos(x: f64, y: f64) -> f64 {
     const C1: f64 = 4.166_666_666_666_660_190_37e-2;
@@ -84,19 +86,111 @@ fn kernel_cos(x: f64, y: f64) -> f64 {
     w + (((1.0 - w) - hz) + (z * r - x * y))
 }
 
-/// `atan2(y, x)`, rad, in (−π, π], within an ulp or two of the correctly
-/// rounded value: fdlibm's arctangent (argument reduction to |t| < 7/16
-/// around four breakpoints, then an 11-term odd polynomial) with the
-/// quadrant fixed up from the signs. Zeros, infinities and NaN go to the
-/// standard library.
-#[inline]
+/// `atan2(y, x)`, rad, in (−π, π], within an ulp of the correctly rounded
+/// value, and without a branch on the argument for finite nonzero `x`, `y`
+/// below 1e300 (random poses would mispredict any such branch).
+///
+/// fdlibm's reduction, made branch-free: with `a = min/max` of the
+/// magnitudes, `atan a = atan c + atan((a − c)/(1 + a·c))` for `c` = 0, ½ or
+/// 1 as `a` lies below 7/16, 11/16 or not (one division, whose numerator is
+/// exact), then fdlibm's 11-term odd polynomial. The octant adds a constant
+/// (`atan c` with a multiple of π/2, split in two parts) and a sign, from a
+/// table. Zeros, huge values, infinities and NaN take [`atan2_special`].
+#[inline(always)]
 pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+    // By octant o = [|y| > |x|] + 2·[x < 0] and c's index j: the high and
+    // low parts of C_o ± atan c, C = 0, π/2, π, π/2 (sign − for o = 1, 2).
+    const K_HI: [f64; 16] = [
+        0.0,
+        0.463_647_609_000_806_1,
+        FRAC_PI_4,
+        0.0,
+        FRAC_PI_2,
+        1.107_148_717_794_090_4,
+        FRAC_PI_4,
+        0.0,
+        PI,
+        2.677_945_044_588_987,
+        2.356_194_490_192_345,
+        0.0,
+        FRAC_PI_2,
+        2.034_443_935_795_702_7,
+        2.356_194_490_192_345,
+        0.0,
+    ];
+    const K_LO: [f64; 16] = [
+        0.0,
+        2.269_877_745_296_168_7e-17,
+        3.061_616_997_868_383e-17,
+        0.0,
+        6.123_233_995_736_766e-17,
+        9.404_471_373_566_38e-17,
+        3.061_616_997_868_383e-17,
+        0.0,
+        1.224_646_799_147_353_2e-16,
+        1.552_770_536_930_314_7e-16,
+        9.184_850_993_605_148e-17,
+        0.0,
+        6.123_233_995_736_766e-17,
+        2.841_996_617_907_152e-17,
+        9.184_850_993_605_148e-17,
+        0.0,
+    ];
+    let (ax, ay) = (x.abs(), y.abs());
+    // False for zeros, NaN, and values whose sums could overflow.
+    if !(ax > 0.0 && ay > 0.0 && ax < 1.0e300 && ay < 1.0e300) {
+        return atan2_special(y, x);
+    }
+    let steep = ay > ax;
+    let (mx, mn) = if steep { (ay, ax) } else { (ax, ay) };
+    let j = usize::from(mn >= 0.4375 * mx) + usize::from(mn >= 0.6875 * mx);
+    let c = 0.5 * j as f64;
+    // mn − c·mx is exact (Sterbenz) where c > 0.
+    let t = (mn - c * mx) / (mx + c * mn);
+    let p = atan_kernel(t);
+    let neg_x = x < 0.0;
+    let o = usize::from(steep) + 2 * usize::from(neg_x);
+    let k = (4 * o + j) & 15;
+    let flip = u64::from(steep ^ neg_x) << 63;
+    let r = K_HI[k] + (f64::from_bits(p.to_bits() ^ flip) + K_LO[k]);
+    f64::from_bits(r.to_bits() ^ (y.to_bits() & (1 << 63)))
+}
+
+/// `atan(t)` for |t| < 7/16, fdlibm's polynomial.
+#[inline(always)]
+#[allow(clippy::excessive_precision)] // the published constants, digit for digit
+fn atan_kernel(t: f64) -> f64 {
+    const AT: [f64; 11] = [
+        3.333_333_333_333_293_180_27e-1,
+        -1.999_999_999_987_648_324_76e-1,
+        1.428_571_427_250_346_637_11e-1,
+        -1.111_111_040_546_235_578_80e-1,
+        9.090_887_133_436_506_561_96e-2,
+        -7.691_876_205_044_829_994_95e-2,
+        6.661_073_137_387_531_206_69e-2,
+        -5.833_570_133_790_573_486_45e-2,
+        4.976_877_994_615_932_360_17e-2,
+        -3.653_157_274_421_691_552_70e-2,
+        1.628_582_011_536_578_236_23e-2,
+    ];
+    let z = t * t;
+    let w = z * z;
+    let s1 = z * (AT[0] + w * (AT[2] + w * (AT[4] + w * (AT[6] + w * (AT[8] + w * AT[10])))));
+    let s2 = w * (AT[1] + w * (AT[3] + w * (AT[5] + w * (AT[7] + w * AT[9]))));
+    t - t * (s1 + s2)
+}
+
+/// `atan2` with fdlibm's argument reduction, for the cases [`atan2`] does
+/// not take: exact zeros by IEEE 754's rules (common at the PUMA's named
+/// poses), huge values; infinities and NaN go to the standard library.
+#[cold]
+fn atan2_special(y: f64, x: f64) -> f64 {
     const PI_LO: f64 = 1.224_646_799_147_353_2e-16; // π − fl(π)
     const PI: f64 = std::f64::consts::PI;
     if !(x.is_finite() && y.is_finite()) {
         return y.atan2(x);
     }
-    // Exact zeros, common at the PUMA's named poses, by IEEE 754's rules.
     if y == 0.0 {
         return if x.is_sign_negative() {
             PI.copysign(y)
@@ -220,6 +314,8 @@ mod tests {
             );
         }
         assert!(worst <= 4.5e-16, "worst difference {worst:e}");
+        // Also the special cases' own path, bit for bit.
+        assert_eq!(super::atan2_special(-0.0, -2.0), (-0.0f64).atan2(-2.0));
         // Signed zeros and the axes exactly, bit for bit.
         for y in [0.0, -0.0, 3.0, -3.0] {
             for x in [0.0, -0.0, 5.0, -5.0] {
@@ -230,6 +326,61 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// How many doubles apart `a` and `b` are (of one sign): the distance in
+    /// ulps from the standard library's result, itself correctly rounded
+    /// nearly always.
+    fn ulps(a: f64, b: f64) -> u64 {
+        assert_eq!(a.is_sign_negative(), b.is_sign_negative(), "{a:e} vs {b:e}");
+        a.to_bits().abs_diff(b.to_bits())
+    }
+
+    /// Within an ulp of the standard library over random magnitudes
+    /// and signs, and at the seams of the branch-free reduction: the diagonal,
+    /// the ratios 7/16 and 11/16 (and tan(π/8)).
+    #[test]
+    fn atan2_within_an_ulp() {
+        let mut state = 0x1234_5678_u64;
+        let mut next = || {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            (z ^ (z >> 31)) as f64 / u64::MAX as f64
+        };
+        let mut worst = 0;
+        let mut check = |y: f64, x: f64| {
+            let (a, b) = (atan2(y, x), y.atan2(x));
+            let e = ulps(a, b);
+            assert!(e <= 1, "atan2({y:e}, {x:e}) = {a:e}, std {b:e}: {e} ulp");
+            worst = worst.max(e);
+        };
+        let t8 = std::f64::consts::FRAC_PI_8.tan();
+        for _ in 0..400_000 {
+            let mag = (next() * 40.0 - 20.0).exp2();
+            let (y, x) = (next() * 2.0 - 1.0, (next() * 2.0 - 1.0) * mag);
+            check(y, x);
+            check(x, y);
+            let r = 1.0 + (next() - 0.5) * 1e-6;
+            check(y * r, y);
+            check(-y, y * r);
+            check(y * t8 * r, y);
+            check(y, -y * t8 * r);
+            check(y * 0.4375 * r, -y);
+            check(-y * 0.6875 * r, y);
+        }
+        for (y, x) in [
+            (1.0, 1.0),
+            (-1.0, 1.0),
+            (1.0, -1.0),
+            (-1.0, -1.0),
+            (t8, 1.0),
+            (1e-300, -1.0),
+        ] {
+            check(y, x);
+        }
+        assert!(worst <= 1, "{worst} ulp");
     }
 
     #[test]
@@ -272,5 +423,32 @@ mod tests {
         assert!(worst <= 2.3e-16, "worst difference {worst:e}");
         assert_eq!(sin_cos(3.0e7), 3.0e7f64.sin_cos());
         assert!(sin_cos(f64::NAN).0.is_nan());
+        assert!(sin_cos(f64::INFINITY).1.is_nan());
+        // Signed zeros and the exact values at zero.
+        assert_eq!(sin_cos(0.0).0.to_bits(), 0.0f64.to_bits());
+        assert_eq!(sin_cos(-0.0).0.to_bits(), (-0.0f64).to_bits());
+        assert_eq!(sin_cos(0.0).1, 1.0);
+    }
+
+    /// Each of sin and cos within an ulp of the standard library for random angles within the joint ranges (two
+    /// turns either way), every quadrant.
+    #[test]
+    fn sin_cos_relative_error() {
+        let mut state = 0x5EED_u64;
+        let mut worst = 0;
+        for _ in 0..400_000 {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            let x = ((z ^ (z >> 31)) as f64 / u64::MAX as f64 - 0.5) * 8.0 * std::f64::consts::PI;
+            let (s, c) = sin_cos(x);
+            for (a, b) in [(s, x.sin()), (c, x.cos())] {
+                let e = ulps(a, b);
+                assert!(e <= 1, "sin_cos({x:e}) = ({s:e}, {c:e}): {e} ulp");
+                worst = worst.max(e);
+            }
+        }
+        assert!(worst <= 1, "{worst} ulp");
     }
 }

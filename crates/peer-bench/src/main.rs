@@ -4,6 +4,12 @@
 //! the per-pose times over the rounds are printed with their ratio.
 //!
 //! `cargo run --release -p puma-peer-bench -- [rounds=41] [poses=4000]`
+//!
+//! `… -- count fkine|ikine|peer-fkine|peer-ikine [poses]` instead makes one
+//! pass of that call over the poses inside `counted_pass`, for instruction
+//! counts that do not depend on the machine's load:
+//! `valgrind --tool=callgrind --toggle-collect='*counted_pass*' target/release/puma-peer-bench count ikine`
+//! (total instructions ÷ poses).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -53,8 +59,57 @@ fn duel(name: &str, rounds: usize, n: usize, ours: &mut dyn FnMut(), theirs: &mu
     );
 }
 
+/// One pass of `f`, alone in a function for callgrind's `--toggle-collect`.
+#[inline(never)]
+fn counted_pass(f: &mut dyn FnMut()) {
+    f();
+}
+
+/// `count WHAT [poses]`: one pass of one call, nothing else timed.
+fn count(what: &str, n: usize) {
+    let robot = Robot::puma560();
+    let opw = peer();
+    let qs: Vec<Joints> = random_joints(&robot, n, SEED);
+    let targets: Vec<_> = qs.iter().map(|q| robot.fkine(q).expect("finite")).collect();
+    let poses: Vec<_> = targets.iter().map(to_pose).collect();
+    let qref = [0.0; 6];
+    let mut f: Box<dyn FnMut()> = match what {
+        "fkine" => Box::new(|| {
+            for q in &qs {
+                black_box(robot.fkine(black_box(q)).expect("finite"));
+            }
+        }),
+        "ikine" => Box::new(|| {
+            for t in &targets {
+                black_box(robot.ikine(black_box(t), &qref).expect("reachable"));
+            }
+        }),
+        "peer-fkine" => Box::new(|| {
+            for q in &qs {
+                black_box(opw.forward(black_box(q)));
+            }
+        }),
+        "peer-ikine" => Box::new(|| {
+            for p in &poses {
+                black_box(opw.inverse(black_box(p)));
+            }
+        }),
+        other => panic!("count what? fkine, ikine, peer-fkine or peer-ikine, not {other}"),
+    };
+    counted_pass(&mut f);
+    println!("one pass of {what} over {n} poses");
+}
+
 fn main() {
-    let mut args = std::env::args().skip(1);
+    let mut args = std::env::args().skip(1).peekable();
+    if args.peek().map(String::as_str) == Some("count") {
+        args.next();
+        let what = args.next().unwrap_or_else(|| "ikine".into());
+        let n = args
+            .next()
+            .map_or(4000, |a| a.parse().expect("a whole number"));
+        return count(&what, n);
+    }
     let mut arg = |default: usize| {
         args.next()
             .map(|a| a.parse().expect("a whole number"))
