@@ -191,6 +191,9 @@ pub(crate) struct PumaGeometry {
     base_inv: Frame,
     /// Canonical flange → world tool, inverted.
     tool_inv: Frame,
+    /// Both of those are the identity (Table 1 as it is): the target is
+    /// read as it is.
+    plain: bool,
     d1: f64,
     /// Shoulder offset `d2 + d3` (canonical signs).
     shoulder_offset: f64,
@@ -310,9 +313,11 @@ impl PumaGeometry {
         let tool = tool
             .compose(&post)
             .compose(&Frame::from_matrix(robot.tool()));
+        let (base_inv, tool_inv) = (base.inverse(), tool.inverse());
         Ok(Self {
-            base_inv: base.inverse(),
-            tool_inv: tool.inverse(),
+            base_inv,
+            tool_inv,
+            plain: base_inv == Frame::IDENTITY && tool_inv == Frame::IDENTITY,
             d1: d(0),
             shoulder_offset: d(1) + d(2),
             a2,
@@ -415,12 +420,20 @@ impl Robot {
         qref: &Joints,
     ) -> Result<[IkSolution; 8]> {
         let g = self.ik_geometry()?;
-        let t = g
-            .base_inv
-            .compose(&Frame::from_matrix(target))
-            .compose(&g.tool_inv);
-        let (r, p) = (t.r, t.p);
-        let (px, py, pz) = (p.x, p.y, p.z - g.d1);
+        // The target in the canonical frames, as rows of R and p.
+        let (r, p) = if g.plain {
+            (
+                std::array::from_fn(|i| [target[(i, 0)], target[(i, 1)], target[(i, 2)]]),
+                [target[(0, 3)], target[(1, 3)], target[(2, 3)]],
+            )
+        } else {
+            let t = g
+                .base_inv
+                .compose(&Frame::from_matrix(target))
+                .compose(&g.tool_inv);
+            (rows(&t.r), [t.p.x, t.p.y, t.p.z])
+        };
+        let (px, py, pz) = (p[0], p[1], p[2] - g.d1);
         let dlat = g.shoulder_offset;
 
         // Joint 1: (px, py) is (X, D) turned by theta1.
@@ -458,17 +471,24 @@ impl Robot {
 
         // Joint 3 does not depend on the shoulder branch: both elbow
         // solutions once, with (x, y) the wrist centre in frame 2's plane.
+        // Joint 2's (cos, sin) are (x X − y pz, −x pz − y X) over their
+        // length, which is |(x, y)|·|(X, pz)| for either shoulder (X = ±reach).
+        let inv_forearm2 = 1.0 / forearm2;
+        let arm2 = reach * reach + pz * pz;
         let elbows = [1.0, -1.0].map(|e_sign| {
             let s = e_sign * sk;
-            let c3 = (k * a3 + s * d4) / forearm2;
-            let s3 = (s * a3 - k * d4) / forearm2;
+            let c3 = (k * a3 + s * d4) * inv_forearm2;
+            let s3 = (s * a3 - k * d4) * inv_forearm2;
+            let (x, y) = (a2 + a3 * c3 - d4 * s3, a3 * s3 + d4 * c3);
+            let n2 = ((x * x + y * y) * arm2).sqrt();
             Elbow3 {
                 e_sign,
                 c3,
                 s3,
                 theta3: atan2(s3, c3),
-                x: a2 + a3 * c3 - d4 * s3,
-                y: a3 * s3 + d4 * c3,
+                x,
+                y,
+                inv_n2: if n2 > 0.0 { 1.0 / n2 } else { 0.0 },
             }
         });
         let mut out = [IkSolution {
@@ -477,14 +497,15 @@ impl Robot {
             within_limits: false,
             wrist_singular: false,
         }; 8];
+        let inv_r2 = 1.0 / r2;
         let mut n = 0;
         for x_sign in [1.0, -1.0] {
             let x_reach = x_sign * reach;
             // cos/sin of theta1 without trigonometry.
             let (c1, s1) = if r2 > 0.0 {
                 (
-                    (px * x_reach + py * dlat) / r2,
-                    (py * x_reach - px * dlat) / r2,
+                    (px * x_reach + py * dlat) * inv_r2,
+                    (py * x_reach - px * dlat) * inv_r2,
                 )
             } else {
                 // On the waist axis with no offset: theta1 is free; keep the reference.
@@ -492,8 +513,22 @@ impl Robot {
                 (c, s)
             };
             let theta1 = atan2(s1, c1);
-            // The shoulder's part of the wrist rotation: Rx(90°) · Rz(−θ1) · R.
-            let m2 = rx90_rows(rz_t_rows(c1, s1, rows(&r)));
+            // Rz(−θ1) · R, the rows that the wrist needs, columns 0 and 2:
+            // a0 = c1 R0 + s1 R1, a1 = c1 R1 − s1 R0, and R2.
+            let mix = |j: usize| {
+                (
+                    c1 * r[0][j] + s1 * r[1][j],
+                    c1 * r[1][j] - s1 * r[0][j],
+                    r[2][j],
+                )
+            };
+            let ((a00, a10, r20), (a02, a12, r22)) = (mix(0), mix(2));
+            // sign(X · D) < 0 is a right arm (see `Shoulder`); X = x_sign · reach.
+            let shoulder = if x_sign * dlat < 0.0 || (dlat == 0.0 && x_sign < 0.0) {
+                Shoulder::Right
+            } else {
+                Shoulder::Left
+            };
             for &Elbow3 {
                 e_sign,
                 c3,
@@ -501,26 +536,19 @@ impl Robot {
                 theta3,
                 x,
                 y,
+                inv_n2,
             } in &elbows
             {
                 // Joint 2: X = c2 x − s2 y, Z = −(s2 x + c2 y).
                 let (c2n, s2n) = (x * x_reach - y * pz, -x * pz - y * x_reach);
                 let theta2 = atan2(s2n, c2n);
-                let n2 = (c2n * c2n + s2n * s2n).sqrt();
-                let (c2, s2) = if n2 > 0.0 {
-                    let inv = 1.0 / n2;
-                    (c2n * inv, s2n * inv)
+                let (c2, s2) = if inv_n2 > 0.0 {
+                    (c2n * inv_n2, s2n * inv_n2)
                 } else {
                     (1.0, 0.0)
                 };
                 let (c23, s23) = (c2 * c3 - s2 * s3, s2 * c3 + c2 * s3);
 
-                // sign(X · D) < 0 is a right arm (see `Shoulder`); X = x_sign · reach.
-                let shoulder = if x_sign * dlat < 0.0 || (dlat == 0.0 && x_sign < 0.0) {
-                    Shoulder::Right
-                } else {
-                    Shoulder::Left
-                };
                 // Elbow above the shoulder→wrist line (see `Elbow`); on the
                 // line (arm stretched or folded) both branches coincide.
                 let above = -x_sign * a2 * (x_reach * s2 + pz * c2);
@@ -532,28 +560,29 @@ impl Robot {
                     };
 
                 // Wrist: W = Rx(90°) · R03ᵀ · R = Rz(θ4) Ry(−θ5) Rz(θ6), with
-                // R03ᵀ = Rz(−θ23) Rx(90°) Rz(−θ1).
-                let w = rx90_rows(rz_t_rows(c23, s23, m2));
-                let s5abs = (w[0][2] * w[0][2] + w[1][2] * w[1][2]).sqrt();
-                let theta5 = atan2(s5abs, w[2][2]);
+                // R03ᵀ = Rz(−θ23) Rx(90°) Rz(−θ1): rows
+                // W0 = c23 a0 − s23 R2, W1 = −a1, W2 = −(c23 R2 + s23 a0).
+                let (w00, w02) = (c23 * a00 - s23 * r20, c23 * a02 - s23 * r22);
+                let (w10, w12) = (-a10, -a12);
+                let (w20, w22) = (-(c23 * r20 + s23 * a00), -(c23 * r22 + s23 * a02));
+                let s5sq = w02 * w02 + w12 * w12;
+                let s5abs = s5sq.sqrt();
+                let theta5 = atan2(s5abs, w22);
                 let singular = s5abs < WRIST_SINGULAR_EPS;
-                let theta4 = if singular {
-                    g.canonical(3, qref[3])
+                let (theta4, theta6) = if singular {
+                    let theta4 = g.canonical(3, qref[3]);
+                    let (s4, c4) = crate::math::sin_cos(theta4);
+                    // V = Ry(θ5) Rz(−θ4) W = Rz(θ6): only its first column is needed.
+                    let u0 = c4 * w00 + s4 * w10;
+                    let u1 = -s4 * w00 + c4 * w10;
+                    (theta4, atan2(u1, w22 * u0 + s5abs * w20))
                 } else {
-                    atan2(-w[1][2], -w[0][2])
+                    // The same with (c4, s4) = (−w02, −w12)/s5 and the
+                    // common factor 1/s5 > 0 left out of both of θ6's terms.
+                    let u0 = -w02 * w00 - w12 * w10;
+                    let u1 = w12 * w00 - w02 * w10;
+                    (atan2(-w12, -w02), atan2(u1, w22 * u0 + s5sq * w20))
                 };
-                // θ6 from the whole of W given θ4 and θ5, so that the three agree.
-                let (s4, c4) = if singular {
-                    crate::math::sin_cos(theta4)
-                } else {
-                    (-w[1][2] / s5abs, -w[0][2] / s5abs)
-                };
-                let (s5, c5) = (s5abs, w[2][2]);
-                // V = Ry(θ5) Rz(−θ4) W = Rz(θ6): only its first column is needed.
-                let u0 = c4 * w[0][0] + s4 * w[1][0];
-                let u1 = -s4 * w[0][0] + c4 * w[1][0];
-                let v00 = c5 * u0 + s5 * w[2][0];
-                let theta6 = atan2(u1, v00);
 
                 let base = [theta1, theta2, theta3];
                 let branches = [
@@ -646,26 +675,12 @@ struct Elbow3 {
     theta3: f64,
     x: f64,
     y: f64,
+    /// 1 / |(c2, s2)| before normalisation, 0 where that is 0.
+    inv_n2: f64,
 }
 
 /// The rows of a 3×3 matrix.
 #[inline]
 fn rows(m: &Matrix3<f64>) -> [[f64; 3]; 3] {
     std::array::from_fn(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]])
-}
-
-/// `Rz(θ)ᵀ · m` from cos θ and sin θ, on rows: only two rows mix.
-#[inline]
-fn rz_t_rows(c: f64, s: f64, m: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    let [r0, r1, r2] = m;
-    let mix =
-        |a: [f64; 3], ca: f64, b: [f64; 3], cb: f64| std::array::from_fn(|j| a[j] * ca + b[j] * cb);
-    [mix(r0, c, r1, s), mix(r1, c, r0, -s), r2]
-}
-
-/// `Rx(90°) · m` on rows: a permutation with one sign change.
-#[inline]
-fn rx90_rows(m: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    let [r0, r1, r2] = m;
-    [r0, r2.map(|v| -v), r1]
 }
