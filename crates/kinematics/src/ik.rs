@@ -372,8 +372,8 @@ impl Robot {
             let dist: f64 = s.q.iter().zip(&qref).map(|(a, b)| (a - b) * (a - b)).sum();
             dist + if s.within_limits { 0.0 } else { f64::MAX / 2.0 }
         });
-        let mut order: [usize; 8] = std::array::from_fn(|i| i);
-        order.sort_unstable_by(|&a, &b| keys[a].total_cmp(&keys[b]).then(a.cmp(&b)));
+        // Keys are finite and ≥ +0, where `<` is total_cmp's order.
+        let order = crate::math::sort8(&keys);
         Ok(order.iter().map(|&i| solutions[i]).collect())
     }
 

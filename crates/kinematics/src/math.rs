@@ -282,9 +282,54 @@ pub(crate) fn floor(x: f64) -> f64 {
     }
 }
 
+/// The indices that sort eight keys, ties in index order: the order of a
+/// stable sort. Each key's rank is the number of keys before it (smaller,
+/// or equal at a lower index), 56 comparisons with no branch, which random
+/// keys cannot mispredict as a comparison sort's branches are. For keys
+/// that are not NaN; −0 and +0 count as equal.
+#[inline]
+pub(crate) fn sort8(keys: &[f64; 8]) -> [usize; 8] {
+    let mut order = [0; 8];
+    for i in 0..8 {
+        let k = keys[i];
+        let mut rank = 0;
+        for (j, &kj) in keys.iter().enumerate() {
+            rank += usize::from(if j < i { kj <= k } else { kj < k });
+        }
+        order[rank & 7] = i;
+    }
+    order
+}
+
 #[cfg(test)]
 mod tests {
-    use super::{atan2, floor, sin_cos};
+    use super::{atan2, floor, sin_cos, sort8};
+
+    /// The same order as the standard library's stable sort, for random
+    /// keys with and without ties.
+    #[test]
+    fn sort8_is_a_stable_sort() {
+        let mut state = 7u64;
+        for round in 0..20_000 {
+            let keys: [f64; 8] = std::array::from_fn(|_| {
+                state = state
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1);
+                let v = (state >> 40) as f64;
+                // Every other round draws from four values: many ties.
+                if round % 2 == 0 {
+                    v
+                } else {
+                    (v as u64 % 4) as f64 * 0.5
+                }
+            });
+            let mut expected: [usize; 8] = std::array::from_fn(|i| i);
+            expected.sort_by(|&a, &b| keys[a].total_cmp(&keys[b]));
+            assert_eq!(sort8(&keys), expected, "{keys:?}");
+        }
+        let keys = [3.0, 0.0, 0.0, f64::MAX / 2.0, 1e-300, 3.0, 2.0, 0.5];
+        assert_eq!(sort8(&keys), [1, 2, 4, 7, 6, 0, 5, 3]);
+    }
 
     #[test]
     fn atan2_matches_std() {

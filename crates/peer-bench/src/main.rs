@@ -1,7 +1,8 @@
 //! Interleaved timing of `puma-kinematics` against `rs-opw-kinematics` on the
 //! same random poses inside the limits, one run: each round times ours and
-//! the peer's over the whole set, in alternating order, and the medians of
-//! the per-pose times over the rounds are printed with their ratio.
+//! the peer's over the whole set, taking turns block by block in
+//! alternating order, and the medians of the per-pose times over the rounds
+//! are printed with their ratio.
 //!
 //! `cargo run --release -p puma-peer-bench -- [rounds=41] [poses=4000]`
 //!
@@ -12,17 +13,22 @@
 //! (total instructions ÷ poses).
 
 use std::hint::black_box;
+use std::ops::Range;
 use std::time::Instant;
 
 use puma_kinematics::{Joints, Robot};
 use puma_peer_bench::{compare, peer, random_joints, to_pose, SEED};
 use rs_opw_kinematics::kinematic_traits::Kinematics;
 
-/// Nanoseconds per pose of one pass of `f` over the set.
-fn per_pose(n: usize, f: &mut dyn FnMut()) -> f64 {
+/// Poses per block: ours and the peer's take turns block by block, so that
+/// a neighbour's load on this shared machine falls on both alike.
+const BLOCK: usize = 200;
+
+/// Nanoseconds `f` takes over `range`.
+fn time(f: &mut dyn FnMut(Range<usize>), range: Range<usize>) -> f64 {
     let start = Instant::now();
-    f();
-    start.elapsed().as_nanos() as f64 / n as f64
+    f(range);
+    start.elapsed().as_nanos() as f64
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -35,20 +41,34 @@ fn median(mut v: Vec<f64>) -> f64 {
     }
 }
 
-/// Times `ours` and `theirs` in `rounds` interleaved rounds; prints a line.
-fn duel(name: &str, rounds: usize, n: usize, ours: &mut dyn FnMut(), theirs: &mut dyn FnMut()) {
+/// Times `ours` and `theirs` over all `n` poses in each of `rounds` rounds,
+/// interleaved by blocks in alternating order; prints the medians over the
+/// rounds of the time per pose and their ratio.
+fn duel(
+    name: &str,
+    rounds: usize,
+    n: usize,
+    ours: &mut dyn FnMut(Range<usize>),
+    theirs: &mut dyn FnMut(Range<usize>),
+) {
     // One untimed pass of each first: caches, branch predictors, page faults.
-    ours();
-    theirs();
+    ours(0..n);
+    theirs(0..n);
     let (mut a, mut b) = (Vec::new(), Vec::new());
     for round in 0..rounds {
-        if round % 2 == 0 {
-            a.push(per_pose(n, ours));
-            b.push(per_pose(n, theirs));
-        } else {
-            b.push(per_pose(n, theirs));
-            a.push(per_pose(n, ours));
+        let (mut ta, mut tb) = (0.0, 0.0);
+        for (k, start) in (0..n).step_by(BLOCK).enumerate() {
+            let block = start..(start + BLOCK).min(n);
+            if (round + k) % 2 == 0 {
+                ta += time(ours, block.clone());
+                tb += time(theirs, block);
+            } else {
+                tb += time(theirs, block.clone());
+                ta += time(ours, block);
+            }
         }
+        a.push(ta / n as f64);
+        b.push(tb / n as f64);
     }
     let ratios: Vec<f64> = a.iter().zip(&b).map(|(x, y)| y / x).collect();
     let (ma, mb) = (median(a), median(b));
@@ -137,13 +157,13 @@ fn main() {
         "fkine",
         rounds,
         n,
-        &mut || {
-            for q in &qs {
+        &mut |range| {
+            for q in &qs[range] {
                 black_box(robot.fkine(black_box(q)).expect("finite"));
             }
         },
-        &mut || {
-            for q in &qs {
+        &mut |range| {
+            for q in &qs[range] {
                 black_box(opw.forward(black_box(q)));
             }
         },
@@ -152,13 +172,13 @@ fn main() {
         "ikine",
         rounds,
         n,
-        &mut || {
-            for t in &targets {
+        &mut |range| {
+            for t in &targets[range] {
                 black_box(robot.ikine(black_box(t), &qref).expect("reachable"));
             }
         },
-        &mut || {
-            for p in &poses {
+        &mut |range| {
+            for p in &poses[range] {
                 black_box(opw.inverse(black_box(p)));
             }
         },
