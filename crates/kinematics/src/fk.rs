@@ -3,8 +3,18 @@
 use nalgebra::{ArrayStorage, Matrix3, Matrix4, Vector3};
 
 use crate::error::{KinematicsError, Result};
-use crate::math::sin_cos;
+use crate::math::{sin_cos, sin_cos6};
 use crate::robot::{DhConvention, Joints, Robot, TwistKind, NJOINTS};
+
+/// The twists of Table 1 (Craig's PUMA 560 frames), alpha_0 … alpha_5.
+const PUMA_TWISTS: [TwistKind; NJOINTS] = [
+    TwistKind::Zero,
+    TwistKind::MinusQuarter,
+    TwistKind::Zero,
+    TwistKind::MinusQuarter,
+    TwistKind::PlusQuarter,
+    TwistKind::MinusQuarter,
+];
 use crate::transform::Frame;
 
 /// `u · cu + v · cv` for 3-vectors.
@@ -114,9 +124,79 @@ impl Robot {
         frames
     }
 
+    /// Whether the links are Table 1's shape (modified DH, its twists, the
+    /// link lengths that are zero there and d5 = 0): any lengths a2, a3,
+    /// offsets d1…d4, d6 and joint offsets, for [`Robot::puma_flange`].
+    #[inline]
+    fn is_puma_shape(&self) -> bool {
+        let l = self.links();
+        self.convention() == DhConvention::Modified
+            && self.twist_kind == PUMA_TWISTS
+            && l[0].a == 0.0
+            && l[1].a == 0.0
+            && l[4].a == 0.0
+            && l[5].a == 0.0
+            && l[4].d == 0.0
+    }
+
+    /// 0T6 of an arm of Table 1's shape in closed form (Craig's PUMA 560,
+    /// with d2 + d3 the shoulder offset): R03 from θ1 and θ2 + θ3, the wrist
+    /// R36 = Rx(−90°)Rz(θ4) · Rx(90°)Rz(θ5) · Rx(−90°)Rz(θ6), and the wrist
+    /// centre; about half the arithmetic of five general link updates.
+    #[inline(always)]
+    fn puma_flange(&self, q: &Joints) -> Frame {
+        let l = self.links();
+        let theta: [f64; NJOINTS] = std::array::from_fn(|i| q[i] + l[i].offset);
+        let (s, c) = sin_cos6(&theta);
+        let (s1, c1) = (s[0], c[0]);
+        let (s2, c2) = (s[1], c[1]);
+        let (c23, s23) = (c2 * c[2] - s2 * s[2], s2 * c[2] + c2 * s[2]);
+        let (s4, c4, s5, c5, s6, c6) = (s[3], c[3], s[4], c[4], s[5], c[5]);
+        // R36 by rows.
+        let (c4c5, s4c5) = (c4 * c5, s4 * c5);
+        let w0 = [c4c5 * c6 - s4 * s6, -c4c5 * s6 - s4 * c6, -c4 * s5];
+        let w1 = [s5 * c6, -s5 * s6, c5];
+        let w2 = [-s4c5 * c6 - c4 * s6, s4c5 * s6 - c4 * c6, s4 * s5];
+        // R03's rows are c1·v3 − s1·e2, s1·v3 + c1·e2 and u3, with
+        // v3 = (c23, −s23, 0), u3 = (−s23, −c23, 0): times R36.
+        let v: [f64; 3] = std::array::from_fn(|j| c23 * w0[j] - s23 * w1[j]);
+        let u: [f64; 3] = std::array::from_fn(|j| -s23 * w0[j] - c23 * w1[j]);
+        let row0: [f64; 3] = std::array::from_fn(|j| c1 * v[j] - s1 * w2[j]);
+        let row1: [f64; 3] = std::array::from_fn(|j| s1 * v[j] + c1 * w2[j]);
+        // The wrist centre, then d6 along z6.
+        let (a2, a3, d4) = (l[2].a, l[3].a, l[3].d);
+        let reach = a2 * c2 + a3 * c23 - d4 * s23;
+        let offset = l[1].d + l[2].d;
+        let d6 = l[5].d;
+        let p = [
+            c1 * reach - s1 * offset + d6 * row0[2],
+            s1 * reach + c1 * offset + d6 * row1[2],
+            l[0].d - a2 * s2 - a3 * s23 - d4 * c23 + d6 * u[2],
+        ];
+        Frame {
+            r: Matrix3::from_data(ArrayStorage([
+                [row0[0], row1[0], u[0]],
+                [row0[1], row1[1], u[1]],
+                [row0[2], row1[2], u[2]],
+            ])),
+            p: Vector3::new(p[0], p[1], p[2]),
+        }
+    }
+
     /// 0T6 relative to frame 0, then with base and tool applied.
     #[inline]
     pub(crate) fn tool_frame_of(&self, q: &Joints) -> Frame {
+        if self.is_puma_shape() {
+            let f = self.puma_flange(q);
+            let f = match &self.base_frame {
+                Some(base) => base.compose(&f),
+                None => f,
+            };
+            return match &self.tool_frame {
+                Some(tool) => f.compose(tool),
+                None => f,
+            };
+        }
         let a1 = self.link_frame(0, q[0]);
         let mut f = match &self.base_frame {
             Some(base) => base.compose(&a1),

@@ -584,6 +584,8 @@ impl Robot {
                     (atan2(-w12, -w02), atan2(u1, w22 * u0 + s5sq * w20))
                 };
 
+                let (theta4, theta6) = (snap_pi(theta4), snap_pi(theta6));
+
                 let base = [theta1, theta2, theta3];
                 let branches = [
                     (theta4, theta5, theta6),
@@ -662,6 +664,19 @@ impl Robot {
 
     pub(crate) fn ik_geometry(&self) -> Result<&PumaGeometry> {
         self.puma.as_ref().map_err(|e| e.clone())
+    }
+}
+
+/// `angle` (from `atan2`, in (−π, π]) within a few ulps of ±π as exactly
+/// ±π: the two are the same joint angle, and there rounding in the target's
+/// own computation decides which one atan2 lands nearest. Exactly ±π are
+/// what the 2π shift's tie rule (the lower turn) needs to see a tie as one.
+#[inline(always)]
+fn snap_pi(angle: f64) -> f64 {
+    if angle.abs() > PI - 4.0 * f64::EPSILON * PI {
+        PI.copysign(angle)
+    } else {
+        angle
     }
 }
 

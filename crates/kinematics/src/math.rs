@@ -26,6 +26,28 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     (sign(s, n), sign(c, n.wrapping_add(1)))
 }
 
+/// [`sin_cos`] of six angles, `(sines, cosines)`: with no branch per
+/// angle, so that the compiler can keep two angles to a vector register.
+#[inline(always)]
+pub(crate) fn sin_cos6(x: &[f64; 6]) -> ([f64; 6], [f64; 6]) {
+    let (mut s, mut c) = ([0.0; 6], [0.0; 6]);
+    if x.iter().any(|v| v.is_nan() || v.abs() >= 1.0e5) {
+        for i in 0..6 {
+            (s[i], c[i]) = x[i].sin_cos();
+        }
+        return (s, c);
+    }
+    for i in 0..6 {
+        let (n, y0, y1) = rem_pio2(x[i]);
+        let (ks, kc) = (kernel_sin(y0, y1), kernel_cos(y0, y1));
+        let odd = n & 1 != 0;
+        let (ks, kc) = (if odd { kc } else { ks }, if odd { ks } else { kc });
+        s[i] = f64::from_bits(ks.to_bits() ^ ((n & 2) << 62));
+        c[i] = f64::from_bits(kc.to_bits() ^ ((n.wrapping_add(1) & 2) << 62));
+    }
+    (s, c)
+}
+
 /// `x = n·π/2 + (y0 + y1)` with |y0 + y1| ≤ π/4, for |x| < 1e5; `n` as the
 /// low bits of a two's complement integer (only `n mod 4` is used).
 #[inline(always)]
@@ -303,7 +325,27 @@ pub(crate) fn sort8(keys: &[f64; 8]) -> [usize; 8] {
 
 #[cfg(test)]
 mod tests {
-    use super::{atan2, floor, sin_cos, sort8};
+    use super::{atan2, floor, sin_cos, sin_cos6, sort8};
+
+    /// Bit for bit [`sin_cos`], on the fast path and the fallback alike.
+    #[test]
+    fn sin_cos6_is_sin_cos() {
+        for k in 0..20_000 {
+            let x: [f64; 6] = std::array::from_fn(|i| ((k * 6 + i) as f64 * 0.731).sin() * 9.0);
+            let (s, c) = sin_cos6(&x);
+            for i in 0..6 {
+                assert_eq!((s[i].to_bits(), c[i].to_bits()), {
+                    let (a, b) = sin_cos(x[i]);
+                    (a.to_bits(), b.to_bits())
+                });
+            }
+        }
+        let x = [0.5, 3.0e7, -0.0, 1.0, 2.0, 3.0];
+        let (s, c) = sin_cos6(&x);
+        for i in 0..6 {
+            assert_eq!((s[i], c[i]), x[i].sin_cos());
+        }
+    }
 
     /// The same order as the standard library's stable sort, for random
     /// keys with and without ties.
