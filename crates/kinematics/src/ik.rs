@@ -25,7 +25,7 @@ use std::str::FromStr;
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
 use crate::error::{KinematicsError, Result, UnreachableReason};
-use crate::math::{atan2, floor};
+use crate::math::{atan2, atan2_n, floor};
 use crate::robot::{DhConvention, Joints, Robot, NJOINTS};
 use crate::transform::{is_rigid, Frame};
 
@@ -485,21 +485,15 @@ impl Robot {
                 e_sign,
                 c3,
                 s3,
-                theta3: atan2(s3, c3),
                 x,
                 y,
                 inv_n2: if n2 > 0.0 { 1.0 / n2 } else { 0.0 },
             }
         });
-        let mut out = [IkSolution {
-            q: [0.0; NJOINTS],
-            config: Configuration::default(),
-            within_limits: false,
-            wrist_singular: false,
-        }; 8];
+        // Shoulder branch i has X = ±reach (left first where D > 0).
+        let x_signs = [1.0, -1.0];
         let inv_r2 = 1.0 / r2;
-        let mut n = 0;
-        for x_sign in [1.0, -1.0] {
+        let shoulders = x_signs.map(|x_sign| {
             let x_reach = x_sign * reach;
             // cos/sin of theta1 without trigonometry.
             let (c1, s1) = if r2 > 0.0 {
@@ -512,112 +506,133 @@ impl Robot {
                 let (s, c) = crate::math::sin_cos(g.canonical(0, qref[0]));
                 (c, s)
             };
-            let theta1 = atan2(s1, c1);
             // Rz(−θ1) · R, the rows that the wrist needs, columns 0 and 2:
-            // a0 = c1 R0 + s1 R1, a1 = c1 R1 − s1 R0, and R2.
-            let mix = |j: usize| {
-                (
-                    c1 * r[0][j] + s1 * r[1][j],
-                    c1 * r[1][j] - s1 * r[0][j],
-                    r[2][j],
-                )
+            // a0 = c1 R0 + s1 R1, a1 = c1 R1 − s1 R0.
+            let mix = |j: usize| (c1 * r[0][j] + s1 * r[1][j], c1 * r[1][j] - s1 * r[0][j]);
+            (c1, s1, x_reach, mix(0), mix(2))
+        });
+        // Joints 1 and 3, four angles at once.
+        let [theta1_l, theta1_r, theta3_u, theta3_d] = atan2_n(
+            &[shoulders[0].1, shoulders[1].1, elbows[0].s3, elbows[1].s3],
+            &[shoulders[0].0, shoulders[1].0, elbows[0].c3, elbows[1].c3],
+        );
+        let (theta1, theta3) = ([theta1_l, theta1_r], [theta3_u, theta3_d]);
+
+        // The four arms (shoulder i = b / 2, elbow e = b % 2): joint 2 and
+        // the wrist matrix, then joints 2, 4, 5, 6 of all four in one go.
+        let (mut ys, mut xs) = ([0.0; 16], [0.0; 16]);
+        let mut arm = [(0.0, 0.0, 0.0, 0.0, 0.0, 0.0); 4];
+        for b in 0..4 {
+            let (_, _, x_reach, (a00, a10), (a02, a12)) = shoulders[b / 2];
+            let Elbow3 {
+                c3,
+                s3,
+                x,
+                y,
+                inv_n2,
+                ..
+            } = elbows[b % 2];
+            // Joint 2: X = c2 x − s2 y, Z = −(s2 x + c2 y).
+            let (c2n, s2n) = (x * x_reach - y * pz, -x * pz - y * x_reach);
+            let (c2, s2) = if inv_n2 > 0.0 {
+                (c2n * inv_n2, s2n * inv_n2)
+            } else {
+                (1.0, 0.0)
             };
-            let ((a00, a10, r20), (a02, a12, r22)) = (mix(0), mix(2));
+            let (c23, s23) = (c2 * c3 - s2 * s3, s2 * c3 + c2 * s3);
+            let (r20, r22) = (r[2][0], r[2][2]);
+            // Wrist: W = Rx(90°) · R03ᵀ · R = Rz(θ4) Ry(−θ5) Rz(θ6), with
+            // R03ᵀ = Rz(−θ23) Rx(90°) Rz(−θ1): rows
+            // W0 = c23 a0 − s23 R2, W1 = −a1, W2 = −(c23 R2 + s23 a0).
+            let (w00, w02) = (c23 * a00 - s23 * r20, c23 * a02 - s23 * r22);
+            let (w10, w12) = (-a10, -a12);
+            let (w20, w22) = (-(c23 * r20 + s23 * a00), -(c23 * r22 + s23 * a02));
+            let s5sq = w02 * w02 + w12 * w12;
+            let s5abs = s5sq.sqrt();
+            // θ6 with (c4, s4) = (−w02, −w12)/s5 and the common factor
+            // 1/s5 > 0 left out of both of its terms (V = Ry(θ5) Rz(−θ4) W
+            // = Rz(θ6): only its first column is needed).
+            let u0 = -w02 * w00 - w12 * w10;
+            let u1 = w12 * w00 - w02 * w10;
+            (ys[b], xs[b]) = (s2n, c2n);
+            (ys[4 + b], xs[4 + b]) = (s5abs, w22);
+            (ys[8 + b], xs[8 + b]) = (-w12, -w02);
+            (ys[12 + b], xs[12 + b]) = (u1, w22 * u0 + s5sq * w20);
+            // Elbow above the shoulder→wrist line (see `Elbow`).
+            let above = -x_signs[b / 2] * a2 * (x_reach * s2 + pz * c2);
+            arm[b] = (above, s5abs, w00, w10, w20, w22);
+        }
+        let angles = atan2_n(&ys, &xs);
+
+        let mut out = [IkSolution {
+            q: [0.0; NJOINTS],
+            config: Configuration::default(),
+            within_limits: false,
+            wrist_singular: false,
+        }; 8];
+        let mut n = 0;
+        for b in 0..4 {
+            let (above, s5abs, w00, w10, w20, w22) = arm[b];
+            let (theta2, theta5) = (angles[b], angles[4 + b]);
+            let singular = s5abs < WRIST_SINGULAR_EPS;
+            let (theta4, theta6) = if singular {
+                // θ4 is free: keep the reference, and θ6 from the whole of W.
+                let theta4 = g.canonical(3, qref[3]);
+                let (s4, c4) = crate::math::sin_cos(theta4);
+                let u0 = c4 * w00 + s4 * w10;
+                let u1 = -s4 * w00 + c4 * w10;
+                (theta4, atan2(u1, w22 * u0 + s5abs * w20))
+            } else {
+                (angles[8 + b], angles[12 + b])
+            };
+            let (theta4, theta6) = (snap_pi(theta4), snap_pi(theta6));
             // sign(X · D) < 0 is a right arm (see `Shoulder`); X = x_sign · reach.
+            let x_sign = x_signs[b / 2];
             let shoulder = if x_sign * dlat < 0.0 || (dlat == 0.0 && x_sign < 0.0) {
                 Shoulder::Right
             } else {
                 Shoulder::Left
             };
-            for &Elbow3 {
-                e_sign,
-                c3,
-                s3,
-                theta3,
-                x,
-                y,
-                inv_n2,
-            } in &elbows
+            // On the line (arm stretched or folded) both branches coincide.
+            let e_sign = elbows[b % 2].e_sign;
+            let elbow = if above > ELBOW_LINE_EPS || (above.abs() <= ELBOW_LINE_EPS && e_sign > 0.0)
             {
-                // Joint 2: X = c2 x − s2 y, Z = −(s2 x + c2 y).
-                let (c2n, s2n) = (x * x_reach - y * pz, -x * pz - y * x_reach);
-                let theta2 = atan2(s2n, c2n);
-                let (c2, s2) = if inv_n2 > 0.0 {
-                    (c2n * inv_n2, s2n * inv_n2)
-                } else {
-                    (1.0, 0.0)
-                };
-                let (c23, s23) = (c2 * c3 - s2 * s3, s2 * c3 + c2 * s3);
+                Elbow::Up
+            } else {
+                Elbow::Down
+            };
 
-                // Elbow above the shoulder→wrist line (see `Elbow`); on the
-                // line (arm stretched or folded) both branches coincide.
-                let above = -x_sign * a2 * (x_reach * s2 + pz * c2);
-                let elbow =
-                    if above > ELBOW_LINE_EPS || (above.abs() <= ELBOW_LINE_EPS && e_sign > 0.0) {
-                        Elbow::Up
-                    } else {
-                        Elbow::Down
-                    };
-
-                // Wrist: W = Rx(90°) · R03ᵀ · R = Rz(θ4) Ry(−θ5) Rz(θ6), with
-                // R03ᵀ = Rz(−θ23) Rx(90°) Rz(−θ1): rows
-                // W0 = c23 a0 − s23 R2, W1 = −a1, W2 = −(c23 R2 + s23 a0).
-                let (w00, w02) = (c23 * a00 - s23 * r20, c23 * a02 - s23 * r22);
-                let (w10, w12) = (-a10, -a12);
-                let (w20, w22) = (-(c23 * r20 + s23 * a00), -(c23 * r22 + s23 * a02));
-                let s5sq = w02 * w02 + w12 * w12;
-                let s5abs = s5sq.sqrt();
-                let theta5 = atan2(s5abs, w22);
-                let singular = s5abs < WRIST_SINGULAR_EPS;
-                let (theta4, theta6) = if singular {
-                    let theta4 = g.canonical(3, qref[3]);
-                    let (s4, c4) = crate::math::sin_cos(theta4);
-                    // V = Ry(θ5) Rz(−θ4) W = Rz(θ6): only its first column is needed.
-                    let u0 = c4 * w00 + s4 * w10;
-                    let u1 = -s4 * w00 + c4 * w10;
-                    (theta4, atan2(u1, w22 * u0 + s5abs * w20))
-                } else {
-                    // The same with (c4, s4) = (−w02, −w12)/s5 and the
-                    // common factor 1/s5 > 0 left out of both of θ6's terms.
-                    let u0 = -w02 * w00 - w12 * w10;
-                    let u1 = w12 * w00 - w02 * w10;
-                    (atan2(-w12, -w02), atan2(u1, w22 * u0 + s5sq * w20))
-                };
-
-                let (theta4, theta6) = (snap_pi(theta4), snap_pi(theta6));
-
-                let base = [theta1, theta2, theta3];
-                let branches = [
-                    (theta4, theta5, theta6),
-                    (theta4 + PI, -theta5, theta6 + PI),
-                ];
-                for (k_branch, (t4, t5, t6)) in branches.into_iter().enumerate() {
-                    let theta = [base[0], base[1], base[2], t4, t5, t6];
-                    let user_theta5 = g.sign[4] * t5;
-                    let wrist = if singular {
-                        if k_branch == 0 {
-                            Wrist::NoFlip
-                        } else {
-                            Wrist::Flip
-                        }
-                    } else if user_theta5 > 0.0 {
+            let base = [theta1[b / 2], theta2, theta3[b % 2]];
+            let branches = [
+                (theta4, theta5, theta6),
+                (theta4 + PI, -theta5, theta6 + PI),
+            ];
+            for (k_branch, (t4, t5, t6)) in branches.into_iter().enumerate() {
+                let theta = [base[0], base[1], base[2], t4, t5, t6];
+                let user_theta5 = g.sign[4] * t5;
+                let wrist = if singular {
+                    if k_branch == 0 {
                         Wrist::NoFlip
                     } else {
                         Wrist::Flip
-                    };
-                    let q = self.shift_into_limits(g.user_joints(&theta), qref);
-                    out[n] = IkSolution {
-                        within_limits: self.within_limits(&q),
-                        q,
-                        config: Configuration {
-                            shoulder,
-                            elbow,
-                            wrist,
-                        },
-                        wrist_singular: singular,
-                    };
-                    n += 1;
-                }
+                    }
+                } else if user_theta5 > 0.0 {
+                    Wrist::NoFlip
+                } else {
+                    Wrist::Flip
+                };
+                let q = self.shift_into_limits(g.user_joints(&theta), qref);
+                out[n] = IkSolution {
+                    within_limits: self.within_limits(&q),
+                    q,
+                    config: Configuration {
+                        shoulder,
+                        elbow,
+                        wrist,
+                    },
+                    wrist_singular: singular,
+                };
+                n += 1;
             }
         }
         debug_assert_eq!(n, 8);
@@ -680,14 +695,13 @@ fn snap_pi(angle: f64) -> f64 {
     }
 }
 
-/// One elbow branch of joint 3: its angle, cosine and sine, and the wrist
-/// centre `(x, y)` in the plane of frame 2.
+/// One elbow branch of joint 3: its cosine and sine, and the wrist centre
+/// `(x, y)` in the plane of frame 2.
 #[derive(Clone, Copy)]
 struct Elbow3 {
     e_sign: f64,
     c3: f64,
     s3: f64,
-    theta3: f64,
     x: f64,
     y: f64,
     /// 1 / |(c2, s2)| before normalisation, 0 where that is 0.

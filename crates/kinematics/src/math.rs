@@ -120,6 +120,40 @@ fn kernel_cos(x: f64, y: f64) -> f64 {
 /// table. Zeros, huge values, infinities and NaN take [`atan2_special`].
 #[inline(always)]
 pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+    let (r, ok) = atan2_fast(y, x);
+    if ok {
+        r
+    } else {
+        atan2_special(y, x)
+    }
+}
+
+/// [`atan2`] of `N` pairs: the fast path on every lane without a branch,
+/// so that the compiler can take two lanes at a time, then the rare lanes
+/// it does not take.
+#[inline(always)]
+pub(crate) fn atan2_n<const N: usize>(y: &[f64; N], x: &[f64; N]) -> [f64; N] {
+    let mut out = [0.0; N];
+    let mut all_ok = true;
+    for i in 0..N {
+        let (r, ok) = atan2_fast(y[i], x[i]);
+        out[i] = r;
+        all_ok &= ok;
+    }
+    if !all_ok {
+        for i in 0..N {
+            if !atan2_fast(y[i], x[i]).1 {
+                out[i] = atan2_special(y[i], x[i]);
+            }
+        }
+    }
+    out
+}
+
+/// [`atan2`]'s branch-free part: the angle, and whether it applies (false
+/// for zeros, NaN, infinities and values whose sums could overflow).
+#[inline(always)]
+fn atan2_fast(y: f64, x: f64) -> (f64, bool) {
     use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
     // By octant o = [|y| > |x|] + 2·[x < 0] and c's index j: the high and
     // low parts of C_o ± atan c, C = 0, π/2, π, π/2 (sign − for o = 1, 2).
@@ -159,26 +193,23 @@ pub(crate) fn atan2(y: f64, x: f64) -> f64 {
         9.184_850_993_605_148e-17,
         0.0,
     ];
+    const SIGN: [f64; 4] = [1.0, -1.0, -1.0, 1.0];
     let (ax, ay) = (x.abs(), y.abs());
-    // False for zeros, NaN, and values whose sums could overflow.
-    if !(ax > 0.0 && ay > 0.0 && ax < 1.0e300 && ay < 1.0e300) {
-        return atan2_special(y, x);
-    }
     let steep = ay > ax;
     let (mx, mn) = if steep { (ay, ax) } else { (ax, ay) };
+    // A NaN ends up in mx (not steep) or mn (steep or not) and fails here.
+    let ok = mn > 0.0 && mx < 1.0e300;
     let j = usize::from(mn >= 0.4375 * mx) + usize::from(mn >= 0.6875 * mx);
     let c = 0.5 * j as f64;
     // mn − c·mx is exact (Sterbenz) where c > 0.
     let t = (mn - c * mx) / (mx + c * mn);
     let p = atan_kernel(t);
-    let neg_x = x < 0.0;
-    let o = usize::from(steep) + 2 * usize::from(neg_x);
+    let o = (usize::from(steep) + 2 * usize::from(x < 0.0)) & 3;
     let k = (4 * o + j) & 15;
-    let flip = u64::from(steep ^ neg_x) << 63;
-    let r = K_HI[k] + (f64::from_bits(p.to_bits() ^ flip) + K_LO[k]);
-    f64::from_bits(r.to_bits() ^ (y.to_bits() & (1 << 63)))
+    // In [0, π]: the sign is y's.
+    let r = K_HI[k] + (p * SIGN[o] + K_LO[k]);
+    (r.copysign(y), ok)
 }
-
 /// `atan(t)` for |t| < 7/16, fdlibm's polynomial.
 #[inline(always)]
 #[allow(clippy::excessive_precision)] // the published constants, digit for digit
@@ -325,7 +356,26 @@ pub(crate) fn sort8(keys: &[f64; 8]) -> [usize; 8] {
 
 #[cfg(test)]
 mod tests {
-    use super::{atan2, floor, sin_cos, sin_cos6, sort8};
+    use super::{atan2, atan2_n, floor, sin_cos, sin_cos6, sort8};
+
+    /// Bit for bit [`atan2`] lane by lane, special lanes among ordinary ones.
+    #[test]
+    fn atan2_n_is_atan2() {
+        let ys = [0.3, -0.0, 2.0, f64::NAN, -1e-3, 5.0, 1e300, -0.7];
+        let xs = [-0.4, -1.0, 0.0, 1.0, -2.0, 5.0, 1.0, f64::INFINITY];
+        for shift in 0..8 {
+            let y: [f64; 8] = std::array::from_fn(|i| ys[(i + shift) % 8]);
+            let x: [f64; 8] = std::array::from_fn(|i| xs[i]);
+            let r = atan2_n(&y, &x);
+            for i in 0..8 {
+                let e = atan2(y[i], x[i]);
+                assert!(
+                    r[i].to_bits() == e.to_bits() || (r[i].is_nan() && e.is_nan()),
+                    "{i}"
+                );
+            }
+        }
+    }
 
     /// Bit for bit [`sin_cos`], on the fast path and the fallback alike.
     #[test]
