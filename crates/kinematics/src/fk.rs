@@ -47,15 +47,15 @@ fn twist(kind: TwistKind, y: &[f64; 3], z: &[f64; 3], ca: f64, sa: f64) -> ([f64
 }
 
 impl Robot {
-    /// Appends link `i` (0-based) at joint angle `q_i` to `frame`: `frame · A_i`.
+    /// Appends link `i` (0-based) to `frame`: `frame · A_i`, with `(st, ct)`
+    /// the sine and cosine of its `theta = q_i + offset_i`.
     ///
     /// Written out on the columns of the rotation (x, y, z axes) rather than
-    /// as 4×4 products: a link costs one `sin_cos` and about 36 flops.
+    /// as 4×4 products: a link costs about 36 flops.
     #[inline(always)]
-    fn push_link(&self, frame: &Frame, i: usize, q_i: f64) -> Frame {
+    fn push_link(&self, frame: &Frame, i: usize, (st, ct): (f64, f64)) -> Frame {
         let link = &self.links()[i];
         let (ca, sa) = self.twist_trig[i];
-        let (st, ct) = sin_cos(q_i + link.offset);
         let r = &frame.r.data.0; // columns
         let (r0, r1, r2) = (&r[0], &r[1], &r[2]);
         let (x, y, z, p) = match self.convention() {
@@ -83,12 +83,12 @@ impl Robot {
     }
 
     /// The link transform `A_i` itself as a frame, written out as the
-    /// paper's equation (1) (or its standard-DH counterpart).
+    /// paper's equation (1) (or its standard-DH counterpart), from the sine
+    /// and cosine of its `theta`.
     #[inline(always)]
-    fn link_frame(&self, i: usize, q_i: f64) -> Frame {
+    fn link_frame(&self, i: usize, (st, ct): (f64, f64)) -> Frame {
         let link = &self.links()[i];
         let (ca, sa) = self.twist_trig[i];
-        let (st, ct) = sin_cos(q_i + link.offset);
         let (x, y, z, p) = match self.convention() {
             // [[ct, −st, 0, a], [st·ca, ct·ca, −sa, −d·sa], [st·sa, ct·sa, ca, d·ca]]
             DhConvention::Modified => (
@@ -114,11 +114,12 @@ impl Robot {
     /// Frames 0T1 … 0T6 relative to frame 0 (no base, no tool).
     #[inline]
     pub(crate) fn chain(&self, q: &Joints) -> [Frame; NJOINTS] {
+        let (s, c) = self.joint_sin_cos(q);
         let mut frames = [Frame::IDENTITY; NJOINTS];
-        let mut f = self.link_frame(0, q[0]);
+        let mut f = self.link_frame(0, (s[0], c[0]));
         frames[0] = f;
         for i in 1..NJOINTS {
-            f = self.push_link(&f, i, q[i]);
+            f = self.push_link(&f, i, (s[i], c[i]));
             frames[i] = f;
         }
         frames
@@ -139,6 +140,13 @@ impl Robot {
             && l[4].d == 0.0
     }
 
+    /// `(sines, cosines)` of every joint's `theta = q + offset`, side by side.
+    #[inline(always)]
+    fn joint_sin_cos(&self, q: &Joints) -> ([f64; NJOINTS], [f64; NJOINTS]) {
+        let l = self.links();
+        sin_cos6(&std::array::from_fn(|i| q[i] + l[i].offset))
+    }
+
     /// 0T6 of an arm of Table 1's shape in closed form (Craig's PUMA 560,
     /// with d2 + d3 the shoulder offset): R03 from θ1 and θ2 + θ3, the wrist
     /// R36 = Rx(−90°)Rz(θ4) · Rx(90°)Rz(θ5) · Rx(−90°)Rz(θ6), and the wrist
@@ -146,8 +154,7 @@ impl Robot {
     #[inline(always)]
     fn puma_flange(&self, q: &Joints) -> Frame {
         let l = self.links();
-        let theta: [f64; NJOINTS] = std::array::from_fn(|i| q[i] + l[i].offset);
-        let (s, c) = sin_cos6(&theta);
+        let (s, c) = self.joint_sin_cos(q);
         let (s1, c1) = (s[0], c[0]);
         let (s2, c2) = (s[1], c[1]);
         let (c23, s23) = (c2 * c[2] - s2 * s[2], s2 * c[2] + c2 * s[2]);
@@ -197,13 +204,14 @@ impl Robot {
                 None => f,
             };
         }
-        let a1 = self.link_frame(0, q[0]);
+        let (s, c) = self.joint_sin_cos(q);
+        let a1 = self.link_frame(0, (s[0], c[0]));
         let mut f = match &self.base_frame {
             Some(base) => base.compose(&a1),
             None => a1,
         };
-        for (i, &qi) in q.iter().enumerate().skip(1) {
-            f = self.push_link(&f, i, qi);
+        for i in 1..NJOINTS {
+            f = self.push_link(&f, i, (s[i], c[i]));
         }
         match &self.tool_frame {
             Some(tool) => f.compose(tool),
@@ -269,7 +277,8 @@ impl Robot {
             return Err(KinematicsError::BadJointIndex { index: i });
         }
         crate::error::check_finite("joint angle", &[q_i])?;
-        Ok(self.link_frame(i - 1, q_i).to_matrix())
+        let theta = q_i + self.links()[i - 1].offset;
+        Ok(self.link_frame(i - 1, sin_cos(theta)).to_matrix())
     }
 
     /// Tool positions (m) for many joint vectors, e.g. a trajectory's tip path.
