@@ -294,3 +294,72 @@ impl Robot {
             .collect()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::RobotModel;
+
+    /// Table 1's shape with other lengths, offsets along the axes (d1, d3,
+    /// d6 too), joint offsets, a base and a tool: the closed form agrees
+    /// with the product of the link transforms, and an arm that is not of
+    /// the shape (one twist changed) still takes the general chain.
+    #[test]
+    fn closed_form_is_the_product_of_the_links() {
+        let mut state = 0x0123_4567_u64;
+        let mut uniform = |lo: f64, hi: f64| {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            lo + (hi - lo) * ((state >> 11) as f64 / (1u64 << 53) as f64)
+        };
+        for round in 0..200 {
+            let mut model: RobotModel = Robot::puma560().model();
+            for (i, link) in model.links.iter_mut().enumerate() {
+                link.offset = uniform(-3.0, 3.0);
+                if i != 4 {
+                    link.d = uniform(-0.5, 0.5);
+                }
+                if i == 2 || i == 3 {
+                    link.a = uniform(-0.6, 0.6);
+                }
+            }
+            if round % 2 == 1 {
+                let (s, c) = uniform(-3.0, 3.0).sin_cos();
+                model.base = [
+                    [c, -s, 0.0, 0.1],
+                    [s, c, 0.0, -0.2],
+                    [0.0, 0.0, 1.0, 0.3],
+                    [0.0, 0.0, 0.0, 1.0],
+                ];
+                model.tool = [
+                    [1.0, 0.0, 0.0, 0.0],
+                    [0.0, c, -s, 0.05],
+                    [0.0, s, c, 0.1],
+                    [0.0, 0.0, 0.0, 1.0],
+                ];
+            }
+            if round % 4 == 3 {
+                model.links[3].alpha = 0.3; // no longer Table 1's shape
+            }
+            let robot = Robot::new(model).unwrap();
+            assert_eq!(robot.is_puma_shape(), round % 4 != 3);
+            let q: [f64; 6] = std::array::from_fn(|_| uniform(-4.0, 4.0));
+            let mut t = *robot.base();
+            for (i, qi) in q.iter().enumerate() {
+                t *= robot.link_transform(i + 1, *qi).unwrap();
+            }
+            t *= robot.tool();
+            let diff = (robot.fkine(&q).unwrap() - t).abs().max();
+            assert!(diff < 1e-14, "round {round}: {diff:e}");
+            let all = robot.fkine_all(&q).unwrap();
+            let flange = (robot.fkine(&q).unwrap() * robot.tool().try_inverse().unwrap() - all[5])
+                .abs()
+                .max();
+            assert!(
+                flange < 1e-14,
+                "round {round}: fkine_all's frame 6 off by {flange:e}"
+            );
+        }
+    }
+}
