@@ -490,7 +490,7 @@ impl Robot {
                 inv_n2: if n2 > 0.0 { 1.0 / n2 } else { 0.0 },
             }
         });
-        // Shoulder branch i has X = ±reach (left first where D > 0).
+        // Shoulder branch i has X = +reach, then −reach.
         let x_signs = [1.0, -1.0];
         let inv_r2 = 1.0 / r2;
         let shoulders = x_signs.map(|x_sign| {
@@ -512,11 +512,11 @@ impl Robot {
             (c1, s1, x_reach, mix(0), mix(2))
         });
         // Joints 1 and 3, four angles at once.
-        let [theta1_l, theta1_r, theta3_u, theta3_d] = atan2_n(
+        let [theta1_a, theta1_b, theta3_a, theta3_b] = atan2_n(
             &[shoulders[0].1, shoulders[1].1, elbows[0].s3, elbows[1].s3],
             &[shoulders[0].0, shoulders[1].0, elbows[0].c3, elbows[1].c3],
         );
-        let (theta1, theta3) = ([theta1_l, theta1_r], [theta3_u, theta3_d]);
+        let (theta1, theta3) = ([theta1_a, theta1_b], [theta3_a, theta3_b]);
 
         // The four arms (shoulder i = b / 2, elbow e = b % 2): joint 2 and
         // the wrist matrix, then joints 2, 4, 5, 6 of all four in one go.
