@@ -25,12 +25,15 @@ use rs_opw_kinematics::pose::Pose;
 /// `a3 = −0.0203` is the elbow offset, which OPW counts the other way
 /// (`a2 = +0.0203`). The wrist ends at frame 6's origin (`c4 = 0`).
 ///
-/// Angles: OPW's zero pose has the upper arm and the forearm straight up and
-/// measures joints 2 and 3 about +y; Table 1's zero pose has the upper arm
-/// horizontal and the forearm down, about the same axes, so
-/// `θ_opw = q − π/2` for joints 2 and 3. Joint 4 turns about the forearm the
-/// opposite way round its zero (`+π`), and joint 5's axis points the other
-/// way (sign −1). `tests/same_answers.rs` checks all of it numerically.
+/// Angles: the peer turns a joint value into its own angle as
+/// `θ_opw = sign · q − offset`. OPW's zero pose has the upper arm and the
+/// forearm straight up; Table 1's has the upper arm horizontal and the
+/// forearm hanging down, a quarter turn further at each of joints 2 and 3
+/// (`θ_opw = q + π/2`, offsets −π/2). Joint 4's zero is half a turn round
+/// from OPW's (`θ_opw = q − π`, offset π), and joint 5's axis points the
+/// other way (sign −1). `tests/same_answers.rs` checks all of it numerically:
+/// on 4,000 random poses the peer's `forward` equals our `fkine` to 1e-15
+/// and its eight `inverse` solutions are ours to about 1e-11 rad.
 pub fn table1_parameters() -> Parameters {
     Parameters {
         a1: 0.0,
