@@ -3,8 +3,18 @@
 use nalgebra::{ArrayStorage, Matrix3, Matrix4, Vector3};
 
 use crate::error::{KinematicsError, Result};
-use crate::math::sin_cos;
+use crate::math::{sin_cos, sin_cos6};
 use crate::robot::{DhConvention, Joints, Robot, TwistKind, NJOINTS};
+
+/// The twists of Table 1 (Craig's PUMA 560 frames), alpha_0 … alpha_5.
+const PUMA_TWISTS: [TwistKind; NJOINTS] = [
+    TwistKind::Zero,
+    TwistKind::MinusQuarter,
+    TwistKind::Zero,
+    TwistKind::MinusQuarter,
+    TwistKind::PlusQuarter,
+    TwistKind::MinusQuarter,
+];
 use crate::transform::Frame;
 
 /// `u · cu + v · cv` for 3-vectors.
@@ -37,15 +47,15 @@ fn twist(kind: TwistKind, y: &[f64; 3], z: &[f64; 3], ca: f64, sa: f64) -> ([f64
 }
 
 impl Robot {
-    /// Appends link `i` (0-based) at joint angle `q_i` to `frame`: `frame · A_i`.
+    /// Appends link `i` (0-based) to `frame`: `frame · A_i`, with `(st, ct)`
+    /// the sine and cosine of its `theta = q_i + offset_i`.
     ///
     /// Written out on the columns of the rotation (x, y, z axes) rather than
-    /// as 4×4 products: a link costs one `sin_cos` and about 36 flops.
+    /// as 4×4 products: a link costs about 36 flops.
     #[inline(always)]
-    fn push_link(&self, frame: &Frame, i: usize, q_i: f64) -> Frame {
+    fn push_link(&self, frame: &Frame, i: usize, (st, ct): (f64, f64)) -> Frame {
         let link = &self.links()[i];
         let (ca, sa) = self.twist_trig[i];
-        let (st, ct) = sin_cos(q_i + link.offset);
         let r = &frame.r.data.0; // columns
         let (r0, r1, r2) = (&r[0], &r[1], &r[2]);
         let (x, y, z, p) = match self.convention() {
@@ -73,12 +83,12 @@ impl Robot {
     }
 
     /// The link transform `A_i` itself as a frame, written out as the
-    /// paper's equation (1) (or its standard-DH counterpart).
+    /// paper's equation (1) (or its standard-DH counterpart), from the sine
+    /// and cosine of its `theta`.
     #[inline(always)]
-    fn link_frame(&self, i: usize, q_i: f64) -> Frame {
+    fn link_frame(&self, i: usize, (st, ct): (f64, f64)) -> Frame {
         let link = &self.links()[i];
         let (ca, sa) = self.twist_trig[i];
-        let (st, ct) = sin_cos(q_i + link.offset);
         let (x, y, z, p) = match self.convention() {
             // [[ct, −st, 0, a], [st·ca, ct·ca, −sa, −d·sa], [st·sa, ct·sa, ca, d·ca]]
             DhConvention::Modified => (
@@ -104,26 +114,104 @@ impl Robot {
     /// Frames 0T1 … 0T6 relative to frame 0 (no base, no tool).
     #[inline]
     pub(crate) fn chain(&self, q: &Joints) -> [Frame; NJOINTS] {
+        let (s, c) = self.joint_sin_cos(q);
         let mut frames = [Frame::IDENTITY; NJOINTS];
-        let mut f = self.link_frame(0, q[0]);
+        let mut f = self.link_frame(0, (s[0], c[0]));
         frames[0] = f;
         for i in 1..NJOINTS {
-            f = self.push_link(&f, i, q[i]);
+            f = self.push_link(&f, i, (s[i], c[i]));
             frames[i] = f;
         }
         frames
     }
 
+    /// Whether the links are Table 1's shape (modified DH, its twists, the
+    /// link lengths that are zero there and d5 = 0): any lengths a2, a3,
+    /// offsets d1…d4, d6 and joint offsets, for [`Robot::puma_flange`].
+    #[inline]
+    fn is_puma_shape(&self) -> bool {
+        let l = self.links();
+        self.convention() == DhConvention::Modified
+            && self.twist_kind == PUMA_TWISTS
+            && l[0].a == 0.0
+            && l[1].a == 0.0
+            && l[4].a == 0.0
+            && l[5].a == 0.0
+            && l[4].d == 0.0
+    }
+
+    /// `(sines, cosines)` of every joint's `theta = q + offset`, side by side.
+    #[inline(always)]
+    fn joint_sin_cos(&self, q: &Joints) -> ([f64; NJOINTS], [f64; NJOINTS]) {
+        let l = self.links();
+        sin_cos6(&std::array::from_fn(|i| q[i] + l[i].offset))
+    }
+
+    /// 0T6 of an arm of Table 1's shape in closed form (Craig's PUMA 560,
+    /// with d2 + d3 the shoulder offset): R03 from θ1 and θ2 + θ3, the wrist
+    /// R36 = Rx(−90°)Rz(θ4) · Rx(90°)Rz(θ5) · Rx(−90°)Rz(θ6), and the wrist
+    /// centre; about half the arithmetic of five general link updates.
+    #[inline(always)]
+    fn puma_flange(&self, q: &Joints) -> Frame {
+        let l = self.links();
+        let (s, c) = self.joint_sin_cos(q);
+        let (s1, c1) = (s[0], c[0]);
+        let (s2, c2) = (s[1], c[1]);
+        let (c23, s23) = (c2 * c[2] - s2 * s[2], s2 * c[2] + c2 * s[2]);
+        let (s4, c4, s5, c5, s6, c6) = (s[3], c[3], s[4], c[4], s[5], c[5]);
+        // R36 by rows.
+        let (c4c5, s4c5) = (c4 * c5, s4 * c5);
+        let w0 = [c4c5 * c6 - s4 * s6, -c4c5 * s6 - s4 * c6, -c4 * s5];
+        let w1 = [s5 * c6, -s5 * s6, c5];
+        let w2 = [-s4c5 * c6 - c4 * s6, s4c5 * s6 - c4 * c6, s4 * s5];
+        // R03's rows are c1·v3 − s1·e2, s1·v3 + c1·e2 and u3, with
+        // v3 = (c23, −s23, 0), u3 = (−s23, −c23, 0): times R36.
+        let v: [f64; 3] = std::array::from_fn(|j| c23 * w0[j] - s23 * w1[j]);
+        let u: [f64; 3] = std::array::from_fn(|j| -s23 * w0[j] - c23 * w1[j]);
+        let row0: [f64; 3] = std::array::from_fn(|j| c1 * v[j] - s1 * w2[j]);
+        let row1: [f64; 3] = std::array::from_fn(|j| s1 * v[j] + c1 * w2[j]);
+        // The wrist centre, then d6 along z6.
+        let (a2, a3, d4) = (l[2].a, l[3].a, l[3].d);
+        let reach = a2 * c2 + a3 * c23 - d4 * s23;
+        let offset = l[1].d + l[2].d;
+        let d6 = l[5].d;
+        let p = [
+            c1 * reach - s1 * offset + d6 * row0[2],
+            s1 * reach + c1 * offset + d6 * row1[2],
+            l[0].d - a2 * s2 - a3 * s23 - d4 * c23 + d6 * u[2],
+        ];
+        Frame {
+            r: Matrix3::from_data(ArrayStorage([
+                [row0[0], row1[0], u[0]],
+                [row0[1], row1[1], u[1]],
+                [row0[2], row1[2], u[2]],
+            ])),
+            p: Vector3::new(p[0], p[1], p[2]),
+        }
+    }
+
     /// 0T6 relative to frame 0, then with base and tool applied.
     #[inline]
     pub(crate) fn tool_frame_of(&self, q: &Joints) -> Frame {
-        let a1 = self.link_frame(0, q[0]);
+        if self.is_puma_shape() {
+            let f = self.puma_flange(q);
+            let f = match &self.base_frame {
+                Some(base) => base.compose(&f),
+                None => f,
+            };
+            return match &self.tool_frame {
+                Some(tool) => f.compose(tool),
+                None => f,
+            };
+        }
+        let (s, c) = self.joint_sin_cos(q);
+        let a1 = self.link_frame(0, (s[0], c[0]));
         let mut f = match &self.base_frame {
             Some(base) => base.compose(&a1),
             None => a1,
         };
-        for (i, &qi) in q.iter().enumerate().skip(1) {
-            f = self.push_link(&f, i, qi);
+        for i in 1..NJOINTS {
+            f = self.push_link(&f, i, (s[i], c[i]));
         }
         match &self.tool_frame {
             Some(tool) => f.compose(tool),
@@ -189,7 +277,8 @@ impl Robot {
             return Err(KinematicsError::BadJointIndex { index: i });
         }
         crate::error::check_finite("joint angle", &[q_i])?;
-        Ok(self.link_frame(i - 1, q_i).to_matrix())
+        let theta = q_i + self.links()[i - 1].offset;
+        Ok(self.link_frame(i - 1, sin_cos(theta)).to_matrix())
     }
 
     /// Tool positions (m) for many joint vectors, e.g. a trajectory's tip path.
@@ -203,5 +292,74 @@ impl Robot {
                 Ok(self.tool_frame_of(q).p)
             })
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::RobotModel;
+
+    /// Table 1's shape with other lengths, offsets along the axes (d1, d3,
+    /// d6 too), joint offsets, a base and a tool: the closed form agrees
+    /// with the product of the link transforms, and an arm that is not of
+    /// the shape (one twist changed) still takes the general chain.
+    #[test]
+    fn closed_form_is_the_product_of_the_links() {
+        let mut state = 0x0123_4567_u64;
+        let mut uniform = |lo: f64, hi: f64| {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            lo + (hi - lo) * ((state >> 11) as f64 / (1u64 << 53) as f64)
+        };
+        for round in 0..200 {
+            let mut model: RobotModel = Robot::puma560().model();
+            for (i, link) in model.links.iter_mut().enumerate() {
+                link.offset = uniform(-3.0, 3.0);
+                if i != 4 {
+                    link.d = uniform(-0.5, 0.5);
+                }
+                if i == 2 || i == 3 {
+                    link.a = uniform(-0.6, 0.6);
+                }
+            }
+            if round % 2 == 1 {
+                let (s, c) = uniform(-3.0, 3.0).sin_cos();
+                model.base = [
+                    [c, -s, 0.0, 0.1],
+                    [s, c, 0.0, -0.2],
+                    [0.0, 0.0, 1.0, 0.3],
+                    [0.0, 0.0, 0.0, 1.0],
+                ];
+                model.tool = [
+                    [1.0, 0.0, 0.0, 0.0],
+                    [0.0, c, -s, 0.05],
+                    [0.0, s, c, 0.1],
+                    [0.0, 0.0, 0.0, 1.0],
+                ];
+            }
+            if round % 4 == 3 {
+                model.links[3].alpha = 0.3; // no longer Table 1's shape
+            }
+            let robot = Robot::new(model).unwrap();
+            assert_eq!(robot.is_puma_shape(), round % 4 != 3);
+            let q: [f64; 6] = std::array::from_fn(|_| uniform(-4.0, 4.0));
+            let mut t = *robot.base();
+            for (i, qi) in q.iter().enumerate() {
+                t *= robot.link_transform(i + 1, *qi).unwrap();
+            }
+            t *= robot.tool();
+            let diff = (robot.fkine(&q).unwrap() - t).abs().max();
+            assert!(diff < 1e-14, "round {round}: {diff:e}");
+            let all = robot.fkine_all(&q).unwrap();
+            let flange = (robot.fkine(&q).unwrap() * robot.tool().try_inverse().unwrap() - all[5])
+                .abs()
+                .max();
+            assert!(
+                flange < 1e-14,
+                "round {round}: fkine_all's frame 6 off by {flange:e}"
+            );
+        }
     }
 }
