@@ -139,7 +139,10 @@ fn ikine_round_trips() {
         [FRAC_PI_2, 0.0, -FRAC_PI_2, 0.0, 0.0, 0.0],
     ] {
         let t = robot.fkine(arr(&q)).unwrap();
-        let solutions = robot.ikine(t.clone().into(), arr(&q)).unwrap();
+        let solutions: Array = robot
+            .ikine(t.clone().into(), arr(&q))
+            .unwrap()
+            .unchecked_into();
         assert_eq!(solutions.length(), 8);
         let first = solutions.get(0);
         assert!(

@@ -1,5 +1,6 @@
-//! `cargo xtask bench`: the criterion benchmarks of the core and the 3D scene, then the wasm
-//! module timed in Node, then the page timed in Chromium.
+//! `cargo xtask bench`: the criterion benchmarks of the core and the 3D scene, the core
+//! against its peer (rs-opw-kinematics, interleaved), then the wasm module timed in Node,
+//! then the page timed in Chromium.
 
 use crate::browser::BrowserSession;
 use crate::cli::BenchOptions;
@@ -8,7 +9,7 @@ use crate::report::Report;
 use crate::util::{cargo, command, run, Result};
 
 /// The steps, in the order they run.
-pub const STEPS: [&str; 4] = ["cargo", "build", "wasm", "page"];
+pub const STEPS: [&str; 5] = ["cargo", "peer", "build", "wasm", "page"];
 
 /// Runs the selected benchmark steps and returns the report.
 pub fn bench(opts: &BenchOptions) -> Report {
@@ -31,6 +32,7 @@ fn run_step(step: &str) -> Result<()> {
             "--",
             "--noplot",
         ])),
+        "peer" => run(cargo().args(["run", "--release", "-p", "puma-peer-bench"])),
         "build" => page::build(),
         "wasm" => {
             page::require_built_package()?;
