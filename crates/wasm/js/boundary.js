@@ -189,6 +189,13 @@ function copies(...views) {
   return out;
 }
 
+/** A copy of a view into wasm memory (every Float64Array result). */
+export function copyF64s(view) {
+  const out = new Float64Array(view.length);
+  out.set(view);
+  return out;
+}
+
 function sixAt(data, at) {
   const q = new Float64Array(6);
   for (let i = 0; i < 6; i++) q[i] = data[at + i];

@@ -30,6 +30,9 @@ extern "C" {
     #[wasm_bindgen(js_name = nameError)]
     fn name_error(err: &JsValue, what: &str) -> JsValue;
 
+    #[wasm_bindgen(js_name = copyF64s)]
+    fn copy_f64s(values: &[f64]) -> Float64Array;
+
     #[wasm_bindgen(js_name = ikSolutions)]
     pub fn ik_solutions(data: &[f64], configs: &str) -> JsValue;
 
@@ -236,7 +239,7 @@ fn type_name(value: &JsValue) -> String {
 
 /// Numbers as a new `Float64Array` (copied out of wasm memory once).
 pub fn f64s(values: &[f64]) -> Float64Array {
-    Float64Array::from(values)
+    copy_f64s(values)
 }
 
 /// A 4×4 matrix as 16 row-major numbers.

@@ -245,7 +245,7 @@ impl Robot {
         for q in &qs {
             out.extend_from_slice(&core::row_major(&self.inner.fkine_joints(q)));
         }
-        Ok(Float64Array::from(&out[..]))
+        Ok(f64s(&out))
     }
 
     /// Tool positions for many joint vectors (`qs` flattened n×6) → n×3 numbers (m).
