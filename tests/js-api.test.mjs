@@ -227,6 +227,19 @@ test('a huge reference vector returns promptly, and every answer reproduces T', 
     }
     assert.ok(sols[0].withinLimits, 'inside the limits first');
     for (const s of sols) assert.ok(maxDiff(r.fkine(s.q), T) < 1e-9, `qref4 = ${big}: ${s.config}`);
+    const qref = [0, 0, 0, big, 0, 0];
+    try {
+      assert.ok(maxDiff(r.fkine(r.ikine6s(T, 'lun', qref)), T) < 1e-9, `ikine6s, qref4 = ${big}`);
+    } catch (e) {
+      assert.equal(e.kind, 'OutOfLimits', e.message); // q4 kept at the reduced reference
+    }
+    const path = r.ctraj(r.fkine(r.named('qA')), T, 5, qref);
+    const skipped = new Set(path.problems.map((p) => p.index));
+    for (let k = 0; k < path.n; k++) {
+      if (skipped.has(k)) continue;
+      const qk = path.q.subarray(6 * k, 6 * k + 6);
+      assert.ok(maxDiff(r.fkine(qk), path.T.subarray(16 * k, 16 * k + 16)) < 1e-9, `ctraj sample ${k}, qref4 = ${big}`);
+    }
   }
   r.free();
 });
