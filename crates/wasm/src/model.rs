@@ -206,17 +206,21 @@ fn rows(m: &[[f64; 4]; 4]) -> Array {
     array(m.iter().map(|r| array(r.iter().map(|&x| x.into())).into()))
 }
 
+/// One link as `{alpha, a, d, offset, qlim: [min, max]}` (rad, m): a row of
+/// `Robot.dhTable()` and of the model's JSON.
+pub fn link_obj(l: &Link) -> JsValue {
+    Obj::new()
+        .set("alpha", l.alpha)
+        .set("a", l.a)
+        .set("d", l.d)
+        .set("offset", l.offset)
+        .set("qlim", array([l.qlim[0].into(), l.qlim[1].into()]))
+        .build()
+}
+
 /// The model as pretty-printed JSON (2-space indent), the form `from_json` reads.
 pub fn to_json(model: &RobotModel) -> JsResult<String> {
-    let links = array(model.links.iter().map(|l| {
-        Obj::new()
-            .set("alpha", l.alpha)
-            .set("a", l.a)
-            .set("d", l.d)
-            .set("offset", l.offset)
-            .set("qlim", array([l.qlim[0].into(), l.qlim[1].into()]))
-            .build()
-    }));
+    let links = array(model.links.iter().map(link_obj));
     let named = array(model.named.iter().map(|p| {
         Obj::new()
             .set("name", p.name.as_str())

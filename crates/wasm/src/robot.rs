@@ -109,15 +109,7 @@ impl Robot {
     /// The DH table, one row per joint.
     #[wasm_bindgen(js_name = dhTable, unchecked_return_type = "DhRow[]")]
     pub fn dh_table(&self) -> Array {
-        array(self.inner.links().iter().map(|l| {
-            Obj::new()
-                .set("alpha", l.alpha)
-                .set("a", l.a)
-                .set("d", l.d)
-                .set("offset", l.offset)
-                .set("qlim", array([l.qlim[0].into(), l.qlim[1].into()]))
-                .build()
-        }))
+        array(self.inner.links().iter().map(crate::model::link_obj))
     }
 
     /// The joint vector of a named pose (`"qA"`, `"qB"`, `"qz"`, `"qr"`, `"qs"`, `"qn"`).
