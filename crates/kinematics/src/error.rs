@@ -817,8 +817,9 @@ pub fn to_fixed(x: f64, decimals: usize) -> String {
     out
 }
 
-/// Checks that `values` are all finite.
-pub(crate) fn check_finite(what: &'static str, values: &[f64]) -> Result<()> {
+/// Checks that `values` are all finite: a `NotFinite` error naming `what` and
+/// the first offending element (1-based) otherwise.
+pub fn check_finite(what: &'static str, values: &[f64]) -> Result<()> {
     match values.iter().position(|v| !v.is_finite()) {
         Some(i) => Err(KinematicsError::NotFinite {
             what,

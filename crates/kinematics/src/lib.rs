@@ -55,8 +55,8 @@ pub mod traj;
 mod transform;
 
 pub use error::{
-    js_number, placeholders, render, to_fixed, Field, GeometryProblem, KinematicsError,
-    ModelProblem, Result, TimeProblem, TransformProblem, UnreachableReason,
+    check_finite, js_number, placeholders, render, to_fixed, Field, GeometryProblem,
+    KinematicsError, ModelProblem, Result, TimeProblem, TransformProblem, UnreachableReason,
 };
 pub use ik::{Configuration, Elbow, IkSolution, Shoulder, Wrist};
 pub use jacobian::Singularities;

@@ -44,7 +44,7 @@ function formatNumber(x, format) {
  * `fields` (an object); lists are joined with ", ". Same grammar as the Rust
  * `render` in puma-kinematics' error.rs.
  */
-export function render(template, fields) {
+function render(template, fields) {
   return template.replace(/\{(\w+)(?::(\w+))?\}/g, (whole, name, format) => {
     if (!(name in fields)) return whole;
     const v = fields[name];

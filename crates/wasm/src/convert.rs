@@ -64,36 +64,18 @@ extern "C" {
 /// The adapter's result type: errors are already JS `Error`s.
 pub type JsResult<T> = Result<T, JsValue>;
 
-/// One data field of an error: a number (SI units) or a text.
-pub enum Val<'a> {
-    /// A number, in SI units (m, rad, s) or a 1-based index.
-    Num(f64),
-    /// A name or a given text.
-    Text(&'a str),
-}
-
-/// A JS `Error` of `kind` whose properties are `fields` and whose message is
-/// `template` rendered with them (see `js/boundary.js`).
-pub fn error(kind: &str, template: &str, fields: &[(&str, Val<'_>)]) -> JsValue {
-    let pairs = Array::new();
-    for (name, value) in fields {
-        pairs.push(&JsValue::from_str(name));
-        pairs.push(&match value {
-            Val::Num(x) => JsValue::from_f64(*x),
-            Val::Text(s) => JsValue::from_str(s),
-        });
-    }
-    // kinError only builds an object; were it to throw, its exception is
-    // as good an error as any.
-    kin_error(kind, template, &pairs).unwrap_or_else(|e| e)
+/// A JS `Error` of `kind` whose properties are `fields` (numbers in SI
+/// units, or texts) and whose message is `template` rendered with them (see
+/// `js/boundary.js`). For the adapter's own errors; the core's go through
+/// [`js_err`].
+pub fn error(kind: &str, template: &str, fields: &[(&str, JsValue)]) -> JsValue {
+    build_error(kind, template, fields.iter().cloned())
 }
 
 /// A core error as a JS `Error`: its kind, its data fields and its message.
 pub fn js_err(e: KinematicsError) -> JsValue {
-    let pairs = Array::new();
-    for (name, value) in e.fields() {
-        pairs.push(&JsValue::from_str(name));
-        pairs.push(&match value {
+    let fields = e.fields().into_iter().map(|(name, value)| {
+        let value = match value {
             Field::Num(x) => JsValue::from_f64(x),
             Field::Int(i) => JsValue::from_f64(i as f64),
             Field::Text(s) => JsValue::from_str(&s),
@@ -102,14 +84,26 @@ pub fn js_err(e: KinematicsError) -> JsValue {
                 .map(|s| JsValue::from_str(s))
                 .collect::<Array>()
                 .into(),
-        });
-    }
-    kin_error(e.kind(), e.template(), &pairs).unwrap_or_else(|e| e)
+        };
+        (name, value)
+    });
+    build_error(e.kind(), e.template(), fields)
 }
 
-/// The kind of a core error.
-pub fn kind_of(e: &KinematicsError) -> &'static str {
-    e.kind()
+/// Flattens the fields to `[name, value, …]` for `kinError`.
+fn build_error<'a>(
+    kind: &str,
+    template: &str,
+    fields: impl Iterator<Item = (&'a str, JsValue)>,
+) -> JsValue {
+    let pairs = Array::new();
+    for (name, value) in fields {
+        pairs.push(&JsValue::from_str(name));
+        pairs.push(&value);
+    }
+    // kinError only builds an object; were it to throw, its exception is
+    // as good an error as any.
+    kin_error(kind, template, &pairs).unwrap_or_else(|e| e)
 }
 
 /// Extension to turn core results into JS results with `?`.
@@ -180,10 +174,7 @@ pub fn string(what: &str, value: &JsValue) -> JsResult<String> {
             return Err(error(
                 "TooLong",
                 "{what} is longer than {max} characters",
-                &[
-                    ("what", Val::Text(what)),
-                    ("max", Val::Num(MAX_TEXT as f64)),
-                ],
+                &[("what", what.into()), ("max", MAX_TEXT.into())],
             ));
         }
     }
@@ -222,9 +213,9 @@ pub fn wrong_type(what: &str, value: &JsValue, expected: &str) -> JsValue {
         "WrongType",
         "{what} must be {expected}, not {got}",
         &[
-            ("what", Val::Text(what)),
-            ("expected", Val::Text(expected)),
-            ("got", Val::Text(&got)),
+            ("what", what.into()),
+            ("expected", expected.into()),
+            ("got", got.into()),
         ],
     )
 }

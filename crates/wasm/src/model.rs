@@ -14,7 +14,7 @@ use js_sys::{Array, Object, Reflect, JSON};
 use puma_kinematics::{DhConvention, Link, NamedPose, RobotModel, NJOINTS};
 use wasm_bindgen::{JsCast, JsValue};
 
-use crate::convert::{array, error, JsResult, Obj, Val};
+use crate::convert::{array, error, JsResult, Obj};
 
 /// A `Json` error naming the field path (`links[2].d`) and what is wrong.
 fn bad(path: &str, problem: &str) -> JsValue {
@@ -24,7 +24,7 @@ fn bad(path: &str, problem: &str) -> JsValue {
     error(
         "Json",
         "robot model JSON could not be read: {detail}",
-        &[("detail", Val::Text(&message)), ("field", Val::Text(path))],
+        &[("detail", message.into()), ("field", path.into())],
     )
 }
 
@@ -159,7 +159,7 @@ pub fn from_json(text_: &str) -> JsResult<RobotModel> {
         error(
             "Json",
             "robot model JSON could not be read: {detail}",
-            &[("detail", Val::Text(&message))],
+            &[("detail", message.into())],
         )
     })?;
     let obj = object(

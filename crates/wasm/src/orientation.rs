@@ -5,7 +5,7 @@ use puma_kinematics::{self as core, RpyOrder};
 use wasm_bindgen::prelude::*;
 
 use crate::convert::{
-    error, f64s, matrix4_out, numbers, optional_string, transform, IntoJs, JsResult, Len, Val,
+    f64s, matrix4_out, numbers, optional_string, transform, IntoJs, JsResult, Len,
 };
 
 /// The RPY order argument: `"zyx"` (default) or `"xyz"`.
@@ -15,20 +15,10 @@ fn order(order: &JsValue) -> JsResult<RpyOrder> {
 }
 
 /// Reads three finite numbers.
-fn three(what: &str, value: &JsValue) -> JsResult<[f64; 3]> {
+fn three(what: &'static str, value: &JsValue) -> JsResult<[f64; 3]> {
     let v = numbers(what, value, Len::Exactly(3))?;
-    match v.iter().position(|x| !x.is_finite()) {
-        Some(i) => Err(error(
-            "NotFinite",
-            "{what} element {index} is {value}; every value must be a finite number",
-            &[
-                ("what", Val::Text(what)),
-                ("index", Val::Num((i + 1) as f64)),
-                ("value", Val::Num(v[i])),
-            ],
-        )),
-        None => Ok([v[0], v[1], v[2]]),
-    }
+    core::check_finite(what, &v).js()?;
+    Ok([v[0], v[1], v[2]])
 }
 
 /// Roll, pitch, yaw (rad) of a pose (toolbox `tr2rpy`); `order` is

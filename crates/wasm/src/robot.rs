@@ -7,8 +7,7 @@ use wasm_bindgen::JsCast;
 
 use crate::convert::{
     array, error, f64s, flat, joints, js_err, matrix4_out, matrix6_out, number, numbers,
-    optional_numbers, optional_string, string, transform, IntoJs, JsResult, Len, Obj, Val,
-    MAX_NUMBERS,
+    optional_numbers, optional_string, string, transform, IntoJs, JsResult, Len, Obj, MAX_NUMBERS,
 };
 use crate::traj::{joint_trajectory_obj, time_arg, with_time};
 
@@ -200,15 +199,11 @@ impl Robot {
         };
         // A detached buffer reads as length 0, so this also guards copy_from.
         if out.length() != 16 {
-            return Err(error(
-                "WrongLength",
-                "{what} must have {expected} elements, but has {length}",
-                &[
-                    ("what", Val::Text(what)),
-                    ("expected", Val::Num(16.0)),
-                    ("length", Val::Num(out.length() as f64)),
-                ],
-            ));
+            return Err(js_err(core::KinematicsError::WrongLength {
+                what,
+                expected: 16,
+                length: out.length() as usize,
+            }));
         }
         let t = self.inner.fkine(&q_arg(&q)?).js()?;
         out.copy_from(&core::row_major(&t));
@@ -264,7 +259,7 @@ impl Robot {
             return Err(error(
                 "BadJointIndex",
                 "joint index {index} is out of range: joints are numbered 1 to 6",
-                &[("index", Val::Num(i))],
+                &[("index", i.into())],
             ));
         }
         self.inner
@@ -370,7 +365,7 @@ impl Robot {
             Obj::new()
                 .set("index", p.index as f64)
                 .set("t", p.t)
-                .set("kind", crate::convert::kind_of(&p.error))
+                .set("kind", p.error.kind())
                 .set("error", js_err(p.error.clone()))
                 .build()
         }));

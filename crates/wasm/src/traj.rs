@@ -5,7 +5,7 @@ use puma_kinematics::{self as core, JointTrajectory, KinematicsError, Time};
 use wasm_bindgen::prelude::*;
 
 use crate::convert::{
-    error, f64s, joints, number, numbers, optional_numbers, transform, IntoJs, JsResult, Len, Val,
+    error, f64s, joints, number, numbers, optional_numbers, transform, IntoJs, JsResult, Len,
     MAX_NUMBERS,
 };
 
@@ -22,10 +22,7 @@ pub(crate) fn time_arg(t: &JsValue) -> JsResult<TimeArg> {
         Some(n) => Err(error(
             "InvalidTime",
             "invalid time: a sample count must be a whole number from 2 to 1000000, not {value}",
-            &[
-                ("problem", Val::Text("BadSampleCount")),
-                ("value", Val::Num(n)),
-            ],
+            &[("problem", "BadSampleCount".into()), ("value", n.into())],
         )),
         None => numbers("time vector t", t, Len::Multiple(1, MAX_NUMBERS)).map(TimeArg::Vector),
     }

@@ -7,7 +7,7 @@ use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use crate::convert::{
-    boolean, error, joints, numbers, string, transform, wrong_type, IntoJs, JsResult, Len, Val,
+    boolean, error, joints, numbers, string, transform, wrong_type, IntoJs, JsResult, Len,
     MAX_NUMBERS,
 };
 use crate::robot::Robot;
@@ -201,7 +201,7 @@ impl Viewer {
                 return Err(error(
                     "UnknownPart",
                     "no scene part called \"{part}\"",
-                    &[("part", Val::Text(&part))],
+                    &[("part", part.as_str().into())],
                 ))
             }
         };
