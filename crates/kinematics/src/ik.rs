@@ -401,15 +401,14 @@ impl Robot {
         let qref = Robot::joints(qref)?;
         is_rigid(target).map_err(NotRigid::into_error)?;
         let solutions = self.ikine_unsorted(target, &qref)?;
-        // Inside the limits before outside, then by squared distance. Not one
-        // key with a penalty added: for a huge qref every distance is ∞ and
-        // the penalty would vanish in it.
-        // One finite key ≥ +0 each, as sort8 needs: the distance, capped at
-        // 1e300 (it is +∞ for a huge qref), plus 1e301 outside the limits,
-        // which then sorts after every solution inside them.
+        // Inside the limits before outside, then by squared distance, as one
+        // exact integer key: the top bit says "outside", the rest are the
+        // distance's bits (a double ≥ +0, +∞ for a huge qref, orders as its
+        // bit pattern). Not a penalty added to the distance: any penalty
+        // large enough to dominate +∞ or 1e300 swallows the distance itself.
         let keys = solutions.each_ref().map(|s| {
             let dist: f64 = s.q.iter().zip(&qref).map(|(a, b)| (a - b) * (a - b)).sum();
-            dist.min(1e300) + if s.within_limits { 0.0 } else { 1e301 }
+            (u64::from(!s.within_limits) << 63) | dist.abs().to_bits()
         });
         let order = crate::math::sort8(&keys);
         Ok(order.iter().map(|&i| solutions[i]).collect())

@@ -339,9 +339,9 @@ pub(crate) fn floor(x: f64) -> f64 {
 /// stable sort. Each key's rank is the number of keys before it (smaller,
 /// or equal at a lower index), 56 comparisons with no branch, which random
 /// keys cannot mispredict as a comparison sort's branches are. For keys
-/// that are not NaN; −0 and +0 count as equal.
+/// that are totally ordered (not NaN).
 #[inline]
-pub(crate) fn sort8(keys: &[f64; 8]) -> [usize; 8] {
+pub(crate) fn sort8<K: PartialOrd + Copy>(keys: &[K; 8]) -> [usize; 8] {
     let mut order = [0; 8];
     for i in 0..8 {
         let k = keys[i];

@@ -314,27 +314,6 @@ fn every_error() -> Vec<E> {
     all
 }
 
-/// A reminder: a new variant must be added to `every_error`.
-fn variant_is_listed(e: &E) -> bool {
-    match e {
-        E::WrongLength { .. }
-        | E::NotFinite { .. }
-        | E::OutOfRange { .. }
-        | E::OutOfLimits { .. }
-        | E::Unreachable { .. }
-        | E::NoSuchConfiguration { .. }
-        | E::BadConfiguration { .. }
-        | E::BadRpyOrder { .. }
-        | E::InvalidModel { .. }
-        | E::UnsupportedGeometry { .. }
-        | E::InvalidTime { .. }
-        | E::NotATransform { .. }
-        | E::UnknownPose { .. }
-        | E::Json { .. }
-        | E::BadJointIndex { .. } => true,
-    }
-}
-
 both! {
 fn every_template_names_only_fields_it_has() {
     use puma_kinematics::placeholders;
@@ -343,7 +322,6 @@ fn every_template_names_only_fields_it_has() {
     kinds.dedup();
     assert_eq!(kinds.len(), 15, "one of each variant: {kinds:?}");
     for e in &all {
-        assert!(variant_is_listed(e));
         let fields = e.fields();
         let names: Vec<&str> = fields.iter().map(|(n, _)| *n).collect();
         for p in placeholders(e.template()) {

@@ -6,7 +6,7 @@
 mod common;
 use common::*;
 use puma_kinematics::nalgebra::{Matrix4, Vector3};
-use puma_kinematics::{Configuration, Elbow, Robot, Shoulder, Wrist};
+use puma_kinematics::{Configuration, Elbow, IkSolution, Robot, Shoulder, Wrist};
 
 const POS_TOL: f64 = 1e-9;
 const ROT_TOL: f64 = 1e-9;
@@ -100,9 +100,18 @@ fn check_round_trip(robot: &Robot, q: &[f64; 6], qref: &[f64; 6]) -> bool {
             found = true;
         }
     }
-    // Sorted: inside the limits first, then nearest the reference.
+    // Sorted: inside the limits first, then nearest the reference within
+    // each group.
     let inside = solutions.iter().take_while(|s| s.within_limits).count();
     assert!(solutions[inside..].iter().all(|s| !s.within_limits));
+    let dist =
+        |s: &IkSolution| -> f64 { s.q.iter().zip(qref).map(|(a, b)| (a - b) * (a - b)).sum() };
+    for group in [&solutions[..inside], &solutions[inside..]] {
+        assert!(
+            group.windows(2).all(|w| dist(&w[0]) <= dist(&w[1])),
+            "nearest first within a group"
+        );
+    }
     found
 }
 
