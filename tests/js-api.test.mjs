@@ -137,7 +137,7 @@ test('an argument that throws while being read poisons nothing', () => {
   const e42 = throwsKind(() => r.fkine(throwingArray(42)), 'Unreadable');
   assert.equal(e42.cause, 42, 'a thrown 42 is kept as the cause, not rethrown');
   for (let i = 0; i < 2000; i++) throwsKind(() => r.fkine(detached(6)), 'Unreadable');
-  throwsKind(() => r.fkineInto(QB, detached(16)), 'WrongLength');
+  throwsKind(() => r.fkineInto(QB, detached(16)), 'Unreadable');
   assert.ok(wasmBytes() - before < 1 << 20, 'no memory leaked per refused call');
   assert.ok(maxDiff(r.fkine(QB), TB) < 1e-12, 'the same robot still works');
   r.free(); // not "borrowed"
@@ -148,9 +148,21 @@ test('a proxy or a getter on the array itself cannot break it either', () => {
   const r = Robot.puma560();
   const proxy = new Proxy([0, 0, 0, 0, 0, 0], { get(t, k) { if (k === 'length') throw new Error('no'); return t[k]; } });
   throwsKind(() => r.fkine(proxy), 'Unreadable');
+  // A typed array is read by its true length, whatever its `length` says.
   const sneaky = new Float64Array(6);
   Object.defineProperty(sneaky, 'length', { get() { throw new Error('no'); } });
-  throwsKind(() => r.fkine(sneaky), 'Unreadable');
+  assert.ok(maxDiff(r.fkine(sneaky), r.fkine([0, 0, 0, 0, 0, 0])) === 0, 'a throwing length getter is not read');
+  const liar = new Float64Array(64);
+  Object.defineProperty(liar, 'length', { value: 6 });
+  for (let i = 0; i < 2000; i++) throwsKind(() => r.fkine(liar), 'WrongLength', { expected: 6, length: 64 });
+  const shortOut = new Float64Array(1);
+  Object.defineProperty(shortOut, 'length', { value: 16 });
+  throwsKind(() => r.fkineInto(QB, shortOut), 'WrongLength', { expected: 16, length: 1 });
+  const tagged = { length: 6, 0: 0, 1: 0, 2: 0, 3: 0, 4: 0, 5: 0, [Symbol.toStringTag]: 'Float64Array' };
+  throwsKind(() => r.fkine(tagged), 'WrongType');
+  const out = new Float64Array(16);
+  r.fkineInto(QB, out);
+  assert.ok(maxDiff(out, TB) < 1e-12, 'fkineInto still writes the caller\u2019s array');
   r.free();
   assertHealthy();
 });
@@ -195,7 +207,11 @@ test('wrong this, a freed object and a freed robot argument are kinds too', () =
   throwsKind(() => r.fkine(QB), 'Freed');
   throwsKind(() => r.name, 'Freed');
   throwsKind(() => r.free(), 'Freed');
-  assert.equal(Robot.prototype[Symbol.dispose], Robot.prototype.free, 'Symbol.dispose frees');
+  const disposed = Robot.puma560();
+  disposed[Symbol.dispose]();
+  throwsKind(() => disposed.fkine(QB), 'Freed');
+  disposed[Symbol.dispose](); // disposing twice (free() then `using`) is harmless
+  r[Symbol.dispose]();
   assertHealthy();
 });
 
@@ -218,13 +234,8 @@ test('a huge reference vector returns promptly, and every answer reproduces T', 
   const r = Robot.puma560();
   const T = r.fkine(QB);
   for (const big of [6e16, 1e10, 1e16, 6e19, 1e154, 1e300, -6e16]) {
-    let sols;
-    try {
-      sols = r.ikine(T, [0, 0, 0, big, 0, 0]);
-    } catch (e) {
-      assert.equal(typeof e.kind, 'string', `qref4 = ${big}: ${e.message}`);
-      continue;
-    }
+    const sols = r.ikine(T, [0, 0, 0, big, 0, 0]); // must answer, not refuse
+    assert.equal(sols.length, 8);
     assert.ok(sols[0].withinLimits, 'inside the limits first');
     for (const s of sols) assert.ok(maxDiff(r.fkine(s.q), T) < 1e-9, `qref4 = ${big}: ${s.config}`);
     const qref = [0, 0, 0, big, 0, 0];
@@ -302,6 +313,7 @@ function hostile(rand) {
     () => new BigInt64Array(6),
     () => new Proxy([0, 0, 0, 0, 0, 0], { get() { throw new Error('proxy'); } }),
     () => ({ length: pick([6, 1e8, -1, NaN]) }),
+    () => Object.defineProperty(new Float64Array(pick([1, 16, 64])), 'length', { value: pick([3, 6, 16]) }),
     () => pick([2, 10, 0, 1, 2.5, 1e6, 1e7, -5]),
   ];
   return pick(makers)();
@@ -324,6 +336,7 @@ test('fuzz: every call ends in a clean Error with a kind or a finite answer, and
   let answers = 0;
   let refusals = 0;
   for (let i = 0; i < 30_000; i++) {
+    if (i % 1000 === 0) assertHealthy();
     const [name, call] = calls[Math.floor(rand() * calls.length)];
     const args = Array.from({ length: Math.floor(rand() * 5) }, () => hostile(rand));
     let out;
@@ -340,7 +353,6 @@ test('fuzz: every call ends in a clean Error with a kind or a finite answer, and
     if (out instanceof Robot) { out.free(); continue; }
     for (const x of numbersIn(out)) if (!Number.isFinite(x)) assert.fail(`${name}(${args.map(show)}) gave ${x}`);
     assertPlain(out, name);
-    if (i % 1000 === 0) assertHealthy();
   }
   assert.ok(answers > 1000 && refusals > 1000, `${answers} answers, ${refusals} refusals`);
   robot.free();

@@ -12,7 +12,30 @@
 // TextDecoder (~0.4 µs each in V8), which made eight IK solutions built
 // with Reflect.set cost 18 µs; built here, they cost ~3 µs.
 
-const TYPED = /^\[object (Float(32|64)|(Ui|I)nt(8|16|32)|Uint8Clamped)Array\]$/;
+// Typed arrays are read through %TypedArray%.prototype's own getters, never
+// through the value's `length`, `buffer` or Symbol.toStringTag, which a
+// caller can redefine: a Float64Array(64) claiming length 6 once made a copy
+// into wasm memory throw a RangeError through Rust and poison the module.
+const TYPED_ARRAY = Object.getPrototypeOf(Uint8Array.prototype);
+const intrinsic = (key) => Object.getOwnPropertyDescriptor(TYPED_ARRAY, key).get;
+const TA_TAG = intrinsic(Symbol.toStringTag);
+const TA_LENGTH = intrinsic('length');
+const TA_BUFFER = intrinsic('buffer');
+const TA_OFFSET = intrinsic('byteOffset');
+
+/** The element type of a genuine typed array ("Float64Array", …), or undefined. */
+function typedTag(value) {
+  return TA_TAG.call(value); // undefined for anything but a typed array; never throws
+}
+
+/**
+ * A fresh Float64Array view over a genuine Float64Array's own elements: its
+ * length, prototype and properties are the engine's, whatever the original
+ * had redefined. Throws (a TypeError) for a detached buffer.
+ */
+function trueView(value) {
+  return new Float64Array(TA_BUFFER.call(value), TA_OFFSET.call(value), TA_LENGTH.call(value));
+}
 
 /** A short name for a value's type, for messages ("a string", "null"). */
 export function typeName(value) {
@@ -117,25 +140,27 @@ export function readNumbers(value, expected, multiple, max) {
 }
 
 function readNumbersUnguarded(value, expected, multiple, max) {
-  // A genuine Float64Array (isView cannot be faked; its length getter cannot throw).
-  if (ArrayBuffer.isView(value) && value instanceof Float64Array && value.length > 0
-    && (expected > 0 ? value.length === expected : value.length % multiple === 0 && value.length <= max)) {
-    return value;
+  const tag = typedTag(value);
+  const lengthOk = (n) => (expected > 0 ? n === expected : n % multiple === 0 && n <= max);
+  if (tag === 'Float64Array') {
+    // No copy: a view the caller cannot tamper with, read by Rust at once.
+    const view = trueView(value);
+    if (view.length > 0 && lengthOk(view.length)) return view;
   }
-  const typed = value !== null && typeof value === 'object' && TYPED.test(Object.prototype.toString.call(value));
+  const typed = tag !== undefined && tag !== 'BigInt64Array' && tag !== 'BigUint64Array';
   if (!typed && !Array.isArray(value)) {
     throw wrongType(typeName(value), 'an array of numbers (a Float64Array or a plain array)');
   }
   let length;
   try {
-    length = value.length;
+    length = typed ? TA_LENGTH.call(value) : value.length;
     // A detached typed array reads as empty; say what happened instead.
-    if (typed && length === 0) new Uint8Array(value.buffer, 0, 0);
+    if (typed && length === 0) new Uint8Array(TA_BUFFER.call(value), 0, 0);
   } catch (cause) {
     throw unreadable(cause);
   }
   if (typeof length !== 'number' || !(length >= 0)) throw unreadable(undefined);
-  if (expected > 0 ? length !== expected : length % multiple !== 0 || length > max) {
+  if (!lengthOk(length)) {
     throw expected > 0
       ? pending('WrongLength', '{what} must have {expected} elements, but has {length}',
         ['expected', expected, 'length', length])
@@ -145,8 +170,7 @@ function readNumbersUnguarded(value, expected, multiple, max) {
   const out = new Float64Array(length);
   try {
     if (typed) {
-      out.set(value);
-      if (value.length !== length) throw new TypeError('detached');
+      out.set(value); // reads the source's internal slots, not its properties
       return out;
     }
     for (let i = 0; i < length; i++) {
@@ -162,6 +186,25 @@ function readNumbersUnguarded(value, expected, multiple, max) {
     throw unreadable(cause);
   }
   return out;
+}
+
+/**
+ * The caller's output array for `fkineInto`: a view of a genuine
+ * Float64Array of exactly `n` elements, to be written by Rust. Throws a
+ * `WrongType` or `WrongLength` error for `nameError` to complete.
+ */
+export function outputF64(value, n) {
+  if (typedTag(value) !== 'Float64Array') throw wrongType(typeName(value), `a Float64Array of ${n} elements`);
+  let view;
+  try {
+    view = trueView(value);
+  } catch (cause) {
+    throw unreadable(cause);
+  }
+  if (view.length !== n) {
+    throw pending('WrongLength', '{what} must have {expected} elements, but has {length}', ['expected', n, 'length', view.length]);
+  }
+  return view;
 }
 
 function unreadable(cause) {

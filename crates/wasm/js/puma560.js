@@ -60,7 +60,13 @@ function guard(Class, className, robotArgs = {}) {
     }
     Object.defineProperty(proto, key, d);
   }
-  if (Symbol.dispose) proto[Symbol.dispose] = proto.free;
+  // Disposal is idempotent (free() then the end of a `using` scope); free()
+  // itself refuses a second call.
+  if (Symbol.dispose) {
+    proto[Symbol.dispose] = function dispose() {
+      if (this instanceof Class && this.__wbg_ptr) proto.free.call(this);
+    };
+  }
 }
 
 guard(bindings.Robot, 'Robot');

@@ -27,6 +27,9 @@ extern "C" {
         max: u32,
     ) -> Result<Float64Array, JsValue>;
 
+    #[wasm_bindgen(catch, js_name = outputF64)]
+    fn output_f64(value: &JsValue, n: u32) -> Result<Float64Array, JsValue>;
+
     #[wasm_bindgen(js_name = nameError)]
     fn name_error(err: &JsValue, what: &str) -> JsValue;
 
@@ -143,6 +146,11 @@ pub fn numbers(what: &str, value: &JsValue, len: Len) -> JsResult<Vec<f64>> {
         // Only now, on the cold path, does `what` cross as a string.
         Err(e) => Err(name_error(&e, what)),
     }
+}
+
+/// The caller's output array of `n` numbers, as a view Rust can write into.
+pub fn output_f64s(what: &str, value: &JsValue, n: u32) -> JsResult<Float64Array> {
+    output_f64(value, n).map_err(|e| name_error(&e, what))
 }
 
 /// [`numbers`] with `undefined`/`null` meaning "not given".

@@ -3,7 +3,6 @@
 use js_sys::{Array, Float64Array};
 use puma_kinematics::{self as core, Configuration, Joints, NJOINTS};
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
 
 use crate::convert::{
     array, error, f64s, flat, joints, js_err, matrix4_out, matrix6_out, number, numbers,
@@ -189,22 +188,9 @@ impl Robot {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Float64Array")] out: JsValue,
     ) -> JsResult<()> {
-        let what = "the output array out";
-        let Some(out) = out.dyn_ref::<Float64Array>() else {
-            return Err(crate::convert::wrong_type(
-                what,
-                &out,
-                "a Float64Array of 16 elements",
-            ));
-        };
-        // A detached buffer reads as length 0, so this also guards copy_from.
-        if out.length() != 16 {
-            return Err(js_err(core::KinematicsError::WrongLength {
-                what,
-                expected: 16,
-                length: out.length() as usize,
-            }));
-        }
+        // A view the caller cannot have tampered with (its own `length`
+        // redefined, a detached buffer), so copy_from below cannot throw.
+        let out = crate::convert::output_f64s("the output array out", &out, 16)?;
         let t = self.inner.fkine(&q_arg(&q)?).js()?;
         out.copy_from(&core::row_major(&t));
         Ok(())
