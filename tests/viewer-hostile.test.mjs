@@ -46,29 +46,52 @@ test('a Viewer survives throwing, detached and wrong-typed arguments, and a free
         return e.kind;
       }
     };
+    // Each call's outcome, by name: every one must be refused with its kind.
+    const got = {};
+    const each = (name, f) => { const k = attempt(f); got[name] = got[name] === undefined || got[name] === k ? k : 'mixed'; };
     for (let i = 0; i < 3000; i++) {
-      attempt(() => viewer.setPose(robot, bad()));
-      attempt(() => viewer.setPose(robot, detached()));
-      attempt(() => viewer.setTrail(bad()));
-      attempt(() => viewer.setGhost(detached()));
+      each('setPose throwing', () => viewer.setPose(robot, bad()));
+      each('setPose detached', () => viewer.setPose(robot, detached()));
+      each('setTrail throwing', () => viewer.setTrail(bad()));
+      each('setGhost detached', () => viewer.setGhost(detached()));
     }
-    attempt(() => viewer.setVisible(5, true));
-    attempt(() => viewer.setVisible('trail', 'yes'));
-    attempt(() => viewer.setPose({}, [0, 0, 0, 0, 0, 0]));
-    attempt(() => new api.Viewer({}, 1));
-    viewer.orbit('a', Symbol('b'));
-    viewer.zoom(10n);
-    viewer.resize(NaN, {}, undefined);
+    each('setVisible 5', () => viewer.setVisible(5, true));
+    each('setVisible "yes"', () => viewer.setVisible('trail', 'yes'));
+    each('setPose {}', () => viewer.setPose({}, [0, 0, 0, 0, 0, 0]));
+    each('new Viewer({})', () => new api.Viewer({}, 1));
+    // Wrong-typed gestures and sizes are ignored, and change nothing.
+    viewer.setPose(robot, robot.named('qB'));
+    viewer.draw();
+    const clean = !viewer.needsRedraw();
+    each('orbit', () => viewer.orbit('a', Symbol('b')));
+    each('zoom', () => viewer.zoom(10n));
+    each('resize', () => viewer.resize(NaN, {}, undefined));
+    const unchanged = !viewer.needsRedraw();
     const other = api.Robot.puma560();
     other.free();
     const freed = attempt(() => viewer.setPose(other, [0, 0, 0, 0, 0, 0]));
-    viewer.setPose(robot, robot.named('qB'));
+    viewer.setPose(robot, robot.named('qA'));
     const drew = viewer.draw();
     viewer.free();
     robot.free();
-    return { kinds: [...kinds].sort(), freed, drew };
+    return { kinds: [...kinds].sort(), got, freed, drew, unchanged, clean };
   });
   assert.deepEqual(result.kinds, ['Freed', 'Unreadable', 'WrongThis', 'WrongType']);
+  assert.deepEqual(result.got, {
+    'setPose throwing': 'Unreadable',
+    'setPose detached': 'Unreadable',
+    'setTrail throwing': 'Unreadable',
+    'setGhost detached': 'Unreadable',
+    'setVisible 5': 'WrongType',
+    'setVisible "yes"': 'WrongType',
+    'setPose {}': 'WrongThis',
+    'new Viewer({})': 'WrongType',
+    orbit: 'ok',
+    zoom: 'ok',
+    resize: 'ok',
+  });
+  assert.equal(result.clean, true, 'drawn: nothing left to redraw');
+  assert.equal(result.unchanged, true, 'ignored gestures do not change the view');
   assert.equal(result.freed, 'Freed');
   assert.equal(result.drew, true, 'the viewer still draws');
   assert.deepEqual(errors, []);

@@ -8,7 +8,8 @@
 //! (de)serialisation cost about 9 KB of gzipped wasm (measured against this
 //! file, 2026-12-15). The field names and defaults are those of the serde
 //! derive on `RobotModel`, which native Rust users keep (`Robot::from_json`);
-//! `tests/js_api.rs` checks that both read the same models.
+//! `tests/js_api.rs` checks the round trip of a whole model, those defaults
+//! and the refusal of unknown fields.
 
 use js_sys::{Array, Object, Reflect, JSON};
 use puma_kinematics::{DhConvention, Link, NamedPose, RobotModel, NJOINTS};

@@ -128,7 +128,10 @@ impl Viewer {
         #[wasm_bindgen(unchecked_param_type = "number")] dx: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] dy: JsValue,
     ) {
-        let (dx, dy) = (dx.as_f64().unwrap_or(0.0), dy.as_f64().unwrap_or(0.0));
+        // Not numbers: ignored, like non-finite ones.
+        let (Some(dx), Some(dy)) = (dx.as_f64(), dy.as_f64()) else {
+            return;
+        };
         if dx.is_finite() && dy.is_finite() {
             self.state.orbit(dx, dy);
         }
@@ -140,7 +143,10 @@ impl Viewer {
         #[wasm_bindgen(unchecked_param_type = "number")] dx: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] dy: JsValue,
     ) {
-        let (dx, dy) = (dx.as_f64().unwrap_or(0.0), dy.as_f64().unwrap_or(0.0));
+        // Not numbers: ignored, like non-finite ones.
+        let (Some(dx), Some(dy)) = (dx.as_f64(), dy.as_f64()) else {
+            return;
+        };
         if dx.is_finite() && dy.is_finite() {
             self.state.pan(dx, dy);
         }
@@ -148,7 +154,9 @@ impl Viewer {
 
     /// Zooms by `factor` (> 1 moves closer).
     pub fn zoom(&mut self, #[wasm_bindgen(unchecked_param_type = "number")] factor: JsValue) {
-        let factor = factor.as_f64().unwrap_or(1.0);
+        let Some(factor) = factor.as_f64() else {
+            return;
+        };
         if factor.is_finite() && factor > 0.0 {
             self.state.zoom(factor);
         }

@@ -449,8 +449,36 @@ fn every_bad_input_throws_a_readable_error() {
 #[wasm_bindgen_test]
 fn json_round_trip_and_model_data() {
     let robot = Robot::puma560();
-    let back = Robot::from_json(robot.to_json().unwrap().into()).unwrap();
-    assert!(Robot::from_json("{\"name\": \"x\", \"links\": [], \"colour\": 1}".into()).is_err());
+    let text = robot.to_json().unwrap();
+    let back = Robot::from_json(text.clone().into()).unwrap();
+    // The whole model survives the hand-written reader and writer.
+    assert_eq!(back.to_json().unwrap(), text);
+    // Defaults, as the serde derive on RobotModel has them: no offset,
+    // description, convention, base, tool or named poses.
+    let minimal: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let links: Vec<serde_json::Value> = minimal["links"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| serde_json::json!({"alpha": l["alpha"], "a": l["a"], "d": l["d"], "qlim": l["qlim"]}))
+        .collect();
+    let minimal = serde_json::json!({"name": "m", "links": links}).to_string();
+    let m = Robot::from_json(minimal.as_str().into()).unwrap();
+    let read: serde_json::Value = serde_json::from_str(&m.to_json().unwrap()).unwrap();
+    assert_eq!(read["convention"], "modified");
+    assert_eq!(read["named"], serde_json::json!([]));
+    assert_eq!(read["links"][2]["offset"], 0.0);
+    // (JSON.stringify writes 1, not 1.0.)
+    let identity = serde_json::json!([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
+    assert_eq!(read["base"], identity);
+    assert_eq!(read["tool"], identity);
+    // An unknown field in an otherwise valid model is refused, by name.
+    let mut extra: serde_json::Value = serde_json::from_str(&text).unwrap();
+    extra["colour"] = 1.into();
+    assert_js_error(
+        Robot::from_json(extra.to_string().into()),
+        "unknown field \"colour\"",
+    );
     assert_eq!(back.qlim().to_vec(), robot.qlim().to_vec());
     assert_eq!(robot.qlim().length(), 12);
     assert_eq!(robot.dh_table().length(), 6);
