@@ -11,8 +11,8 @@ fn peer_solves_table_1_as_we_do() {
     let qs = random_joints(&robot, 4000, SEED);
     let found = compare(&robot, &peer(), &qs);
     assert_eq!(found.mismatched, 0, "{found:?}");
-    assert!(found.fkine < 1e-12, "{found:?}");
-    assert!(found.ikine < 1e-9, "{found:?}");
+    assert!(found.fkine < 1e-14, "{found:?}");
+    assert!(found.ikine < 1e-10, "{found:?}");
 }
 
 #[test]

@@ -61,7 +61,7 @@ impl Rgba {
         } else {
             1.0
         };
-        let ch = |c: u8| clamp((f64::from(c) * k).round(), 0.0, 255.0) as u8;
+        let ch = |c: u8| (f64::from(c) * k).round() as u8; // `as` saturates
         Self {
             r: ch(self.r),
             g: ch(self.g),
@@ -79,12 +79,9 @@ impl Rgba {
         if out_a <= 0.0 {
             return Self::default();
         }
+        // `as u8` saturates (and maps NaN to 0): no clamp needed.
         let ch = |s: u8, u: u8| {
-            clamp(
-                ((f64::from(s) * a + f64::from(u) * ub * (1.0 - a)) / out_a).round(),
-                0.0,
-                255.0,
-            ) as u8
+            ((f64::from(s) * a + f64::from(u) * ub * (1.0 - a)) / out_a).round() as u8
         };
         Self {
             r: ch(self.r, under.r),

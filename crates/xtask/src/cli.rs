@@ -38,7 +38,7 @@ pub enum Task {
     /// Every check: fmt, clippy, test, wasm-test, build, browser; one summary
     /// at the end.
     Test(TestOptions),
-    /// Benchmarks: cargo (criterion), build, wasm (Node), page (Chromium).
+    /// Benchmarks: cargo (criterion), peer (rs-opw-kinematics), build, wasm (Node), page (Chromium).
     Bench(BenchOptions),
 }
 

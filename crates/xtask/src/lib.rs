@@ -5,7 +5,7 @@
 //! - `build`: install missing tools, compile `puma-wasm`, generate `web/pkg/`
 //! - `dist`: the page as a self-contained static folder
 //! - `test`: fmt, clippy, native tests, wasm tests, build, browser tests
-//! - `bench`: criterion, the wasm module in Node, the page in Chromium
+//! - `bench`: criterion, the peer comparison, the build, the wasm module in Node, the page in Chromium
 //!
 //! Arguments are parsed by clap, `Cargo.lock` is read with the toml crate,
 //! the server is hyper + tower-http on tokio; every install step checks
