@@ -128,8 +128,8 @@ impl Robot {
     /// Whether the links are Table 1's shape (modified DH, its twists, the
     /// link lengths that are zero there and d5 = 0): any lengths a2, a3,
     /// offsets d1…d4, d6 and joint offsets, for [`Robot::puma_flange`].
-    #[inline]
-    fn is_puma_shape(&self) -> bool {
+    /// Computed once, in [`Robot::new`] (the `puma_shape` field).
+    pub(crate) fn is_puma_shape(&self) -> bool {
         let l = self.links();
         self.convention() == DhConvention::Modified
             && self.twist_kind == PUMA_TWISTS
@@ -193,7 +193,7 @@ impl Robot {
     /// 0T6 relative to frame 0, then with base and tool applied.
     #[inline]
     pub(crate) fn tool_frame_of(&self, q: &Joints) -> Frame {
-        if self.is_puma_shape() {
+        if self.puma_shape {
             let f = self.puma_flange(q);
             let f = match &self.base_frame {
                 Some(base) => base.compose(&f),
@@ -343,7 +343,7 @@ mod tests {
                 model.links[3].alpha = 0.3; // no longer Table 1's shape
             }
             let robot = Robot::new(model).unwrap();
-            assert_eq!(robot.is_puma_shape(), round % 4 != 3);
+            assert_eq!(robot.puma_shape, round % 4 != 3);
             let q: [f64; 6] = std::array::from_fn(|_| uniform(-4.0, 4.0));
             let mut t = *robot.base();
             for (i, qi) in q.iter().enumerate() {

@@ -181,6 +181,9 @@ pub struct Robot {
     pub(crate) tool_frame: Option<Frame>,
     /// The closed-form IK's view of the arm, or why it has none.
     pub(crate) puma: Result<PumaGeometry>,
+    /// Whether the links are Table 1's shape, so that FK takes the closed
+    /// form (see `Robot::is_puma_shape`); fixed when the robot is built.
+    pub(crate) puma_shape: bool,
 }
 
 impl TryFrom<RobotModel> for Robot {
@@ -347,8 +350,10 @@ impl Robot {
                 value: 0.0,
                 required: 0.0,
             }),
+            puma_shape: false,
         };
         robot.puma = PumaGeometry::of(&robot);
+        robot.puma_shape = robot.is_puma_shape();
         Ok(robot)
     }
 
