@@ -210,10 +210,18 @@ fn atan2_fast(y: f64, x: f64) -> (f64, bool) {
     let r = K_HI[k] + (p * SIGN[o] + K_LO[k]);
     (r.copysign(y), ok)
 }
+
 /// `atan(t)` for |t| < 7/16, fdlibm's polynomial.
 #[inline(always)]
-#[allow(clippy::excessive_precision)] // the published constants, digit for digit
 fn atan_kernel(t: f64) -> f64 {
+    t - atan_tail(t)
+}
+
+/// `atan(t) = t − atan_tail(t)` for |t| < 7/16: fdlibm's odd polynomial
+/// t·(s1 + s2), shared by [`atan_kernel`] and [`atan_positive`].
+#[inline(always)]
+#[allow(clippy::excessive_precision)] // the published constants, digit for digit
+fn atan_tail(t: f64) -> f64 {
     const AT: [f64; 11] = [
         3.333_333_333_333_293_180_27e-1,
         -1.999_999_999_987_648_324_76e-1,
@@ -231,7 +239,7 @@ fn atan_kernel(t: f64) -> f64 {
     let w = z * z;
     let s1 = z * (AT[0] + w * (AT[2] + w * (AT[4] + w * (AT[6] + w * (AT[8] + w * AT[10])))));
     let s2 = w * (AT[1] + w * (AT[3] + w * (AT[5] + w * (AT[7] + w * AT[9]))));
-    t - t * (s1 + s2)
+    t * (s1 + s2)
 }
 
 /// `atan2` with fdlibm's argument reduction, for the cases [`atan2`] does
@@ -286,19 +294,6 @@ fn atan_positive(x: f64) -> f64 {
         1.390_331_103_123_099_845_16e-17,
         6.123_233_995_736_766_035_87e-17,
     ];
-    const AT: [f64; 11] = [
-        3.333_333_333_333_293_180_27e-1,
-        -1.999_999_999_987_648_324_76e-1,
-        1.428_571_427_250_346_637_11e-1,
-        -1.111_111_040_546_235_578_80e-1,
-        9.090_887_133_436_506_561_96e-2,
-        -7.691_876_205_044_829_994_95e-2,
-        6.661_073_137_387_531_206_69e-2,
-        -5.833_570_133_790_573_486_45e-2,
-        4.976_877_994_615_932_360_17e-2,
-        -3.653_157_274_421_691_552_70e-2,
-        1.628_582_011_536_578_236_23e-2,
-    ];
     let (id, t) = if x < 0.4375 {
         if x < 7.450_580_596_923_828e-9 {
             return x; // atan x = x to double precision
@@ -313,13 +308,9 @@ fn atan_positive(x: f64) -> f64 {
     } else {
         (Some(3), -1.0 / x)
     };
-    let z = t * t;
-    let w = z * z;
-    let s1 = z * (AT[0] + w * (AT[2] + w * (AT[4] + w * (AT[6] + w * (AT[8] + w * AT[10])))));
-    let s2 = w * (AT[1] + w * (AT[3] + w * (AT[5] + w * (AT[7] + w * AT[9]))));
     match id {
-        None => t - t * (s1 + s2),
-        Some(i) => ATAN_HI[i] - ((t * (s1 + s2) - ATAN_LO[i]) - t),
+        None => atan_kernel(t),
+        Some(i) => ATAN_HI[i] - ((atan_tail(t) - ATAN_LO[i]) - t),
     }
 }
 
