@@ -65,6 +65,10 @@ test('the other kinds', () => {
   assert.match(say('NotATransform', { problem: 'NotOrthonormal', index: 0, value: 0.1 }), /not a rigid-body transform: its rotation/);
   assert.match(say('UnsupportedGeometry', { parameter: 'links[3].alpha', problem: 'WrongTwist', value: 0.5, required: 0 }),
     /PUMA-type arm: the twist links\[3\]\.alpha is 28\.6° but must be 0\.0°/);
+  assert.equal(say('WrongLength', { what: 'joint vectors qs', multiple: 6, max: 6000000, length: 7 }),
+    'Joint vectors qs needs a multiple of 6 values, at most 6000000, but has 7.');
+  assert.equal(say('UnknownPart', { part: 'sky' }), 'The 3D view has no part called “sky”.');
+  assert.equal(say('Canvas', {}), 'This browser gave no 2D drawing context for the 3D view.');
   assert.equal(say('WrongType', { what: 'q', expected: 'an array of numbers', got: 'a string' }), 'Q must be an array of numbers, not a string.');
 });
 
@@ -95,6 +99,7 @@ test('the real module\u2019s errors are all worded by the catalogue, none by its
   const withModel = (edit) => { const m = structuredClone(model); edit(m); return JSON.stringify(m); };
   const calls = {
     WrongLength: () => r.fkine([0, 0]),
+    'WrongLength multiple': () => r.fkineMany([0, 0, 0, 0, 0, 0, 0]),
     NotFinite: () => r.fkine([0, NaN, 0, 0, 0, 0]),
     OutOfLimits: () => r.checkLimits([3, 0, 0, 0, 0, 0]),
     Unreachable: () => r.ikine(far, [0, 0, 0, 0, 0, 0]),

@@ -370,8 +370,7 @@ for (const viewport of [DESKTOP, PHONE]) {
       assert.equal(await page.locator('.notice').count(), count - 1);
       await page.mouse.move(0, 0);
       await page.waitForFunction(() => document.querySelectorAll('.notice').length === 0, null,
-        { timeout: LIFETIME_MS.warn + 1000 });
-      assert.ok(LIFETIME_MS.warn <= 6000 && LIFETIME_MS.error <= 8000);
+        { timeout: Math.max(...Object.values(LIFETIME_MS)) + 1000 });
       // An empty area takes no room.
       assert.equal(await page.locator('#joints-notices').evaluate((el) => el.getBoundingClientRect().height), 0);
     }, { viewport });
@@ -430,9 +429,8 @@ test('IK errors are worded by the page in its units (describeError), not the mod
       assert.equal(err?.kind, 'Unreachable');
       const inMetres = describeError(err, { angle: 'deg', length: 'm' });
       assert.equal(await page.locator('#ik-message').textContent(), inMetres);
-      if (typeof err.by === 'number') {
-        assert.match(inMetres, /by \d+\.\d{4} m\.$/, 'metres when the page is in metres');
-      }
+      assert.equal(typeof err.by, 'number', 'the error carries its distance');
+      assert.match(inMetres, /by \d+\.\d{4} m\.$/, 'metres when the page is in metres');
 
       await setUnit(page, 'mm');
       await page.click('#ik-solve');

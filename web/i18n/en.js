@@ -90,7 +90,9 @@ const REACH = {
 };
 
 const errors = {
-  WrongLength: (e) => `${e.what} needs ${e.expected} values, but has ${e.length}`,
+  WrongLength: (e) => (e.expected !== undefined
+    ? `${e.what} needs ${int(e.expected)} values, but has ${e.length}`
+    : `${e.what} needs a multiple of ${int(e.multiple)} values, at most ${int(e.max)}, but has ${e.length}`),
   NotFinite: (e) => `${e.what}: value ${e.index} is ${nonFinite(e.value)}; every value must be a finite number`,
   OutOfLimits: (e, p) =>
     `J${e.joint} at ${angle(e.value, p, 2, 4)} is outside its limits ${angle(e.min, p)} … ${angle(e.max, p)}`,
@@ -114,6 +116,8 @@ const errors = {
   WrongType: (e) => `${e.what} must be ${e.expected}, not ${e.got}`,
   Unreadable: (e) => `${e.what} could not be read`,
   TooLong: (e) => `${e.what} is longer than ${e.max} characters`,
+  UnknownPart: (e) => `The 3D view has no part called “${e.part}”`,
+  Canvas: () => 'This browser gave no 2D drawing context for the 3D view',
   WrongThis: (e) => `${e.what} must be a ${e.className}`,
   Freed: (e) => `${e.what} has been freed and cannot be used any more`,
 };

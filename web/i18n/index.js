@@ -33,7 +33,9 @@ export function language() {
  * 'string[]'). Every catalogue has an entry in `errors` for each kind here.
  */
 export const ERROR_FIELDS = {
-  WrongLength: { what: 'string', expected: 'integer', length: 'integer' },
+  WrongLength: { what: 'string', length: 'integer' }, // and expected, or multiple and max
+  UnknownPart: { part: 'string' },
+  Canvas: {},
   NotFinite: { what: 'string', index: 'integer', value: 'number' },
   OutOfLimits: { joint: 'integer', value: 'number', min: 'number', max: 'number' },
   Unreachable: { reason: 'string', by: 'number' },
