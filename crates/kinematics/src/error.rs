@@ -174,6 +174,67 @@ codes! {
     }
 }
 
+codes! {
+    /// Which of the PUMA's singularities a motion meets
+    /// ([`KinematicsError::Singular`]'s `singularity`).
+    Singularity {
+        /// `"Wrist"`: θ5 = 0, joints 4 and 6 aligned.
+        Wrist,
+        /// `"Elbow"`: the arm stretched or folded (joint 3).
+        Elbow,
+        /// `"Shoulder"`: the wrist centre on the waist axis's plane of the
+        /// shoulder offset (joint 1).
+        Shoulder,
+    }
+}
+
+codes! {
+    /// What is wrong with a program ([`KinematicsError::InvalidProgram`]'s
+    /// `problem`). `path` is where, as a path into the program's JSON form
+    /// (`"moves[2].duration"`, 0-based indices); `detail`, `value` and
+    /// `limit` are given per code (`""` and 0 where unused).
+    ProgramProblem {
+        /// `"NotJson"`: the text is not JSON; `detail` is the parser's message.
+        NotJson,
+        /// `"WrongType"`: the value at `path` has the wrong JSON type;
+        /// `detail` names the type required (`"object"`, `"array"`,
+        /// `"string"`, `"number"`).
+        WrongType,
+        /// `"Missing"`: the required field `path` is absent.
+        Missing,
+        /// `"UnknownField"`: the object at `path` has a field `detail` that
+        /// programs do not have.
+        UnknownField,
+        /// `"BadFormat"`: `format` is `detail`, not `"puma-pendant-program"`.
+        BadFormat,
+        /// `"BadVersion"`: `version` is `value`; this reader knows `limit` (1).
+        BadVersion,
+        /// `"BadName"`: a point name (`detail`) is empty or longer than
+        /// `limit` characters.
+        BadName,
+        /// `"DuplicateName"`: two points are called `detail`.
+        DuplicateName,
+        /// `"UnknownPoint"`: `start` or a move's `to` names `detail`, which is
+        /// not a point of the program.
+        UnknownPoint,
+        /// `"UnknownMoveType"`: a move's `type` is `detail`, not `"MoveJ"`,
+        /// `"MoveL"` or `"Wait"`.
+        UnknownMoveType,
+        /// `"BadDuration"`: a move's duration is `value` s; it must be
+        /// positive, and at most `limit` s.
+        BadDuration,
+        /// `"TooMany"`: the list at `path` has `value` entries, more than
+        /// `limit`.
+        TooMany,
+        /// `"NoMoves"`: the program has no moves.
+        NoMoves,
+        /// `"BadJoints"`: the joint value at `path` is `value`, not finite
+        /// (`detail` `"notFinite"`) or beyond ±`limit` rad (`"tooLarge"`).
+        /// (A `q` that is not an array of six numbers is `WrongType`.)
+        BadJoints,
+    }
+}
+
 /// Every way a kinematic computation can refuse its input.
 ///
 /// Every variant is plain data: [`KinematicsError::fields`] reports it,
@@ -312,6 +373,52 @@ pub enum KinematicsError {
         /// The index given (1-based).
         index: usize,
     },
+    /// A jog frame was not understood.
+    BadJogFrame {
+        /// The string as given.
+        given: String,
+    },
+    /// A motion would pass through (or start its way across) a singularity,
+    /// where the joint speeds needed grow without bound.
+    Singular {
+        /// Which singularity.
+        singularity: Singularity,
+        /// The joint that would spin (5 for the wrist, 3 for the elbow, 1
+        /// for the shoulder), 1-based.
+        joint: usize,
+    },
+    /// A motion would need the arm to change configuration (shoulder,
+    /// elbow or wrist), which a Cartesian motion cannot do.
+    ConfigChange {
+        /// The configuration the arm is in, e.g. `"lun"`.
+        from: String,
+        /// The configuration the motion needs, e.g. `"ldn"`.
+        to: String,
+        /// The joint the changing group turns first (1 shoulder, 3 elbow, 5 wrist).
+        joint: usize,
+    },
+    /// A joint would move faster than its speed limit.
+    TooFast {
+        /// Joint number, 1-based.
+        joint: usize,
+        /// The speed, rad/s (signed).
+        value: f64,
+        /// The limit, rad/s (positive).
+        limit: f64,
+    },
+    /// A program is not valid.
+    InvalidProgram {
+        /// Where, as a path into the program's JSON form (`"moves[2].to"`).
+        path: String,
+        /// What is wrong.
+        problem: ProgramProblem,
+        /// A name or text involved (see [`ProgramProblem`]), `""` if none.
+        detail: String,
+        /// A number involved (see [`ProgramProblem`]), 0 if none.
+        value: f64,
+        /// The bound involved (see [`ProgramProblem`]), 0 if none.
+        limit: f64,
+    },
 }
 
 /// One field of an error, for [`KinematicsError::fields`] and [`render`].
@@ -350,6 +457,11 @@ impl KinematicsError {
             UnknownPose { .. } => "UnknownPose",
             Json { .. } => "Json",
             BadJointIndex { .. } => "BadJointIndex",
+            BadJogFrame { .. } => "BadJogFrame",
+            Singular { .. } => "Singular",
+            ConfigChange { .. } => "ConfigChange",
+            TooFast { .. } => "TooFast",
+            InvalidProgram { .. } => "InvalidProgram",
         }
     }
 
@@ -514,6 +626,64 @@ impl KinematicsError {
             BadJointIndex { .. } => {
                 "joint index {index} is out of range: joints are numbered 1 to 6"
             }
+            BadJogFrame { .. } => "jog frame \"{given}\" not understood: use \"world\" or \"tool\"",
+            Singular { singularity, .. } => match singularity {
+                Singularity::Wrist => {
+                    "the wrist singularity (joints 4 and 6 aligned, θ5 = 0) is in the way: \
+                     joint {joint} would have to turn without bound"
+                }
+                Singularity::Elbow => {
+                    "the elbow singularity (arm stretched or folded) is in the way: joint \
+                     {joint} would have to turn without bound"
+                }
+                Singularity::Shoulder => {
+                    "the shoulder singularity (wrist centre over the waist axis) is in the \
+                     way: joint {joint} would have to turn without bound"
+                }
+            },
+            ConfigChange { .. } => {
+                "the motion needs configuration \"{to}\" but the arm is in \"{from}\"; \
+                 a Cartesian motion cannot change configuration"
+            }
+            TooFast { .. } => {
+                "joint {joint} would move at {value:deg}/s, faster than its limit of {limit:deg}/s"
+            }
+            InvalidProgram { problem, .. } => match problem {
+                ProgramProblem::NotJson => "invalid program: not JSON ({detail})",
+                ProgramProblem::WrongType => "invalid program: {path} must be of type {detail}",
+                ProgramProblem::Missing => "invalid program: {path} is missing",
+                ProgramProblem::UnknownField => {
+                    "invalid program: {path} has an unknown field \"{detail}\""
+                }
+                ProgramProblem::BadFormat => {
+                    "invalid program: format is \"{detail}\", not \"puma-pendant-program\""
+                }
+                ProgramProblem::BadVersion => {
+                    "invalid program: version {value} is not known; this pendant reads version {limit}"
+                }
+                ProgramProblem::BadName => {
+                    "invalid program: {path}, the point name \"{detail}\", must have 1 to {limit} characters"
+                }
+                ProgramProblem::DuplicateName => {
+                    "invalid program: two points are called \"{detail}\" ({path})"
+                }
+                ProgramProblem::UnknownPoint => {
+                    "invalid program: {path} names \"{detail}\", which is not a point of the program"
+                }
+                ProgramProblem::UnknownMoveType => {
+                    "invalid program: {path} is \"{detail}\"; a move is MoveJ, MoveL or Wait"
+                }
+                ProgramProblem::BadDuration => {
+                    "invalid program: {path} is {value} s; a duration must be positive and at most {limit} s"
+                }
+                ProgramProblem::TooMany => {
+                    "invalid program: {path} has {value} entries, more than the {limit} allowed"
+                }
+                ProgramProblem::NoMoves => "invalid program: it has no moves",
+                ProgramProblem::BadJoints => {
+                    "invalid program: {path} is {value}; a joint angle must be a finite number of at most {limit} rad"
+                }
+            },
         }
     }
 
@@ -615,6 +785,38 @@ impl KinematicsError {
             }
             Json { message } => vec![("detail", text(message))],
             BadJointIndex { index } => vec![("index", Int(*index))],
+            BadJogFrame { given } => vec![("given", text(given))],
+            Singular { singularity, joint } => vec![
+                ("singularity", text(singularity.code())),
+                ("joint", Int(*joint)),
+            ],
+            ConfigChange { from, to, joint } => vec![
+                ("from", text(from)),
+                ("to", text(to)),
+                ("joint", Int(*joint)),
+            ],
+            TooFast {
+                joint,
+                value,
+                limit,
+            } => vec![
+                ("joint", Int(*joint)),
+                ("value", Num(*value)),
+                ("limit", Num(*limit)),
+            ],
+            InvalidProgram {
+                path,
+                problem,
+                detail,
+                value,
+                limit,
+            } => vec![
+                ("path", text(path)),
+                ("problem", text(problem.code())),
+                ("detail", text(detail)),
+                ("value", Num(*value)),
+                ("limit", Num(*limit)),
+            ],
         }
     }
 }

@@ -47,20 +47,30 @@ mod error;
 pub mod fk;
 pub mod ik;
 pub mod jacobian;
+pub mod jog;
 mod math;
 pub mod orientation;
+pub mod plan;
 pub mod presets;
+pub mod program;
 mod robot;
 pub mod traj;
 mod transform;
 
 pub use error::{
     check_finite, js_number, placeholders, render, to_fixed, Field, GeometryProblem,
-    KinematicsError, ModelProblem, Result, TimeProblem, TransformProblem, UnreachableReason,
+    KinematicsError, ModelProblem, ProgramProblem, Result, Singularity, TimeProblem,
+    TransformProblem, UnreachableReason,
 };
 pub use ik::{Configuration, Elbow, IkSolution, Shoulder, Wrist};
 pub use jacobian::Singularities;
+pub use jog::{Jog, JogFrame, Step, MAX_JOG_STEP};
 pub use orientation::{eul2tr, noa, rpy2tr, tr2eul, tr2rpy, xyz_rpy2tr, RpyOrder};
+pub use plan::{PlanOptions, PlanProblem, ProgramPlan};
+pub use program::{
+    Move, Program, TaughtPoint, MAX_MOVES, MAX_MOVE_DURATION, MAX_NAME, MAX_POINTS, PROGRAM_FORMAT,
+    PROGRAM_VERSION,
+};
 pub use robot::{
     DhConvention, Joints, Link, NamedPose, Robot, RobotModel, MAX_JOINT_ANGLE, MAX_LENGTH,
     MAX_LINK_ANGLE, NJOINTS,

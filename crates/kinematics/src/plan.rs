@@ -1,0 +1,487 @@
+//! Planning and checking a taught [`Program`]: every move sampled in time,
+//! joined end to end, with everything that would go wrong found before the
+//! arm runs it (the paper's reason for simulating at all).
+
+use nalgebra::Vector6;
+
+use crate::error::{check_range, KinematicsError, Result, Singularity, TimeProblem};
+use crate::ik::Configuration;
+use crate::program::{Move, Program};
+use crate::robot::{Joints, Robot, NJOINTS};
+use crate::traj::{ctraj, jtraj, JointTrajectory, Time, MAX_JOINT_VALUE, MAX_SAMPLES, MIN_STEP};
+
+/// How a program is sampled and checked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanOptions {
+    /// Sample step, s: each move is sampled at `0, dt, 2·dt, …` of its own
+    /// time and at its exact end.
+    pub dt: f64,
+    /// Joint speed limits, rad/s (magnitudes), for [`KinematicsError::TooFast`];
+    /// `None` checks no speeds.
+    pub qdmax: Option<Joints>,
+}
+
+impl Default for PlanOptions {
+    /// `dt` 10 ms, no speed limits.
+    fn default() -> Self {
+        Self {
+            dt: 0.01,
+            qdmax: None,
+        }
+    }
+}
+
+/// Something wrong with a program, where and when it happens.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanProblem {
+    /// The move (0-based) it happens in; `None` for the program as a whole
+    /// (its form, its start point, a point no move uses).
+    pub move_index: Option<usize>,
+    /// The point involved, when the problem is a point's (outside the limits).
+    pub point: Option<String>,
+    /// Program time, s, of the first sample where it happens.
+    pub t: f64,
+    /// What: [`KinematicsError::InvalidProgram`], `OutOfLimits`,
+    /// `Unreachable`, `ConfigChange`, `Singular` or `TooFast`.
+    pub error: KinematicsError,
+}
+
+/// A program sampled in time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProgramPlan {
+    /// Times (s), joint positions (rad), velocities (rad/s) and
+    /// accelerations (rad/s²) of every sample. Each move boundary is one
+    /// sample; positions are continuous across moves and velocities are zero
+    /// at every boundary.
+    pub trajectory: JointTrajectory,
+    /// The move (0-based) each sample belongs to; sample 0, the start, counts
+    /// as the first move's, a boundary as the move that ends there.
+    pub moves: Vec<u32>,
+    /// Each move's end time, s.
+    pub ends: Vec<f64>,
+    /// What would go wrong (at most one problem of each kind per move), in
+    /// order of time. Empty for a program that can run.
+    pub problems: Vec<PlanProblem>,
+}
+
+/// A move's own sample times: `0, dt, 2·dt, …` strictly before `duration`,
+/// then `duration` itself. A remainder shorter than `max(1e-9·duration,
+/// MIN_STEP)` stretches the last step instead (as [`crate::time_vector`]).
+fn local_times(duration: f64, dt: f64) -> Vec<f64> {
+    let tol = (1e-9 * duration).max(MIN_STEP);
+    let mut t = vec![0.0];
+    let mut k = 1.0;
+    while k * dt < duration - tol {
+        t.push(k * dt);
+        k += 1.0;
+    }
+    t.push(duration);
+    t
+}
+
+/// Kinds recorded once per move.
+const KINDS: [&str; 5] = [
+    "OutOfLimits",
+    "Unreachable",
+    "ConfigChange",
+    "Singular",
+    "TooFast",
+];
+
+/// The problems of one move, at most one of each kind.
+struct MoveProblems<'a> {
+    out: &'a mut Vec<PlanProblem>,
+    index: usize,
+    seen: [bool; KINDS.len()],
+}
+
+impl MoveProblems<'_> {
+    fn add(&mut self, t: f64, error: KinematicsError) {
+        let kind = KINDS.iter().position(|k| *k == error.kind());
+        if let Some(k) = kind {
+            if std::mem::replace(&mut self.seen[k], true) {
+                return;
+            }
+        }
+        self.out.push(PlanProblem {
+            move_index: Some(self.index),
+            point: None,
+            t,
+            error,
+        });
+    }
+}
+
+/// Derivative of sampled `f` by finite differences: central inside,
+/// one-sided at the ends.
+fn derivative(t: &[f64], f: &[Joints]) -> Vec<Joints> {
+    let n = f.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
+            std::array::from_fn(|j| (f[b][j] - f[a][j]) / (t[b] - t[a]))
+        })
+        .collect()
+}
+
+impl Robot {
+    /// Samples `program` (see [`PlanOptions`]) into one joint trajectory and
+    /// finds what would go wrong running it:
+    ///
+    /// * `MoveJ`: [`jtraj`] from the previous move's end to the point;
+    /// * `MoveL`: [`ctraj`] from the previous end's tool pose to the point's,
+    ///   each sample solved by [`Robot::step_to`] on the configuration the
+    ///   move starts in; its velocities are `J(q)⁻¹ · ẋ` (exact, zero at both
+    ///   ends), its accelerations finite differences of those;
+    /// * `Wait`: the previous end, held.
+    ///
+    /// Problems: a sample outside the joint limits (`OutOfLimits`, with the
+    /// point named when it is the move's target that is outside), a `MoveL`
+    /// sample out of reach (`Unreachable`; the sample repeats the one
+    /// before), a `MoveL` whose end is in another configuration
+    /// (`ConfigChange`, at the move's start) or that crosses a singularity
+    /// (`Singular`), a joint faster than `qdmax` (`TooFast`).
+    ///
+    /// # Errors
+    /// [`KinematicsError::InvalidProgram`] (the first of
+    /// [`Program::problems`]), [`KinematicsError::InvalidTime`] for `dt` or
+    /// for more than [`MAX_SAMPLES`] samples, `qdmax`'s
+    /// `NotFinite`/`OutOfRange`, and [`KinematicsError::UnsupportedGeometry`]
+    /// for an arm that is not of the PUMA family with a `MoveL`.
+    pub fn plan_program(&self, program: &Program, options: &PlanOptions) -> Result<ProgramPlan> {
+        program.validate()?;
+        let dt = options.dt;
+        if !(dt.is_finite() && dt >= MIN_STEP) {
+            return Err(KinematicsError::InvalidTime {
+                problem: TimeProblem::BadStep,
+                index: 0,
+                value: dt,
+                limit: MIN_STEP,
+            });
+        }
+        let qdmax = match &options.qdmax {
+            Some(v) => {
+                check_range("joint speed limits qdmax", v, MAX_JOINT_VALUE)?;
+                Some(v.map(f64::abs))
+            }
+            None => None,
+        };
+        // Count before allocating: each move has at most duration / dt + 1 samples.
+        let total: f64 = program
+            .moves
+            .iter()
+            .map(|m| (m.duration() / dt).floor() + 1.0)
+            .sum();
+        if total + 1.0 > MAX_SAMPLES as f64 {
+            let duration: f64 = program.moves.iter().map(Move::duration).sum();
+            return Err(KinematicsError::InvalidTime {
+                problem: TimeProblem::StepTooSmall,
+                index: 0,
+                value: dt,
+                limit: duration / (MAX_SAMPLES - program.moves.len() - 1) as f64,
+            });
+        }
+        let point = |name: &str| program.point(name).expect("validated").q;
+        let q0 = point(&program.start);
+        let n = total as usize + 1;
+        let mut traj = JointTrajectory {
+            t: Vec::with_capacity(n),
+            q: Vec::with_capacity(n),
+            qd: Vec::with_capacity(n),
+            qdd: Vec::with_capacity(n),
+        };
+        traj.t.push(0.0);
+        traj.q.push(q0);
+        traj.qd.push([0.0; NJOINTS]);
+        traj.qdd.push([0.0; NJOINTS]);
+        let mut moves = Vec::with_capacity(n);
+        moves.push(0);
+        let mut ends = Vec::with_capacity(program.moves.len());
+        let mut problems = Vec::new();
+        if let Err(error) = self.check_limits(&q0) {
+            problems.push(PlanProblem {
+                move_index: None,
+                point: Some(program.start.clone()),
+                t: 0.0,
+                error,
+            });
+        }
+        let mut start_time = 0.0;
+        for (index, m) in program.moves.iter().enumerate() {
+            let local = local_times(m.duration(), dt);
+            let q_prev = *traj.q.last().expect("the start sample");
+            let first = problems.len();
+            let mut found = MoveProblems {
+                out: &mut problems,
+                index,
+                seen: [false; KINDS.len()],
+            };
+            let part = match m {
+                Move::MoveJ { to, .. } => {
+                    jtraj(&q_prev, &point(to), Time::Vector(&local), None, None)?
+                }
+                Move::MoveL { to, .. } => {
+                    self.move_line(&q_prev, &point(to), &local, start_time, &mut found)?
+                }
+                Move::Wait { .. } => JointTrajectory {
+                    q: vec![q_prev; local.len()],
+                    qd: vec![[0.0; NJOINTS]; local.len()],
+                    qdd: vec![[0.0; NJOINTS]; local.len()],
+                    t: local.clone(),
+                },
+            };
+            for (k, &tk) in local.iter().enumerate().skip(1) {
+                let t = start_time + tk;
+                let (q, qd) = (part.q[k], part.qd[k]);
+                if let Some(j) = self.leaves_limits(&q_prev, &q) {
+                    let [min, max] = self.links()[j].qlim;
+                    let (joint, value) = (j + 1, q[j]);
+                    found.add(
+                        t,
+                        KinematicsError::OutOfLimits {
+                            joint,
+                            value,
+                            min,
+                            max,
+                        },
+                    );
+                }
+                if let Some(limit) = &qdmax {
+                    if let Some(j) = (0..NJOINTS).find(|&j| qd[j].abs() > limit[j]) {
+                        let (joint, value, limit) = (j + 1, qd[j], limit[j]);
+                        found.add(
+                            t,
+                            KinematicsError::TooFast {
+                                joint,
+                                value,
+                                limit,
+                            },
+                        );
+                    }
+                }
+                traj.t.push(t);
+                traj.q.push(q);
+                traj.qd.push(qd);
+                traj.qdd.push(part.qdd[k]);
+                moves.push(index as u32);
+            }
+            // (`found` borrows `problems` until here.)
+            // A target outside the limits is the point's problem: name it.
+            if let Some(to) = m.target() {
+                if !self.within_limits(&point(to)) {
+                    let limits = problems[first..].iter_mut();
+                    for p in limits.filter(|p| p.error.kind() == "OutOfLimits") {
+                        p.point = Some(to.to_owned());
+                    }
+                }
+            }
+            start_time += m.duration();
+            // The boundary exactly where the move says it ends.
+            *traj.t.last_mut().expect("each move adds its end") = start_time;
+            ends.push(start_time);
+        }
+        problems.sort_by(|a, b| a.t.total_cmp(&b.t));
+        Ok(ProgramPlan {
+            trajectory: traj,
+            moves,
+            ends,
+            problems,
+        })
+    }
+
+    /// Everything [`Robot::plan_program`] would find wrong, and a
+    /// malformed program's [`Program::problems`] (with the move they are in
+    /// where the path names one), and any point that no move uses but that is
+    /// outside the limits. An empty list means the program can run.
+    ///
+    /// # Errors
+    /// As [`Robot::plan_program`], except that a malformed program is
+    /// reported in the list, not as an error.
+    pub fn check_program(
+        &self,
+        program: &Program,
+        options: &PlanOptions,
+    ) -> Result<Vec<PlanProblem>> {
+        let invalid = program.problems();
+        if !invalid.is_empty() {
+            return Ok(invalid
+                .into_iter()
+                .map(|error| PlanProblem {
+                    move_index: match &error {
+                        KinematicsError::InvalidProgram { path, .. } => move_of(path),
+                        _ => None,
+                    },
+                    point: None,
+                    t: 0.0,
+                    error,
+                })
+                .collect());
+        }
+        let mut problems = self.plan_program(program, options)?.problems;
+        for p in &program.points {
+            let used = p.name == program.start
+                || program.moves.iter().any(|m| m.target() == Some(&p.name));
+            if !used {
+                if let Err(error) = self.check_limits(&p.q) {
+                    problems.push(PlanProblem {
+                        move_index: None,
+                        point: Some(p.name.clone()),
+                        t: 0.0,
+                        error,
+                    });
+                }
+            }
+        }
+        Ok(problems)
+    }
+
+    /// A `MoveL` from `q0` to `q1` at the move's own times `local`.
+    fn move_line(
+        &self,
+        q0: &Joints,
+        q1: &Joints,
+        local: &[f64],
+        start_time: f64,
+        found: &mut MoveProblems<'_>,
+    ) -> Result<JointTrajectory> {
+        let (t0, t1) = (self.fkine_joints(q0), self.fkine_joints(q1));
+        let config = self.configuration_at(q0, &t0)?;
+        let end_config = self.configuration_at(q1, &t1)?;
+        let here = self.singularities(q0)?;
+        let there = self.singularities(q1)?;
+        // A group decided at neither end (a singularity there) may differ.
+        let on = 1e-9;
+        let differs = [
+            (
+                config.wrist != end_config.wrist && here.wrist > on && there.wrist > on,
+                5,
+            ),
+            (
+                config.elbow != end_config.elbow && here.elbow > on && there.elbow > on,
+                3,
+            ),
+            (
+                config.shoulder != end_config.shoulder && here.shoulder > on && there.shoulder > on,
+                1,
+            ),
+        ];
+        let change = differs.iter().find(|(d, _)| *d).map(|&(_, joint)| joint);
+        if let Some(joint) = change {
+            found.add(
+                start_time,
+                KinematicsError::ConfigChange {
+                    from: config.to_string(),
+                    to: end_config.to_string(),
+                    joint,
+                },
+            );
+        }
+        let cart = ctraj(&t0, &t1, Time::Vector(local))?;
+        let mut q = Vec::with_capacity(local.len());
+        let mut qd: Vec<Joints> = Vec::with_capacity(local.len());
+        q.push(*q0);
+        qd.push([0.0; NJOINTS]);
+        let (mut prev, mut prev_config): (Joints, Configuration) = (*q0, config);
+        for k in 1..local.len() {
+            let step = self.step_to(&prev, prev_config, &cart.poses[k])?;
+            if let Some(problem) = step.problem {
+                // Out-of-limits samples are found with every move's.
+                if problem.kind() != "OutOfLimits" {
+                    found.add(start_time + local[k], problem);
+                }
+            }
+            let last = k == local.len() - 1;
+            if let (Some(singularity), false) = (step.lands_on, last) {
+                // Through a singularity exactly at a sample: as crossing it.
+                let joint = match singularity {
+                    Singularity::Wrist => 5,
+                    Singularity::Elbow => 3,
+                    Singularity::Shoulder => 1,
+                };
+                found.add(
+                    start_time + local[k],
+                    KinematicsError::Singular { singularity, joint },
+                );
+            }
+            if let Some(s) = step.solution {
+                (prev, prev_config) = (s.q, s.config);
+            }
+            if last && change.is_none() {
+                // The point itself, not its pose solved back to rounding
+                // (joint by joint: on a wrist singularity only q4 + q6 is
+                // the point's, and the line arrives with its own q4).
+                for j in 0..NJOINTS {
+                    if (prev[j] - q1[j]).abs() < 1e-9 {
+                        prev[j] = q1[j];
+                    }
+                }
+            }
+            let v = Vector6::from_row_slice(&cart.velocity[k]);
+            let rate = if cart.velocity[k] == [0.0; 6] {
+                Some(Vector6::zeros())
+            } else {
+                self.jacob0(&prev)?.lu().solve(&v)
+            };
+            // A singular Jacobian: the backward difference instead.
+            let h = local[k] - local[k - 1];
+            let rate: Joints = match rate {
+                Some(r) if r.iter().all(|x| x.is_finite()) => std::array::from_fn(|j| r[j]),
+                _ => std::array::from_fn(|j| (prev[j] - q[k - 1][j]) / h),
+            };
+            // A joint that jumps between samples, far beyond what its speed
+            // at either sample covers: the line leaves (or crosses) a
+            // singularity, where the joint would have to turn without bound.
+            let jump = (0..NJOINTS).find(|&j| {
+                let covered = 2.0 * h * qd[k - 1][j].abs().max(rate[j].abs());
+                (prev[j] - q[k - 1][j]).abs() > covered + JUMP_SLACK
+            });
+            if let Some(j) = jump {
+                let singularity = self.nearest_singularity(&q[k - 1], &prev)?;
+                found.add(
+                    start_time + local[k],
+                    KinematicsError::Singular {
+                        singularity,
+                        joint: j + 1,
+                    },
+                );
+            }
+            q.push(prev);
+            qd.push(rate);
+        }
+        let qdd = derivative(local, &qd);
+        Ok(JointTrajectory {
+            t: local.to_vec(),
+            q,
+            qd,
+            qdd,
+        })
+    }
+}
+
+/// How far (rad) a joint may move between two samples of a `MoveL` beyond
+/// twice what its speed covers before the step counts as a jump (1.1°).
+const JUMP_SLACK: f64 = 0.02;
+
+impl Robot {
+    /// The singularity nearest either of two joint vectors, relative to each
+    /// one's "near" threshold.
+    fn nearest_singularity(&self, a: &Joints, b: &Joints) -> Result<Singularity> {
+        let (sa, sb) = (self.singularities(a)?, self.singularities(b)?);
+        let wrist = sa.wrist.min(sb.wrist) / crate::Singularities::WRIST_NEAR;
+        let elbow = sa.elbow.min(sb.elbow) / crate::Singularities::ELBOW_NEAR;
+        let shoulder = sa.shoulder.min(sb.shoulder) / crate::Singularities::SHOULDER_NEAR;
+        Ok(if wrist <= elbow && wrist <= shoulder {
+            Singularity::Wrist
+        } else if elbow <= shoulder {
+            Singularity::Elbow
+        } else {
+            Singularity::Shoulder
+        })
+    }
+}
+
+/// The move index in a path such as `"moves[3].to"`.
+fn move_of(path: &str) -> Option<usize> {
+    let rest = path.strip_prefix("moves[")?;
+    rest[..rest.find(']')?].parse().ok()
+}
