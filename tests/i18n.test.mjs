@@ -96,6 +96,17 @@ test('the real module\u2019s errors are all worded by the catalogue, none by its
   const r = api.Robot.puma560();
   const far = [1, 0, 0, 2, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
   const model = JSON.parse(r.toJson());
+  const program = () => ({
+    format: 'puma-pendant-program', version: 1, robot: 'puma560', start: 'A',
+    points: [{ name: 'A', q: [0, 0, 0, 0, 0, 0] }, { name: 'B', q: [1.5708, 0, -1.5708, 0, 0, 0] }],
+    moves: [{ type: 'MoveJ', to: 'B', duration: 1.96 }],
+  });
+  // A straight line from θ5 = +20° to −20°: through the wrist singularity, into another configuration.
+  const line = (q4) => [{
+    ...program(),
+    points: [{ name: 'A', q: [0.3, -0.5, -1, q4, 0.349, 0.2] }, { name: 'B', q: [0.3, -0.5, -1, q4, -0.349, 0.2] }],
+    moves: [{ type: 'MoveL', to: 'B', duration: 2 }],
+  }];
   const withModel = (edit) => { const m = structuredClone(model); edit(m); return JSON.stringify(m); };
   const calls = {
     WrongLength: () => r.fkine([0, 0]),
@@ -124,11 +135,52 @@ test('the real module\u2019s errors are all worded by the catalogue, none by its
     TooLong: () => api.Robot.fromJson(' '.repeat(2 ** 20 + 1)),
     WrongThis: () => api.Robot.prototype.fkine.call({}, [0, 0, 0, 0, 0, 0]),
     Freed: () => { const x = api.Robot.puma560(); x.free(); x.fkine([0, 0, 0, 0, 0, 0]); },
+    BadJogFrame: () => r.jog([0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], 'base'),
+    // Reasons and problems are plain objects with the same fields: thrown here to share the loop.
+    'Singular (jog)': () => {
+      const q = [0.3, -0.5, -1.0, 0.4, 0.5 * Math.PI / 180, 0.2];
+      const f = r.fkineAll(q);
+      const k = -Math.PI / 180;
+      throw r.jog(q, [0, 0, 0, f[66] * k, f[70] * k, f[74] * k], 'world').stoppedBy;
+    },
+    'OutOfLimits (jog)': () => {
+      // J1 at its upper limit, the arm turned further about the waist axis.
+      const q = [r.qlim()[1], 0, -1, 0, 0.5, 0];
+      const T = r.fkine(q);
+      const [x, y, a] = [T[3], T[7], 0.01];
+      const d = [x * Math.cos(a) - y * Math.sin(a) - x, x * Math.sin(a) + y * Math.cos(a) - y, 0, 0, 0, a];
+      throw r.jog(q, d, 'world').stoppedBy;
+    },
+    'Unreachable (jog)': () => { throw r.jog(r.named('qr'), [0, 0, 0.5, 0, 0, 0], 'world').stoppedBy; },
+    ...Object.fromEntries(Object.entries({
+      ConfigChange: line(0.4),
+      Singular: line(0.4),
+      TooFast: [program(), { qdmax: [1, 1, 1, 1, 1, 1] }],
+      NotJson: ['{'],
+      WrongType: [{ ...program(), moves: 3 }],
+      Missing: [{ ...program(), start: undefined }],
+      UnknownField: [{ ...program(), x: 1 }],
+      BadFormat: [{ ...program(), format: 'x' }],
+      BadVersion: [{ ...program(), version: 7 }],
+      BadName: [{ ...program(), points: [{ name: '', q: [0, 0, 0, 0, 0, 0] }] }],
+      DuplicateName: [{ ...program(), points: [...program().points, program().points[0]] }],
+      UnknownPoint: [{ ...program(), start: 'Z' }],
+      UnknownMoveType: [{ ...program(), moves: [{ type: 'Fly', to: 'A', duration: 1 }] }],
+      BadDuration: [{ ...program(), moves: [{ type: 'Wait', duration: 0 }] }],
+      TooMany: [{ ...program(), moves: new Array(10001).fill({ type: 'Wait', duration: 1 }) }],
+      NoMoves: [{ ...program(), moves: [] }],
+      BadJoints: [{ ...program(), points: [{ name: 'A', q: [0, 0, 0, 0, 0, 100] }] }],
+    }).map(([name, [prog, options]]) => [`${name} (program)`, () => {
+      const found = r.checkProgram(prog, options).problems;
+      throw found.find((p) => p.kind === name || p.problem === name) ?? found[0];
+    }])),
   };
   for (const [name, call] of Object.entries(calls)) {
     let err;
     try { call(); } catch (e) { err = e; }
     assert.ok(err?.kind, `${name} threw a kind'd error`);
+    const want = name.split(' ')[0];
+    if (name.endsWith('(program)')) assert.ok(err.kind === want || err.problem === want, `${name}: ${err.kind} ${err.problem}`);
     for (const prefs of [DEG, { angle: 'rad', length: 'mm' }]) {
       const text = describeError(err, prefs);
       // The same error with another message: the catalogue does not read it.

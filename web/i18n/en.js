@@ -83,6 +83,33 @@ const problem = (e, p) => {
   throw new Error(`no text for problem ${e.problem}`);
 };
 
+/** InvalidProgram's `problem` codes, from `path`, `detail`, `value`, `limit`. */
+const PROGRAM = {
+  NotJson: (e) => `it is not JSON (${str(e.detail)})`,
+  WrongType: (e) => `${str(e.path) || 'the program'} must be ${TYPES[e.detail] ?? str(e.detail)}`,
+  Missing: (e) => `${str(e.path)} is missing`,
+  UnknownField: (e) => `${str(e.path) || 'the program'} has a field “${str(e.detail)}” that programs do not have`,
+  BadFormat: (e) => `its format is “${str(e.detail)}”, not “puma-pendant-program”`,
+  BadVersion: (e) => `it is version ${num(e.value)}; this pendant reads version ${num(e.limit)}`,
+  BadName: (e) => `the point name “${str(e.detail)}” must have 1 to ${num(e.limit)} characters`,
+  DuplicateName: (e) => `two points are called “${str(e.detail)}”`,
+  UnknownPoint: (e) => `${str(e.path)} names “${str(e.detail)}”, which is not one of its points`,
+  UnknownMoveType: (e) => `${str(e.path)} is “${str(e.detail)}”; a move is MoveJ, MoveL or Wait`,
+  BadDuration: (e) => `${str(e.path)} is ${num(e.value)} s; a duration must be positive and at most ${num(e.limit)} s`,
+  TooMany: (e) => `${str(e.path)} has ${num(e.value)} entries, more than the ${num(e.limit)} allowed`,
+  NoMoves: () => 'it has no moves',
+  BadJoints: (e, p) => `${str(e.path)} is ${Number.isFinite(e.value) ? angle(e.value, p) : nonFinite(e.value)}; a joint angle must be finite and within ±${angle(e.limit, p)}`,
+};
+const TYPES = {
+  object: 'an object', array: 'a list', string: 'text', number: 'a number', 'array of 6 numbers': 'a list of 6 numbers',
+};
+
+const SINGULARITY = {
+  Wrist: 'the wrist singularity (joints 4 and 6 aligned)',
+  Elbow: 'the elbow singularity (arm stretched or folded)',
+  Shoulder: 'the shoulder singularity (wrist centre over the waist axis)',
+};
+
 const REACH = {
   TooFar: 'farther from the shoulder than the stretched arm reaches',
   TooClose: 'closer to the shoulder than the folded arm allows',
@@ -120,6 +147,17 @@ const errors = {
   Canvas: () => 'This browser gave no 2D drawing context for the 3D view',
   WrongThis: (e) => `${e.what} must be a ${e.className}`,
   Freed: (e) => `${e.what} has been freed and cannot be used any more`,
+  BadJogFrame: (e) => `Jog frame “${e.given}” not understood: use “world” or “tool”`,
+  Singular: (e) => {
+    if (!Object.hasOwn(SINGULARITY, e.singularity)) throw new Error(`no text for ${e.singularity}`);
+    return `${SINGULARITY[e.singularity]} is in the way: J${int(e.joint)} would have to turn without bound`;
+  },
+  ConfigChange: (e) => `This needs configuration “${e.to}”, but the arm is in “${e.from}”; a straight-line motion cannot change configuration`,
+  TooFast: (e, p) => `J${int(e.joint)} would move at ${angle(Math.abs(e.value), p)}/s, faster than its limit of ${angle(e.limit, p)}/s`,
+  InvalidProgram: (e, p) => {
+    if (!Object.hasOwn(PROGRAM, e.problem)) throw new Error(`no text for ${e.problem}`);
+    return `The program is not valid: ${PROGRAM[e.problem](e, p)}`;
+  },
 };
 
 const text = {

@@ -55,6 +55,11 @@ export const ERROR_FIELDS = {
   TooLong: { what: 'string', max: 'integer' },
   WrongThis: { what: 'string', className: 'string' },
   Freed: { what: 'string', className: 'string' },
+  BadJogFrame: { given: 'string' },
+  Singular: { singularity: 'string', joint: 'integer' },
+  ConfigChange: { from: 'string', to: 'string', joint: 'integer' },
+  TooFast: { joint: 'integer', value: 'number', limit: 'number' },
+  InvalidProgram: { path: 'string', problem: 'string' },
 };
 
 const CHECK = {

@@ -93,6 +93,7 @@ impl Robot {
     /// # Errors
     /// As [`Robot::fkine`], and [`crate::KinematicsError::UnsupportedGeometry`]
     /// for an arm that is not of the PUMA family.
+    #[inline(never)] // ~1 KB of wasm per inlined copy; called a few times per jog step
     pub fn singularities(&self, q: &[f64]) -> Result<Singularities> {
         let q = Robot::joints(q)?;
         let g = self.ik_geometry()?;

@@ -212,6 +212,9 @@ fn joints_or_zero(what: &'static str, v: Option<&[f64]>) -> Result<Joints> {
 /// joint vectors and velocities, [`KinematicsError::InvalidTime`] for the
 /// time (see [`Time`], [`MAX_SAMPLES`], [`MIN_STEP`], [`MIN_DURATION`],
 /// [`MAX_DURATION`]).
+// Not inlined: called once per trajectory or move; each inlined copy cost
+// ~3 KB of wasm (measured with the program planner, 2026-12-15).
+#[inline(never)]
 pub fn jtraj(
     q0: &[f64],
     q1: &[f64],
@@ -362,6 +365,7 @@ pub struct CartesianTrajectory {
 /// # Errors
 /// [`KinematicsError::NotATransform`] for a non-rigid pose,
 /// [`KinematicsError::InvalidTime`] for the time.
+#[inline(never)] // as jtraj
 pub fn ctraj(t0: &Matrix4<f64>, t1: &Matrix4<f64>, time: Time<'_>) -> Result<CartesianTrajectory> {
     for m in [t0, t1] {
         is_rigid(m).map_err(NotRigid::into_error)?;

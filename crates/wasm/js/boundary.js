@@ -287,3 +287,62 @@ export function clampResult(q, applied) {
   }
   return { q: copies(q)[0], clamped };
 }
+
+/** The longest program text accepted, in UTF-16 units (1 Mi). */
+const MAX_PROGRAM_TEXT = 1 << 20;
+
+/**
+ * A program as a fresh plain value: JSON text parsed, or any other value
+ * copied through JSON (so that no getter, proxy or cycle of the caller's runs
+ * while Rust reads it). Throws (a SyntaxError, TypeError or RangeError) when
+ * it cannot; the adapter words that as InvalidProgram/NotJson.
+ */
+export function programValue(value) {
+  if (typeof value === 'string') {
+    if (value.length > MAX_PROGRAM_TEXT) throw new RangeError(`longer than ${MAX_PROGRAM_TEXT} characters`);
+    return JSON.parse(value);
+  }
+  const text = JSON.stringify(value);
+  if (text === undefined) throw new TypeError(`a program must be an object or JSON text, not ${typeName(value)}`);
+  if (text.length > MAX_PROGRAM_TEXT) throw new RangeError(`longer than ${MAX_PROGRAM_TEXT} characters`);
+  return JSON.parse(text);
+}
+
+/** Plan options `{dt, qdmax}` copied to a plain object; anything unreadable is `Unreadable`. */
+export function optionsValue(value) {
+  try {
+    if (typeof value !== 'object') throw wrongType(typeName(value), 'an object {dt, qdmax}');
+    const dt = value.dt;
+    const qdmax = value.qdmax;
+    return { dt, qdmax: qdmax == null ? qdmax : Array.from(qdmax) };
+  } catch (e) {
+    throw nameError(e instanceof Error && 'kind' in e ? e : unreadable(e), 'plan options');
+  }
+}
+
+/** A problem (of a program, or why a jog stopped) as a plain object. */
+export function planProblem(move, point, t, kind, template, pairs) {
+  const fields = {};
+  for (let i = 0; i + 1 < pairs.length; i += 2) fields[pairs[i]] = pairs[i + 1];
+  const out = { kind, joint: null, message: render(template, fields), move, point, t };
+  for (const key of Object.keys(fields)) {
+    if (!(key in out) || key === 'joint') out[key] = fields[key];
+  }
+  return out;
+}
+
+/** `{q, moved, stoppedBy}`. */
+export function jogResult(q, moved, stoppedBy) {
+  return { q: new Float64Array(q), moved, stoppedBy };
+}
+
+/** `{n, t, q, qd, qdd, move, ends, problems}`. */
+export function programPlan(t, q, qd, qdd, moves, ends, problems) {
+  const [tc, qc, qdc, qddc, endsc] = copies(t, q, qd, qdd, ends);
+  return { n: t.length, t: tc, q: qc, qd: qdc, qdd: qddc, move: new Int32Array(moves), ends: endsc, problems };
+}
+
+/** `{ok, problems}`. */
+export function programCheck(problems) {
+  return { ok: problems.length === 0, problems };
+}

@@ -77,7 +77,15 @@ pub fn error(kind: &str, template: &str, fields: &[(&str, JsValue)]) -> JsValue 
 
 /// A core error as a JS `Error`: its kind, its data fields and its message.
 pub fn js_err(e: KinematicsError) -> JsValue {
-    let fields = e.fields().into_iter().map(|(name, value)| {
+    // kinError only builds an object; were it to throw, its exception is
+    // as good an error as any.
+    kin_error(e.kind(), e.template(), &js_fields(&e)).unwrap_or_else(|e| e)
+}
+
+/// A core error's fields as the flat `[name, value, …]` list the JS
+/// builders take.
+pub fn js_fields(e: &KinematicsError) -> Array {
+    pairs(e.fields().into_iter().map(|(name, value)| {
         let value = match value {
             Field::Num(x) => JsValue::from_f64(x),
             Field::Int(i) => JsValue::from_f64(i as f64),
@@ -89,24 +97,26 @@ pub fn js_err(e: KinematicsError) -> JsValue {
                 .into(),
         };
         (name, value)
-    });
-    build_error(e.kind(), e.template(), fields)
+    }))
 }
 
-/// Flattens the fields to `[name, value, …]` for `kinError`.
-fn build_error<'a>(
-    kind: &str,
-    template: &str,
-    fields: impl Iterator<Item = (&'a str, JsValue)>,
-) -> JsValue {
+/// Flattens fields to `[name, value, …]`.
+fn pairs<'a>(fields: impl Iterator<Item = (&'a str, JsValue)>) -> Array {
     let pairs = Array::new();
     for (name, value) in fields {
         pairs.push(&JsValue::from_str(name));
         pairs.push(&value);
     }
-    // kinError only builds an object; were it to throw, its exception is
-    // as good an error as any.
-    kin_error(kind, template, &pairs).unwrap_or_else(|e| e)
+    pairs
+}
+
+/// Builds a JS `Error` from flattened fields with `kinError`.
+fn build_error<'a>(
+    kind: &str,
+    template: &str,
+    fields: impl Iterator<Item = (&'a str, JsValue)>,
+) -> JsValue {
+    kin_error(kind, template, &pairs(fields)).unwrap_or_else(|e| e)
 }
 
 /// Extension to turn core results into JS results with `?`.

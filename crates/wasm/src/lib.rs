@@ -14,6 +14,7 @@
 mod convert;
 mod model;
 mod orientation;
+mod program;
 mod robot;
 mod traj;
 mod viewer;
@@ -76,4 +77,20 @@ export interface KinematicsError extends Error { kind: string; [field: string]: 
 export interface SampleProblem { index: number; t: number; kind: string; error: KinematicsError; }
 /** A Cartesian trajectory converted to joint space by inverse kinematics. */
 export interface CartesianJointPath { n: number; t: Float64Array; q: Float64Array; qd: Float64Array; qdd: Float64Array; T: Float64Array; config: string; problems: SampleProblem[]; }
+/** Why a jog stopped, or one problem of a program: `kind` names it (as an error's), `joint` is 1-based or null, `message` is English; the error's data are further fields. For a program, `move` is the move's index (null for the program as a whole), `point` the point involved (or null) and `t` the program time (s) at which it happens. */
+export interface Problem { kind: string; joint: number | null; message: string; move: number | null; point: string | null; t: number; [field: string]: unknown; }
+/** Result of Robot.jog. */
+export interface JogResult { q: Float64Array; moved: boolean; stoppedBy: Problem | null; }
+/** A taught point: name and joint vector (rad). */
+export interface ProgramPoint { name: string; q: number[]; }
+/** One move: MoveJ/MoveL to a point, or Wait; duration in s. */
+export type ProgramMove = { type: "MoveJ" | "MoveL"; to: string; duration: number } | { type: "Wait"; duration: number };
+/** A taught program (format "puma-pendant-program", version 1, SI units). */
+export interface Program { format: "puma-pendant-program"; version: 1; robot: string; points: ProgramPoint[]; start: string; moves: ProgramMove[]; }
+/** Options of planProgram/checkProgram: sample step dt (s, default 0.01), joint speed limits qdmax (rad/s, six). */
+export interface PlanOptions { dt?: number; qdmax?: Numbers | null; }
+/** A planned program: n samples, q/qd/qdd n×6, move[k] the move sample k belongs to, ends each move's end time (s). */
+export interface ProgramPlan { n: number; t: Float64Array; q: Float64Array; qd: Float64Array; qdd: Float64Array; move: Int32Array; ends: Float64Array; problems: Problem[]; }
+/** Result of Robot.checkProgram. */
+export interface ProgramCheck { ok: boolean; problems: Problem[]; }
 "#;

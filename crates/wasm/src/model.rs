@@ -30,7 +30,7 @@ fn bad(path: &str, problem: &str) -> JsValue {
 }
 
 /// `path.key` or `path[i]`.
-fn join(path: &str, key: &str) -> String {
+pub(crate) fn join(path: &str, key: &str) -> String {
     let mut s = String::from(path);
     if !path.is_empty() {
         s.push('.');
@@ -39,7 +39,7 @@ fn join(path: &str, key: &str) -> String {
     s
 }
 
-fn index(path: &str, i: usize) -> String {
+pub(crate) fn index(path: &str, i: usize) -> String {
     let mut s = String::from(path);
     s.push('[');
     s.push_str(&i.to_string());
@@ -67,7 +67,7 @@ fn object<'a>(value: &'a JsValue, path: &str, allowed: &[&str]) -> JsResult<&'a 
 }
 
 /// A field, `None` when absent (or `undefined`).
-fn field(obj: &Object, key: &str) -> Option<JsValue> {
+pub(crate) fn field(obj: &Object, key: &str) -> Option<JsValue> {
     // Reflect.get is imported with `catch`; parsed JSON has no getters.
     Reflect::get(obj, &key.into())
         .ok()

@@ -1,0 +1,350 @@
+//! Jogging and taught programs: `Robot.configuration`, `Robot.jog`,
+//! `Robot.planProgram` and `Robot.checkProgram`.
+//!
+//! A program arrives as JSON text or as a JS value. Either way
+//! `js/boundary.js`'s `programValue` (imported with `catch`) turns it into a
+//! fresh plain value — `JSON.parse` of the text, or of `JSON.stringify` of
+//! the value — so that no getter, proxy or cycle of the caller's can run
+//! while Rust reads it. The value is read here field by field into the
+//! core's `Program` (by hand, not serde: see `model.rs`), each shape error an
+//! `InvalidProgram` with its path; the core checks the rest.
+
+use js_sys::{Array, Object};
+use puma_kinematics::{
+    self as core, JogFrame, KinematicsError, Move, PlanOptions, PlanProblem, Program,
+    ProgramProblem, TaughtPoint, NJOINTS,
+};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+use crate::convert::{array, joints, js_fields, number, numbers, string, IntoJs, JsResult, Len};
+use crate::model::{field, index, join};
+use crate::robot::Robot;
+
+#[wasm_bindgen(module = "/js/boundary.js")]
+extern "C" {
+    #[wasm_bindgen(catch, js_name = programValue)]
+    fn program_value(value: &JsValue) -> Result<JsValue, JsValue>;
+
+    #[wasm_bindgen(catch, js_name = optionsValue)]
+    fn options_value(value: &JsValue) -> Result<JsValue, JsValue>;
+
+    #[wasm_bindgen(js_name = planProblem)]
+    fn plan_problem(
+        move_index: &JsValue,
+        point: &JsValue,
+        t: f64,
+        kind: &str,
+        template: &str,
+        pairs: &Array,
+    ) -> JsValue;
+
+    #[wasm_bindgen(js_name = jogResult)]
+    fn jog_result(q: &[f64], moved: bool, stopped_by: &JsValue) -> JsValue;
+
+    #[wasm_bindgen(js_name = programPlan)]
+    fn program_plan(
+        t: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        qdd: &[f64],
+        moves: &[i32],
+        ends: &[f64],
+        problems: &Array,
+    ) -> JsValue;
+
+    #[wasm_bindgen(js_name = programCheck)]
+    fn program_check(problems: &Array) -> JsValue;
+}
+
+/// The reader's result: shape errors are the core's `InvalidProgram`.
+type Read<T> = Result<T, KinematicsError>;
+
+fn invalid(path: &str, problem: ProgramProblem, detail: &str) -> KinematicsError {
+    KinematicsError::InvalidProgram {
+        path: path.to_owned(),
+        problem,
+        detail: detail.to_owned(),
+        value: 0.0,
+        limit: 0.0,
+    }
+}
+
+fn object<'a>(value: &'a JsValue, path: &str, allowed: &[&str]) -> Read<&'a Object> {
+    if !value.is_object() || Array::is_array(value) {
+        return Err(invalid(path, ProgramProblem::WrongType, "object"));
+    }
+    let obj: &Object = value.unchecked_ref();
+    for key in Object::keys(obj).iter() {
+        let key = key.as_string().unwrap_or_default();
+        if !allowed.contains(&key.as_str()) {
+            return Err(invalid(path, ProgramProblem::UnknownField, &key));
+        }
+    }
+    Ok(obj)
+}
+
+fn required(obj: &Object, key: &str, path: &str) -> Read<JsValue> {
+    field(obj, key).ok_or_else(|| invalid(&join(path, key), ProgramProblem::Missing, ""))
+}
+
+fn text(obj: &Object, key: &str, path: &str) -> Read<String> {
+    let path = join(path, key);
+    required(obj, key, "")
+        .map_err(|_| invalid(&path, ProgramProblem::Missing, ""))?
+        .as_string()
+        .ok_or_else(|| invalid(&path, ProgramProblem::WrongType, "string"))
+}
+
+fn num(obj: &Object, key: &str, path: &str) -> Read<f64> {
+    let path = join(path, key);
+    required(obj, key, "")
+        .map_err(|_| invalid(&path, ProgramProblem::Missing, ""))?
+        .as_f64()
+        .ok_or_else(|| invalid(&path, ProgramProblem::WrongType, "number"))
+}
+
+fn list(obj: &Object, key: &str, limit: usize) -> Read<Array> {
+    let value = required(obj, key, "")?;
+    if !Array::is_array(&value) {
+        return Err(invalid(key, ProgramProblem::WrongType, "array"));
+    }
+    let items: Array = value.unchecked_into();
+    if items.length() as usize > limit {
+        return Err(KinematicsError::InvalidProgram {
+            path: key.to_owned(),
+            problem: ProgramProblem::TooMany,
+            detail: String::new(),
+            value: f64::from(items.length()),
+            limit: limit as f64,
+        });
+    }
+    Ok(items)
+}
+
+fn point(value: &JsValue, path: &str) -> Read<TaughtPoint> {
+    let obj = object(value, path, &["name", "q"])?;
+    let q_path = join(path, "q");
+    let q = required(obj, "q", path)?;
+    let q = q
+        .dyn_ref::<Array>()
+        .filter(|a| a.length() as usize == NJOINTS)
+        .ok_or_else(|| invalid(&q_path, ProgramProblem::WrongType, "array of 6 numbers"))?;
+    let mut joints = [0.0; NJOINTS];
+    for (i, x) in joints.iter_mut().enumerate() {
+        *x = q
+            .get(i as u32)
+            .as_f64()
+            .ok_or_else(|| invalid(&index(&q_path, i), ProgramProblem::WrongType, "number"))?;
+    }
+    Ok(TaughtPoint {
+        name: text(obj, "name", path)?,
+        q: joints,
+    })
+}
+
+fn one_move(value: &JsValue, path: &str) -> Read<Move> {
+    let obj = object(value, path, &["type", "to", "duration"])?;
+    let kind = text(obj, "type", path)?;
+    let duration = num(obj, "duration", path)?;
+    Ok(match kind.as_str() {
+        "MoveJ" => Move::MoveJ {
+            to: text(obj, "to", path)?,
+            duration,
+        },
+        "MoveL" => Move::MoveL {
+            to: text(obj, "to", path)?,
+            duration,
+        },
+        "Wait" => {
+            if field(obj, "to").is_some() {
+                return Err(invalid(path, ProgramProblem::UnknownField, "to"));
+            }
+            Move::Wait { duration }
+        }
+        _ => {
+            return Err(invalid(
+                &join(path, "type"),
+                ProgramProblem::UnknownMoveType,
+                &kind,
+            ))
+        }
+    })
+}
+
+/// Reads a program (JSON text or a JS value) into the core's form, checking
+/// its shape; its content is the core's to check.
+pub(crate) fn read_program(value: &JsValue) -> Read<Program> {
+    let value = program_value(value).map_err(|e| {
+        let detail = e
+            .dyn_ref::<js_sys::Error>()
+            .and_then(|e| e.message().as_string())
+            .unwrap_or_default();
+        invalid("", ProgramProblem::NotJson, &detail)
+    })?;
+    let obj = object(
+        &value,
+        "",
+        &["format", "version", "robot", "points", "start", "moves"],
+    )?;
+    let version = num(obj, "version", "")?;
+    let mut points = Vec::new();
+    for (i, p) in list(obj, "points", core::MAX_POINTS)?.iter().enumerate() {
+        points.push(point(&p, &index("points", i))?);
+    }
+    let mut moves = Vec::new();
+    for (i, m) in list(obj, "moves", core::MAX_MOVES)?.iter().enumerate() {
+        moves.push(one_move(&m, &index("moves", i))?);
+    }
+    Ok(Program {
+        format: text(obj, "format", "")?,
+        // A version that is not a small whole number is no version we know.
+        version: if version.fract() == 0.0 && (0.0..=1e6).contains(&version) {
+            version as u32
+        } else {
+            u32::MAX
+        },
+        robot: text(obj, "robot", "")?,
+        points,
+        start: text(obj, "start", "")?,
+        moves,
+    })
+}
+
+/// Reads `{dt, qdmax}` (both optional; `dt` default 0.01 s).
+fn read_options(value: &JsValue) -> JsResult<PlanOptions> {
+    let mut options = PlanOptions::default();
+    if value.is_undefined() || value.is_null() {
+        return Ok(options);
+    }
+    // A plain copy of the caller's object: see `program_value`.
+    let value = options_value(value)?;
+    let obj: &Object = value.unchecked_ref();
+    if let Some(dt) = field(obj, "dt") {
+        options.dt = number("plan option dt", &dt)?;
+    }
+    if let Some(v) = field(obj, "qdmax").filter(|v| !v.is_null()) {
+        let v = numbers("joint speed limits qdmax", &v, Len::Exactly(6))?;
+        options.qdmax = Some(core::Robot::joints(&v).js()?);
+    }
+    Ok(options)
+}
+
+/// A problem or a jog's reason as a plain object: `{move, point, t, kind,
+/// joint, message, …fields}` (`joint` null when the error has none).
+fn problem_obj(
+    move_index: Option<usize>,
+    point: Option<&str>,
+    t: f64,
+    error: &KinematicsError,
+) -> JsValue {
+    let move_index = move_index.map_or(JsValue::NULL, |m| JsValue::from_f64(m as f64));
+    let point = point.map_or(JsValue::NULL, JsValue::from_str);
+    plan_problem(
+        &move_index,
+        &point,
+        t,
+        error.kind(),
+        error.template(),
+        &js_fields(error),
+    )
+}
+
+fn problems_out(problems: &[PlanProblem]) -> Array {
+    array(
+        problems
+            .iter()
+            .map(|p| problem_obj(p.move_index, p.point.as_deref(), p.t, &p.error)),
+    )
+}
+
+#[wasm_bindgen]
+impl Robot {
+    /// The arm configuration of `q` in toolbox letters (`"lun"` … `"rdf"`):
+    /// shoulder left/right, elbow up/down, wrist no-flip/flip.
+    pub fn configuration(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
+    ) -> JsResult<String> {
+        let q = joints("joint vector q", &q)?;
+        Ok(self.core().configuration(&q).js()?.to_string())
+    }
+
+    /// Jogs the tool by `delta = [dx, dy, dz, rx, ry, rz]` (m; a rotation
+    /// vector, rad) in `frame` (`"world"`: along world axes, turning about
+    /// world axes through the tool point; `"tool"`: `T · Trans(d) · Rot(r)`).
+    /// The new q is the closed-form IK on q's own configuration, nearest q:
+    /// exact. `{q, moved, stoppedBy}`; when the whole step cannot be made,
+    /// `moved` is false, `q` the input and `stoppedBy` `{kind, joint,
+    /// message, …}` with kind `OutOfLimits`, `Unreachable`, `Singular` or
+    /// `ConfigChange`.
+    #[wasm_bindgen(unchecked_return_type = "JogResult")]
+    pub fn jog(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] delta: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "\"world\" | \"tool\"")] frame: JsValue,
+    ) -> JsResult<JsValue> {
+        let q = joints("joint vector q", &q)?;
+        let delta = numbers("jog step delta", &delta, Len::Exactly(6))?;
+        let frame: JogFrame = string("jog frame", &frame)?.parse().js()?;
+        let jog = self.core().jog(&q, &delta, frame).js()?;
+        let stopped = jog
+            .stopped_by
+            .as_ref()
+            .map_or(JsValue::NULL, |e| problem_obj(None, None, 0.0, e));
+        Ok(jog_result(&jog.q, jog.moved, &stopped))
+    }
+
+    /// Samples a program (JSON text or a value of the program format) every
+    /// `dt` s (default 0.01) within each move plus its exact end: `{n, t, q,
+    /// qd, qdd, move, ends, problems}`, q/qd/qdd n×6, `move[k]` the move
+    /// sample k belongs to, `ends` each move's end time. Throws
+    /// `InvalidProgram` for a malformed program.
+    #[wasm_bindgen(js_name = planProgram, unchecked_return_type = "ProgramPlan")]
+    pub fn plan_program(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Program | string")] program: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "PlanOptions")] options: JsValue,
+    ) -> JsResult<JsValue> {
+        let program = read_program(&program).js()?;
+        let options = read_options(&options)?;
+        let plan = self.core().plan_program(&program, &options).js()?;
+        let moves: Vec<i32> = plan.moves.iter().map(|&m| m as i32).collect();
+        let tr = &plan.trajectory;
+        Ok(program_plan(
+            &tr.t,
+            tr.q.as_flattened(),
+            tr.qd.as_flattened(),
+            tr.qdd.as_flattened(),
+            &moves,
+            &plan.ends,
+            &problems_out(&plan.problems),
+        ))
+    }
+
+    /// Checks a program before it runs: `{ok, problems}`, each problem
+    /// `{move, point, t, kind, joint, message, …}` with kind
+    /// `InvalidProgram`, `OutOfLimits`, `Unreachable`, `ConfigChange`,
+    /// `Singular` or `TooFast` (with `qdmax`, rad/s per joint). A malformed
+    /// program is reported, not thrown.
+    #[wasm_bindgen(js_name = checkProgram, unchecked_return_type = "ProgramCheck")]
+    pub fn check_program(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Program | string")] program: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "PlanOptions")] options: JsValue,
+    ) -> JsResult<JsValue> {
+        let options = read_options(&options)?;
+        let problems = match read_program(&program) {
+            Ok(program) => self.core().check_program(&program, &options).js()?,
+            // A shape error: the one problem, placed as the core places its own.
+            Err(error) => vec![PlanProblem {
+                move_index: None,
+                point: None,
+                t: 0.0,
+                error,
+            }],
+        };
+        Ok(program_check(&problems_out(&problems)))
+    }
+}
