@@ -8,7 +8,7 @@
 //! `cargo run --release -p puma-peer-bench`.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use puma_kinematics::{jtraj, Joints, Robot, Time};
+use puma_kinematics::{jtraj, JogFrame, Joints, PlanOptions, Program, Robot, Time};
 use std::hint::black_box;
 
 /// How many random poses the per-pose benches go through.
@@ -69,7 +69,41 @@ fn per_pose(c: &mut Criterion) {
             }
         })
     });
+    // One pendant step, +1 mm along world x, from each pose.
+    let step = [1e-3, 0.0, 0.0, 0.0, 0.0, 0.0];
+    g.bench_function("jog", |b| {
+        b.iter(|| {
+            for q in &qs {
+                black_box(
+                    robot
+                        .jog(black_box(q), &step, JogFrame::World)
+                        .expect("valid"),
+                );
+            }
+        })
+    });
     g.finish();
+}
+
+/// `checkProgram` of a 20-move program (alternating MoveJ and MoveL of 1 s
+/// between 21 points taught around one pose, `benches/program20.json`,
+/// shared with tests/bench-wasm.mjs) sampled every 10 ms with speed limits.
+fn programs(c: &mut Criterion) {
+    let robot = Robot::puma560();
+    let program = Program::from_json(include_str!("program20.json")).expect("valid program");
+    let options = PlanOptions {
+        dt: 0.01,
+        qdmax: Some([2.0, 2.0, 2.0, 4.0, 4.0, 4.0]),
+    };
+    c.bench_function("check_program_20", |b| {
+        b.iter(|| {
+            black_box(
+                robot
+                    .check_program(black_box(&program), &options)
+                    .expect("plans"),
+            )
+        })
+    });
 }
 
 /// One pose, `qn`: the names tests/bench-wasm.mjs divides its JS figures by.
@@ -122,6 +156,6 @@ fn benches(c: &mut Criterion) {
 criterion_group! {
     name = kinematics;
     config = Criterion::default().warm_up_time(std::time::Duration::from_millis(500)).measurement_time(std::time::Duration::from_secs(2));
-    targets = per_pose, benches
+    targets = per_pose, benches, programs
 }
 criterion_main!(kinematics);

@@ -200,6 +200,9 @@ pub(crate) struct PumaGeometry {
     a2: f64,
     a3: f64,
     d4: f64,
+    /// `atan2(d4, a3)`: `a3 c3 − d4 s3 = R cos(θ3 + φ)`, so the elbow is
+    /// stretched or folded where `θ3 + φ` is a multiple of π.
+    elbow_phase: f64,
     /// Canonical `theta_i = sign_i · (q_i + offset_i)`.
     sign: [f64; NJOINTS],
     offset: [f64; NJOINTS],
@@ -361,6 +364,7 @@ impl PumaGeometry {
             a2,
             a3: quads[3].1,
             d4: d(3),
+            elbow_phase: d(3).atan2(quads[3].1),
             sign,
             offset: std::array::from_fn(|i| quads[i].3),
         })
@@ -375,12 +379,9 @@ impl PumaGeometry {
         self.sign[i] * (q + self.offset[i])
     }
 
-    pub(crate) fn a3(&self) -> f64 {
-        self.a3
-    }
-
-    pub(crate) fn d4(&self) -> f64 {
-        self.d4
+    /// See the field.
+    pub(crate) fn elbow_phase(&self) -> f64 {
+        self.elbow_phase
     }
 }
 

@@ -3,7 +3,7 @@
 use nalgebra::{Matrix6, Vector3};
 
 use crate::error::Result;
-use crate::robot::{DhConvention, Robot, NJOINTS};
+use crate::robot::{DhConvention, Joints, Robot, NJOINTS};
 use crate::transform::Frame;
 
 /// Distance from each of the PUMA's three singularities, for the page's
@@ -93,17 +93,19 @@ impl Robot {
     /// # Errors
     /// As [`Robot::fkine`], and [`crate::KinematicsError::UnsupportedGeometry`]
     /// for an arm that is not of the PUMA family.
-    #[inline(never)] // ~1 KB of wasm per inlined copy; called a few times per jog step
     pub fn singularities(&self, q: &[f64]) -> Result<Singularities> {
-        let q = Robot::joints(q)?;
+        self.singularities_of(&Robot::joints(q)?)
+    }
+
+    /// [`Robot::singularities`] of a validated joint vector.
+    #[inline(never)] // ~1 KB of wasm per inlined copy; called twice per jog step
+    pub(crate) fn singularities_of(&self, q: &Joints) -> Result<Singularities> {
         let g = self.ik_geometry()?;
-        let theta5 = g.canonical(4, q[4]);
-        let wrist = theta5.sin().asin().abs();
+        let wrist = off_pi(g.canonical(4, q[4]));
         // Elbow: a3 c3 − d4 s3 = R cos(θ3 + φ), stretched or folded where sin(θ3 + φ) = 0.
-        let phi = g.d4().atan2(g.a3());
-        let elbow = (g.canonical(2, q[2]) + phi).sin().asin().abs();
+        let elbow = off_pi(g.canonical(2, q[2]) + g.elbow_phase());
         // Shoulder: the wrist centre's reach X along x1 (the two solutions meet at X = 0).
-        let chain = self.chain(&q);
+        let chain = self.chain(q);
         let wrist_centre = chain[3].p;
         let x1: Vector3<f64> = chain[0].r.column(0).into_owned();
         let shoulder = wrist_centre.dot(&x1).abs();
@@ -113,4 +115,12 @@ impl Robot {
             shoulder,
         })
     }
+}
+
+/// How far `x` (rad) is from the nearest multiple of π, in [0, π/2]: what
+/// `asin(|sin x|)` is, by reduction instead of two calls to libm (which in
+/// wasm are software and were a third of a jog step).
+fn off_pi(x: f64) -> f64 {
+    let k = (x / std::f64::consts::PI + 0.5).floor();
+    (x - k * std::f64::consts::PI).abs()
 }

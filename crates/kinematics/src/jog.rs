@@ -17,6 +17,7 @@ use nalgebra::{Matrix4, Rotation3, Vector3};
 
 use crate::error::{check_range, to_array, KinematicsError, Result, Singularity};
 use crate::ik::{Configuration, IkSolution};
+use crate::jacobian::Singularities;
 use crate::robot::{Joints, Robot, NJOINTS};
 use crate::transform::Frame;
 
@@ -195,18 +196,32 @@ impl Robot {
         config: Configuration,
         target: &Matrix4<f64>,
     ) -> Result<Step> {
+        let here = self.singularities_of(q)?;
+        Ok(self.step_from(q, config, &here, target)?.0)
+    }
+
+    /// [`Robot::step_to`] with `here = singularities(q)` known, returning
+    /// the solution's singularity distances too (the next step's `here`;
+    /// `None` when the pose is out of reach).
+    pub(crate) fn step_from(
+        &self,
+        q: &Joints,
+        config: Configuration,
+        here: &Singularities,
+        target: &Matrix4<f64>,
+    ) -> Result<(Step, Option<Singularities>)> {
         let solutions = match self.ikine_unsorted(target, q) {
             Ok(s) => s,
             Err(e @ KinematicsError::Unreachable { .. }) => {
-                return Ok(Step {
+                let step = Step {
                     solution: None,
                     problem: Some(e),
                     lands_on: None,
-                })
+                };
+                return Ok((step, None));
             }
             Err(e) => return Err(e),
         };
-        let here = self.singularities(q)?;
         let free = [
             here.shoulder < ON_SINGULARITY,
             here.elbow < ON_SINGULARITY,
@@ -229,13 +244,13 @@ impl Robot {
         let other = solutions[nearest].config;
         let mut crossing = dist[nearest] < dist[kept] && !keeps(&other);
         let mut solution = solutions[kept];
-        let mut there = self.singularities(&solution.q)?;
+        let mut there = self.singularities_of(&solution.q)?;
         if crossing {
             // A target on a singularity labels its two meeting branches by
             // convention: the nearest solution is then the same arm, not a
             // crossing, when it is on the singularity of every group in
             // which it differs.
-            let s = self.singularities(&solutions[nearest].q)?;
+            let s = self.singularities_of(&solutions[nearest].q)?;
             let same_arm = (other.wrist == config.wrist || free[2] || s.wrist < ON_SINGULARITY)
                 && (other.elbow == config.elbow || free[1] || s.elbow < ON_SINGULARITY)
                 && (other.shoulder == config.shoulder || free[0] || s.shoulder < ON_SINGULARITY);
@@ -288,11 +303,12 @@ impl Robot {
                 max,
             });
         }
-        Ok(Step {
+        let step = Step {
             solution: Some(solution),
             problem,
             lands_on,
-        })
+        };
+        Ok((step, Some(there)))
     }
 
     /// The first joint that `to` puts outside its limits, where `from` had

@@ -348,8 +348,8 @@ impl Robot {
         let (t0, t1) = (self.fkine_joints(q0), self.fkine_joints(q1));
         let config = self.configuration_at(q0, &t0)?;
         let end_config = self.configuration_at(q1, &t1)?;
-        let here = self.singularities(q0)?;
-        let there = self.singularities(q1)?;
+        let here = self.singularities_of(q0)?;
+        let there = self.singularities_of(q1)?;
         // A group decided at neither end (a singularity there) may differ.
         let on = 1e-9;
         let differs = [
@@ -383,8 +383,10 @@ impl Robot {
         q.push(*q0);
         qd.push([0.0; NJOINTS]);
         let (mut prev, mut prev_config): (Joints, Configuration) = (*q0, config);
+        let mut prev_singularities = here;
         for k in 1..local.len() {
-            let step = self.step_to(&prev, prev_config, &cart.poses[k])?;
+            let (step, there) =
+                self.step_from(&prev, prev_config, &prev_singularities, &cart.poses[k])?;
             if let Some(problem) = step.problem {
                 // Out-of-limits samples are found with every move's.
                 if problem.kind() != "OutOfLimits" {
@@ -404,8 +406,8 @@ impl Robot {
                     KinematicsError::Singular { singularity, joint },
                 );
             }
-            if let Some(s) = step.solution {
-                (prev, prev_config) = (s.q, s.config);
+            if let (Some(s), Some(there)) = (step.solution, there) {
+                (prev, prev_config, prev_singularities) = (s.q, s.config, there);
             }
             if last && change.is_none() {
                 // The point itself, not its pose solved back to rounding
@@ -480,7 +482,7 @@ impl Robot {
     /// The singularity nearest either of two joint vectors, relative to each
     /// one's "near" threshold.
     fn nearest_singularity(&self, a: &Joints, b: &Joints) -> Result<Singularity> {
-        let (sa, sb) = (self.singularities(a)?, self.singularities(b)?);
+        let (sa, sb) = (self.singularities_of(a)?, self.singularities_of(b)?);
         let wrist = sa.wrist.min(sb.wrist) / crate::Singularities::WRIST_NEAR;
         let elbow = sa.elbow.min(sb.elbow) / crate::Singularities::ELBOW_NEAR;
         let shoulder = sa.shoulder.min(sb.shoulder) / crate::Singularities::SHOULDER_NEAR;
