@@ -60,6 +60,10 @@ const POSES = 4000;
 const randomQs = randomJoints(robot, POSES);
 const randomTs = randomQs.map((q) => robot.fkine(q));
 const zeros6 = new Float64Array(6);
+const jogStep = [1e-3, 0, 0, 0, 0, 0];
+// The 20-move program the native check_program_20 bench checks (shared file).
+const PROGRAM_20 = readFileSync(join(ROOT, 'crates', 'kinematics', 'benches', 'program20.json'), 'utf8');
+const PROGRAM_OPTIONS = { dt: 0.01, qdmax: [2, 2, 2, 4, 4, 4] };
 
 /** Runs `call(i)` for every random pose; returns the last result. */
 function overPoses(call) {
@@ -106,6 +110,19 @@ const BENCHMARKS = [
     perCall: 1,
     poses: POSES,
     fn: () => overPoses((i) => robot.ikine(randomTs[i], zeros6)),
+  },
+  {
+    name: `robot.jog(q, +1 mm x, 'world') ${POSES} random`,
+    native: 'random_poses_4000/jog',
+    perCall: 1,
+    poses: POSES,
+    fn: () => overPoses((i) => robot.jog(randomQs[i], jogStep, 'world')),
+  },
+  {
+    name: 'robot.checkProgram(20 moves, dt 10 ms)',
+    native: 'check_program_20',
+    perCall: 1,
+    fn: () => robot.checkProgram(PROGRAM_20, PROGRAM_OPTIONS),
   },
   {
     name: `robot.jacob0(q) ${POSES} random`,

@@ -11,6 +11,9 @@
 //!   configurations, paper section 2.3.
 //! * [`Robot::jacob0`], [`Robot::manipulability`], [`Robot::singularities`].
 //! * Trajectories: [`jtraj`], [`trapezoidal`], [`ctraj`], [`Robot::ctraj_joint`].
+//! * Teach pendant: [`Robot::jog`] (an exact Cartesian step on the arm's own
+//!   configuration), taught [`Program`]s, [`Robot::plan_program`] and
+//!   [`Robot::check_program`].
 //! * Orientation conversions: [`tr2rpy`], [`rpy2tr`], [`xyz_rpy2tr`], [`tr2eul`], [`eul2tr`].
 //!
 //! Units are SI (metres, radians, seconds) throughout; matrices are
