@@ -479,3 +479,112 @@ fn malformed_programs_say_where() {
     assert_eq!(Program::from_json(&json).unwrap(), example(), "JSON round trip");
 }
 }
+
+both! {
+fn jogs_from_singular_poses_are_exact_or_say_why() {
+    // The singular families: wrist (θ5 = 0), elbow stretched (θ3 at the
+    // stretched angle), shoulder (wrist centre over the waist axis, via qr/qs
+    // neighbours), each jogged along and about every axis.
+    let robot = Robot::puma560();
+    let mut rng = Rng::new(83);
+    let stretched = -(0.4318f64).atan2(0.0203);
+    let mut cases = Vec::new();
+    for _ in 0..300 {
+        let mut q = random_q(&mut rng, &robot, 0.05);
+        match cases.len() % 3 {
+            0 => q[4] = 0.0,
+            1 => q[2] = stretched,
+            _ => q[1] = -std::f64::consts::FRAC_PI_2,
+        }
+        cases.push(q);
+    }
+    for name in ["qz", "qr", "qs", "qn", "qA", "qB"] {
+        cases.push(robot.named(name).unwrap());
+    }
+    for q in &cases {
+        for axis in 0..6 {
+            let mut delta = [0.0; 6];
+            delta[axis] = if axis < 3 { 1e-3 } else { 1e-2 };
+            for frame in [JogFrame::World, JogFrame::Tool] {
+                let jog = robot.jog(q, &delta, frame).unwrap();
+                assert!(jog.q.iter().all(|v| v.is_finite()));
+                if jog.moved {
+                    let mut step = Matrix4::identity();
+                    let r = Rotation3::new(Vector3::new(delta[3], delta[4], delta[5]));
+                    step.fixed_view_mut::<3, 3>(0, 0).copy_from(r.matrix());
+                    let t = robot.fkine(q).unwrap();
+                    let expected = match frame {
+                        JogFrame::Tool => {
+                            step[(0, 3)] = delta[0];
+                            step[(1, 3)] = delta[1];
+                            step[(2, 3)] = delta[2];
+                            t * step
+                        }
+                        JogFrame::World => {
+                            let mut e = t;
+                            let rot = r.matrix() * rotation(&t);
+                            e.fixed_view_mut::<3, 3>(0, 0).copy_from(&rot);
+                            e[(0, 3)] += delta[0];
+                            e[(1, 3)] += delta[1];
+                            e[(2, 3)] += delta[2];
+                            e
+                        }
+                    };
+                    let (dp, dr) = pose_error(&robot.fkine(&jog.q).unwrap(), &expected);
+                    assert!(dp < 1e-12 && dr < 1e-12, "{q:?} axis {axis}: {dp:e} {dr:e}");
+                } else {
+                    assert_eq!(&jog.q, q);
+                    assert!(jog.stopped_by.is_some());
+                }
+            }
+        }
+    }
+}
+}
+
+both! {
+fn random_programs_plan_consistently() {
+    // Random programs between random points inside the limits: the plan is
+    // finite, strictly increasing in time with each boundary once, every
+    // MoveJ ends exactly at its point, and every problem lies inside its move.
+    let robot = Robot::puma560();
+    let mut rng = Rng::new(84);
+    for _ in 0..40 {
+        let points: Vec<TaughtPoint> = (0..4)
+            .map(|i| point(&format!("P{i}"), random_q(&mut rng, &robot, 0.0)))
+            .collect();
+        let moves: Vec<Move> = (0..6)
+            .map(|i| {
+                let to = format!("P{}", (i + 1) % 4);
+                let duration = rng.uniform(0.05, 2.0);
+                match i % 3 {
+                    0 => Move::MoveJ { to, duration },
+                    1 => Move::MoveL { to, duration },
+                    _ => Move::Wait { duration },
+                }
+            })
+            .collect();
+        let program = Program::new("puma560", points, "P0", moves);
+        let options = PlanOptions { dt: rng.uniform(0.005, 0.1), qdmax: Some([3.0; 6]) };
+        let plan = robot.plan_program(&program, &options).unwrap();
+        let tr = &plan.trajectory;
+        assert!(tr.t.windows(2).all(|w| w[1] > w[0]));
+        assert!(tr.q.iter().chain(&tr.qd).chain(&tr.qdd).all(|v| v.iter().all(|x| x.is_finite())));
+        let mut start = 0.0;
+        for (i, (m, end)) in program.moves.iter().zip(&plan.ends).enumerate() {
+            let k = tr.t.iter().position(|t| t == end).expect("each end is a sample");
+            assert_eq!(plan.moves[k] as usize, i);
+            if let Move::MoveJ { to, .. } = m {
+                assert_eq!(tr.q[k], program.point(to).unwrap().q, "MoveJ ends at its point");
+            }
+            for p in plan.problems.iter().filter(|p| p.move_index == Some(i)) {
+                assert!(p.t >= start && p.t <= *end, "{p:?} in move {i} [{start}, {end}]");
+            }
+            start = *end;
+        }
+        // The check finds what the plan finds.
+        let checked = robot.check_program(&program, &options).unwrap();
+        assert_eq!(checked.len(), plan.problems.len());
+    }
+}
+}
