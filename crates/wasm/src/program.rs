@@ -88,20 +88,24 @@ fn required(obj: &Object, key: &str, path: &str) -> Read<JsValue> {
     field(obj, key).ok_or_else(|| invalid(&join(path, key), ProgramProblem::Missing, ""))
 }
 
+/// Field `key` of `obj` read by `read`, which says what type it must be.
+fn typed<T>(
+    obj: &Object,
+    key: &str,
+    path: &str,
+    expected: &str,
+    read: impl FnOnce(&JsValue) -> Option<T>,
+) -> Read<T> {
+    read(&required(obj, key, path)?)
+        .ok_or_else(|| invalid(&join(path, key), ProgramProblem::WrongType, expected))
+}
+
 fn text(obj: &Object, key: &str, path: &str) -> Read<String> {
-    let path = join(path, key);
-    required(obj, key, "")
-        .map_err(|_| invalid(&path, ProgramProblem::Missing, ""))?
-        .as_string()
-        .ok_or_else(|| invalid(&path, ProgramProblem::WrongType, "string"))
+    typed(obj, key, path, "string", JsValue::as_string)
 }
 
 fn num(obj: &Object, key: &str, path: &str) -> Read<f64> {
-    let path = join(path, key);
-    required(obj, key, "")
-        .map_err(|_| invalid(&path, ProgramProblem::Missing, ""))?
-        .as_f64()
-        .ok_or_else(|| invalid(&path, ProgramProblem::WrongType, "number"))
+    typed(obj, key, path, "number", JsValue::as_f64)
 }
 
 fn list(obj: &Object, key: &str, limit: usize) -> Read<Array> {
