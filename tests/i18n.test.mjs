@@ -130,6 +130,7 @@ test('the real module\u2019s errors are all worded by the catalogue, none by its
     'NotATransform rotation': () => r.ikine([1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], [0, 0, 0, 0, 0, 0]),
     OutOfRange: () => api.jtraj([0, 0, 0, 0, 0, 1e300], r.named('qB'), 10),
     BadRpyOrder: () => api.rpy2tr([0, 0, 0], 'abc'),
+    BadLanguage: () => api.programToScript({}, 'fortran'),
     WrongType: () => r.fkine('0,0,0,0,0,0'),
     Unreadable: () => { const a = [0, 0, 0, 0, 0, 0]; Object.defineProperty(a, 2, { get() { throw 1; } }); r.fkine(a); },
     TooLong: () => api.Robot.fromJson(' '.repeat(2 ** 20 + 1)),

@@ -140,6 +140,7 @@ const errors = {
   UnsupportedGeometry: (e, p) => `Closed-form inverse kinematics needs a PUMA-type arm: ${problem(e, p)}`,
   OutOfRange: (e) => `${e.what}: value ${e.index} is ${num(e.value)}, larger than the ${num(e.limit)} allowed`,
   BadRpyOrder: (e) => `Roll-pitch-yaw order “${e.given}” not understood: use “zyx” or “xyz”`,
+  BadLanguage: (e) => `There is no script language “${e.given}”; the known languages are ${e.known.join(', ')}`,
   WrongType: (e) => `${e.what} must be ${e.expected}, not ${e.got}`,
   Unreadable: (e) => `${e.what} could not be read`,
   TooLong: (e) => `${e.what} is longer than ${e.max} characters`,

@@ -50,6 +50,7 @@ export const ERROR_FIELDS = {
   UnsupportedGeometry: { parameter: 'string', problem: 'string' },
   OutOfRange: { what: 'string', index: 'integer', value: 'number', limit: 'number' },
   BadRpyOrder: { given: 'string' },
+  BadLanguage: { given: 'string', known: 'string[]' },
   WrongType: { what: 'string', expected: 'string', got: 'string' },
   Unreadable: { what: 'string' },
   TooLong: { what: 'string', max: 'integer' },

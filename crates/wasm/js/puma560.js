@@ -71,3 +71,7 @@ function guard(Class, className, robotArgs = {}) {
 
 guard(bindings.Robot, 'Robot');
 guard(bindings.Viewer, 'Viewer', { setPose: [0] });
+
+// A taught program as a Robotics Toolbox script (Python or MATLAB) that
+// computes the same samples as robot.planProgram: see script.js.
+export { programToScript, SCRIPT_LANGUAGES } from './script.js';

@@ -154,10 +154,15 @@ fn generate_bindings(tools: &WasmBindgen) -> Result<()> {
     install_facade(&out)
 }
 
+/// Hand-written modules the facade imports, copied next to it as they are
+/// (`script.js`: `programToScript`, a program as a Robotics Toolbox script).
+const FACADE_MODULES: [&str; 1] = ["script.js"];
+
 /// The hand-written entry module and its types (`crates/wasm/js/`), which
 /// guard the generated classes (see that file): wasm-bindgen's
 /// `puma560.js`/`.d.ts` become `puma560_bindings.*`, and the facade takes
 /// their names, so `puma560.js` and `puma560_bg.wasm` are what users load.
+/// The [`FACADE_MODULES`] it imports go beside it (and so into `dist`).
 fn install_facade(out: &Path) -> Result<()> {
     let js = repo_root().join("crates/wasm/js");
     for ext in ["js", "d.ts"] {
@@ -167,6 +172,10 @@ fn install_facade(out: &Path) -> Result<()> {
             .context(|| format!("renaming {}", generated.display()))?;
         std::fs::copy(js.join(format!("{OUT_NAME}.{ext}")), &generated)
             .context(|| format!("copying the facade to {}", generated.display()))?;
+    }
+    for name in FACADE_MODULES {
+        std::fs::copy(js.join(name), out.join(name))
+            .context(|| format!("copying {name} to {}", out.display()))?;
     }
     Ok(())
 }
