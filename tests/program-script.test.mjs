@@ -70,6 +70,20 @@ const wrist = () => program(
     { type: 'MoveL', to: 'd', duration: 1.7 }],
 );
 
+/**
+ * MoveL past joint 5's limit in the flipped wrist, from a random program: the numerical IK
+ * returns q5 a turn away from the closed form's, whose wrist must still read "flipped".
+ */
+const wristBeyond = () => program(
+  [{ name: 'p0', q: [1.7589, -1.5132, -2.6429, 1.3919, -1.1225, -2.9757] },
+    { name: 'p1', q: [-0.5485, -0.9501, -0.5478, -0.756, 0.1924, 0.6874] },
+    { name: 'p2', q: [0.1895, -2.7, -1.5888, 0.0868, -0.8446, 1.0676] }],
+  'p0',
+  [{ type: 'Wait', duration: 0.4908 }, { type: 'Wait', duration: 0.8877 },
+    { type: 'MoveL', to: 'p2', duration: 0.3472 }, { type: 'MoveL', to: 'p1', duration: 0.4536 },
+    { type: 'Wait', duration: 1.2237 }],
+);
+
 /** Point names no string literal may let out. */
 const HOSTILE = [
   "'); system('rm -rf /",
@@ -122,6 +136,7 @@ const CASES = [
   ['three MoveL with Waits', threeLines, 0.01, () => Robot.puma560()],
   ['the paper\u2019s run, MoveJ qA\u2192qB in 1.96 s, dt 0.056', paper, 0.056, () => Robot.puma560()],
   ['MoveL on and across the wrist singularity, and in the flipped wrist', wrist, 0.013, () => Robot.puma560()],
+  ['MoveL past joint 5\u2019s limit in the flipped wrist', wristBeyond, 0.0118, () => Robot.puma560()],
   ['hostile point names', hostile, 0.01, () => Robot.puma560()],
   ['the example on a robot with offsets, base and tool', example, 0.01, customRobot],
   ['three MoveL on a standard-DH PUMA', threeLines, 0.02, standardRobot],

@@ -21,8 +21,10 @@
 //   determined, each joint shifted by 2π into its limits nearest the
 //   previous sample, and at the end joints within 1e-9 of the point snapped
 //   to it. The shoulder and elbow stay on the numerical IK's branch, which
-//   from the previous sample is the planner's except across a shoulder or
-//   elbow singularity;
+//   from the previous sample is the planner's; but after a stretch of the
+//   line out of reach (an `Unreachable` problem) the IK may come back on the
+//   other arm where the planner keeps its configuration (in random programs
+//   every mismatch found was there);
 // - Wait: holds the previous end.
 //
 // It prints one line of JSON, `{"t": [...], "q": [[q1, …, q6], ...]}`.
@@ -318,9 +320,10 @@ def on_wrist_singularity(q):
 
 
 def wrist_of(q):
-    """The wrist configuration of q: "n" (no flip) when the DH angle q5 + offset5 is
-    positive, "f" when negative; on the singularity "n" (the branch that keeps q4)."""
-    if abs(math.sin(wrist_angles(q)[1])) < 1e-10 or q[4] + WRIST_OFFSET[1] > 0:
+    """The wrist configuration of q: "n" (no flip) when the DH angle q5 + offset5, taken
+    in (-pi, pi], is positive, "f" when negative; on the singularity "n" (the branch that
+    keeps q4)."""
+    if abs(math.sin(wrist_angles(q)[1])) < 1e-10 or math.sin(q[4] + WRIST_OFFSET[1]) > 0:
         return "n"
     return "f"
 
@@ -363,7 +366,7 @@ def wrist_solutions(q, q_prev):
         labels = ("n", "f")
     else:
         first = (t4, t5, t6)
-        labels = ("n", "f") if q[4] + WRIST_OFFSET[1] > 0 else ("f", "n")
+        labels = ("n", "f") if math.sin(q[4] + WRIST_OFFSET[1]) > 0 else ("f", "n")
     twin = (first[0] + math.pi, -first[1], first[2] + math.pi)
     return [(into_limits(with_wrist(q, first), q_prev), labels[0]),
             (into_limits(with_wrist(q, twin), q_prev), labels[1])]
@@ -635,10 +638,10 @@ yes = abs(sin(th(2))) < 1e-9;
 end
 
 function w = wrist_of(q, wrist)
-% The wrist configuration of q: 'n' (no flip) when the DH angle q5 + offset5 is positive,
-% 'f' when negative; on the singularity 'n' (the branch that keeps q4).
+% The wrist configuration of q: 'n' (no flip) when the DH angle q5 + offset5, taken in
+% (-pi, pi], is positive, 'f' when negative; on the singularity 'n' (the branch that keeps q4).
 th = wrist_angles(q, wrist);
-if abs(sin(th(2))) < 1e-10 || q(5) + wrist.offset(2) > 0
+if abs(sin(th(2))) < 1e-10 || sin(q(5) + wrist.offset(2)) > 0
     w = 'n';
 else
     w = 'f';
@@ -688,7 +691,7 @@ if abs(sin(th(2))) < 1e-10
     end
     first = [keep, atan2(abs(sin(th(2))), cos(th(2))), th(1) + th(3) - keep];
     labels = 'nf';
-elseif q(5) + wrist.offset(2) > 0
+elseif sin(q(5) + wrist.offset(2)) > 0
     first = th;
     labels = 'nf';
 else
