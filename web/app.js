@@ -9,6 +9,7 @@ import { parseQuery } from './url.js';
 import { ANGLE, fmtAngle, setText } from './format.js';
 import { createView } from './view.js';
 import { createJointPanel } from './joints.js';
+import { createJogPanel } from './jog.js';
 import { createReadout } from './readout.js';
 import { createPresets, describeClamps } from './presets.js';
 import { createIkPanel } from './ik.js';
@@ -38,6 +39,7 @@ export function start(pkg, status) {
   // Each panel's notices appear in its own area, below its controls.
   const jointNotices = notices.at($('joints-notices'));
   createJointPanel($('joint-rows'), { state, prefs, notices: jointNotices, flush });
+  createJogPanel($('jog-panel'), { state, prefs, notices, flush });
   createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices: jointNotices, flush });
   createReadout($('readout-panel'), { state, prefs, notices: notices.at($('readout-notices')) });
   createIkPanel($('ik-panel'), { state, prefs, notices: notices.at($('ik-notices')), flush, view });
