@@ -9,6 +9,9 @@
 //    at the start of the input handler to just after viewer.draw());
 //  - frame intervals, per-frame main-thread work (`pendant:frame`) and long
 //    tasks (PerformanceObserver 'longtask') during the paper's A→B playback;
+//  - frame intervals, the jog panel's per-frame work (`pendant:jog-frame`) and
+//    long tasks during 3 s of hold-to-jog (the mouse held on the +x button in
+//    hold mode, from pose A, which leaves the arm inside its reach);
 //  - the bytes the page transfers, raw and gzip-compressed (node:zlib, default
 //    level — what a typical server sends), including the lazily loaded uPlot.
 //
@@ -25,7 +28,8 @@ const RUNS = Number(process.env.BENCH_RUNS || 5);
 const DRAG_MOVES = Number(process.env.BENCH_DRAG_MOVES || 240);
 const RESULTS = join(dirname(fileURLToPath(import.meta.url)), 'results', 'bench-page.json');
 
-const BUDGET = { firstFrameMs: 500, inputP95Ms: 4, longTasks: 0, gzipKiB: 150 };
+const JOG_MS = Number(process.env.BENCH_JOG_MS || 3000);
+const BUDGET = { firstFrameMs: 500, inputP95Ms: 4, longTasks: 0, gzipKiB: 150, jogIntervalP95Ms: 20 };
 
 const waitFirstFrame = (page) =>
   page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0, null, { timeout: 30_000 });
@@ -138,6 +142,63 @@ async function playbackStats(browser) {
   }
 }
 
+/** Holds the mouse on +x in hold mode for JOG_MS; records frames, the jog's work and long tasks. */
+async function jogStats(browser) {
+  const { page, context, errors } = await openPage(browser, '/');
+  try {
+    await waitFirstFrame(page);
+    await page.waitForFunction(() => document.querySelectorAll('.plot-host canvas').length === 3, null, {
+      timeout: 30_000,
+    });
+    await page.click('label[for="jog-mode-hold"]');
+    const button = page.locator('#jog-x-plus');
+    await button.scrollIntoViewIfNeeded();
+    const box = await button.boundingBox();
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.evaluate(() => {
+      // Only what happens between the press and the release counts.
+      window.__jog = { longTasks: [], work: [], intervals: [], moved: 0, stopped: 0, last: 0, on: true, down: Infinity, up: Infinity };
+      const button = document.querySelector('#jog-x-plus');
+      button.addEventListener('pointerdown', (e) => (window.__jog.down = e.timeStamp), { capture: true });
+      button.addEventListener('pointerup', (e) => (window.__jog.up = e.timeStamp), { capture: true });
+      const held = (start, end) => end > window.__jog.down && start < window.__jog.up;
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) {
+          if (held(e.startTime, e.startTime + e.duration)) window.__jog.longTasks.push({ start: e.startTime, duration: e.duration });
+        }
+      }).observe({ type: 'longtask' });
+      new PerformanceObserver((list) => {
+        for (const e of list.getEntries()) {
+          if (e.name !== 'pendant:jog-frame') continue;
+          window.__jog.work.push(e.duration);
+          if (e.detail?.moved) window.__jog.moved++;
+          else window.__jog.stopped++;
+        }
+      }).observe({ type: 'measure' });
+      const loop = (now) => {
+        const j = window.__jog;
+        if (!j.on) return;
+        if (j.last >= j.down && now <= j.up) j.intervals.push(now - j.last);
+        j.last = now;
+        requestAnimationFrame(loop);
+      };
+      requestAnimationFrame(loop);
+    });
+    await page.mouse.down();
+    await page.waitForTimeout(JOG_MS);
+    await page.mouse.up();
+    await page.evaluate(() => new Promise((r) => setTimeout(r, 100)));
+    const stats = await page.evaluate(() => {
+      window.__jog.on = false;
+      const { longTasks, work, intervals, moved, stopped } = window.__jog;
+      return { longTasks, work, intervals, moved, stopped, reason: document.querySelector('#jog-reason').textContent };
+    });
+    return { ...stats, errors };
+  } finally {
+    await context.close();
+  }
+}
+
 const sorted = (xs) => [...xs].sort((a, b) => a - b);
 const quantile = (xs, q) => {
   if (xs.length === 0) return NaN;
@@ -155,7 +216,8 @@ async function main() {
     for (let i = 0; i < RUNS; i++) runs.push(await loadOnce(browser));
     const drag = await dragSamples(browser);
     const play = await playbackStats(browser);
-    const errors = [...runs.flatMap((r) => r.errors), ...drag.errors, ...play.errors];
+    const jog = await jogStats(browser);
+    const errors = [...runs.flatMap((r) => r.errors), ...drag.errors, ...play.errors, ...jog.errors];
 
     const frames = runs.map((r) => r.firstFrameMs);
     const { files } = runs[0];
@@ -181,6 +243,13 @@ async function main() {
         `${ms(quantile(play.work, 0.95))} / ${ms(Math.max(0, ...play.work))}`, '', true],
       ['long tasks during playback', String(play.longTasks.length), `${BUDGET.longTasks}`,
         play.longTasks.length <= BUDGET.longTasks],
+      [`hold-to-jog frame interval median / p95 (${(JOG_MS / 1000).toFixed(0)} s, ${jog.moved} jogs)`,
+        `${ms(median(jog.intervals))} / ${ms(quantile(jog.intervals, 0.95))}`, `p95 ≤ ${BUDGET.jogIntervalP95Ms} ms`,
+        quantile(jog.intervals, 0.95) <= BUDGET.jogIntervalP95Ms],
+      ['hold-to-jog work per frame median / p95 / max',
+        `${ms(median(jog.work))} / ${ms(quantile(jog.work, 0.95))} / ${ms(Math.max(0, ...jog.work))}`, '', true],
+      ['long tasks during hold-to-jog', String(jog.longTasks.length), `${BUDGET.longTasks}`,
+        jog.longTasks.length <= BUDGET.longTasks],
       ['bytes shipped, gzip', kib(totalGzip), `≤ ${BUDGET.gzipKiB} KiB`, totalGzip / 1024 <= BUDGET.gzipKiB],
     ];
     const w = Math.max(...rows.map((r) => r[0].length));
@@ -206,6 +275,14 @@ async function main() {
         work_ms: { median: median(play.work), p95: quantile(play.work, 0.95), max: Math.max(0, ...play.work) },
         long_tasks: play.longTasks,
       },
+      jog: {
+        held_ms: JOG_MS,
+        frames: jog.intervals.length,
+        jogs: jog.moved,
+        interval_ms: { median: median(jog.intervals), p95: quantile(jog.intervals, 0.95), max: Math.max(...jog.intervals) },
+        work_ms: { median: median(jog.work), p95: quantile(jog.work, 0.95), max: Math.max(0, ...jog.work) },
+        long_tasks: jog.longTasks,
+      },
       transfer: { bytes: total, gzip_bytes: totalGzip, files },
       budgets: BUDGET,
     };
@@ -213,6 +290,9 @@ async function main() {
     console.log(`bench-page: wrote ${RESULTS}`);
     if (drag.samples.length < 100) {
       throw new Error(`only ${drag.samples.length} input→frame samples (need ≥ 100)`);
+    }
+    if (jog.stopped > 0 || jog.moved < JOG_MS / 50) {
+      throw new Error(`the hold-to-jog run did not jog all the way (${jog.moved} jogs, stopped: ${jog.reason})`);
     }
     if (errors.length > 0) {
       throw new Error(`the page logged errors:\n${errors.join('\n')}`);
