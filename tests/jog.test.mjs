@@ -351,7 +351,7 @@ test('joint jog ± moves exactly one joint by the increment; a limit stops it an
     const q3 = await getQ(page);
     assert.ok(Math.abs(q3[0] * DEG - 160) < 1e-9);
     assert.deepEqual(q3.slice(1), q2.slice(1));
-    assert.equal(await reason(page), 'Jog +J1 stopped: J1 is at its upper limit, 160°.');
+    assert.equal(await reason(page), 'Jog +J1 stopped: J1 is at its upper limit, 160.0°.');
     assert.match(await page.locator('#jog-j1-plus').getAttribute('class'), /jog-blocked/);
     await page.click('#jog-j1-plus');
     assert.deepEqual(await getQ(page), q3, 'at the limit, + does nothing');

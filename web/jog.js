@@ -11,7 +11,7 @@
 // key press is one step (auto-repeat is ignored); in hold mode the key jogs
 // until it is released.
 
-import { ANGLE, LENGTH, setText } from './format.js';
+import { ANGLE, LENGTH, fmtAngle, setText } from './format.js';
 import { JOINT_COLORS } from './palette.js';
 import { describeError, t } from './i18n/index.js';
 
@@ -57,17 +57,22 @@ function el(tag, className, text) {
   return e;
 }
 
-/** A segmented radio group (the page's .segmented style), returns {root, inputs}. */
-function segmented(name, options, label) {
+/**
+ * A segmented radio group (the page's .segmented style) named by `label`
+ * or by the element with id `labelledBy`; the labels' words are set later.
+ * @returns {{root: HTMLElement, inputs: {input: HTMLInputElement, label: HTMLLabelElement}[]}}
+ */
+function segmented(name, values, { label, labelledBy }) {
   const root = el('div', 'segmented jog-seg');
   root.setAttribute('role', 'radiogroup');
-  root.setAttribute('aria-label', label);
-  const inputs = options.map((o) => {
+  if (labelledBy) root.setAttribute('aria-labelledby', labelledBy);
+  else root.setAttribute('aria-label', label);
+  const inputs = values.map((value) => {
     const input = document.createElement('input');
     input.type = 'radio';
     input.name = name;
-    input.id = `${name}-${o.value}`;
-    input.value = o.value;
+    input.id = `${name}-${value}`;
+    input.value = value;
     const lab = document.createElement('label');
     lab.htmlFor = input.id;
     root.append(input, lab);
@@ -96,29 +101,25 @@ export function createJogPanel(root, { state, prefs, notices, flush, speed = DEF
   title.textContent = t('jog.title');
   title.append(' ', el('span', 'muted', t('jog.subtitle')));
 
-  const mode = segmented('jog-mode', [{ value: 'step' }, { value: 'hold' }], t('jog.modeLabel'));
+  const mode = segmented('jog-mode', ['step', 'hold'], { label: t('jog.modeLabel') });
   head.append(mode.root);
 
   const settingsRow = el('div', 'jog-settings');
   const frameField = el('div', 'jog-field');
   const frameName = el('span', 'jog-field-label', t('jog.frameLabel'));
   frameName.id = 'jog-frame-label';
-  const frame = segmented('jog-frame', [{ value: 'world' }, { value: 'tool' }], t('jog.frameLabel'));
-  frame.root.removeAttribute('aria-label');
-  frame.root.setAttribute('aria-labelledby', frameName.id);
+  const frame = segmented('jog-frame', ['world', 'tool'], { labelledBy: frameName.id });
   frameField.append(frameName, frame.root);
 
-  const incField = el('div', 'jog-field jog-step-only');
+  const incField = el('div', 'jog-field');
   const incName = el('span', 'jog-field-label', t('jog.incrementLabel'));
   incName.id = 'jog-increment-label';
-  const inc = segmented('jog-inc', INCREMENTS.map((_, i) => ({ value: String(i) })), '');
-  inc.root.removeAttribute('aria-label');
-  inc.root.setAttribute('aria-labelledby', incName.id);
+  const inc = segmented('jog-inc', INCREMENTS.map((_, i) => String(i)), { labelledBy: incName.id });
   inc.root.classList.add('jog-inc');
   incField.append(incName, inc.root);
   settingsRow.append(frameField, incField);
 
-  const speedRow = el('div', 'jog-speed jog-hold-only');
+  const speedRow = el('div', 'jog-speed');
   const overrideLabel = el('label', 'jog-field-label', t('jog.overrideLabel'));
   overrideLabel.htmlFor = 'jog-override';
   const override = document.createElement('input');
@@ -171,8 +172,6 @@ export function createJogPanel(root, { state, prefs, notices, flush, speed = DEF
     b.type = 'button';
     b.id = target.kind === 'cart' ? `jog-${target.axis.id}-${target.sign > 0 ? 'plus' : 'minus'}`
       : `jog-j${target.joint}-${target.sign > 0 ? 'plus' : 'minus'}`;
-    b.dataset.jog = target.kind === 'cart' ? `${target.axis.id}${target.sign > 0 ? '+' : '-'}`
-      : `j${target.joint}${target.sign > 0 ? '+' : '-'}`;
     b.append(el('span', 'jog-sign', target.sign > 0 ? PLUS : MINUS));
     if (target.key) {
       const k = el('kbd', 'jog-key', target.key.toUpperCase());
@@ -248,7 +247,6 @@ export function createJogPanel(root, { state, prefs, notices, flush, speed = DEF
     override.setAttribute('aria-valuetext', t('jog.overrideValue', { percent: settings.override }));
     override.title = t('jog.overrideTitle');
     setText(speedText, t('jog.speed', { linear: `${lengthText(v.linear)}/s`, angular: `${angleText(v.angular)}/s` }));
-    root.classList.toggle('jog-hold', hold);
     incField.classList.toggle('jog-inactive', hold);
     speedRow.classList.toggle('jog-inactive', !hold);
 
@@ -312,7 +310,8 @@ export function createJogPanel(root, { state, prefs, notices, flush, speed = DEF
         return true;
       }
       const c = clamped[0];
-      stopped(target, t('jog.jointLimit', { move: moveName(target), joint: c.joint, bound: c.bound, limit: angleText(c.limit) }));
+      const limit = fmtAngle(c.limit, au(), au().id === 'deg' ? 1 : 3); // as the joint panel's clamp notices
+      stopped(target, t('jog.jointLimit', { move: moveName(target), joint: c.joint, bound: c.bound, limit }));
       return false;
     }
     const delta = [0, 0, 0, 0, 0, 0];
