@@ -14,6 +14,10 @@ import { createPresets, describeClamps } from './presets.js';
 import { createIkPanel } from './ik.js';
 import { createPlayback } from './playback.js';
 import { createPlots } from './plots.js';
+import { createProgramStore } from './programStore.js';
+import { createProgramStorage } from './programStorage.js';
+import { createPointsPanel } from './points.js';
+import { createProgramPanel } from './program.js';
 import { t } from './i18n/index.js';
 
 export function start(pkg, status) {
@@ -45,6 +49,12 @@ export function start(pkg, status) {
   let playback = null;
   const plots = createPlots($('plots'), { prefs, onScrub: (k) => playback?.scrubTo(k) });
   playback = createPlayback($('traj-panel'), { state, prefs, notices: notices.at($('traj-notices')), view, plots });
+
+  // Taught points and the program built from them, kept in this browser.
+  const store = createProgramStore();
+  const program = createProgramPanel($('program-panel'), { state, prefs, notices, flush, view, store });
+  createPointsPanel($('points-panel'), { state, prefs, notices, flush, view, store, goTo: program.goTo });
+  createProgramStorage({ store, robot: () => state.robot, notices: notices.at($('program-notices')) }).restore();
 
   // View options and reset.
   for (const box of document.querySelectorAll('.view-toolbar input[data-part]')) {
@@ -87,6 +97,8 @@ export function start(pkg, status) {
         return state.robot;
       },
       state,
+      /** The taught points and program as program JSON (a copy). */
+      program: () => store.toProgram(),
       version: pkg.version(),
       describe: () => Array.from(state.q, (v) => fmtAngle(v, ANGLE.deg)).join(', '),
     }),

@@ -1,6 +1,7 @@
-// The A→B trajectory (paper step 5): endpoints, timing, profile, transport
-// (play/pause, stop, scrubber, speed, loop), the limit check of the planned
-// motion, the plots, the tip path in the 3D view (Figure 8) and CSV export.
+// The A→B trajectory (paper step 5): endpoints, timing, profile, the limit
+// check of the planned motion, the plots, the tip path in the 3D view
+// (Figure 8) and CSV export; the transport (play/pause, stop, scrubber,
+// speed, loop) is transport.js's, over this panel's plan.
 //
 // Every sample comes from the wasm module: jtraj/trapezoidal over the time
 // vector the user chose (MATLAB's 0:step:T, colon(step, T), as the toolbox
@@ -12,15 +13,15 @@
 import { colon, jtraj, trapezoidal, timeVector } from './pkg/puma560.js';
 import { ANGLE, fmt, parseNumber, setText } from './format.js';
 import { PRESETS } from './presets.js';
+import { createTransport, thinTipPath } from './transport.js';
+import { download } from './files.js';
 import { t as msg, describeError } from './i18n/index.js';
 
 const DENSE_RATE_HZ = 120;
 const MAX_SAMPLES = 5000;
 const MAX_DENSE = 20000;
-/** How long a looping playback stays at B before it starts again from A (ms of wall time). */
-const LOOP_HOLD_MS = 400;
-/** The Viewer keeps at most this many trail points. */
-export const MAX_TRAIL = 2000;
+
+export { thinTipPath, MAX_TRAIL } from './transport.js';
 
 export const PAPER = { a: 'qA', b: 'qB', duration: 2, step: 0.056, time: 'colon', profile: 'quintic' };
 
@@ -40,22 +41,6 @@ function parseTiming(durationText, stepText) {
   if (step > duration) throw new Error(msg('traj.stepTooLong'));
   if (duration / step > MAX_SAMPLES) throw new Error(msg('traj.tooMany', { max: MAX_SAMPLES }));
   return { duration, step };
-}
-
-/**
- * The tool path through the joint vectors `qs` (n×6) as at most `max`
- * points (n×3, m), sampled evenly over the n vectors, first and last kept.
- */
-export function thinTipPath(robot, qs, max = MAX_TRAIL) {
-  const n = qs.length / 6;
-  if (n <= max) return robot.tipPositions(qs);
-  const m = Math.max(2, max);
-  const picked = new Float64Array(m * 6);
-  for (let i = 0; i < m; i++) {
-    const k = Math.round((i * (n - 1)) / (m - 1));
-    picked.set(qs.subarray(k * 6, k * 6 + 6), i * 6);
-  }
-  return robot.tipPositions(picked);
 }
 
 /**
@@ -147,157 +132,6 @@ function planCsv(plan) {
   return `${lines.join('\n')}\n`;
 }
 
-/** Offers `text` as a download named `filename`. */
-function download(filename, text, type) {
-  const url = URL.createObjectURL(new Blob([text], { type }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = filename;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 10_000);
-}
-
-// --- transport --------------------------------------------------------------------
-
-/** Last index with times[i] ≤ t (binary search over sample times). */
-function lastAtOrBefore(times, t) {
-  let lo = 0;
-  let hi = times.length - 1;
-  if (t >= times[hi]) return hi;
-  while (lo < hi) {
-    const mid = (lo + hi + 1) >> 1;
-    if (times[mid] <= t + 1e-12) lo = mid;
-    else hi = mid - 1;
-  }
-  return lo;
-}
-
-/**
- * Play/pause, stop, speed, loop and the scrubber over one plan at a time.
- * @param {object} els {playBtn, stopBtn, speedSelect, loopBox, scrub, timeOut}
- * @param {object} deps {state, view, plots}
- */
-function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub, timeOut }, { state, view, plots }) {
-  let plan = null;
-  let playing = false;
-  let shownT = 0;
-  let anchor = null; // {wall, t} while playing
-  let removeTicker = null;
-  let holdUntil = null; // wall time (ms) until which a loop stays at B
-
-  function showTime(t, k) {
-    setText(timeOut, `t = ${fmt(t, 3)} s of ${fmt(plan?.tmax, 3)} s · sample ${k + 1} of ${plan?.n ?? 0}`);
-  }
-
-  /** Shows the trajectory at time t during playback (dense samples). */
-  function showAt(t) {
-    const k = lastAtOrBefore(plan.t, t);
-    if (t >= plan.tmax) {
-      state.set(plan.q.subarray((plan.n - 1) * 6, plan.n * 6), 'playback');
-    } else {
-      const d = lastAtOrBefore(plan.denseT, t);
-      state.set(plan.denseQ.subarray(d * 6, d * 6 + 6), 'playback');
-    }
-    shownT = t;
-    if (scrub.valueAsNumber !== k) scrub.value = String(k);
-    showTime(t, k);
-    plots.setTime(t, k);
-  }
-
-  /** Shows coarse sample k exactly (scrubber, plot click, stop). */
-  function showSample(k) {
-    if (!plan) return;
-    const kk = Math.max(0, Math.min(plan.n - 1, k));
-    state.set(plan.q.subarray(kk * 6, kk * 6 + 6), 'playback');
-    shownT = plan.t[kk];
-    scrub.value = String(kk);
-    showTime(shownT, kk);
-    plots.setTime(shownT, kk);
-    view.flush();
-  }
-
-  function tick(now) {
-    if (!playing) return;
-    if (!anchor.wall) anchor.wall = now;
-    if (holdUntil !== null) {
-      // At B in loop mode: hold the last sample, then start over from A.
-      if (now < holdUntil) return;
-      holdUntil = null;
-      if (!loopBox.checked) {
-        pause();
-        return;
-      }
-      anchor = { wall: now, t: 0 };
-    }
-    const speed = Number(speedSelect.value) || 1;
-    const t = anchor.t + Math.max(0, now - anchor.wall) / 1000 * speed;
-    if (t >= plan.tmax) {
-      // The last sample is always shown, looping or not: it is B.
-      showAt(plan.tmax);
-      if (loopBox.checked) holdUntil = now + LOOP_HOLD_MS;
-      else pause();
-      return;
-    }
-    showAt(t);
-  }
-
-  function play() {
-    if (!plan) return;
-    if (shownT >= plan.tmax - 1e-12) shownT = 0;
-    playing = true;
-    holdUntil = null;
-    anchor = { wall: 0, t: shownT };
-    setPlayButton();
-    removeTicker = view.addTicker(tick);
-  }
-
-  function pause() {
-    if (!playing) return;
-    playing = false;
-    removeTicker?.();
-    removeTicker = null;
-    setPlayButton();
-  }
-
-  function setPlayButton() {
-    setText(playBtn.querySelector('.btn-label'), playing ? 'Pause' : 'Play');
-    playBtn.classList.toggle('is-playing', playing);
-  }
-
-  /** Pauses and shows sample k (the scrubber, a plot click, Stop). */
-  function scrubTo(k) {
-    pause();
-    showSample(k);
-  }
-
-  playBtn.addEventListener('click', () => (playing ? pause() : play()));
-  stopBtn.addEventListener('click', () => scrubTo(0));
-  speedSelect.addEventListener('change', () => {
-    if (playing) anchor = { wall: 0, t: shownT };
-  });
-  scrub.addEventListener('input', () => scrubTo(scrub.valueAsNumber));
-
-  return {
-    /** A new plan, stopped at its start (the arm stays where it is). */
-    load(next) {
-      pause();
-      plan = next;
-      scrub.max = String(plan.n - 1);
-      scrub.value = '0';
-      shownT = 0;
-      showTime(0, 0);
-      plots.setTime(null, null);
-    },
-    pause,
-    scrubTo,
-    get playing() {
-      return playing;
-    },
-  };
-}
-
 // --- the panel --------------------------------------------------------------------
 
 /** Fills an endpoint select with the named poses and a hidden "captured pose" option. */
@@ -342,7 +176,8 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
       scrub: $('traj-scrub'),
       timeOut: $('traj-time-readout'),
     },
-    { state, view, plots },
+    { state, view },
+    { describe: (t, k, p) => `t = ${fmt(t, 3)} s of ${fmt(p.tmax, 3)} s · sample ${k + 1} of ${p.n}` },
   );
 
   const au = () => ANGLE[prefs.get('angle')];
@@ -402,7 +237,7 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
     plan = { ...next, label: `${name('a')}-to-${name('b')}` };
     view.setTrail(plan.trail);
     plots.setTrajectory(plan, plan.tip);
-    transport.load(plan);
+    transport.load(plan, { plots });
     checkLimits();
     setText(summary, summaryText(plan));
     showEndpointValues();
@@ -448,10 +283,8 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
   });
   $('traj-export').addEventListener('click', exportCsv);
 
-  state.subscribe((_, { source, robotChanged }) => {
-    if (robotChanged) replan();
-    else if (source !== 'playback') transport.pause(); // the user took over
-  });
+  // (The transport pauses itself when anything else moves the arm.)
+  state.subscribe((_, { robotChanged }) => robotChanged && replan());
   prefs.subscribe((key) => key === 'angle' && showEndpointValues());
 
   setForm(PAPER);

@@ -1,9 +1,12 @@
 // Figures 5–7 of the paper drawn with uPlot: joint positions, joint
 // velocities and the tip's X, Y, Z against time, each with axes, units, a
 // legend and a playhead line that follows playback and scrubbing. Clicking
-// a plot scrubs to the sample under the cursor. uPlot is loaded lazily
-// (after the first frame of the 3D view) so it never delays the arm.
-// The numbers plotted come from the wasm module (jtraj/trapezoidal,
+// a plot scrubs to the sample under the cursor. A motion made of moves (a
+// taught program) has its move boundaries drawn as vertical lines, through
+// uPlot's draw hook. uPlot is loaded lazily (after the first frame of the
+// 3D view, or when a set of plots is first needed) so it never delays the
+// arm; every set of plots on the page shares the one copy. The numbers
+// plotted come from the wasm module (jtraj/trapezoidal, planProgram,
 // tipPositions); this file only converts units for display.
 
 import { ANGLE, LENGTH, fmt, DASH } from './format.js';
@@ -22,37 +25,63 @@ const HEIGHT = 190;
  */
 const tickSpace = (preferred) => (_u, _axis, _min, _max, dim) => Math.min(preferred, dim / 6);
 
+// uPlot's own minified build (an IIFE defining the global `uPlot`): half
+// the bytes of its unminified ES module, and a plain script element is
+// allowed by the page's script-src 'self'.
+const UPLOT_SRC = './vendor/uplot/uPlot.iife.min.js';
+
+let uPlotScript = null;
+/** The one uPlot of the page, fetched on first use. */
+function loadUPlot() {
+  uPlotScript ??= new Promise((resolve, reject) => {
+    const el = document.createElement('script');
+    el.src = UPLOT_SRC;
+    el.onload = () => (globalThis.uPlot ? resolve(globalThis.uPlot) : reject(new Error('uPlot did not define itself')));
+    el.onerror = () => reject(new Error('the file could not be fetched'));
+    document.head.append(el);
+  });
+  return uPlotScript;
+}
+
+/** The move boundaries (times, s) as dashed vertical lines over the plotting area. */
+function boundaryHook(times) {
+  return (u) => {
+    const { ctx } = u;
+    const { left, top, width, height } = u.bbox;
+    const dpr = globalThis.uPlot?.pxRatio ?? 1;
+    ctx.save();
+    ctx.strokeStyle = '#8792a2';
+    ctx.lineWidth = Math.max(1, Math.round(dpr));
+    ctx.setLineDash([4 * dpr, 3 * dpr]);
+    ctx.beginPath();
+    for (const t of times) {
+      const x = Math.round(u.valToPos(t, 'x', true)) + 0.5;
+      if (x <= left + 1 || x >= left + width - 1) continue; // the axis ends need no line
+      ctx.moveTo(x, top);
+      ctx.lineTo(x, top + height);
+    }
+    ctx.stroke();
+    ctx.restore();
+  };
+}
+
 /**
- * @param {HTMLElement} root contains the three `.plot-host` elements (#fig5-plot …)
+ * @param {HTMLElement} root contains the three `.plot-host` elements, marked
+ *   `data-plot="q"`, `"qd"` and `"xyz"` (Figures 5, 6 and 7)
  * @param {object} deps {prefs, onScrub(k)}
  */
 export function createPlots(root, { prefs, onScrub }) {
   const hosts = {
-    q: root.querySelector('#fig5-plot'),
-    qd: root.querySelector('#fig6-plot'),
-    xyz: root.querySelector('#fig7-plot'),
+    q: root.querySelector('[data-plot="q"]'),
+    qd: root.querySelector('[data-plot="qd"]'),
+    xyz: root.querySelector('[data-plot="xyz"]'),
   };
   let uPlot = null;
   let loading = null;
-  let data = null; // {t, q, qd, tip, n}
+  let data = null; // {t, q, qd, tip, n, ends}
   let charts = [];
   let cursorT = null;
   let cursorK = null;
-
-  // uPlot's own minified build (an IIFE defining the global `uPlot`): half
-  // the bytes of its unminified ES module, and a plain script element is
-  // allowed by the page's script-src 'self'.
-  const UPLOT_SRC = './vendor/uplot/uPlot.iife.min.js';
-
-  function loadScript(src) {
-    return new Promise((resolve, reject) => {
-      const el = document.createElement('script');
-      el.src = src;
-      el.onload = () => (globalThis.uPlot ? resolve(globalThis.uPlot) : reject(new Error('uPlot did not define itself')));
-      el.onerror = () => reject(new Error('the file could not be fetched'));
-      document.head.append(el);
-    });
-  }
 
   /** Says in each plot host what went wrong (instead of an unhandled rejection). */
   function report(text) {
@@ -66,7 +95,7 @@ export function createPlots(root, { prefs, onScrub }) {
 
   function load() {
     // One .catch after .then: it sees a failed fetch and an exception in build() alike.
-    loading ??= loadScript(UPLOT_SRC)
+    loading ??= loadUPlot()
       .then((lib) => {
         uPlot = lib;
         build();
@@ -149,6 +178,7 @@ export function createPlots(root, { prefs, onScrub }) {
           ],
           cursor: { drag: { x: false, y: false, setScale: false }, points: { size: 6 } },
           legend: { live: true },
+          hooks: data.ends ? { draw: [boundaryHook(data.ends)] } : {},
         },
         [s.t, ...s.cols],
         host,
@@ -191,9 +221,13 @@ export function createPlots(root, { prefs, onScrub }) {
 
   return {
     load,
-    /** New trajectory: coarse samples `traj` ({n, t, q, qd}) and tip positions n×3. */
-    setTrajectory(traj, tip) {
-      data = { n: traj.n, t: traj.t, q: traj.q, qd: traj.qd, tip };
+    /**
+     * New trajectory: coarse samples `traj` ({n, t, q, qd}) and tip
+     * positions n×3; `ends` (s), when given, are drawn as move boundaries.
+     * Drawn once `load` has loaded uPlot.
+     */
+    setTrajectory(traj, tip, { ends = null } = {}) {
+      data = { n: traj.n, t: traj.t, q: traj.q, qd: traj.qd, tip, ends: ends ? Array.from(ends) : null };
       rebuild();
     },
     /** Moves the playhead to time `t` (s) and the legend to sample `k`. */

@@ -1,0 +1,89 @@
+// Reading programs from text the page did not write itself — the browser's
+// localStorage (the current points and program, saved automatically and
+// restored on reload) and imported files — and the saving. The wasm
+// module decides what a well-formed program is (robot.checkProgram reports
+// InvalidProgram with its path and problem code); nothing is taken into
+// the store before it has passed, so a wrong file or a corrupted entry
+// changes nothing.
+
+import { describeError, t } from './i18n/index.js';
+
+/** The localStorage entry holding the current points and program (program JSON). */
+export const STORAGE_KEY = 'puma560-pendant.program';
+/** The largest program file read, in bytes (a program of 1000 points and 10 000 moves is about 1 MB). */
+export const MAX_FILE_BYTES = 4 * 1024 * 1024;
+const SAVE_DELAY_MS = 300;
+
+/**
+ * Reads program JSON `text` with the wasm module: `{program}`, the parsed
+ * value, or `{problem}`, the first InvalidProgram problem (a plain object
+ * describeError words). `allowNoMoves` accepts a program without moves
+ * (taught points only: what the page saves before there is a program).
+ */
+export function readProgram(robot, text, { allowNoMoves = false } = {}) {
+  // A large step: only the program's form is wanted here, not its motion.
+  const { problems } = robot.checkProgram(text, { dt: 3600 });
+  const invalid = problems.filter((p) => p.kind === 'InvalidProgram' && !(allowNoMoves && p.problem === 'NoMoves'));
+  if (invalid.length > 0) return { problem: invalid[0] };
+  return { program: JSON.parse(text) };
+}
+
+/**
+ * Saves the store in localStorage a moment after each change (and at once
+ * when the page is hidden), and restores it on start.
+ *
+ * @param {object} deps {store, robot: () => Robot, notices, storage}
+ */
+export function createProgramStorage({ store, robot, notices, storage = globalThis.localStorage }) {
+  let timer = null;
+  let broken = false; // storage refused once: say so once
+
+  function save() {
+    clearTimeout(timer);
+    timer = null;
+    try {
+      if (store.empty) storage.removeItem(STORAGE_KEY);
+      else storage.setItem(STORAGE_KEY, JSON.stringify(store.toProgram()));
+      broken = false;
+    } catch (e) {
+      if (!broken) notices.warn(t('program.saveFailed', { detail: describeError(e) }));
+      broken = true;
+    }
+  }
+
+  function schedule() {
+    clearTimeout(timer);
+    timer = setTimeout(save, SAVE_DELAY_MS);
+  }
+
+  /** Restores the saved points and program; a malformed entry is ignored with a notice. Returns whether it restored. */
+  function restore() {
+    let text;
+    try {
+      text = storage.getItem(STORAGE_KEY);
+    } catch (e) {
+      notices.warn(t('program.storageUnavailable', { detail: describeError(e) }));
+      return false;
+    }
+    if (text === null) return false;
+    let read;
+    try {
+      read = readProgram(robot(), text, { allowNoMoves: true });
+    } catch (e) {
+      read = { problem: e };
+    }
+    if (read.problem) {
+      notices.warn(t('program.restoreIgnored', { detail: describeError(read.problem) }));
+      return false;
+    }
+    store.replace(read.program, 'restore');
+    return true;
+  }
+
+  store.subscribe(schedule);
+  const flush = () => timer !== null && save();
+  addEventListener('pagehide', flush);
+  document.addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && flush());
+
+  return { restore, save, flush };
+}
