@@ -1,5 +1,5 @@
-// Files the page offers and reads: a download of generated text, and the
-// text of a file the user picked, with a size cap.
+// Offering generated text (CSV, program JSON, toolbox scripts) as a file
+// download.
 
 /** Offers `text` as a download named `filename`. */
 export function download(filename, text, type) {

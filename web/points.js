@@ -81,8 +81,13 @@ export function createPointsPanel(root, { state, prefs, notices, store, goTo }) 
   function rename(input, from) {
     try {
       const to = store.renamePoint(from, input.value);
-      if (to !== from) say.info(t('points.renamed', { from, to }));
-      else input.value = from;
+      if (to === from) {
+        input.value = from;
+        return;
+      }
+      say.info(t('points.renamed', { from, to }));
+      // The list was rebuilt: keep typing in the renamed point's box.
+      [...list.querySelectorAll('.point-name')].find((n) => n.dataset.focus === `name:${to}`)?.focus();
     } catch (e) {
       say.warn(describeError(e, prefs));
       input.value = from;

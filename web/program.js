@@ -49,13 +49,14 @@ export function createProgramPanel(root, ctx) {
   const speedBox = el('input', {
     type: 'text', id: 'program-speed', className: 'num', inputMode: 'decimal', autocomplete: 'off', placeholder: t('program.speedOff'),
   });
-  const speedLabel = el('label', { htmlFor: 'program-speed', className: 'inline-field' });
+  const speedText = el('span');
+  const speedLabel = el('label', { htmlFor: 'program-speed', className: 'inline-field' }, speedText, speedBox);
   const status = el('p', { className: 'message', id: 'program-status', attrs: { role: 'status' } });
   const overall = el('ul', { className: 'program-problems', id: 'program-problems', hidden: true });
 
   const playBtn = el('button', { type: 'button', id: 'program-run', className: 'primary' },
     el('span', { className: 'icon', attrs: { 'aria-hidden': 'true' } }), el('span', { className: 'btn-label' }));
-  const stepBtn = button(t('program.step'), { title: t('program.stepTitle') });
+  const stepBtn = button(t('program.step'), { title: t('program.stepTitle'), onClick: () => runner.step() });
   stepBtn.id = 'program-step';
   const stopBtn = button(t('program.stop'), { title: t('program.stopTitle') });
   stopBtn.id = 'program-stop';
@@ -173,7 +174,7 @@ export function createProgramPanel(root, ctx) {
 
   function showSpeed() {
     const u = unit();
-    speedLabel.replaceChildren(el('span', { textContent: t('program.speed', { unit: u.id === 'deg' ? '°/s' : 'rad/s' }) }), speedBox);
+    speedText.textContent = t('program.speed', { unit: u.id === 'deg' ? '°/s' : 'rad/s' });
     speedBox.value = speedLimit === null ? '' : fmtInput(u.fromRad(speedLimit), u.id === 'deg' ? 1 : 3);
   }
 
