@@ -65,7 +65,7 @@ export function createProgramPanel(root, ctx) {
   speedSelect.value = '1';
   const loopBox = el('input', { type: 'checkbox', id: 'program-loop' });
   const scrub = el('input', { type: 'range', id: 'program-scrub', min: '0', max: '0', step: '1', value: '0', attrs: { 'aria-label': t('program.scrubLabel') } });
-  const timeOut = el('output', { className: 'num', id: 'program-time', htmlFor: 'program-scrub' });
+  const timeOut = el('output', { className: 'num', id: 'program-time', attrs: { for: 'program-scrub' } });
   const plotsHost = el('div', { className: 'plots program-plots', id: 'program-plots', hidden: true });
   const filesBox = el('div', { className: 'actions program-files' });
   const noticeArea = el('div', { className: 'notices', id: 'program-notices', attrs: { 'aria-live': 'polite', 'aria-label': t('program.notices') } });
@@ -74,7 +74,7 @@ export function createProgramPanel(root, ctx) {
     head,
     empty,
     list,
-    el('div', { className: 'actions program-add', role: 'group', attrs: { 'aria-label': t('program.addLabel') } }, ...addButtons),
+    el('div', { className: 'actions program-add', attrs: { role: 'group', 'aria-label': t('program.addLabel') } }, ...addButtons),
     el('div', { className: 'actions program-check' }, checkBtn, speedLabel),
     status,
     overall,

@@ -43,6 +43,7 @@ function programPlots(host, { prefs, onScrub }) {
           figure(5, 'q', t('program.fig5')),
           figure(6, 'qd', t('program.fig6')),
           figure(7, 'xyz', t('program.fig7')),
+          el('p', { className: 'note', textContent: t('program.fig8') }),
         );
         plots = createPlots(host, { prefs, onScrub });
       }

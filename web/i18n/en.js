@@ -317,6 +317,7 @@ const text = {
   'program.fig5': 'Joint positions',
   'program.fig6': 'Joint velocities',
   'program.fig7': 'Tip position',
+  'program.fig8': 'Dashed lines mark where one move ends and the next begins. Figure 8, the tip path, is drawn in the 3D view. Click a plot to show the arm at that time.',
   'program.export': 'Export',
   'program.exportTitle': 'Download the points and moves as a program file (.json)',
   'program.exported': ({ file, points, moves }) => `Exported ${points} point${points === 1 ? '' : 's'} and ${moves} move${moves === 1 ? '' : 's'} as ${file}.`,
