@@ -66,7 +66,7 @@ export function createProgramPanel(root, ctx) {
   const loopBox = el('input', { type: 'checkbox', id: 'program-loop' });
   const scrub = el('input', { type: 'range', id: 'program-scrub', min: '0', max: '0', step: '1', value: '0', attrs: { 'aria-label': t('program.scrubLabel') } });
   const timeOut = el('output', { className: 'num', id: 'program-time', attrs: { for: 'program-scrub' } });
-  const plotsHost = el('div', { className: 'plots program-plots', id: 'program-plots', hidden: true });
+  const plotsHost = el('div', { className: 'program-plots', id: 'program-plots', hidden: true });
   const filesBox = el('div', { className: 'actions program-files' });
   const noticeArea = el('div', { className: 'notices', id: 'program-notices', attrs: { 'aria-live': 'polite', 'aria-label': t('program.notices') } });
 

@@ -39,13 +39,12 @@ function programPlots(host, { prefs, onScrub }) {
         const figure = (n, key, caption) => el('figure', {},
           el('figcaption', {}, el('b', { textContent: t('program.figure', { n }) }), ` ${caption}`),
           el('div', { className: 'plot-host', dataset: { plot: key } }));
-        host.append(
+        const grid = el('div', { className: 'plots' },
           figure(5, 'q', t('program.fig5')),
           figure(6, 'qd', t('program.fig6')),
-          figure(7, 'xyz', t('program.fig7')),
-          el('p', { className: 'note', textContent: t('program.fig8') }),
-        );
-        plots = createPlots(host, { prefs, onScrub });
+          figure(7, 'xyz', t('program.fig7')));
+        host.append(grid, el('p', { className: 'note', textContent: t('program.fig8') }));
+        plots = createPlots(grid, { prefs, onScrub });
       }
       host.hidden = false;
       return plots;
