@@ -242,7 +242,7 @@ const text = {
   'points.clear': 'clear',
   'points.clearTitle': 'Clear of the wrist, elbow and shoulder singularities.',
   'points.goTo': 'Go to',
-  'points.goToTitle': 'Move the arm to this point (a joint move from the current pose)',
+  'points.goToTitle': ({ duration }) => `Move the arm to this point: a ${duration} s joint move (MoveJ) from the current pose, played like a program`,
   'points.goToLabel': ({ name }) => `Go to ${name}`,
   'points.up': ({ name }) => `Move ${name} up`,
   'points.down': ({ name }) => `Move ${name} down`,
