@@ -502,7 +502,7 @@ test('Export as Python / MATLAB use programToScript when the module has it', asy
       const [download] = await Promise.all([page.waitForEvent('download'), page.click(id)]);
       assert.equal(download.suggestedFilename(), file);
       const text = await readFile(await download.path(), 'utf8');
-      if (hasIt) assert.ok(text.length > 100, `${language} script`);
+      if (hasIt) assert.equal(text, P.programToScript(await pageProgram(page), language, { robot, dt: 0.01 }), `${language} script`);
       else assert.equal(text, `# ${language} 0.01 ${JSON.stringify(await pageProgram(page))}`);
     }
   }, { beforeGoto: stub });
