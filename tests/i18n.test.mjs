@@ -93,6 +93,7 @@ test('the real module\u2019s errors are all worded by the catalogue, none by its
   const { readFileSync } = await import('node:fs');
   const api = await import(new URL('../web/pkg/puma560.js', import.meta.url).href);
   await api.default({ module_or_path: readFileSync(new URL('../web/pkg/puma560_bg.wasm', import.meta.url)) });
+  const script = await import(new URL('../web/pkg/script.js', import.meta.url).href);
   const r = api.Robot.puma560();
   const far = [1, 0, 0, 2, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
   const model = JSON.parse(r.toJson());
@@ -130,7 +131,7 @@ test('the real module\u2019s errors are all worded by the catalogue, none by its
     'NotATransform rotation': () => r.ikine([1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], [0, 0, 0, 0, 0, 0]),
     OutOfRange: () => api.jtraj([0, 0, 0, 0, 0, 1e300], r.named('qB'), 10),
     BadRpyOrder: () => api.rpy2tr([0, 0, 0], 'abc'),
-    BadLanguage: () => api.programToScript({}, 'fortran'),
+    BadLanguage: () => script.programToScript({}, 'fortran'),
     WrongType: () => r.fkine('0,0,0,0,0,0'),
     Unreadable: () => { const a = [0, 0, 0, 0, 0, 0]; Object.defineProperty(a, 2, { get() { throw 1; } }); r.fkine(a); },
     TooLong: () => api.Robot.fromJson(' '.repeat(2 ** 20 + 1)),

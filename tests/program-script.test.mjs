@@ -23,7 +23,8 @@ const api = await import(new URL('web/pkg/puma560.js', root).href);
 await api.default({
   module_or_path: readFileSync(fileURLToPath(new URL('web/pkg/puma560_bg.wasm', root))),
 });
-const { Robot, programToScript, SCRIPT_LANGUAGES } = api;
+const { Robot } = api;
+const { programToScript, SCRIPT_LANGUAGES } = await import(new URL('web/pkg/script.js', root).href);
 
 const TOLERANCE = 1e-6;
 const QB = [Math.PI / 2, 0, -Math.PI / 2, 0, 0, 0];

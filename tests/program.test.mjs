@@ -473,27 +473,9 @@ test('malformed localStorage content is ignored with a notice; the page works', 
   }
 });
 
-test('Export as Python / MATLAB use programToScript when the module has it', async () => {
-  // Without programToScript in the module the buttons are disabled and say why.
-  const facade = await readFile(new URL('../web/pkg/puma560.js', import.meta.url), 'utf8');
-  const hasIt = /export\s*\{[^}]*\bprogramToScript\b/.test(facade) || /export function programToScript\b/.test(facade);
-  if (!hasIt) {
-    await withPage('/', async ({ page }) => {
-      await page.click('#points-add-paper');
-      await page.click('#program-add-movej');
-      for (const id of ['#program-export-python', '#program-export-matlab']) {
-        assert.equal(await page.locator(id).isDisabled(), true);
-        assert.match(await page.locator(id).getAttribute('title'), /cannot write toolbox scripts yet/);
-      }
-    });
-  }
-  // With it (here a stand-in appended to the facade when the module has none yet), they download its script.
-  const stub = (p) => p.route(/\/pkg\/puma560\.js$/, async (route) => {
-    const response = await route.fetch();
-    let body = await response.text();
-    if (!hasIt) body += '\nexport function programToScript(program, language, options) { return `# ${language} ${options.dt} ${JSON.stringify(program)}`; }\n';
-    await route.fulfill({ response, body });
-  });
+test('Export as Python / MATLAB download exactly what programToScript writes', async () => {
+  // pkg/script.js, loaded by the page on the first export, and here in Node.
+  const { programToScript } = await import(new URL('../web/pkg/script.js', import.meta.url).href);
   await withPage('/', async ({ page }) => {
     await page.click('#points-add-paper');
     assert.equal(await page.locator('#program-export-python').isDisabled(), true, 'no moves yet');
@@ -502,10 +484,9 @@ test('Export as Python / MATLAB use programToScript when the module has it', asy
       const [download] = await Promise.all([page.waitForEvent('download'), page.click(id)]);
       assert.equal(download.suggestedFilename(), file);
       const text = await readFile(await download.path(), 'utf8');
-      if (hasIt) assert.equal(text, P.programToScript(await pageProgram(page), language, { robot, dt: 0.01 }), `${language} script`);
-      else assert.equal(text, `# ${language} 0.01 ${JSON.stringify(await pageProgram(page))}`);
+      assert.equal(text, programToScript(await pageProgram(page), language, { robot, dt: 0.01 }), `${language} script`);
     }
-  }, { beforeGoto: stub });
+  });
 });
 
 test('screenshots at 1280×800 and 390×844: the panels fit, touch targets are 40 px on the phone', async () => {

@@ -5,7 +5,6 @@
 // programToScript (when the module has it), and "Clear" (pressed twice)
 // starts over.
 
-import * as pkg from './pkg/puma560.js';
 import { el, button } from './dom.js';
 import { download } from './files.js';
 import { MAX_FILE_BYTES, readProgram } from './programStorage.js';
@@ -37,7 +36,6 @@ export function createProgramFiles(box, { state, prefs, notices, store }) {
   clearBtn.id = 'program-clear';
   box.append(exportBtn, fileInput, importLabel, ...scripts, clearBtn);
 
-  const haveScripts = typeof pkg.programToScript === 'function';
 
   function exportJson() {
     if (store.empty) return;
@@ -65,10 +63,12 @@ export function createProgramFiles(box, { state, prefs, notices, store }) {
     notices.info(t('program.imported', { file: file.name, points: read.program.points.length, moves: read.program.moves.length }));
   }
 
-  function exportScript(language) {
+  async function exportScript(language) {
     const s = SCRIPTS[language];
     try {
-      const text = pkg.programToScript(store.toProgram(), language, { robot: state.robot, dt: PLAN_DT });
+      // Loaded on first use: most visits never export a script.
+      const { programToScript } = await import('./pkg/script.js');
+      const text = programToScript(store.toProgram(), language, { robot: state.robot, dt: PLAN_DT });
       download(s.file, text, s.type);
       notices.info(t('program.exportedScript', { file: s.file }));
     } catch (e) {
@@ -107,8 +107,8 @@ export function createProgramFiles(box, { state, prefs, notices, store }) {
     clearBtn.disabled = store.empty && !armed;
     const noMoves = store.moves.length === 0;
     for (const b of scripts) {
-      b.disabled = !haveScripts || noMoves;
-      b.title = !haveScripts ? t('program.scriptMissing') : noMoves ? t('program.runNeedsMoves') : t('program.scriptTitle');
+      b.disabled = noMoves;
+      b.title = noMoves ? t('program.runNeedsMoves') : t('program.scriptTitle');
     }
   }
   update();

@@ -377,7 +377,6 @@ const text = {
   'program.exportPython': 'Export as Python',
   'program.exportMatlab': 'Export as MATLAB',
   'program.scriptTitle': 'Download a Robotics Toolbox script that computes the same motion',
-  'program.scriptMissing': 'This version of the kinematics module cannot write toolbox scripts yet.',
   'program.exportedScript': ({ file }) => `Exported ${file}.`,
   'program.scriptFailed': ({ detail }) => `Could not write the script: ${detail}`,
   'program.clear': 'Clear',

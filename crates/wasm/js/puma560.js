@@ -72,6 +72,6 @@ function guard(Class, className, robotArgs = {}) {
 guard(bindings.Robot, 'Robot');
 guard(bindings.Viewer, 'Viewer', { setPose: [0] });
 
-// A taught program as a Robotics Toolbox script (Python or MATLAB) that
-// computes the same samples as robot.planProgram: see script.js.
-export { programToScript, SCRIPT_LANGUAGES } from './script.js';
+// programToScript (a taught program as a Robotics Toolbox script) is its own
+// module, pkg/script.js: ~10 KB gzip that a page loads only when it exports
+// a script.

@@ -154,15 +154,16 @@ fn generate_bindings(tools: &WasmBindgen) -> Result<()> {
     install_facade(&out)
 }
 
-/// Hand-written modules the facade imports, copied next to it as they are
-/// (`script.js`: `programToScript`, a program as a Robotics Toolbox script).
-const FACADE_MODULES: [&str; 1] = ["script.js"];
+/// Hand-written modules shipped beside the facade as they are (`script.js`
+/// and its types: `programToScript`, a program as a Robotics Toolbox script,
+/// imported on its own so that the page loads it only when it is used).
+const FACADE_MODULES: [&str; 2] = ["script.js", "script.d.ts"];
 
 /// The hand-written entry module and its types (`crates/wasm/js/`), which
 /// guard the generated classes (see that file): wasm-bindgen's
 /// `puma560.js`/`.d.ts` become `puma560_bindings.*`, and the facade takes
 /// their names, so `puma560.js` and `puma560_bg.wasm` are what users load.
-/// The [`FACADE_MODULES`] it imports go beside it (and so into `dist`).
+/// The [`FACADE_MODULES`] go beside it (and so into `dist`).
 fn install_facade(out: &Path) -> Result<()> {
     let js = repo_root().join("crates/wasm/js");
     for ext in ["js", "d.ts"] {
