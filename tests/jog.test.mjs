@@ -9,7 +9,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 import { launchBrowser, openPage } from './support/browser.mjs';
-import { loadWasm, DEG, num, shown, ready, readout, brokenText } from './support/pendant.mjs';
+import { loadWasm, DEG, num, shown, ready, readout, brokenText, pageRunner } from './support/pendant.mjs';
 
 const SHOTS = join(dirname(fileURLToPath(import.meta.url)), 'screenshots');
 /** A pose clear of every singularity, with roll, pitch and yaw away from ±180°. */
@@ -30,19 +30,7 @@ after(async () => {
   await browser?.close();
 });
 
-async function withPage(path, fn, options = {}) {
-  const { page, context, errors } = await openPage(browser, path, options);
-  try {
-    await ready(page, errors);
-    await fn({ page, errors });
-    assert.deepEqual(errors, [], 'no console or page errors');
-  } catch (e) {
-    await page.screenshot({ path: join(SHOTS, `failed-jog-${Date.now()}.png`) }).catch(() => {});
-    throw e;
-  } finally {
-    await context.close();
-  }
-}
+const withPage = pageRunner(() => browser, 'jog');
 
 const getQ = (page) => page.evaluate(() => Array.from(window.pendant.getQ()));
 const reason = (page) => page.locator('#jog-reason').textContent();

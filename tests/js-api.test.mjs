@@ -6,6 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { throwsKind } from './support/errors.mjs';
 
 const root = new URL('../', import.meta.url);
 const api = await import(new URL('web/pkg/puma560.js', root).href);
@@ -34,21 +35,6 @@ function assertHealthy() {
   r.free();
 }
 
-/** `fn` throws a KinematicsError of `kind`; returns it. */
-function throwsKind(fn, kind, fields = {}) {
-  let err;
-  try {
-    fn();
-  } catch (e) {
-    err = e;
-  }
-  assert.ok(err instanceof Error, `expected an Error of kind ${kind}, got ${String(err)}`);
-  assert.equal(err.kind, kind, `kind of "${err.message}"`);
-  assert.equal(typeof err.message, 'string');
-  assert.ok(err.message.length > 10, 'a message a student can read');
-  for (const [k, v] of Object.entries(fields)) assert.deepEqual(err[k], v, `field ${k} of "${err.message}"`);
-  return err;
-}
 
 /** An array whose element 3 throws when read. */
 function throwingArray(value = new Error('x')) {

@@ -12,8 +12,7 @@ import { fileURLToPath } from 'node:url';
 
 import { launchBrowser, openPage } from './support/browser.mjs';
 import {
-  loadWasm, fixture, DEG, num, shown, shownInput, ready, jointBoxes, readout, noticeTexts, brokenText,
-} from './support/pendant.mjs';
+  loadWasm, fixture, DEG, num, shown, shownInput, ready, jointBoxes, readout, noticeTexts, brokenText, pageRunner } from './support/pendant.mjs';
 
 const SHOTS = join(dirname(fileURLToPath(import.meta.url)), 'screenshots');
 const LIMITS_DEG = [-160, 160, -225, 45, -225, 45, -110, 170, -100, 100, -266, 266];
@@ -28,20 +27,7 @@ after(async () => {
   await browser?.close();
 });
 
-/** Opens the page, runs `fn({page, errors})`, asserts no errors, always closes. */
-async function withPage(path, fn, options = {}) {
-  const { page, context, response, errors } = await openPage(browser, path, options);
-  try {
-    await ready(page, errors);
-    await fn({ page, errors, response });
-    assert.deepEqual(errors, [], 'no console or page errors');
-  } catch (e) {
-    await page.screenshot({ path: join(SHOTS, `failed-${Date.now()}.png`) }).catch(() => {});
-    throw e;
-  } finally {
-    await context.close();
-  }
-}
+const withPage = pageRunner(() => browser, 'pendant');
 
 /** Pixels of the view in the joints' orange: grows when the camera zooms in. */
 const orangePixels = (page) =>

@@ -8,6 +8,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { throwsKind } from './support/errors.mjs';
 
 const root = new URL('../', import.meta.url);
 const api = await import(new URL('web/pkg/puma560.js', root).href);
@@ -29,17 +30,6 @@ function maxDiff(a, b) {
   return m;
 }
 
-function throwsKind(fn, kind) {
-  try {
-    fn();
-  } catch (e) {
-    assert.ok(e instanceof Error, `an Error, not ${e}`);
-    assert.equal(e.kind, kind, e.message);
-    assert.ok(!/\{\w+\}|undefined/.test(e.message), `a finished message: ${e.message}`);
-    return e;
-  }
-  assert.fail(`expected a ${kind} error`);
-}
 
 /** The issue's example program. */
 const example = () => ({

@@ -17,6 +17,7 @@ import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { throwsKind } from './support/errors.mjs';
 
 const root = new URL('../', import.meta.url);
 const api = await import(new URL('web/pkg/puma560.js', root).href);
@@ -415,17 +416,6 @@ test('the default robot and dt: Robot.puma560() (Table 1 with the errata), dt 0.
   assert.deepEqual([...SCRIPT_LANGUAGES], ['python', 'matlab']);
 });
 
-function throwsKind(fn, kind) {
-  try {
-    fn();
-  } catch (e) {
-    assert.ok(e instanceof Error, `an Error, not ${e}`);
-    assert.equal(e.kind, kind, e.message);
-    assert.ok(!/\{\w+\}/.test(e.message), `a finished message: ${e.message}`);
-    return e;
-  }
-  return assert.fail(`expected a ${kind} error`);
-}
 
 test('another language is BadLanguage with what was given and the known ones', () => {
   for (const [language, given] of [['fortran', 'fortran'], ['Python', 'Python'], ['', ''],

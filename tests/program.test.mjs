@@ -13,7 +13,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 import { launchBrowser, openPage } from './support/browser.mjs';
-import { loadWasm, DEG, shown, shownInput, ready, jointBoxes, readout, noticeTexts, brokenText } from './support/pendant.mjs';
+import { loadWasm, DEG, shown, shownInput, ready, jointBoxes, readout, noticeTexts, brokenText, pageRunner } from './support/pendant.mjs';
 import { describeError } from '../web/i18n/index.js';
 
 const SHOTS = join(dirname(fileURLToPath(import.meta.url)), 'screenshots');
@@ -36,20 +36,7 @@ after(async () => {
   if (files) await rm(files, { recursive: true, force: true });
 });
 
-/** Opens the page, runs `fn({page, context, errors})`, asserts no errors, always closes. */
-async function withPage(path, fn, options = {}) {
-  const { page, context, errors } = await openPage(browser, path, options);
-  try {
-    await ready(page, errors);
-    await fn({ page, context, errors });
-    assert.deepEqual(errors, [], 'no console or page errors');
-  } catch (e) {
-    await page.screenshot({ path: join(SHOTS, `failed-program-${Date.now()}.png`), fullPage: true }).catch(() => {});
-    throw e;
-  } finally {
-    await context.close();
-  }
-}
+const withPage = pageRunner(() => browser, 'program', { fullPage: true });
 
 const program = (points, moves, start = points[0].name) => ({
   format: 'puma-pendant-program', version: 1, robot: 'puma560', points, start, moves,

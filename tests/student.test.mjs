@@ -11,7 +11,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 import { launchBrowser, openPage } from './support/browser.mjs';
-import { loadWasm, DEG, shown, shownInput, ready, jointBoxes, noticeTexts, brokenText } from './support/pendant.mjs';
+import { loadWasm, DEG, shown, shownInput, ready, jointBoxes, noticeTexts, brokenText, pageRunner } from './support/pendant.mjs';
 import { describeError } from '../web/i18n/index.js';
 import { LIFETIME_MS } from '../web/notices.js';
 
@@ -29,20 +29,7 @@ after(async () => {
   await browser?.close();
 });
 
-/** Opens the page, runs `fn({page, errors})`, asserts no errors, always closes. */
-async function withPage(path, fn, options = {}) {
-  const { page, context, errors } = await openPage(browser, path, options);
-  try {
-    await ready(page, errors);
-    await fn({ page, errors });
-    assert.deepEqual(errors, [], 'no console or page errors');
-  } catch (e) {
-    await page.screenshot({ path: join(SHOTS, `failed-student-${Date.now()}.png`) }).catch(() => {});
-    throw e;
-  } finally {
-    await context.close();
-  }
-}
+const withPage = pageRunner(() => browser, 'student');
 
 const getQ = (page) => page.evaluate(() => Array.from(window.pendant.getQ()));
 const setUnit = (page, unit) => page.click(`label[for="unit-${unit}"]`);

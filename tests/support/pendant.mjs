@@ -4,6 +4,10 @@
 
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+
+import { openPage } from './browser.mjs';
 
 const root = new URL('../../', import.meta.url);
 
@@ -82,4 +86,31 @@ export async function brokenText(page, { exceptNotices = false } = {}) {
     return t;
   }, exceptNotices);
   return text.match(/.{0,30}\b(NaN|undefined|null|Infinity)\b.{0,30}/g) ?? [];
+}
+
+/** Where the browser tests save their screenshots (gitignored). */
+export const SCREENSHOTS = fileURLToPath(new URL('../screenshots/', import.meta.url));
+
+/**
+ * A browser test's `withPage(path, fn, options)`: opens `path` in a fresh
+ * context of `browser()`, waits until the pendant has drawn, runs
+ * `fn({page, context, errors, response})`, demands no console or page errors,
+ * saves `failed-<name>-<time>.png` when anything fails, and always closes.
+ * `options` go to openPage.
+ */
+export function pageRunner(browser, name, { fullPage = false } = {}) {
+  return async function withPage(path, fn, options = {}) {
+    const { page, context, response, errors } = await openPage(browser(), path, options);
+    try {
+      await ready(page, errors);
+      await fn({ page, context, errors, response });
+      assert.deepEqual(errors, [], 'no console or page errors');
+    } catch (e) {
+      const shot = join(SCREENSHOTS, `failed-${name}-${Date.now()}.png`);
+      await page.screenshot({ path: shot, fullPage }).catch(() => {});
+      throw e;
+    } finally {
+      await context.close();
+    }
+  };
 }
