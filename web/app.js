@@ -20,9 +20,11 @@ import { createProgramStorage } from './programStorage.js';
 import { createPointsPanel } from './points.js';
 import { createProgramPanel } from './program.js';
 import { t } from './i18n/index.js';
+import { startLanguage, wireLanguageSwitch } from './i18n/dom.js';
 
 export function start(pkg, status) {
   const $ = (id) => document.getElementById(id);
+  startLanguage(); // before anything builds its words
   const notices = createNotices($('notices'));
   const query = parseQuery(location.search);
 
@@ -58,6 +60,9 @@ export function start(pkg, status) {
   createPointsPanel($('points-panel'), { state, prefs, notices, flush, view, store, goTo: program.goTo });
   createProgramStorage({ store, robot: () => state.robot, notices: notices.at($('program-notices')) }).restore();
 
+  // The language switch reloads the page in the other language, at the same pose.
+  wireLanguageSwitch($('lang'), () => ({ q: state.q, unit: prefs.get('angle') }));
+
   // View options and reset.
   for (const box of document.querySelectorAll('.view-toolbar input[data-part]')) {
     view.setVisible(box.dataset.part, box.checked);
@@ -75,7 +80,7 @@ export function start(pkg, status) {
     r.addEventListener('change', () => r.checked && prefs.set('length', r.value));
   }
   const unitNames = () => {
-    for (const el of document.querySelectorAll('.angle-unit-name')) setText(el, ANGLE[prefs.get('angle')].name);
+    for (const el of document.querySelectorAll('.angle-unit-name')) setText(el, t(`unit.${prefs.get('angle')}`));
   };
   prefs.subscribe(unitNames);
   unitNames();

@@ -9,15 +9,13 @@ import { ANGLE, LENGTH, fmt, fmtInput, matrixText, parseNumber, parseNumberList,
 import { describeClamps } from './presets.js';
 import { t, describeError } from './i18n/index.js';
 
-const SHOULDER = { l: 'shoulder left', r: 'shoulder right' };
-const ELBOW = { u: 'elbow up', d: 'elbow down' };
-const WRIST = { n: 'no flip', f: 'wrist flipped' };
 const FIELD_NAMES = ['x', 'y', 'z', 'roll', 'pitch', 'yaw'];
 
-/** "lun" → "shoulder left, elbow up, no flip". */
+/** "lun" → "shoulder left, elbow up, no flip" (in the page's language). */
 export function configLabel(config) {
+  const words = t('ik.configWords');
   const [s, e, w] = config;
-  return [SHOULDER[s], ELBOW[e], WRIST[w]].filter(Boolean).join(', ');
+  return [words[s], words[e], words[w]].filter(Boolean).join(t('list.sep'));
 }
 
 // --- form parsing ---------------------------------------------------------------
@@ -25,8 +23,8 @@ export function configLabel(config) {
 /** T from a pasted matrix (16 numbers row by row), or throws an Error for the panel. */
 function parseMatrixTarget(text) {
   const { values, bad } = parseNumberList(text);
-  if (bad !== null) throw new Error(`The matrix has “${bad.slice(0, 20)}”, which is not a number.`);
-  if (values.length !== 16) throw new Error(`A 4×4 T needs 16 numbers (row by row); this has ${values.length}.`);
+  if (bad !== null) throw new Error(t('ik.matrixNotNumber', { bad: bad.slice(0, 20) }));
+  if (values.length !== 16) throw new Error(t('ik.matrixCount', { count: values.length }));
   return Float64Array.from(values);
 }
 
@@ -37,7 +35,7 @@ function parseMatrixTarget(text) {
 function parseFieldsTarget(fields, au, lu) {
   const v = fields.map((f, i) => {
     const x = parseNumber(f.value);
-    if (Number.isNaN(x)) throw new Error(`${FIELD_NAMES[i]}: “${f.value.trim().slice(0, 20) || 'empty'}” is not a number.`);
+    if (Number.isNaN(x)) throw new Error(t('ik.fieldNotNumber', { field: t(`ik.field.${FIELD_NAMES[i]}`), typed: f.value.trim().slice(0, 20) }));
     return x;
   });
   return xyzRpy2tr(v.slice(0, 3).map((x) => lu.toM(x)), v.slice(3).map((x) => au.toRad(x)), 'zyx');
@@ -59,9 +57,7 @@ function badge(kind, text, title = '') {
  * solution turns the wrist half a turn from there.
  */
 function wristSingularNote(config) {
-  return config[2] === 'n'
-    ? 'q5 ≈ 0: only q4 + q6 is determined; q4 was kept at the current value.'
-    : 'q5 ≈ 0: only q4 + q6 is determined; this is the flipped wrist, so q4 is the current value + 180°.';
+  return t(config[2] === 'n' ? 'ik.wristNoteNoFlip' : 'ik.wristNoteFlip');
 }
 
 /**
@@ -84,13 +80,13 @@ function solutionRow(s, { index, unit, current, outside, onApply }) {
   const badges = document.createElement('span');
   badges.className = 'cfg-badges';
   if (s.withinLimits) {
-    badges.append(badge('ok', 'in limits'));
+    badges.append(badge('ok', t('ik.inLimits')));
   } else {
     const out = outside.map((j) => `J${j}`).join(' ');
-    badges.append(badge('bad', `outside: ${out}`, `Outside the joint limits at ${out}`));
+    badges.append(badge('bad', t('ik.outside', { joints: out }), t('ik.outsideTitle', { joints: out })));
   }
-  if (s.wristSingular) badges.append(badge('warn', 'wrist singular', wristSingularNote(s.config)));
-  if (current) badges.append(badge('current', 'current'));
+  if (s.wristSingular) badges.append(badge('warn', t('ik.wristSingular'), wristSingularNote(s.config)));
+  if (current) badges.append(badge('current', t('ik.current')));
   cfg.append(code, lbl, badges);
   tr.append(cfg);
 
@@ -105,9 +101,9 @@ function solutionRow(s, { index, unit, current, outside, onApply }) {
   const btn = document.createElement('button');
   btn.type = 'button';
   btn.className = 'small';
-  btn.textContent = 'Apply';
+  btn.textContent = t('ik.apply');
   btn.disabled = !s.withinLimits;
-  btn.setAttribute('aria-label', `Apply solution ${index + 1}, ${s.config}: ${configLabel(s.config)}`);
+  btn.setAttribute('aria-label', t('ik.applyLabel', { n: index + 1, config: s.config, label: configLabel(s.config) }));
   btn.addEventListener('click', onApply);
   act.append(btn);
   tr.append(act);
@@ -216,7 +212,7 @@ export function createIkPanel(root, { state, prefs, notices, flush, view }) {
     updateGhost();
     const inside = solutions.filter((s) => s.withinLimits).length;
     setMessage(
-      `${why}${solutions.length} solution${solutions.length === 1 ? '' : 's'}, ${inside} inside the joint limits (nearest the current pose first).`,
+      `${why}${t('ik.solved', { count: solutions.length, inside })}`,
       'ok',
     );
     render();
@@ -237,7 +233,7 @@ export function createIkPanel(root, { state, prefs, notices, flush, view }) {
   function apply(s) {
     const clamped = state.set(s.q, 'ik');
     if (clamped.length > 0) {
-      notices.warn(`That solution is outside the limits of this model: ${describeClamps(clamped, au())}.`);
+      notices.warn(t('ik.applyClamped', { list: describeClamps(clamped, au()) }));
     }
     flush();
     render();
@@ -308,7 +304,7 @@ export function createIkPanel(root, { state, prefs, notices, flush, view }) {
     // A new model has other limits (and clamped q): the listed badges and
     // Apply buttons would be stale, so solve the same target again.
     if (robotChanged) {
-      if (solved) solve(`Solved again for “${state.robot.name}”: `);
+      if (solved) solve(t('ik.solvedAgain', { model: state.robot.name }));
       return;
     }
     // Marks the "current" row when the arm moves.

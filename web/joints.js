@@ -11,7 +11,7 @@
 // before it exactly.
 
 import { ANGLE, fmt, fmtInput, fmtAngle, parseNumber, setText } from './format.js';
-import { JOINT_COLORS, JOINT_NAMES } from './palette.js';
+import { JOINT_COLORS } from './palette.js';
 import { describeClamps } from './presets.js';
 import { t } from './i18n/index.js';
 
@@ -59,7 +59,7 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
     name.className = 'joint-name';
     const strong = document.createElement('b');
     strong.textContent = `J${n}`;
-    name.append(strong, ` ${JOINT_NAMES[i]}`);
+    name.append(strong, ` ${t('joints.names')[i]}`);
     const limits = document.createElement('span');
     limits.className = 'joint-limits';
     label.append(dot, name, limits);
@@ -214,8 +214,8 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
       setText(r.unitEl, u.symbol);
       const d = u.id === 'deg' ? 0 : 3;
       setText(r.limits, `${fmt(u.fromRad(lo), d)} … ${fmt(u.fromRad(hi), d)}${u.id === 'deg' ? '°' : ' rad'}`);
-      r.box.setAttribute('aria-label', t('joints.boxLabel', { joint: i + 1, name: JOINT_NAMES[i], unit: u.name }));
-      r.slider.setAttribute('aria-label', t('joints.sliderLabel', { joint: i + 1, name: JOINT_NAMES[i], unit: u.name }));
+      r.box.setAttribute('aria-label', t('joints.boxLabel', { joint: i + 1, name: t('joints.names')[i], unit: t(`unit.${u.id}`) }));
+      r.slider.setAttribute('aria-label', t('joints.sliderLabel', { joint: i + 1, name: t('joints.names')[i], unit: t(`unit.${u.id}`) }));
     });
     show(state.q, true);
   }

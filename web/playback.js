@@ -26,8 +26,8 @@ export { thinTipPath, MAX_TRAIL } from './transport.js';
 export const PAPER = { a: 'qA', b: 'qB', duration: 2, step: 0.056, time: 'colon', profile: 'quintic' };
 
 const PROFILES = {
-  quintic: { gen: jtraj, label: 'quintic (jtraj)' },
-  trapezoidal: { gen: trapezoidal, label: 'trapezoidal (mtraj)' },
+  quintic: { gen: jtraj, get label() { return msg('traj.profile.quintic'); } },
+  trapezoidal: { gen: trapezoidal, get label() { return msg('traj.profile.trapezoidal'); } },
 };
 
 // --- planning ---------------------------------------------------------------------
@@ -102,17 +102,13 @@ function limitViolations(robot, plan) {
 function summaryText(plan) {
   const { n, tmax, duration, step } = plan;
   const profile = PROFILES[plan.profile].label;
-  const arrives = `the arm arrives at B at t = ${fmt(tmax, 3)} s`;
+  const arrives = fmt(tmax, 3);
   if (plan.time === 'colon') {
-    const range = `MATLAB's 0:${step}:${duration}`;
-    const short = tmax < duration - 1e-9
-      ? ` — the colon range stops short of ${duration} s, and the toolbox scales the motion to max(t)`
-      : '';
-    return `${n} samples at ${range}, ${profile}; ${arrives}${short}.`;
+    return msg('traj.summaryColon', { n, step, duration, profile, arrives, short: tmax < duration - 1e-9 });
   }
   const last = plan.t[n - 1] - plan.t[n - 2];
-  const steps = Math.abs(last - step) > 1e-9 ? `every ${step} s, the last step ${fmt(last, 3)} s` : `every ${step} s`;
-  return `${n} samples ending exactly at T = ${duration} s (${steps}), ${profile}; ${arrives}.`;
+  const lastStep = Math.abs(last - step) > 1e-9 ? fmt(last, 3) : null;
+  return msg('traj.summaryExact', { n, step, duration, profile, arrives, lastStep });
 }
 
 // --- CSV export -------------------------------------------------------------------
@@ -139,12 +135,12 @@ function endpointOptions(select) {
   for (const p of PRESETS) {
     const o = document.createElement('option');
     o.value = p.name;
-    o.textContent = `${p.name} — ${p.label}${p.hint ? ` (${p.hint})` : ''}`;
+    o.textContent = msg('traj.poseOption', { name: p.name, label: p.label, hint: p.hint });
     select.append(o);
   }
   const o = document.createElement('option');
   o.value = 'custom';
-  o.textContent = 'captured pose';
+  o.textContent = msg('traj.captured');
   o.hidden = true;
   o.disabled = true;
   select.append(o);
@@ -177,7 +173,7 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
       timeOut: $('traj-time-readout'),
     },
     { state, view },
-    { describe: (t, k, p) => `t = ${fmt(t, 3)} s of ${fmt(p.tmax, 3)} s · sample ${k + 1} of ${p.n}` },
+    { describe: (t, k, p) => msg('traj.time', { t: fmt(t, 3), of: fmt(p.tmax, 3), k: k + 1, n: p.n }) },
   );
 
   const au = () => ANGLE[prefs.get('angle')];
@@ -212,7 +208,7 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
       return;
     }
     setWarning(
-      `${count} of ${plan.n} samples (from t = ${fmt(plan.t[first], 3)} s) are outside the joint limits of this model at ${joints.map((j) => `J${j}`).join(', ')}; the arm stops at the limit there.`,
+      msg('traj.outside', { count, n: plan.n, from: fmt(plan.t[first], 3), joints: joints.map((j) => `J${j}`).join(', ') }),
     );
   }
 
@@ -248,7 +244,7 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
     if (!plan) return;
     const filename = `puma560-${plan.label}-${plan.profile}.csv`;
     download(filename, planCsv(plan), 'text/csv');
-    notices.info(`Exported ${plan.n} samples as ${filename} (SI units: s, rad, rad/s, rad/s², m).`);
+    notices.info(msg('traj.exported', { n: plan.n, file: filename }));
   }
 
   function setForm(p) {
@@ -265,10 +261,10 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
     end.custom = state.q;
     end.customOption.hidden = false;
     end.customOption.disabled = false;
-    end.customOption.textContent = `captured pose (${which.toUpperCase()})`;
+    end.customOption.textContent = msg('traj.capturedAt', { end: which.toUpperCase() });
     end.select.value = 'custom';
     replan();
-    notices.info(`${which.toUpperCase()} set to the current pose.`);
+    notices.info(msg('traj.setToCurrent', { end: which.toUpperCase() }));
   }
 
   // --- wiring -----------------------------------------------------------------------

@@ -28,6 +28,8 @@ const tickSpace = (preferred) => (_u, _axis, _min, _max, dim) => Math.min(prefer
 // uPlot's own minified build (an IIFE defining the global `uPlot`): half
 // the bytes of its unminified ES module, and a plain script element is
 // allowed by the page's script-src 'self'.
+/** The canvas font stack: the page's, with common CJK fonts for the Chinese axis labels. */
+const FONTS = "system-ui, 'PingFang SC', 'Hiragino Sans GB', 'Microsoft YaHei', 'Noto Sans CJK SC', 'Source Han Sans SC', 'WenQuanYi Micro Hei', sans-serif";
 const UPLOT_SRC = './vendor/uplot/uPlot.iife.min.js';
 
 let uPlotScript = null;
@@ -156,7 +158,7 @@ export function createPlots(root, { prefs, onScrub }) {
       host.classList.remove('plot-error');
       const width = Math.max(200, host.clientWidth || 400);
       const axis = { stroke: '#4b5563', grid: { stroke: '#eceef2', width: 1 }, ticks: { stroke: '#d3d7de', width: 1 },
-        font: '11px system-ui, sans-serif', labelFont: '12px system-ui, sans-serif' };
+        font: `11px ${FONTS}`, labelFont: `12px ${FONTS}` };
       const u = new uPlot(
         {
           width,

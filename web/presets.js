@@ -6,19 +6,25 @@ import { ANGLE, fmt, fmtAngle, setText } from './format.js';
 import { t } from './i18n/index.js';
 
 /** Button labels for the named poses, in display order. */
+// Labels, hints and descriptions are looked up in the catalogue (presets.label.<name>, …) when shown.
 export const PRESETS = [
-  { name: 'qA', label: 'A', hint: 'paper' },
-  { name: 'qB', label: 'B', hint: 'paper' },
-  { name: 'qz', label: 'Zero' },
-  { name: 'qr', label: 'Ready' },
-  { name: 'qs', label: 'Stretched' },
-  { name: 'qn', label: 'Nominal' },
+  { name: 'qA', get label() { return 'A'; }, get hint() { return t('presets.paper'); } },
+  { name: 'qB', get label() { return 'B'; }, get hint() { return t('presets.paper'); } },
+  { name: 'qz', get label() { return t('presets.label.qz'); } },
+  { name: 'qr', get label() { return t('presets.label.qr'); } },
+  { name: 'qs', get label() { return t('presets.label.qs'); } },
+  { name: 'qn', get label() { return t('presets.label.qn'); } },
 ];
 
 export const MODELS = {
-  used: { label: 'Table 1 (limits we use)', make: () => Robot.puma560() },
-  printed: { label: 'Table 1 as printed', make: () => Robot.puma560AsPrinted() },
+  used: { get label() { return t('presets.model.used'); }, make: () => Robot.puma560() },
+  printed: { get label() { return t('presets.model.printed'); }, make: () => Robot.puma560AsPrinted() },
 };
+
+/** A named pose's description in the page's language (the module's English one for an unknown pose). */
+export function poseDescription(name, fallback) {
+  return t('presets.desc')[name] ?? fallback ?? name;
+}
 
 /** Explains each clamped joint: "J3 clamped to −45.0° (its lower limit)". */
 export function describeClamps(clamped, unit) {
@@ -46,13 +52,13 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
       s.textContent = p.hint;
       b.append(' ', s);
     }
-    const desc = descriptions.get(p.name) ?? p.label;
+    const desc = poseDescription(p.name, descriptions.get(p.name) ?? p.label);
     b.title = `${p.name}: ${desc}`;
-    b.setAttribute('aria-label', `Pose ${p.name}: ${desc}`);
+    b.setAttribute('aria-label', t('presets.poseLabel', { name: p.name, desc }));
     b.addEventListener('click', () => {
       const clamped = state.set(state.robot.named(p.name), 'preset');
       if (clamped.length > 0) {
-        notices.warn(`${p.name} is outside the limits of “${MODELS[modelSelect.value].label}”: ${describeClamps(clamped, unit())}.`);
+        notices.warn(t('presets.outside', { name: p.name, model: MODELS[modelSelect.value].label, list: describeClamps(clamped, unit()) }));
       }
       flush();
     });
@@ -72,9 +78,9 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
     const clamped = state.setRobot(next);
     old.free();
     if (clamped.length > 0) {
-      notices.warn(`Switched to “${MODELS[modelSelect.value].label}”: the pose was outside its limits, ${describeClamps(clamped, unit())}.`);
+      notices.warn(t('presets.switchedClamped', { model: MODELS[modelSelect.value].label, list: describeClamps(clamped, unit()) }));
     } else {
-      notices.info(`Switched to “${MODELS[modelSelect.value].label}”.`);
+      notices.info(t('presets.switched', { model: MODELS[modelSelect.value].label }));
     }
     flush();
   });

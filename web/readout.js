@@ -11,11 +11,12 @@ import { t } from './i18n/index.js';
 /** Manipulability below this is rounding noise: shown as 0 and flagged singular. */
 export const SINGULAR_MANIP = 1e-12;
 
+// The labels and notes of each orientation form (in the catalogue: readout.orient.<form>).
 const ORIENTATIONS = {
-  'rpy-zyx': { labels: ['roll', 'pitch', 'yaw'], note: 'RPY, zyx order: R = Rz(yaw)·Ry(pitch)·Rx(roll)' },
-  'rpy-xyz': { labels: ['roll', 'pitch', 'yaw'], note: 'RPY, xyz order: R = Rx(yaw)·Ry(pitch)·Rz(roll)' },
-  eul: { labels: ['φ', 'θ', 'ψ'], note: 'ZYZ Euler: R = Rz(φ)·Ry(θ)·Rz(ψ)' },
-  noa: { labels: ['n', 'o', 'a'], note: 'columns of R: normal, orientation (sliding), approach' },
+  'rpy-zyx': { labels: () => t('readout.rpyLabels') },
+  'rpy-xyz': { labels: () => t('readout.rpyLabels') },
+  eul: { labels: () => ['φ', 'θ', 'ψ'] },
+  noa: { labels: () => ['n', 'o', 'a'] },
 };
 
 /**
@@ -119,10 +120,10 @@ export function createReadout(root, { state, prefs, notices }) {
       for (let r = 0; r < 3; r++) for (let c = 0; c < 3; c++) setText(noaCells[r][c], fmt(T[4 * r + c], 4));
     } else {
       const ang = form === 'eul' ? tr2eul(T) : tr2rpy(T, form === 'rpy-xyz' ? 'xyz' : 'zyx');
-      ORIENTATIONS[form].labels.forEach((l, i) => setText(orientLabels[i], l));
+      ORIENTATIONS[form].labels().forEach((l, i) => setText(orientLabels[i], l));
       orientValues.forEach((el, i) => setText(el, fmtAngle(ang[i], au)));
     }
-    setText(orientNote, ORIENTATIONS[form].note);
+    setText(orientNote, t(`readout.orient.${form}`));
 
     for (let k = 0; k < 16; k++) setText(cells[k], fmt(T[k], 4));
 
@@ -144,27 +145,20 @@ export function createReadout(root, { state, prefs, notices }) {
    */
   function showSingularities(s, au, lu) {
     const angle = (x) => fmtAngle(Math.abs(x), au, au.id === 'deg' ? 1 : 3);
-    chip(sing.wrist, s.nearWrist,
-      `θ5 is ${angle(s.wrist)} from a singularity${s.nearWrist ? ' (q4, q6 aligned)' : ''}`,
-      'At θ5 = 0 or ±180° the axes of J4 and J6 line up: only q4 + q6 (or q4 − q6) is determined, and the '
-        + 'wrist loses one direction of rotation. The number is |θ5| from the nearer of those angles.');
-    chip(sing.elbow, s.nearElbow, `${angle(s.elbow)} from stretched/folded`,
-      'With the forearm stretched out along the upper arm, or folded back onto it, the wrist centre is on the '
-        + 'boundary of the workspace and cannot move along the arm; elbow up and elbow down meet there. '
-        + 'The number is the elbow angle from the nearer of the two.');
-    chip(sing.shoulder, s.nearShoulder,
-      `wrist centre ${fmt(lu.fromM(s.shoulder), lu.id === 'm' ? 3 : 0)} ${lu.symbol} from the shoulder plane`,
-      'When the wrist centre is in the shoulder plane (the vertical plane through the J1 axis along the '
-        + 'shoulder offset), shoulder left and shoulder right meet and J1 cannot move the wrist centre '
-        + 'sideways. The number is the wrist centre\u2019s horizontal distance from that plane (not from the J1 axis).');
+    chip(sing.wrist, 'wrist', s.nearWrist, t('readout.wristDetail', { angle: angle(s.wrist), near: s.nearWrist }));
+    chip(sing.elbow, 'elbow', s.nearElbow, t('readout.elbowDetail', { angle: angle(s.elbow) }));
+    chip(sing.shoulder, 'shoulder', s.nearShoulder,
+      t('readout.shoulderDetail', { distance: `${fmt(lu.fromM(s.shoulder), lu.id === 'm' ? 3 : 0)} ${lu.symbol}` }));
   }
 
-  function chip(el, near, detail, why) {
+  function chip(el, which, near, detail) {
     el.classList.toggle('near', near);
-    const word = near ? 'near' : 'clear';
-    const label = `${el.dataset.name} ${word}: ${detail}`;
+    const word = t(near ? 'readout.near' : 'readout.clear');
+    const name = t(`readout.sing.${which}`);
+    setText(el.querySelector('b'), name);
+    const label = t('readout.chipLabel', { name, word, detail });
     if (el.getAttribute('aria-label') !== label) el.setAttribute('aria-label', label);
-    const title = `${near ? 'Near the' : 'Clear of the'} ${el.dataset.name.toLowerCase()} singularity. ${why}`;
+    const title = t(near ? 'readout.chipNear' : 'readout.chipClear', { which, why: t(`readout.why.${which}`) });
     if (el.title !== title) el.title = title;
     setText(el.querySelector('.chip-state'), word);
     setText(el.querySelector('.chip-detail'), detail);
@@ -185,14 +179,14 @@ export function createReadout(root, { state, prefs, notices }) {
     try {
       if (!navigator.clipboard?.writeText) throw new Error('no clipboard access');
       await navigator.clipboard.writeText(text);
-      notices.info('Copied T (full precision, one row per line) to the clipboard.');
+      notices.info(t('readout.copied'));
     } catch {
       const sel = window.getSelection();
       const range = document.createRange();
       range.selectNodeContents(matrix);
       sel.removeAllRanges();
       sel.addRange(range);
-      notices.warn('The browser refused clipboard access: the matrix is selected, press Ctrl+C (⌘C) to copy it.');
+      notices.warn(t('readout.copyRefused'));
     }
   });
 

@@ -7,6 +7,7 @@
 // shows the last sample with t ≤ the elapsed time.
 
 import { setText } from './format.js';
+import { t } from './i18n/index.js';
 
 /** How long a looping playback stays at the end before it starts again (ms of wall time). */
 export const LOOP_HOLD_MS = 400;
@@ -56,7 +57,7 @@ export function thinTipPath(robot, qs, max = MAX_TRAIL) {
  * @param {(playing: boolean) => void} [options.onPlaying] when playback starts or stops
  */
 export function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub, timeOut }, { state, view }, options = {}) {
-  const label = options.label ?? ((playing) => (playing ? 'Pause' : 'Play'));
+  const label = options.label ?? ((playing) => t(playing ? 'traj.pause' : 'traj.play'));
   const describe = options.describe ?? (() => '');
   let motion = null;
   let plots = null;

@@ -1,15 +1,25 @@
 // Reads the page's query string: ?q=0,-45,-30,0,45,0 (degrees unless
-// &unit=rad), ?embed=1. Never throws; a malformed value is reported in
-// `problems` (shown as notices) and ignored.
+// &unit=rad), ?embed=1, ?lang=zh|en. Never throws; a malformed value is
+// reported in `problems` (shown as notices, in the page's language) and
+// ignored.
 
 import { parseNumberList, DEG_PER_RAD } from './format.js';
+import { CATALOGUES, t } from './i18n/index.js';
+
+/** The language `?lang=` names ("zh", "en"; "zh-CN", "EN" too), or null when absent or unknown. */
+export function queryLanguage(search) {
+  const raw = new URLSearchParams(search).get('lang');
+  if (raw === null) return null;
+  const code = raw.trim().toLowerCase().split(/[-_]/)[0];
+  return Object.hasOwn(CATALOGUES, code) ? code : null;
+}
 
 const TRUE = new Set(['', '1', 'true', 'yes', 'on']);
 const FALSE = new Set(['0', 'false', 'no', 'off']);
 
 /**
  * @param {string} search location.search
- * @returns {{q: Float64Array|null, unit: 'deg'|'rad', embed: boolean, problems: string[]}}
+ * @returns {{q: Float64Array|null, unit: 'deg'|'rad', embed: boolean, lang: string|null, problems: string[]}}
  */
 export function parseQuery(search) {
   const params = new URLSearchParams(search);
@@ -21,7 +31,7 @@ export function parseQuery(search) {
     const u = rawUnit.trim().toLowerCase();
     if (u === 'rad' || u === 'radian' || u === 'radians') unit = 'rad';
     else if (u === 'deg' || u === 'degree' || u === 'degrees' || u === '') unit = 'deg';
-    else problems.push(`Ignored unit=${clip(rawUnit)}: use unit=deg or unit=rad; reading q in degrees.`);
+    else problems.push(t('url.badUnit', { given: clip(rawUnit) }));
   }
 
   let q = null;
@@ -29,9 +39,9 @@ export function parseQuery(search) {
   if (rawQ !== null) {
     const { values, bad } = parseNumberList(rawQ);
     if (bad !== null) {
-      problems.push(`Ignored q=${clip(rawQ)}: “${clip(bad)}” is not a number. Expected six comma-separated joint angles in ${unit === 'rad' ? 'radians' : 'degrees'}; showing the default pose.`);
+      problems.push(t('url.qNotNumber', { given: clip(rawQ), bad: clip(bad), unit: t(`unit.${unit}`) }));
     } else if (values.length !== 6) {
-      problems.push(`Ignored q=${clip(rawQ)}: expected six joint angles, got ${values.length}; showing the default pose.`);
+      problems.push(t('url.qCount', { given: clip(rawQ), count: values.length }));
     } else {
       q = Float64Array.from(values, (v) => (unit === 'rad' ? v : v / DEG_PER_RAD));
     }
@@ -42,10 +52,16 @@ export function parseQuery(search) {
   if (rawEmbed !== null) {
     const e = rawEmbed.trim().toLowerCase();
     if (TRUE.has(e)) embed = true;
-    else if (!FALSE.has(e)) problems.push(`Ignored embed=${clip(rawEmbed)}: use embed=1.`);
+    else if (!FALSE.has(e)) problems.push(t('url.badEmbed', { given: clip(rawEmbed) }));
   }
 
-  return { q, unit, embed, problems };
+  const rawLang = params.get('lang');
+  const lang = queryLanguage(search);
+  if (rawLang !== null && lang === null) {
+    problems.push(t('url.badLang', { given: clip(rawLang), known: Object.keys(CATALOGUES).map((c) => `lang=${c}`) }));
+  }
+
+  return { q, unit, embed, lang, problems };
 }
 
 /** At most 40 characters of user text, for a message. */

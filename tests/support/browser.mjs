@@ -43,15 +43,16 @@ export async function launchBrowser() {
  * Opens `path` (relative to PENDANT_URL) in a new, isolated context.
  * Console errors and uncaught page errors are collected into `errors`
  * (strings) from before the first request, so tests can assert there are none.
- * `beforeGoto(page)` may attach more listeners before navigation starts.
+ * `beforeGoto(page)` may attach more listeners before navigation starts;
+ * `context` holds more options for the browser context (e.g. `locale`).
  *
  * @returns {Promise<{page: import('playwright-core').Page,
  *   context: import('playwright-core').BrowserContext,
  *   response: import('playwright-core').Response | null,
  *   errors: string[]}>}
  */
-export async function openPage(browser, path = '/', { waitUntil = 'load', viewport, beforeGoto } = {}) {
-  const context = await browser.newContext({ viewport: viewport ?? { width: 1280, height: 800 } });
+export async function openPage(browser, path = '/', { waitUntil = 'load', viewport, beforeGoto, context: contextOptions } = {}) {
+  const context = await browser.newContext({ viewport: viewport ?? { width: 1280, height: 800 }, ...contextOptions });
   const page = await context.newPage();
   const errors = [];
   page.on('console', (msg) => {

@@ -1,5 +1,5 @@
 // The page's words: one catalogue per language with the same keys
-// (en.js now; a zh.js later is one more import in CATALOGUES), `t(key,
+// (en.js, zh.js; another language is one more import in CATALOGUES), `t(key,
 // args)` for the page's own strings and `describeError(err, prefs)` for
 // every error the page shows.
 //
@@ -10,9 +10,10 @@
 // from the page itself), describeError falls back to the Error's message.
 
 import en from './en.js';
+import zh from './zh.js';
 
 /** Every catalogue, by language code. A new language adds one line here. */
-export const CATALOGUES = { en };
+export const CATALOGUES = { en, zh };
 
 let current = en;
 
@@ -76,12 +77,12 @@ function unitPrefs(prefs) {
   return { angle: prefs?.angle === 'rad' ? 'rad' : 'deg', length: prefs?.length === 'mm' ? 'mm' : 'm' };
 }
 
-/** "target is out of reach" → "Target is out of reach." */
+/** "target is out of reach" → "Target is out of reach." (in Chinese, ending with "。"). */
 function sentence(text) {
   const s = String(text).trim();
   if (s === '') return s;
   const first = s.charAt(0).toUpperCase() + s.slice(1);
-  return /[.!?…]$/.test(first) ? first : `${first}.`;
+  return /[.!?…。！？]$/.test(first) ? first : `${first}${current.fullStop ?? '.'}`;
 }
 
 /**
