@@ -8,7 +8,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readdir, readFile } from 'node:fs/promises';
 
-import { CATALOGUES, ERROR_FIELDS, describeError, t } from '../web/i18n/index.js';
+import { CATALOGUES, ERROR_FIELDS, describeError, setLanguage, t } from '../web/i18n/index.js';
 import en from '../web/i18n/en.js';
 
 /** An Error as the wasm module throws it: name, kind, message and fields. */
@@ -23,6 +23,32 @@ test('every catalogue has a text for every error kind and every page string of E
     assert.equal(cat.lang, code);
     assert.deepEqual(Object.keys(cat.errors).sort(), Object.keys(ERROR_FIELDS).sort(), `${code} errors`);
     assert.deepEqual(Object.keys(cat.text).sort(), Object.keys(en.text).sort(), `${code} text`);
+    // The same shape: a function where English has one, lists of the same length, maps with the same keys.
+    for (const [key, value] of Object.entries(en.text)) {
+      const other = cat.text[key];
+      const shape = (v) => (Array.isArray(v) ? `array ${v.length}` : typeof v === 'object' ? `object ${Object.keys(v).sort()}` : typeof v);
+      assert.equal(shape(other), shape(value), `${code} ${key}`);
+    }
+  }
+});
+
+test('in Chinese the errors and page strings are Chinese sentences, in the page’s units', () => {
+  try {
+    assert.equal(setLanguage('zh'), 'zh');
+    const e = kinematicsError('Unreachable', { reason: 'TooFar', by: 1.14159 });
+    assert.equal(describeError(e, { angle: 'deg', length: 'mm' }), '目标不可达：腕心离肩部比手臂伸直时所能到达的更远，相差 1141.6 mm。');
+    const lim = kinematicsError('OutOfLimits', { joint: 3, value: 1.2, min: -225 / 57.29577951308232, max: Math.PI / 4 });
+    assert.equal(describeError(lim, DEG), 'J3 为 68.75°，超出其关节限位 −225.0° … 45.0°。');
+    assert.equal(describeError(kinematicsError('InvalidProgram', { problem: 'NoMoves', path: '' }), DEG), '程序无效：它没有任何运动指令。');
+    // A message the catalogue cannot word still ends as a sentence.
+    assert.equal(describeError(new Error('plain'), DEG), 'Plain。');
+    assert.equal(t('ik.title'), '逆运动学');
+    assert.equal(t('traj.title'), '轨迹 A → B');
+    assert.equal(t('points.teach'), '示教');
+    assert.equal(t('plots.jointAngle', { unit: '°' }), '关节角 (°)');
+    assert.equal(setLanguage('xx'), 'zh', 'an unknown code keeps the language');
+  } finally {
+    setLanguage('en');
   }
 });
 
@@ -183,13 +209,18 @@ test('the real module\u2019s errors are all worded by the catalogue, none by its
     assert.ok(err?.kind, `${name} threw a kind'd error`);
     const want = name.split(' ')[0];
     if (name.endsWith('(program)')) assert.ok(err.kind === want || err.problem === want, `${name}: ${err.kind} ${err.problem}`);
-    for (const prefs of [DEG, { angle: 'rad', length: 'mm' }]) {
-      const text = describeError(err, prefs);
-      // The same error with another message: the catalogue does not read it.
-      const copy = Object.assign(new Error('FALLBACK'), err);
-      assert.equal(describeError(copy, prefs), text, `${name} (${err.kind}) is worded by the catalogue: ${text}`);
-      assert.doesNotMatch(text, /undefined|NaN|\{\w+\}/, `${name}: ${text}`);
+    for (const lang of Object.keys(CATALOGUES)) {
+      setLanguage(lang);
+      for (const prefs of [DEG, { angle: 'rad', length: 'mm' }]) {
+        const text = describeError(err, prefs);
+        // The same error with another message: the catalogue does not read it.
+        const copy = Object.assign(new Error('FALLBACK'), err);
+        assert.equal(describeError(copy, prefs), text, `${lang}: ${name} (${err.kind}) is worded by the catalogue: ${text}`);
+        assert.doesNotMatch(text, /undefined|NaN|\{\w+\}/, `${lang}: ${name}: ${text}`);
+        if (lang === 'zh') assert.match(text, /[\u4e00-\u9fff]/, `${name} in Chinese: ${text}`);
+      }
     }
+    setLanguage('en');
   }
   r.free();
 });
