@@ -211,3 +211,14 @@ test('hostile programs and options cannot break the module', () => {
   // Afterwards the module is fine.
   assert.equal(robot.planProgram(example()).n, 497);
 });
+
+test('selfCollisions: lower limits bring the forearm to the pedestal; the named poses are clear', () => {
+  const lower = Array.from({ length: 6 }, (_, i) => robot.qlim()[2 * i]);
+  const contacts = robot.selfCollisions(lower);
+  assert.equal(contacts[0].a, 'pedestal');
+  assert.equal(contacts[0].b, 'link3');
+  assert.ok(contacts[0].distance < 0.03);
+  assert.ok(Object.getPrototypeOf(contacts[0]) === Object.prototype, 'a plain object');
+  for (const name of ['qA', 'qB', 'qz', 'qr', 'qs', 'qn']) assert.deepEqual(robot.selfCollisions(robot.named(name)), [], name);
+  throwsKind(() => robot.selfCollisions([0, 0]), 'WrongLength');
+});

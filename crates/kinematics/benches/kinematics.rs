@@ -8,7 +8,7 @@
 //! `cargo run --release -p puma-peer-bench`.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use puma_kinematics::{jtraj, JogFrame, Joints, PlanOptions, Program, Robot, Time};
+use puma_kinematics::{jtraj, BodySizes, JogFrame, Joints, PlanOptions, Program, Robot, Time};
 use std::hint::black_box;
 
 /// How many random poses the per-pose benches go through.
@@ -79,6 +79,14 @@ fn per_pose(c: &mut Criterion) {
                         .jog(black_box(q), &step, JogFrame::World)
                         .expect("valid"),
                 );
+            }
+        })
+    });
+    let sizes = BodySizes::default();
+    g.bench_function("self_collisions", |b| {
+        b.iter(|| {
+            for q in &qs {
+                black_box(robot.self_collisions(black_box(q), &sizes).expect("finite"));
             }
         })
     });

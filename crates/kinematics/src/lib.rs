@@ -46,6 +46,7 @@
 //! # Ok::<(), puma_kinematics::KinematicsError>(())
 //! ```
 
+pub mod collision;
 mod error;
 pub mod fk;
 pub mod ik;
@@ -60,6 +61,7 @@ mod robot;
 pub mod traj;
 mod transform;
 
+pub use collision::{Body, BodySizes, Contact};
 pub use error::{
     check_finite, js_number, placeholders, render, to_fixed, Field, GeometryProblem,
     KinematicsError, ModelProblem, ProgramProblem, Result, Singularity, TimeProblem,

@@ -345,6 +345,20 @@ pub(crate) fn sort8<K: PartialOrd + Copy>(keys: &[K; 8]) -> [usize; 8] {
     order
 }
 
+/// Sorts `items` stably by `less`, by insertion: for the short, nearly
+/// sorted lists of a program's problems and of contacts. The standard
+/// library's stable sort cost 4.5 KB of wasm per element type (measured
+/// 2026-12-15).
+pub(crate) fn sort_small_by<T>(items: &mut [T], less: impl Fn(&T, &T) -> bool) {
+    for i in 1..items.len() {
+        let mut j = i;
+        while j > 0 && less(&items[j], &items[j - 1]) {
+            items.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::{atan2, atan2_n, floor, sin_cos, sin_cos6, sort8};

@@ -280,7 +280,7 @@ impl Robot {
             *traj.t.last_mut().expect("each move adds its end") = start_time;
             ends.push(start_time);
         }
-        sort_by_time(&mut problems);
+        crate::math::sort_small_by(&mut problems, |a, b| a.t < b.t);
         Ok(ProgramPlan {
             trajectory: traj,
             moves,
@@ -458,19 +458,6 @@ impl Robot {
             qd,
             qdd,
         })
-    }
-}
-
-/// Sorts problems by time, stably. By insertion: the list is short and
-/// nearly sorted (each move's come in its own order), and the standard
-/// library's stable sort cost 4.5 KB of wasm (measured 2026-12-15).
-fn sort_by_time(problems: &mut [PlanProblem]) {
-    for i in 1..problems.len() {
-        let mut j = i;
-        while j > 0 && problems[j - 1].t > problems[j].t {
-            problems.swap(j - 1, j);
-            j -= 1;
-        }
     }
 }
 

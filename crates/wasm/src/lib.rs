@@ -79,6 +79,8 @@ export interface SampleProblem { index: number; t: number; kind: string; error: 
 export interface CartesianJointPath { n: number; t: Float64Array; q: Float64Array; qd: Float64Array; qdd: Float64Array; T: Float64Array; config: string; problems: SampleProblem[]; }
 /** Why a jog stopped, or one problem of a program: `kind` names it (as an error's), `joint` is 1-based or null, `message` is English; the error's data are further fields. For a program, `move` is the move's index (null for the program as a whole), `point` the point involved (or null) and `t` the program time (s) at which it happens. */
 export interface Problem { kind: string; joint: number | null; message: string; move: number | null; point: string | null; t: number; [field: string]: unknown; }
+/** Two bodies of the arm closer than the clearance (Robot.selfCollisions): names ("floor", "pedestal", "link1"…"link6") and the surface distance, m (negative when they overlap). */
+export interface Contact { a: string; b: string; distance: number; }
 /** Result of Robot.jog. */
 export interface JogResult { q: Float64Array; moved: boolean; stoppedBy: Problem | null; }
 /** A taught point: name and joint vector (rad). */

@@ -306,6 +306,28 @@ impl Robot {
         self.inner.manipulability(&q_arg(&q)?).js()
     }
 
+    /// The pairs of bodies (`"floor"`, `"pedestal"`, `"link1"` … `"link6"`,
+    /// capsules matching the 3D view's shapes) closer than 3 cm, nearest
+    /// first: plain `{a, b, distance}` objects, distance in m, negative when
+    /// they overlap.
+    #[wasm_bindgen(js_name = selfCollisions, unchecked_return_type = "Contact[]")]
+    pub fn self_collisions(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
+    ) -> JsResult<Array> {
+        let contacts = self
+            .inner
+            .self_collisions(&q_arg(&q)?, &core::BodySizes::default())
+            .js()?;
+        Ok(array(contacts.iter().map(|c| {
+            Obj::new()
+                .set("a", c.a.name())
+                .set("b", c.b.name())
+                .set("distance", c.distance)
+                .build()
+        })))
+    }
+
     /// Distances from the wrist (rad), elbow (rad) and shoulder (m) singularities.
     #[wasm_bindgen(unchecked_return_type = "Singularities")]
     pub fn singularities(
