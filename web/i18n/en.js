@@ -5,41 +5,9 @@
 // 'm'|'mm'} and return the text; a function that throws, or returns '',
 // makes describeError fall back to the Error's message.
 
-import { ANGLE, LENGTH, fmt, fmtAngle } from '../format.js';
+import { angle, length, int, str, numbers } from './words.js';
 
-/** An angle (rad) in the page's unit: "160.0°", "2.793 rad". */
-const angle = (rad, p, degDigits = 1, radDigits = 3) =>
-  fmtAngle(rad, ANGLE[p.angle], p.angle === 'deg' ? degDigits : radDigits);
-
-/** A length (m) in the page's unit: "1.1416 m", "1141.6 mm". */
-const length = (m, p) => {
-  const u = LENGTH[p.length];
-  return `${fmt(u.fromM(m), u.digits)} ${u.symbol}`;
-};
-
-/** A value that is not finite, in words (never "NaN"). */
-const nonFinite = (v) => {
-  if (v === Infinity) return 'infinite';
-  if (v === -Infinity) return 'minus infinity';
-  if (Number.isNaN(v)) return 'not a number';
-  return fmt(v, 4);
-};
-
-/** A plain number for a message (seconds, counts): "0.056", "1e-7", "not a number". */
-const num = (v) => {
-  if (typeof v !== 'number') throw new Error('missing number');
-  return Number.isFinite(v) ? String(v) : nonFinite(v);
-};
-/** A 1-based index; a missing one makes describeError fall back to the message. */
-const int = (v) => {
-  if (!Number.isInteger(v)) throw new Error('missing index');
-  return String(v);
-};
-/** A name or path. */
-const str = (v) => {
-  if (typeof v !== 'string') throw new Error('missing text');
-  return v;
-};
+const { nonFinite, num } = numbers({ infinite: 'infinite', minusInfinite: 'minus infinity', notANumber: 'not a number' });
 
 /**
  * The `problem` codes of InvalidModel, InvalidTime, NotATransform and

@@ -7,38 +7,9 @@
 // preferences, as in en.js; field values that are names or paths from the
 // module (`what`, `field`, `path`, JSON details) are shown as they are.
 
-import { ANGLE, LENGTH, fmt, fmtAngle } from '../format.js';
+import { angle, length, int, str, numbers } from './words.js';
 
-/** An angle (rad) in the page's unit: "160.0°", "2.793 rad". */
-const angle = (rad, p, degDigits = 1, radDigits = 3) =>
-  fmtAngle(rad, ANGLE[p.angle], p.angle === 'deg' ? degDigits : radDigits);
-
-/** A length (m) in the page's unit: "1.1416 m", "1141.6 mm". */
-const length = (m, p) => {
-  const u = LENGTH[p.length];
-  return `${fmt(u.fromM(m), u.digits)} ${u.symbol}`;
-};
-
-/** A value that is not finite, in words (never "NaN"). */
-const nonFinite = (v) => {
-  if (v === Infinity) return '无穷大';
-  if (v === -Infinity) return '负无穷大';
-  if (Number.isNaN(v)) return '非数值';
-  return fmt(v, 4);
-};
-
-const num = (v) => {
-  if (typeof v !== 'number') throw new Error('missing number');
-  return Number.isFinite(v) ? String(v) : nonFinite(v);
-};
-const int = (v) => {
-  if (!Number.isInteger(v)) throw new Error('missing index');
-  return String(v);
-};
-const str = (v) => {
-  if (typeof v !== 'string') throw new Error('missing text');
-  return v;
-};
+const { nonFinite, num } = numbers({ infinite: '无穷大', minusInfinite: '负无穷大', notANumber: '非数值' });
 
 /** "3 个" style counts need no plural; lists use the ideographic comma. */
 const list = (items) => items.join('、');
