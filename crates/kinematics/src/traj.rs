@@ -462,25 +462,17 @@ impl Robot {
         let cart = ctraj(t0, t1, time)?;
         let first = self.ikine(&cart.poses[0], &qref)?;
         let config = first[0].config;
-        let mut prev = first[0].q;
+        let (mut prev, mut prev_config) = (first[0].q, config);
+        let mut here = self.singularities_of(&prev)?;
         let mut q = Vec::with_capacity(cart.t.len());
         let mut problems = Vec::new();
         for (index, pose) in cart.poses.iter().enumerate() {
-            match self.ikine(pose, &prev) {
-                Ok(solutions) => {
-                    let s = solutions
-                        .iter()
-                        .filter(|s| s.config == config)
-                        .min_by(|a, b| {
-                            let d = |s: &&crate::ik::IkSolution| {
-                                s.q.iter()
-                                    .zip(&prev)
-                                    .map(|(x, y)| (x - y).powi(2))
-                                    .sum::<f64>()
-                            };
-                            d(a).partial_cmp(&d(b)).expect("finite")
-                        });
-                    let s = s.expect("every reachable pose has all eight configurations");
+            // The pendant's own step: the configuration-keeping solution
+            // nearest the previous sample (a singularity crossed is not a
+            // problem here, only reach and limits are).
+            let (step, there) = self.step_from(&prev, prev_config, &here, pose)?;
+            match (step.solution, there) {
+                (Some(s), Some(there)) => {
                     if let Err(error) = self.check_limits(&s.q) {
                         problems.push(SampleProblem {
                             index,
@@ -488,12 +480,12 @@ impl Robot {
                             error,
                         });
                     }
-                    prev = s.q;
+                    (prev, prev_config, here) = (s.q, s.config, there);
                 }
-                Err(error) => problems.push(SampleProblem {
+                _ => problems.push(SampleProblem {
                     index,
                     t: cart.t[index],
-                    error,
+                    error: step.problem.expect("an unreachable step says so"),
                 }),
             }
             q.push(prev);
