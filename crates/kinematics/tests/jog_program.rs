@@ -22,6 +22,29 @@ fn rotation(t: &Matrix4<f64>) -> puma_kinematics::nalgebra::Matrix3<f64> {
     t.fixed_view::<3, 3>(0, 0).into_owned()
 }
 
+/// The pose a jog of `delta` should reach from `t`, by the issue's
+/// definition: world `[Rot(r)·R | p + d]`, tool `T · Trans(d) · Rot(r)`.
+fn stepped(t: &Matrix4<f64>, delta: &[f64; 6], frame: JogFrame) -> Matrix4<f64> {
+    let r = Rotation3::new(Vector3::new(delta[3], delta[4], delta[5]));
+    let d = Vector3::new(delta[0], delta[1], delta[2]);
+    let mut step = Matrix4::identity();
+    step.fixed_view_mut::<3, 3>(0, 0).copy_from(r.matrix());
+    match frame {
+        JogFrame::Tool => {
+            step.fixed_view_mut::<3, 1>(0, 3).copy_from(&d);
+            t * step
+        }
+        JogFrame::World => {
+            let mut e = *t;
+            e.fixed_view_mut::<3, 3>(0, 0)
+                .copy_from(&(r.matrix() * rotation(t)));
+            e.fixed_view_mut::<3, 1>(0, 3)
+                .copy_from(&(translation(t) + d));
+            e
+        }
+    }
+}
+
 /// Jogs `q` and checks the step: when it moved, the new pose is `expected`
 /// to 1e-12 and the configuration is kept; when it stopped, q is unchanged.
 fn check_jog(robot: &Robot, q: &[f64; 6], jog: &Jog, expected: &Matrix4<f64>) -> bool {
@@ -63,13 +86,7 @@ fn world_jog_is_exact_over_random_poses() {
         // 0.1, 1, 10 mm, or 0.1°, 1°, 10°.
         delta[axis] = if axis < 3 { size } else { (size * 1000.0).to_radians() };
         let jog = robot.jog(&q, &delta, JogFrame::World).unwrap();
-        let mut expected = t;
-        if axis < 3 {
-            expected[(axis, 3)] += delta[axis];
-        } else {
-            let r = Rotation3::new(Vector3::new(delta[3], delta[4], delta[5]));
-            expected.fixed_view_mut::<3, 3>(0, 0).copy_from(&(r.matrix() * rotation(&t)));
-        }
+        let expected = stepped(&t, &delta, JogFrame::World);
         if check_jog(&robot, &q, &jog, &expected) {
             moved += 1;
         }
@@ -83,13 +100,26 @@ both! {
 fn the_issues_world_x_jog() {
     // fkine(jog(q, [0.01, 0, 0, 0, 0, 0], "world").q) = T with p + (0.01, 0, 0).
     let robot = Robot::puma560();
-    for name in ["qA", "qB", "qr", "qs", "qn"] {
+    // qB is 2.7° from the stretched elbow, and 10 mm along x straightens the
+    // arm past it: that one stops, saying so.
+    let qb = robot.named("qB").unwrap();
+    let stop = robot.jog(&qb, &[0.01, 0.0, 0.0, 0.0, 0.0, 0.0], JogFrame::World).unwrap();
+    assert!(matches!(
+        stop.stopped_by,
+        Some(KinematicsError::Singular { singularity: puma_kinematics::Singularity::Elbow, joint: 3 })
+    ), "{:?}", stop.stopped_by);
+    assert_eq!(stop.q, qb);
+    // qr and qs are the stretched arm: any step along x leaves the workspace.
+    for name in ["qr", "qs"] {
+        let q = robot.named(name).unwrap();
+        let jog = robot.jog(&q, &[0.01, 0.0, 0.0, 0.0, 0.0, 0.0], JogFrame::World).unwrap();
+        assert_eq!(jog.stopped_by.map(|e| e.kind()), Some("Unreachable"), "{name}");
+    }
+    for name in ["qA", "qz", "qn"] {
         let q = robot.named(name).unwrap();
         let t = robot.fkine(&q).unwrap();
         let jog = robot.jog(&q, &[0.01, 0.0, 0.0, 0.0, 0.0, 0.0], JogFrame::World).unwrap();
-        if !jog.moved {
-            continue;
-        }
+        assert!(jog.moved, "{name}: {:?}", jog.stopped_by);
         let got = robot.fkine(&jog.q).unwrap();
         let dp = translation(&got) - translation(&t) - Vector3::new(0.01, 0.0, 0.0);
         assert!(dp.amax() < 1e-12, "{name}: {dp:?}");
@@ -105,15 +135,7 @@ fn tool_jog_is_t_trans_rot() {
     for _ in 0..2000 {
         let q = random_q(&mut rng, &robot, 0.1);
         let delta: [f64; 6] = std::array::from_fn(|i| rng.uniform(-1.0, 1.0) * if i < 3 { 0.005 } else { 0.05 });
-        let t = robot.fkine(&q).unwrap();
-        let mut step = Matrix4::identity();
-        let r = Rotation3::new(Vector3::new(delta[3], delta[4], delta[5]));
-        step.fixed_view_mut::<3, 3>(0, 0).copy_from(r.matrix());
-        let mut trans = Matrix4::identity();
-        trans[(0, 3)] = delta[0];
-        trans[(1, 3)] = delta[1];
-        trans[(2, 3)] = delta[2];
-        let expected = t * trans * step;
+        let expected = stepped(&robot.fkine(&q).unwrap(), &delta, JogFrame::Tool);
         let jog = robot.jog(&q, &delta, JogFrame::Tool).unwrap();
         check_jog(&robot, &q, &jog, &expected);
     }
@@ -206,12 +228,9 @@ fn a_jog_from_a_singular_pose_moves() {
         let jog = robot.jog(&q, &delta, JogFrame::World).unwrap();
         let mut expected = robot.fkine(&q).unwrap();
         expected[(axis, 3)] -= 0.01;
-        if jog.moved {
-            let (dp, dr) = pose_error(&robot.fkine(&jog.q).unwrap(), &expected);
-            assert!(dp < 1e-12 && dr < 1e-12);
-        } else {
-            assert_ne!(jog.stopped_by.as_ref().unwrap().kind(), "Singular", "axis {axis}");
-        }
+        assert!(jog.moved, "axis {axis}: {:?}", jog.stopped_by);
+        let (dp, dr) = pose_error(&robot.fkine(&jog.q).unwrap(), &expected);
+        assert!(dp < 1e-12 && dr < 1e-12);
     }
 }
 }
@@ -509,27 +528,7 @@ fn jogs_from_singular_poses_are_exact_or_say_why() {
                 let jog = robot.jog(q, &delta, frame).unwrap();
                 assert!(jog.q.iter().all(|v| v.is_finite()));
                 if jog.moved {
-                    let mut step = Matrix4::identity();
-                    let r = Rotation3::new(Vector3::new(delta[3], delta[4], delta[5]));
-                    step.fixed_view_mut::<3, 3>(0, 0).copy_from(r.matrix());
-                    let t = robot.fkine(q).unwrap();
-                    let expected = match frame {
-                        JogFrame::Tool => {
-                            step[(0, 3)] = delta[0];
-                            step[(1, 3)] = delta[1];
-                            step[(2, 3)] = delta[2];
-                            t * step
-                        }
-                        JogFrame::World => {
-                            let mut e = t;
-                            let rot = r.matrix() * rotation(&t);
-                            e.fixed_view_mut::<3, 3>(0, 0).copy_from(&rot);
-                            e[(0, 3)] += delta[0];
-                            e[(1, 3)] += delta[1];
-                            e[(2, 3)] += delta[2];
-                            e
-                        }
-                    };
+                    let expected = stepped(&robot.fkine(q).unwrap(), &delta, frame);
                     let (dp, dr) = pose_error(&robot.fkine(&jog.q).unwrap(), &expected);
                     assert!(dp < 1e-12 && dr < 1e-12, "{q:?} axis {axis}: {dp:e} {dr:e}");
                 } else {
