@@ -19,7 +19,14 @@ import { createProgramStore } from './programStore.js';
 import { createProgramStorage } from './programStorage.js';
 import { createPointsPanel } from './points.js';
 import { createProgramPanel } from './program.js';
-import { t } from './i18n/index.js';
+import { createGoal } from './goal.js';
+import { createExercisePanel } from './exercise.js';
+import { createLink } from './link.js';
+import { startHost } from './host.js';
+import { readProgram } from './programStorage.js';
+import { unpackProgram } from './programLink.js';
+import { parsePanels, defaultPanels, applyPanels } from './layout.js';
+import { CATALOGUES, t, describeError } from './i18n/index.js';
 import { startLanguage, wireLanguageSwitch } from './i18n/dom.js';
 
 export function start(pkg, status) {
@@ -36,7 +43,7 @@ export function start(pkg, status) {
   status.hidden = true;
 
   const robot = Robot.puma560();
-  const prefs = createPrefs({ angle: query.unit });
+  const prefs = createPrefs({ angle: query.unit, length: query.length });
   const state = createState(robot, robot.named('qA'));
 
   const view = createView($('view'), state);
@@ -46,7 +53,7 @@ export function start(pkg, status) {
   const jointNotices = notices.at($('joints-notices'));
   createJointPanel($('joint-rows'), { state, prefs, notices: jointNotices, flush });
   createJogPanel($('jog-panel'), { state, prefs, notices, flush });
-  createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices: jointNotices, flush });
+  const presets = createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices: jointNotices, flush });
   createReadout($('readout-panel'), { state, prefs, notices: notices.at($('readout-notices')) });
   createIkPanel($('ik-panel'), { state, prefs, notices: notices.at($('ik-notices')), flush, view });
 
@@ -58,10 +65,37 @@ export function start(pkg, status) {
   const store = createProgramStore();
   const program = createProgramPanel($('program-panel'), { state, prefs, notices, flush, view, store });
   createPointsPanel($('points-panel'), { state, prefs, notices, flush, view, store, goTo: program.goTo });
-  createProgramStorage({ store, robot: () => state.robot, notices: notices.at($('program-notices')) }).restore();
+  const storage = createProgramStorage({ store, robot: () => state.robot, notices: notices.at($('program-notices')) });
+  // A program in the link wins over the one this browser kept.
+  if (!query.prog) storage.restore();
 
-  // The language switch reloads the page in the other language, at the same pose.
-  wireLanguageSwitch($('lang'), () => ({ q: state.q, unit: prefs.get('angle') }));
+  // Which panels show (?panels=, or the host's config).
+  let panels = query.panels ?? defaultPanels(query.embed);
+  let link = null; // the address bar's writer, made once the goal exists
+  const layout = {
+    parse: parsePanels,
+    apply(next) {
+      panels = next.slice();
+      applyPanels(panels, { embed: query.embed });
+      link?.schedule();
+    },
+    get current() {
+      return panels.slice();
+    },
+    isDefault: (embed) => sameSet(panels, defaultPanels(embed)),
+  };
+  layout.apply(panels);
+
+  // The exercise: its goal, the status over the view, the teacher's panel, the link.
+  const goal = createGoal({ state, view });
+  link = createLink({ state, prefs, goal, store, presets, layout, keep: { embed: query.embed, origin: query.origin } });
+  createExercisePanel($('exercise-panel'), $('goal-status'), { state, prefs, goal, link, notices });
+
+  // The language switch reloads the page in the other language with the same state.
+  const relaunch = async (changes) => {
+    location.replace(await link.href(changes));
+  };
+  wireLanguageSwitch($('lang'), (code) => relaunch({ lang: code }));
 
   // View options and reset.
   for (const box of document.querySelectorAll('.view-toolbar input[data-part]')) {
@@ -85,29 +119,54 @@ export function start(pkg, status) {
   prefs.subscribe(unitNames);
   unitNames();
 
-  // The pose from the URL, clamped into the limits.
-  for (const p of query.problems) notices.warn(p);
+  // The state in the URL: model, pose (clamped into the limits), exercise, program.
+  // One notice for all of the link's problems (the page shows three notices at most).
+  if (query.problems.length > 0) notices.warn(query.problems.join(' '));
+  if (query.model) presets.setModel(query.model);
   if (query.q) {
     const clamped = state.set(query.q, 'url');
     if (clamped.length > 0) notices.warn(t('url.clamped', { list: describeClamps(clamped, ANGLE[prefs.get('angle')]) }));
   }
+  if (query.goal) {
+    try {
+      goal.set({ ...query.goal, tol: query.tol ?? undefined });
+    } catch (e) {
+      notices.warn(t('url.goalRefused', { detail: describeError(e, prefs) }));
+    }
+  }
+  if (query.lock.length > 0) state.lock(query.lock);
+  if (query.prog) {
+    unpackProgram(query.prog).then((text) => {
+      const read = readProgram(state.robot, text, { allowNoMoves: true });
+      if (read.problem) throw read.problem;
+      store.replace(read.program, 'link');
+    }).catch((e) => notices.warn(t('url.programIgnored', { detail: describeError(e, prefs) })));
+  }
   flush();
+
+  // A host page (the embedding course page) may drive the pendant through messages.
+  startHost({
+    state, prefs, goal, layout, store, program, version: pkg.version(), origin: query.origin,
+    languages: Object.keys(CATALOGUES), relaunch,
+  });
 
   // uPlot is only needed for the plots: fetch it once the arm is on screen.
   requestAnimationFrame(() => setTimeout(() => plots.load(), 0));
 
-  // A read-only handle for tests and the console.
+  // A read-only handle for tests and the console: copies out, nothing in
+  // (a host page drives the pendant through its messages, host.js).
   Object.defineProperty(window, 'pendant', {
     value: Object.freeze({
       getQ: () => state.q,
-      get robot() {
-        return state.robot;
-      },
-      state,
       /** The taught points and program as program JSON (a copy). */
       program: () => store.toProgram(),
       version: pkg.version(),
       describe: () => Array.from(state.q, (v) => fmtAngle(v, ANGLE.deg)).join(', '),
     }),
   });
+}
+
+/** Whether two lists of names hold the same names. */
+function sameSet(a, b) {
+  return a.length === b.length && a.every((x) => b.includes(x));
 }

@@ -231,6 +231,11 @@ export function createIkPanel(root, { state, prefs, notices, flush, view }) {
   }
 
   function apply(s) {
+    const lockedJoint = state.lockedChange(s.q);
+    if (lockedJoint) {
+      notices.warn(t('exercise.lockedRefused', { joint: lockedJoint }));
+      return;
+    }
     const clamped = state.set(s.q, 'ik');
     if (clamped.length > 0) {
       notices.warn(t('ik.applyClamped', { list: describeClamps(clamped, au()) }));

@@ -304,6 +304,10 @@ export function createJogPanel(root, { state, prefs, notices, flush, speed = DEF
   function move(target, amount) {
     if (target.kind === 'joint') {
       const i = target.joint - 1;
+      if (state.locked.includes(i)) {
+        stopped(target, t('jog.stopped', { move: moveName(target), reason: t('exercise.lockedReason', { joint: target.joint }) }));
+        return false;
+      }
       const clamped = state.setJoint(i, state.q[i] + target.sign * amount, 'jog');
       if (clamped.length === 0) {
         clearReason();
@@ -327,6 +331,11 @@ export function createJogPanel(root, { state, prefs, notices, flush, speed = DEF
     }
     if (!result.moved) {
       stopped(target, t('jog.stopped', { move: moveName(target), reason: describeError(result.stoppedBy, prefs) }));
+      return false;
+    }
+    const lockedJoint = state.lockedChange(result.q);
+    if (lockedJoint) {
+      stopped(target, t('jog.stopped', { move: moveName(target), reason: t('exercise.lockedReason', { joint: lockedJoint }) }));
       return false;
     }
     state.set(result.q, 'jog');

@@ -87,7 +87,7 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
 
     row.append(label, slider, box, unitEl);
     root.append(row);
-    const r = { slider, box, unitEl, limits, dirty: false, grid: { lo: 0, hi: 0, n: 1 }, undo: [] };
+    const r = { row, slider, box, unitEl, limits, dirty: false, grid: { lo: 0, hi: 0, n: 1 }, undo: [] };
     rows.push(r);
 
     slider.addEventListener('input', () => {
@@ -236,7 +236,25 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
     });
   }
 
-  state.subscribe((q, { robotChanged }) => (robotChanged ? configure() : show(q)));
+  /** A locked joint (an exercise's `lock`) has its slider and box disabled, and says why. */
+  function showLocks() {
+    const locked = new Set(state.locked);
+    rows.forEach((r, i) => {
+      const on = locked.has(i);
+      if (r.slider.disabled === on) return;
+      r.slider.disabled = on;
+      r.box.disabled = on;
+      r.row.classList.toggle('joint-locked', on);
+      r.row.title = on ? t('joints.locked', { joint: i + 1 }) : '';
+    });
+  }
+
+  state.subscribe((q, { robotChanged, source }) => {
+    if (source === 'lock') showLocks();
+    else if (robotChanged) configure();
+    else show(q);
+  });
   prefs.subscribe((key) => key === 'angle' && configure());
   configure();
+  showLocks();
 }

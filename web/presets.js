@@ -56,6 +56,11 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
     b.title = `${p.name}: ${desc}`;
     b.setAttribute('aria-label', t('presets.poseLabel', { name: p.name, desc }));
     b.addEventListener('click', () => {
+      const lockedJoint = state.lockedChange(state.robot.named(p.name));
+      if (lockedJoint) {
+        notices.warn(t('exercise.lockedRefused', { joint: lockedJoint }));
+        return;
+      }
       const clamped = state.set(state.robot.named(p.name), 'preset');
       if (clamped.length > 0) {
         notices.warn(t('presets.outside', { name: p.name, model: MODELS[modelSelect.value].label, list: describeClamps(clamped, unit()) }));
@@ -72,7 +77,10 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
     modelSelect.append(o);
   }
   modelSelect.value = 'used';
-  modelSelect.addEventListener('change', () => {
+  modelSelect.addEventListener('change', () => switchModel());
+
+  /** Replaces the model with the one `modelSelect` names, saying what it clamped. */
+  function switchModel() {
     const next = MODELS[modelSelect.value].make();
     const old = state.robot;
     const clamped = state.setRobot(next);
@@ -83,7 +91,7 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
       notices.info(t('presets.switched', { model: MODELS[modelSelect.value].label }));
     }
     flush();
-  });
+  }
 
   // The angle columns say their unit in the header (° or rad), not in each cell.
   const dhUnits = dhBody.closest('table').querySelectorAll('.dh-angle-unit');
@@ -118,4 +126,24 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
   state.subscribe((_, { robotChanged }) => robotChanged && renderDh());
   prefs.subscribe((key) => key === 'angle' && renderDh());
   renderDh();
+
+  return {
+    /** The model's id in MODELS ("used", "printed"). */
+    get model() {
+      return modelSelect.value;
+    },
+    /** Switches to model `id` of MODELS (as the select does); false for an unknown id. */
+    setModel(id) {
+      if (!Object.hasOwn(MODELS, id)) return false;
+      if (modelSelect.value !== id) {
+        modelSelect.value = id;
+        switchModel();
+      }
+      return true;
+    },
+    /** Listens to the user's model choice. */
+    onChange(fn) {
+      modelSelect.addEventListener('change', fn);
+    },
+  };
 }

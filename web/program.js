@@ -116,7 +116,7 @@ export function createProgramPanel(root, ctx) {
       return;
     }
     checking = true;
-    runner.check(speedLimit);
+    return runner.check(speedLimit);
   }
 
   /** After an edit: checked again (coalesced) once Check was pressed, else the old result is dropped. */

@@ -2,8 +2,16 @@
 // Every source — slider, number box, URL, preset, IK "Apply", playback,
 // model switch — goes through `set`/`setJoint`/`setRobot`, which clamp into
 // the model's limits with robot.clamp (Rust) and then notify subscribers.
+// An exercise can lock joints (`lock`): a student's source (slider, jog, IK,
+// preset, playback) then leaves them where they are; the teacher's sources
+// (URL, host page, model switch) still move them.
 // Also holds the display preferences (angle and length unit, orientation
 // form), which have their own subscribers.
+
+/** Sources that may move a locked joint: the teacher's, not the student's. */
+const TEACHER_SOURCES = new Set(['url', 'host', 'model', 'lock']);
+/** A locked joint counts as moved beyond this (rad): a jog's exact solution may differ from q in its last bits. */
+const LOCK_SLACK = 1e-9;
 
 /**
  * @param {import('./pkg/puma560.js').Robot} robot
@@ -13,6 +21,7 @@ export function createState(robot, q0) {
   let model = robot;
   let q = Float64Array.from(model.clamp(Float64Array.from(q0)).q);
   const listeners = new Set();
+  let locked = new Set(); // 0-based joint indices
 
   function notify(source, robotChanged = false) {
     for (const fn of listeners) fn(q, { source, robotChanged });
@@ -36,6 +45,9 @@ export function createState(robot, q0) {
       const arr = Float64Array.from(next);
       if (arr.length !== 6 || !arr.every(Number.isFinite)) {
         throw new Error('a joint vector needs six finite numbers');
+      }
+      if (locked.size > 0 && !TEACHER_SOURCES.has(source)) {
+        for (const i of locked) arr[i] = q[i];
       }
       const { q: clamped, clamped: which } = model.clamp(arr);
       let changed = false;
@@ -62,6 +74,34 @@ export function createState(robot, q0) {
       q = Float64Array.from(clamped);
       notify(source, true);
       return which;
+    },
+    /** The locked joints, 0-based indices in increasing order. */
+    get locked() {
+      return [...locked].sort((a, b) => a - b);
+    },
+    /**
+     * Locks exactly the joints `indices` (0-based; others unlocked) and
+     * notifies with source 'lock'. Throws for an index that is not 0…5.
+     */
+    lock(indices) {
+      const next = new Set();
+      for (const i of indices) {
+        if (!Number.isInteger(i) || i < 0 || i > 5) throw new Error(`joint ${i + 1} does not exist (joints 1 to 6)`);
+        next.add(i);
+      }
+      const same = next.size === locked.size && [...next].every((i) => locked.has(i));
+      locked = next;
+      if (!same) notify('lock');
+    },
+    /**
+     * The first locked joint (1-based) that moving to `next` would turn,
+     * or 0: for a panel to refuse the move with a reason before it is made.
+     */
+    lockedChange(next) {
+      for (const i of [...locked].sort((a, b) => a - b)) {
+        if (Math.abs(next[i] - q[i]) > LOCK_SLACK) return i + 1;
+      }
+      return 0;
     },
     /** `fn(q, {source, robotChanged})` after every change; returns an unsubscribe function. */
     subscribe(fn) {

@@ -1,9 +1,19 @@
-// Reads the page's query string: ?q=0,-45,-30,0,45,0 (degrees unless
-// &unit=rad), ?embed=1, ?lang=zh|en. Never throws; a malformed value is
+// Reads the page's query string. Never throws; a malformed value is
 // reported in `problems` (shown as notices, in the page's language) and
-// ignored.
+// ignored, the rest of the link still applies. Every number is in the
+// page's units: angles in `unit` (deg unless unit=rad), lengths in
+// `length` (m unless length=mm).
+//
+//   q=0,-45,-30,0,45,0        the pose (six joint angles)
+//   unit=deg|rad  length=m|mm lang=zh|en  model=used|printed
+//   embed=1  panels=…  origin=https://host.example (the host page allowed to drive it)
+//   goal=x,y,z,roll,pitch,yaw an exercise's goal pose (RPY zyx, as the readout)
+//   goalq=…                   or its goal joints (six angles; the goal arm is drawn)
+//   tol=pos,ang               how near counts as reached (default 5 mm, 2°)
+//   lock=4,5,6                joints the student cannot move (1-based)
+//   prog=…                    the taught program, compressed (see programLink.js)
 
-import { parseNumberList, DEG_PER_RAD } from './format.js';
+import { parseNumberList, DEG_PER_RAD, LENGTH } from './format.js';
 import { CATALOGUES, t } from './i18n/index.js';
 
 /** The language `?lang=` names ("zh", "en"; "zh-CN", "EN" too), or null when absent or unknown. */
@@ -61,7 +71,101 @@ export function parseQuery(search) {
     problems.push(t('url.badLang', { given: clip(rawLang), known: Object.keys(CATALOGUES).map((c) => `lang=${c}`) }));
   }
 
-  return { q, unit, embed, lang, problems };
+  let length = 'm';
+  const rawLength = params.get('length');
+  if (rawLength !== null) {
+    const l = rawLength.trim().toLowerCase();
+    if (Object.hasOwn(LENGTH, l)) length = l;
+    else problems.push(t('url.badLength', { given: clip(rawLength) }));
+  }
+  const toRad = (v) => (unit === 'rad' ? v : v / DEG_PER_RAD);
+  const toM = LENGTH[length].toM;
+
+  let model = null;
+  const rawModel = params.get('model');
+  if (rawModel !== null) {
+    const m = rawModel.trim().toLowerCase();
+    if (MODEL_IDS.includes(m)) model = m;
+    else problems.push(t('url.badModel', { given: clip(rawModel), known: MODEL_IDS.map((id) => `model=${id}`) }));
+  }
+
+  // The exercise: a goal pose or goal joints, its tolerance, locked joints.
+  let goal = null;
+  const rawGoal = params.get('goal');
+  const rawGoalQ = params.get('goalq');
+  if (rawGoal !== null && rawGoalQ !== null) {
+    problems.push(t('url.twoGoals'));
+  } else if (rawGoal !== null) {
+    const v = sixNumbers(rawGoal, 'goal', problems);
+    if (v) goal = { xyz: v.slice(0, 3).map(toM), rpy: v.slice(3).map(toRad) };
+  } else if (rawGoalQ !== null) {
+    const v = sixNumbers(rawGoalQ, 'goalq', problems);
+    if (v) goal = { q: v.map(toRad) };
+  }
+
+  let tol = null;
+  const rawTol = params.get('tol');
+  if (rawTol !== null) {
+    const { values, bad } = parseNumberList(rawTol);
+    if (bad !== null || values.length !== 2 || !values.every((v) => Number.isFinite(v) && v > 0)) {
+      problems.push(t('url.badTol', { given: clip(rawTol) }));
+    } else {
+      tol = { pos: toM(values[0]), ang: toRad(values[1]) };
+    }
+  }
+
+  let lock = [];
+  const rawLock = params.get('lock');
+  if (rawLock !== null && rawLock.trim() !== '') {
+    const { values, bad } = parseNumberList(rawLock);
+    if (bad !== null || !values.every((v) => Number.isInteger(v) && v >= 1 && v <= 6)) {
+      problems.push(t('url.badLock', { given: clip(rawLock) }));
+    } else {
+      lock = [...new Set(values.map((v) => v - 1))].sort((a, b) => a - b);
+    }
+  }
+
+  // The host page allowed to drive an embed: an origin, nothing more.
+  let origin = null;
+  const rawOrigin = params.get('origin');
+  if (rawOrigin !== null) {
+    origin = parseOrigin(rawOrigin);
+    if (origin === null) problems.push(t('url.badOrigin', { given: clip(rawOrigin) }));
+  }
+
+  const prog = params.get('prog');
+
+  return { q, unit, length, embed, lang, model, goal, tol, lock, origin, prog, problems };
+}
+
+/** The page's models (MODELS in presets.js), by id. */
+export const MODEL_IDS = ['used', 'printed'];
+
+/** Six numbers from `raw`, or null with a problem for parameter `name`. */
+function sixNumbers(raw, name, problems) {
+  const { values, bad } = parseNumberList(raw);
+  if (bad !== null || values.length !== 6 || !values.every(Number.isFinite)) {
+    problems.push(t('url.badSix', { name, given: clip(raw) }));
+    return null;
+  }
+  return values;
+}
+
+/**
+ * `raw` as a serialised origin ("https://host.example:8443") when it is
+ * exactly one — an http(s) scheme, a host, an optional port, no path,
+ * query or credentials — else null.
+ */
+export function parseOrigin(raw) {
+  let u;
+  try {
+    u = new URL(String(raw).trim());
+  } catch {
+    return null;
+  }
+  if (u.protocol !== 'https:' && u.protocol !== 'http:') return null;
+  if (u.username || u.password || u.search || u.hash || (u.pathname !== '/' && u.pathname !== '')) return null;
+  return u.origin;
 }
 
 /** At most 40 characters of user text, for a message. */

@@ -56,26 +56,14 @@ export function startLanguage() {
 }
 
 /**
- * Wires the header's language `<select>`: choosing a language reloads the
- * page with `?lang=` (the panels build their strings when they start), keeping
- * the current pose (`?q=` in the page's angle unit) and the other parameters.
- * @param {HTMLSelectElement} select
- * @param {() => {q: ArrayLike<number>, unit: 'deg'|'rad'}} current the pose to keep
+ * The header's language switch: `relaunch(code)` reloads the page in
+ * language `code` with its state (the link that keeps it, link.js).
  */
-export function wireLanguageSwitch(select, current) {
+export function wireLanguageSwitch(select, relaunch) {
   select.value = language();
   select.addEventListener('change', () => {
     const code = select.value;
     if (!Object.hasOwn(CATALOGUES, code) || code === language()) return;
-    const url = new URL(location.href);
-    url.searchParams.set('lang', code);
-    const { q, unit } = current();
-    if (q) {
-      const toUnit = unit === 'rad' ? (v) => v : (v) => (v * 180) / Math.PI;
-      url.searchParams.set('q', Array.from(q, (v) => String(toUnit(v))).join(','));
-      url.searchParams.set('unit', unit);
-    }
-    history.replaceState(history.state, '', url);
-    location.reload();
+    relaunch(code);
   });
 }

@@ -85,6 +85,15 @@ const REACH = {
 };
 
 const errors = {
+  // the page's own errors (goal.js, host.js, programLink.js)
+  BadGoal: (e) => (e.problem === 'BadTolerance'
+    ? 'A tolerance needs a position and an angle, both positive'
+    : 'A goal needs a pose (T, or x, y, z with roll, pitch, yaw) or six joint angles'),
+  BadMessage: (e) => {
+    if (e.problem === 'NotRunnable') throw new Error('the message says which problem');
+    return `The message was refused: ${e.message}`;
+  },
+  BadLink: () => 'The program in the link is damaged (it may have been cut off when it was copied)',
   WrongLength: (e) => (e.expected !== undefined
     ? `${e.what} needs ${int(e.expected)} values, but has ${e.length}`
     : `${e.what} needs a multiple of ${int(e.multiple)} values, at most ${int(e.max)}, but has ${e.length}`),
@@ -130,6 +139,44 @@ const errors = {
 };
 
 const text = {
+  // exercises (exercise.js, goal.js) and links (link.js, url.js)
+  'exercise.title': 'Exercise',
+  'exercise.none': 'No goal. Set one at the pose the student must reach, move the arm to the start, then share the exercise.',
+  'exercise.setPose': 'Goal = this pose',
+  'exercise.setPoseTitle': 'Make the tool pose as it is now the goal (the goal frame is drawn)',
+  'exercise.setJoints': 'Goal = these joints',
+  'exercise.setJointsTitle': 'Make the joint angles as they are now the goal (the goal arm is drawn too)',
+  'exercise.clear': 'Clear goal',
+  'exercise.tolerance': 'Reached within',
+  'exercise.tolPosLabel': 'Position tolerance',
+  'exercise.tolAngLabel': 'Orientation tolerance',
+  'exercise.badTol': 'A tolerance needs two positive numbers; kept the one before.',
+  'exercise.lock': 'Lock joints',
+  'exercise.lockTitle': ({ joint }) => `Lock J${joint}: the student cannot move it`,
+  'exercise.lockedReason': ({ joint }) => `J${joint} is locked in this exercise`,
+  'exercise.lockedRefused': ({ joint }) => `Not applied: J${joint} is locked in this exercise.`,
+  'exercise.copyLink': 'Copy link',
+  'exercise.copyLinkTitle': 'Copy a link to this page as it is now: pose, units, exercise and program',
+  'exercise.share': 'Share as exercise',
+  'exercise.shareTitle': 'Copy a link to an embeddable exercise that starts at this pose with this goal',
+  'exercise.linkLabel': 'Link',
+  'exercise.copied': 'Link copied.',
+  'exercise.sharedCopied': 'Exercise link copied: paste it as the src of an iframe of 640 × 480 in the course page.',
+  'exercise.copyFailed': 'The browser did not allow copying; the link is selected in the box, press Ctrl+C.',
+  'exercise.reached': ({ pos, ang }) => `Goal reached: ${pos} and ${ang} away.`,
+  'exercise.away': ({ pos, ang, tolPos, tolAng }) => `Goal: ${pos} and ${ang} away; reach it within ${tolPos} and ${tolAng}.`,
+  'exercise.reachedShort': '✓ Goal reached',
+  'exercise.awayShort': ({ pos, ang }) => `Goal: ${pos} · ${ang} away`,
+  'joints.locked': ({ joint }) => `J${joint} is locked in this exercise`,
+  'url.badLength': ({ given }) => `Ignored length=${given}: use length=m or length=mm.`,
+  'url.badModel': ({ given, known }) => `Ignored model=${given}: use ${known.join(' or ')}.`,
+  'url.twoGoals': 'Ignored goal= and goalq=: a link gives the goal one way, as a pose or as joints.',
+  'url.badSix': ({ name, given }) => `Ignored ${name}=${given}: expected six numbers.`,
+  'url.badTol': ({ given }) => `Ignored tol=${given}: expected two positive numbers, position and angle; using 5 mm and 2°.`,
+  'url.badLock': ({ given }) => `Ignored lock=${given}: expected joint numbers from 1 to 6.`,
+  'url.badOrigin': ({ given }) => `Ignored origin=${given}: expected an origin such as https://course.example; the host page cannot drive this pendant.`,
+  'url.goalRefused': ({ detail }) => `Ignored the link's goal: ${detail}`,
+  'url.programIgnored': ({ detail }) => `Ignored the link's program: ${detail}`,
   'error.unknown': 'Something went wrong',
 
 

@@ -62,6 +62,10 @@ export const ERROR_FIELDS = {
   ConfigChange: { from: 'string', to: 'string', joint: 'integer' },
   TooFast: { joint: 'integer', value: 'number', limit: 'number' },
   InvalidProgram: { path: 'string', problem: 'string' },
+  // the page's own (goal.js, host.js, programLink.js)
+  BadGoal: { problem: 'string' },
+  BadMessage: { problem: 'string', field: 'string' },
+  BadLink: { problem: 'string' },
 };
 
 const CHECK = {

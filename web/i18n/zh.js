@@ -85,6 +85,18 @@ const REACH = {
 };
 
 const errors = {
+  // the page's own errors (goal.js, host.js, programLink.js)
+  BadGoal: (e) => (e.problem === 'BadTolerance'
+    ? '容差需要一个位置值和一个角度值，且都为正数'
+    : '目标需要一个位姿（T，或 x、y、z 与横滚、俯仰、偏航角）或六个关节角'),
+  BadMessage: (e) => ({
+    MissingField: `消息缺少字段 ${e.field}`,
+    BadValue: `消息中的 ${e.field} 无效`,
+    UnknownType: '未知的消息类型',
+    BadVersion: '不支持的协议版本',
+    TooLarge: '消息过大',
+  }[e.problem] ?? (() => { throw new Error('no words'); })()),
+  BadLink: () => '链接中的程序已损坏（可能在复制时被截断）',
   WrongLength: (e) => (e.expected !== undefined
     ? `${e.what} 需要 ${int(e.expected)} 个值，但有 ${e.length} 个`
     : `${e.what} 需要 ${int(e.multiple)} 的整数倍个值，最多 ${int(e.max)} 个，但有 ${e.length} 个`),
@@ -137,6 +149,44 @@ const MODEL_NAMES = {
 const SING_NAMES = { wrist: '腕部', elbow: '肘部', shoulder: '肩部' };
 
 const text = {
+  // exercises (exercise.js, goal.js) and links (link.js, url.js)
+  'exercise.title': '练习',
+  'exercise.none': '未设目标。先在学生要到达的位姿设为目标，再把机械臂移到起点，然后分享练习。',
+  'exercise.setPose': '以此位姿为目标',
+  'exercise.setPoseTitle': '以当前末端位姿为目标（画出目标坐标系）',
+  'exercise.setJoints': '以此关节角为目标',
+  'exercise.setJointsTitle': '以当前关节角为目标（同时画出目标机械臂）',
+  'exercise.clear': '清除目标',
+  'exercise.tolerance': '到达容差',
+  'exercise.tolPosLabel': '位置容差',
+  'exercise.tolAngLabel': '姿态容差',
+  'exercise.badTol': '容差需要两个正数；保留原来的容差。',
+  'exercise.lock': '锁定关节',
+  'exercise.lockTitle': ({ joint }) => `锁定 J${joint}：学生无法转动它`,
+  'exercise.lockedReason': ({ joint }) => `本练习锁定了 J${joint}`,
+  'exercise.lockedRefused': ({ joint }) => `未应用：本练习锁定了 J${joint}。`,
+  'exercise.copyLink': '复制链接',
+  'exercise.copyLinkTitle': '复制指向本页当前状态的链接：位姿、单位、练习和程序',
+  'exercise.share': '分享为练习',
+  'exercise.shareTitle': '复制可嵌入的练习链接：从此位姿出发，到达此目标',
+  'exercise.linkLabel': '链接',
+  'exercise.copied': '链接已复制。',
+  'exercise.sharedCopied': '练习链接已复制：在课程页面中把它作为 640 × 480 的 iframe 的 src。',
+  'exercise.copyFailed': '浏览器不允许复制；链接已在框中选中，请按 Ctrl+C。',
+  'exercise.reached': ({ pos, ang }) => `已到达目标：相差 ${pos}，${ang}。`,
+  'exercise.away': ({ pos, ang, tolPos, tolAng }) => `目标：相差 ${pos}，${ang}；需在 ${tolPos}、${tolAng} 以内。`,
+  'exercise.reachedShort': '✓ 已到达目标',
+  'exercise.awayShort': ({ pos, ang }) => `距目标 ${pos} · ${ang}`,
+  'joints.locked': ({ joint }) => `本练习锁定了 J${joint}`,
+  'url.badLength': ({ given }) => `已忽略 length=${given}：请用 length=m 或 length=mm。`,
+  'url.badModel': ({ given, known }) => `已忽略 model=${given}：请用 ${known.join(' 或 ')}。`,
+  'url.twoGoals': '已忽略 goal= 和 goalq=：链接只能以一种方式给出目标，位姿或关节角。',
+  'url.badSix': ({ name, given }) => `已忽略 ${name}=${given}：需要六个数。`,
+  'url.badTol': ({ given }) => `已忽略 tol=${given}：需要两个正数（位置和角度）；使用 5 mm 和 2°。`,
+  'url.badLock': ({ given }) => `已忽略 lock=${given}：需要 1 到 6 的关节编号。`,
+  'url.badOrigin': ({ given }) => `已忽略 origin=${given}：需要形如 https://course.example 的源；宿主页面无法控制本示教器。`,
+  'url.goalRefused': ({ detail }) => `已忽略链接中的目标：${detail}`,
+  'url.programIgnored': ({ detail }) => `已忽略链接中的程序：${detail}`,
   'error.unknown': '出现了错误',
 
   // the page

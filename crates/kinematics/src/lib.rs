@@ -70,7 +70,7 @@ pub use error::{
 pub use ik::{Configuration, Elbow, IkSolution, Shoulder, Wrist};
 pub use jacobian::Singularities;
 pub use jog::{Jog, JogFrame, Step, MAX_JOG_STEP};
-pub use orientation::{eul2tr, noa, rpy2tr, tr2eul, tr2rpy, xyz_rpy2tr, RpyOrder};
+pub use orientation::{eul2tr, noa, pose_distance, rpy2tr, tr2eul, tr2rpy, xyz_rpy2tr, RpyOrder};
 pub use plan::{PlanOptions, PlanProblem, ProgramPlan};
 pub use program::{
     Move, Program, TaughtPoint, MAX_MOVES, MAX_MOVE_DURATION, MAX_NAME, MAX_POINTS, PROGRAM_FORMAT,

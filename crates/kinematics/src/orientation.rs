@@ -3,7 +3,7 @@
 
 use std::str::FromStr;
 
-use nalgebra::{Matrix3, Matrix4};
+use nalgebra::{Matrix3, Matrix4, Vector3};
 
 use crate::error::KinematicsError;
 
@@ -146,4 +146,66 @@ pub fn eul2tr(eul: [f64; 3]) -> Matrix4<f64> {
 /// of `t`, as the toolbox's teach panel shows them.
 pub fn noa(t: &Matrix4<f64>) -> [[f64; 3]; 3] {
     std::array::from_fn(|c| std::array::from_fn(|r| t[(r, c)]))
+}
+
+/// How far pose `b` is from pose `a`: `(position, angle)`, the distance
+/// between their origins (m) and the angle of the rotation `Raᵀ·Rb` that
+/// turns one orientation into the other (rad, in [0, π]) — the toolbox's
+/// `norm(transl(a) - transl(b))` and `angle(UnitQuaternion(Raᵀ·Rb))`.
+///
+/// The angle is `atan2(|vee(R − Rᵀ)| / 2, (trace R − 1) / 2)` for `R = Raᵀ·Rb`,
+/// accurate near 0 and near π (an `acos` of the trace loses half its digits
+/// at small angles, which is where a goal tolerance of 2° lives).
+pub fn pose_distance(a: &Matrix4<f64>, b: &Matrix4<f64>) -> (f64, f64) {
+    let d = Vector3::new(
+        a[(0, 3)] - b[(0, 3)],
+        a[(1, 3)] - b[(1, 3)],
+        a[(2, 3)] - b[(2, 3)],
+    );
+    let r = rot(a).transpose() * rot(b);
+    let v = Vector3::new(
+        r[(2, 1)] - r[(1, 2)],
+        r[(0, 2)] - r[(2, 0)],
+        r[(1, 0)] - r[(0, 1)],
+    );
+    let sin = v.norm() / 2.0;
+    let cos = (r.trace() - 1.0) / 2.0;
+    (d.norm(), crate::math::atan2(sin, cos))
+}
+
+#[cfg(test)]
+mod distance_tests {
+    use super::*;
+
+    #[test]
+    fn pose_distance_is_the_translation_and_the_rotation_angle() {
+        let a = xyz_rpy2tr([0.1, -0.2, 0.3], [0.3, -0.4, 1.1], RpyOrder::Zyx);
+        for &angle in &[
+            0.0,
+            1e-9,
+            1e-4,
+            0.0349,
+            1.0,
+            3.0,
+            std::f64::consts::PI - 1e-7,
+        ] {
+            // b = a · Trans(0.003, 0.004, 0) · Rot(axis, angle): 5 mm away, `angle` turned.
+            let axis = Vector3::new(1.0, 2.0, -2.0).normalize();
+            let r =
+                nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_unchecked(axis), angle);
+            let mut step = Matrix4::identity();
+            step.fixed_view_mut::<3, 3>(0, 0).copy_from(r.matrix());
+            step[(0, 3)] = 0.003;
+            step[(1, 3)] = 0.004;
+            let b = a * step;
+            let (pos, ang) = pose_distance(&a, &b);
+            assert!((pos - 0.005).abs() < 1e-15, "{pos}");
+            assert!(
+                (ang - angle).abs() <= 1e-15 + 1e-14 * angle,
+                "{angle}: {ang}"
+            );
+            let (pos2, ang2) = pose_distance(&b, &a);
+            assert!((pos2 - pos).abs() < 1e-16 && (ang2 - ang).abs() < 1e-14);
+        }
+    }
 }

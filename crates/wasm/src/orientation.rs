@@ -5,7 +5,7 @@ use puma_kinematics::{self as core, RpyOrder};
 use wasm_bindgen::prelude::*;
 
 use crate::convert::{
-    f64s, matrix4_out, numbers, optional_string, transform, IntoJs, JsResult, Len,
+    f64s, matrix4_out, numbers, optional_string, transform, IntoJs, JsResult, Len, Obj,
 };
 
 /// The RPY order argument: `"zyx"` (default) or `"xyz"`.
@@ -73,3 +73,21 @@ pub fn eul2tr(
 ) -> JsResult<Float64Array> {
     Ok(matrix4_out(&core::eul2tr(three("Euler angles", &eul)?)))
 }
+
+/// How far pose `B` is from pose `A`: `{ pos, ang }`, the distance between
+/// their origins (m) and the angle of the rotation between their
+/// orientations (rad, 0…π). The pendant's goal check.
+#[wasm_bindgen(js_name = poseDistance, unchecked_return_type = "PoseDistance")]
+pub fn pose_distance(
+    #[wasm_bindgen(js_name = A, unchecked_param_type = "Numbers")] a: JsValue,
+    #[wasm_bindgen(js_name = B, unchecked_param_type = "Numbers")] b: JsValue,
+) -> JsResult<JsValue> {
+    let (pos, ang) = core::pose_distance(&transform("pose A", &a)?, &transform("pose B", &b)?);
+    Ok(Obj::new().set("pos", pos).set("ang", ang).build())
+}
+
+#[wasm_bindgen(typescript_custom_section)]
+const POSE_DISTANCE: &str = r#"
+/** How far one pose is from another: `pos` (m) between the origins, `ang` (rad, 0…π) between the orientations. */
+export interface PoseDistance { pos: number; ang: number }
+"#;

@@ -1,0 +1,234 @@
+// The pendant's side of the host-page protocol (README "Course pages"): an
+// embedded pendant answers messages from the page that embeds it and tells
+// it about every pose. Messages are plain objects `{pendant: 1, type, id?}`.
+//
+// Host → pendant: set {q, unit}, get {}, goal {T | q, tol}, clearGoal {},
+// config {lang, unit, panels, lock}, load {program}, run {}, stop {}.
+// Pendant → host: ready {version, dof} once, pose {q, T, config,
+// withinLimits} after changes (at most one a frame), reply {id, ok, error?}
+// to each request with an id, goal {reached, pos, ang} when it changes,
+// error {kind, message} for a bad request without an id.
+//
+// Security: only messages whose source is `window.parent` are read; with
+// `?origin=` only from that origin, and everything is posted to it alone.
+// Without it, messages are posted to "*" and so carry nothing but ready,
+// poses and replies. A bad request changes nothing and is answered with an
+// error. Numbers are SI: q in rad (unless `unit: "deg"`), T in m, row-major.
+
+import { describeError, language } from './i18n/index.js';
+import { DEG_PER_RAD } from './format.js';
+import { readProgram } from './programStorage.js';
+
+/** The protocol's version: the `pendant` field of every message. */
+export const PROTOCOL = 1;
+/** A message larger than this (JSON characters) is refused: a program of 1000 points is about 100 kB. */
+const MAX_MESSAGE_CHARS = 4 * 1024 * 1024;
+
+/**
+ * Starts answering the parent page, if there is one (a page that is not in
+ * a frame has no host and nothing happens). Returns a `stop` function.
+ *
+ * @param {object} ctx {state, prefs, goal, layout: {apply(panels), parse(raw)}, store,
+ *   program: {check(), runner}, version, origin (from ?origin=, or null),
+ *   relaunch(changes) (reloads the page with changed URL state, for `lang`)}
+ */
+export function startHost(ctx) {
+  const parent = window.parent;
+  if (!parent || parent === window) return () => {};
+  const { state, goal, origin } = ctx;
+  const target = origin ?? '*';
+
+  function post(msg) {
+    // Without a known origin, only what any page may see: ready, poses and replies.
+    if (!origin && !['ready', 'pose', 'reply'].includes(msg.type)) return;
+    try {
+      parent.postMessage({ pendant: PROTOCOL, ...msg }, target);
+    } catch {
+      /* the host has gone, or a value could not be cloned: nothing to tell it */
+    }
+  }
+
+  // --- poses, at most one a frame ------------------------------------------
+  let posePending = false;
+  function pose() {
+    const q = state.q;
+    const robot = state.robot;
+    return {
+      q: Array.from(q),
+      T: Array.from(robot.fkine(q)),
+      config: robot.configuration(q),
+      withinLimits: robot.withinLimits(q),
+    };
+  }
+  function schedulePose() {
+    if (posePending) return;
+    posePending = true;
+    const send = () => {
+      if (!posePending) return;
+      posePending = false;
+      post({ type: 'pose', ...pose() });
+    };
+    // A hidden frame gets no animation frames; the timer is the fallback.
+    requestAnimationFrame(send);
+    setTimeout(send, 100);
+  }
+  const unsubscribePose = state.subscribe(schedulePose);
+  const unsubscribeGoal = goal.subscribe((status, info) => {
+    if (status === null) post({ type: 'goal', reached: false, pos: null, ang: null, cleared: true });
+    else if (info.changed) post({ type: 'goal', reached: status.reached, pos: status.pos, ang: status.ang });
+  });
+
+  // --- requests --------------------------------------------------------------
+  const handlers = {
+    set(msg) {
+      const q = joints(msg.q, msg.unit);
+      state.robot.checkLimits(q); // OutOfLimits: nothing moves
+      state.set(q, 'host');
+      return { q: Array.from(state.q) };
+    },
+    get() {
+      return { ...pose(), goal: goal.status };
+    },
+    goal(msg) {
+      const tol = msg.tol === undefined ? undefined : tolerance(msg.tol);
+      if (msg.q !== undefined) goal.set({ q: joints(msg.q, msg.unit), tol });
+      else if (msg.T !== undefined) goal.set({ T: numbers(msg.T, 16, 'T'), tol });
+      else throw bad('goal needs T (16 numbers) or q (6 joint angles)', 'MissingField', 'T');
+      return goal.status;
+    },
+    clearGoal() {
+      goal.clear();
+      return {};
+    },
+    config(msg) {
+      // Every field is read before anything changes.
+      const changes = {};
+      if (msg.unit !== undefined) {
+        if (msg.unit !== 'deg' && msg.unit !== 'rad') throw bad('unit must be "deg" or "rad"', 'BadValue', 'unit');
+        changes.unit = msg.unit;
+      }
+      if (msg.panels !== undefined) {
+        const raw = Array.isArray(msg.panels) ? msg.panels.join(',') : msg.panels;
+        if (typeof raw !== 'string') throw bad('panels must be a list of panel names', 'BadValue', 'panels');
+        const parsed = ctx.layout.parse(raw);
+        if (parsed.problems.length > 0 || !parsed.panels) throw bad(`panels: ${raw} names an unknown panel`, 'BadValue', 'panels');
+        changes.panels = parsed.panels;
+      }
+      if (msg.lock !== undefined) {
+        if (!Array.isArray(msg.lock) || !msg.lock.every((j) => Number.isInteger(j) && j >= 1 && j <= 6)) {
+          throw bad('lock must be a list of joint numbers 1 to 6', 'BadValue', 'lock');
+        }
+        changes.lock = msg.lock.map((j) => j - 1);
+      }
+      if (msg.lang !== undefined) {
+        if (!ctx.languages.includes(msg.lang)) throw bad(`lang must be one of ${ctx.languages.join(', ')}`, 'BadValue', 'lang');
+        changes.lang = msg.lang;
+      }
+      if (changes.unit) ctx.prefs.set('angle', changes.unit);
+      if (changes.panels) ctx.layout.apply(changes.panels);
+      if (changes.lock) state.lock(changes.lock);
+      // A new language reloads the frame with its state; the host hears `ready` again.
+      const relaunch = changes.lang && changes.lang !== language();
+      if (relaunch) setTimeout(() => ctx.relaunch({ lang: changes.lang }), 0);
+      return { reloading: Boolean(relaunch) };
+    },
+    load(msg) {
+      let text = msg.program;
+      if (text !== null && typeof text === 'object') text = JSON.stringify(text);
+      if (typeof text !== 'string') throw bad('load needs a program (an object or JSON text)', 'MissingField', 'program');
+      const read = readProgram(state.robot, text);
+      if (read.problem) throw read.problem;
+      ctx.store.replace(read.program, 'host');
+      return {};
+    },
+    run() {
+      const result = ctx.program.check();
+      if (!ctx.program.runner.runnable()) {
+        const first = result?.problems?.find((p) => p.kind !== 'TooFast') ?? null;
+        const e = bad(first ? describeError(first.error ?? first, ctx.prefs) : 'there is no program to run', 'NotRunnable', 'program');
+        if (first) Object.assign(e, { move: first.move, problem: first.kind });
+        throw e;
+      }
+      ctx.program.runner.run();
+      return {};
+    },
+    stop() {
+      ctx.program.runner.pause();
+      return {};
+    },
+  };
+
+  function onMessage(event) {
+    if (event.source !== parent) return;
+    if (origin && event.origin !== origin) return;
+    const msg = event.data;
+    // Not addressed to a pendant (another script of the host talking to its frames): not ours to answer.
+    if (msg === null || typeof msg !== 'object' || !Object.hasOwn(msg, 'pendant')) return;
+    const id = typeof msg.id === 'string' || Number.isFinite(msg.id) ? msg.id : undefined;
+    let result;
+    try {
+      if (msg.pendant !== PROTOCOL) throw bad(`this pendant speaks protocol ${PROTOCOL}, not ${String(msg.pendant)}`, 'BadVersion', 'pendant');
+      if (typeof msg.type !== 'string' || !Object.hasOwn(handlers, msg.type)) {
+        throw bad(`unknown message type ${JSON.stringify(String(msg.type)).slice(0, 40)}; known: ${Object.keys(handlers).join(', ')}`, 'UnknownType', 'type');
+      }
+      if (JSON.stringify(msg).length > MAX_MESSAGE_CHARS) throw bad('the message is too large', 'TooLarge', 'program');
+      result = handlers[msg.type](msg);
+    } catch (err) {
+      const error = errorValue(err, ctx.prefs);
+      if (id !== undefined) post({ type: 'reply', id, ok: false, error });
+      else post({ type: 'error', ...error });
+      return;
+    }
+    if (id !== undefined) post({ type: 'reply', id, ok: true, ...result });
+  }
+
+  window.addEventListener('message', onMessage);
+  post({ type: 'ready', version: ctx.version, dof: 6, lang: language() });
+  post({ type: 'pose', ...pose() });
+
+  return () => {
+    window.removeEventListener('message', onMessage);
+    unsubscribePose();
+    unsubscribeGoal();
+  };
+}
+
+/** A joint vector from a message: six finite numbers, in rad (or deg with `unit: "deg"`). */
+function joints(value, unit = 'rad') {
+  if (unit !== 'rad' && unit !== 'deg') throw bad('unit must be "deg" or "rad"', 'BadValue', 'unit');
+  const q = numbers(value, 6, 'q');
+  return unit === 'deg' ? q.map((v) => v / DEG_PER_RAD) : q;
+}
+
+function numbers(value, n, field) {
+  if (!Array.isArray(value) && !ArrayBuffer.isView(value)) throw bad(`${field} must be a list of ${n} numbers`, 'MissingField', field);
+  const v = Array.from(value);
+  if (v.length !== n || !v.every((x) => typeof x === 'number' && Number.isFinite(x))) {
+    throw bad(`${field} must be ${n} finite numbers`, 'BadValue', field);
+  }
+  return v;
+}
+
+function tolerance(tol) {
+  const ok = tol !== null && typeof tol === 'object' && [tol.pos, tol.ang].every((x) => typeof x === 'number' && x > 0 && Number.isFinite(x));
+  if (!ok) throw bad('tol must be {pos (m), ang (rad)}, both positive', 'BadValue', 'tol');
+  return { pos: tol.pos, ang: tol.ang };
+}
+
+/** A refused message: kind "BadMessage" with the `problem` and the `field` at fault. */
+function bad(message, problem, field) {
+  return Object.assign(new Error(message), { kind: 'BadMessage', problem, field });
+}
+
+/** An error as a cloneable value: kind, the page's words for it, and its plain data fields. */
+function errorValue(err, prefs) {
+  const out = { kind: typeof err?.kind === 'string' ? err.kind : 'Error', message: describeError(err, prefs) };
+  if (err && typeof err === 'object') {
+    for (const [k, v] of Object.entries(err)) {
+      if (k === 'kind' || k === 'message' || k === 'error') continue;
+      if (v === null || ['string', 'number', 'boolean'].includes(typeof v)) out[k] = v;
+      else if (Array.isArray(v) && v.every((x) => typeof x === 'string' || typeof x === 'number')) out[k] = v.slice();
+    }
+  }
+  return out;
+}

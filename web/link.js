@@ -1,0 +1,132 @@
+// The address bar follows the page's state (history.replaceState, at most
+// every LINK_DELAY_MS): the pose, the units, the model, the language, the
+// panels, the exercise (goal, tolerance, locked joints) and, packed, the
+// taught program. Opening the link restores exactly that state (url.js
+// reads it). Every number is written in the page's units, with enough
+// digits that reading it back gives the same joint values to 1e-14 rad.
+
+import { tr2rpy } from './pkg/puma560.js';
+import { ANGLE, LENGTH } from './format.js';
+import { language } from './i18n/index.js';
+import { packProgram } from './programLink.js';
+import { DEFAULT_TOL } from './goal.js';
+
+/** The address bar is rewritten at most this often (ms): Chromium refuses more than 200 history changes in 10 s. */
+export const LINK_DELAY_MS = 250;
+
+/**
+ * `x` for a link: 15 significant digits, which reads back within 1e-15 of
+ * `x` relative and drops the noise of a unit conversion (12.300000000000001
+ * is written 12.3); never "-0".
+ */
+export function linkNumber(x) {
+  const v = Number(x.toPrecision(15));
+  return Object.is(v, -0) ? '0' : String(v);
+}
+
+const list = (values) => values.map(linkNumber).join(',');
+
+/**
+ * @param {object} ctx {state, prefs, goal, store, presets, layout: {current, isDefault()},
+ *   keep: {embed, origin} (carried over from the opening link)}
+ */
+export function createLink({ state, prefs, goal, store, presets, layout, keep }) {
+  let timer = null;
+  let packed = { text: null, value: null }; // the program last packed
+  let packing = null;
+
+  /** The query string for the state as it is now (the program as last packed). */
+  function query(extra = {}) {
+    const au = ANGLE[prefs.get('angle')];
+    const lu = LENGTH[prefs.get('length')];
+    const p = new URLSearchParams();
+    const embed = extra.embed ?? keep.embed;
+    if (embed) p.set('embed', '1');
+    if (keep.origin && extra.origin !== false) p.set('origin', keep.origin);
+    p.set('lang', extra.lang ?? language());
+    if (au.id !== 'deg') p.set('unit', au.id);
+    if (lu.id !== 'm') p.set('length', lu.id);
+    if (presets.model !== 'used') p.set('model', presets.model);
+    const panels = extra.panels ?? (layout.isDefault(embed) ? null : layout.current);
+    if (panels) p.set('panels', panels.join(','));
+    p.set('q', list(Array.from(state.q, au.fromRad)));
+    const g = goal.goal;
+    if (g) {
+      if (g.q) p.set('goalq', list(Array.from(g.q, au.fromRad)));
+      else {
+        const rpy = tr2rpy(g.T, 'zyx');
+        p.set('goal', list([g.T[3], g.T[7], g.T[11]].map(lu.fromM).concat(Array.from(rpy, au.fromRad))));
+      }
+      if (g.tol.pos !== DEFAULT_TOL.pos || g.tol.ang !== DEFAULT_TOL.ang) p.set('tol', list([lu.fromM(g.tol.pos), au.fromRad(g.tol.ang)]));
+    }
+    const lock = state.locked;
+    if (lock.length > 0) p.set('lock', lock.map((i) => i + 1).join(','));
+    if (!store.empty && packed.value !== null && extra.program !== false) p.set('prog', packed.value);
+    // Commas and the RPY signs read better unescaped; URLSearchParams escapes commas.
+    return p.toString().replace(/%2C/gi, ',');
+  }
+
+  function href(extra) {
+    return `${location.origin}${location.pathname}?${query(extra)}${location.hash}`;
+  }
+
+  function write() {
+    timer = null;
+    const next = href();
+    if (next !== location.href) {
+      try {
+        history.replaceState(history.state, '', next);
+      } catch {
+        /* a sandboxed frame may refuse: the link is still built on request */
+      }
+    }
+  }
+
+  function schedule() {
+    if (timer === null) timer = setTimeout(write, LINK_DELAY_MS);
+  }
+
+  /** Packs the store's program (once per change), then writes the link. */
+  function programChanged() {
+    if (store.empty) {
+      packed = { text: null, value: null };
+      schedule();
+      return;
+    }
+    const text = JSON.stringify(store.toProgram());
+    if (text === packed.text) return;
+    const job = packProgram(text).then((value) => {
+      if (packing === job) {
+        packed = { text, value };
+        packing = null;
+        schedule();
+      }
+    }, () => {
+      packing = null; // no CompressionStream: the link goes without the program
+    });
+    packing = job;
+  }
+
+  state.subscribe(schedule);
+  prefs.subscribe(schedule);
+  goal.subscribe((status, info) => (status === null || info?.changed) && schedule());
+  store.subscribe(programChanged);
+  presets.onChange(schedule);
+  programChanged();
+  schedule();
+
+  return {
+    schedule,
+    /** The link to this state now, once the program is packed; `extra` overrides (embed, lang, panels, program: false, origin: false). */
+    async href(extra) {
+      await packing;
+      return href(extra);
+    },
+    /** Writes the address bar now (before a copy or a reload). */
+    async flush() {
+      await packing;
+      clearTimeout(timer);
+      write();
+    },
+  };
+}
