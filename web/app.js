@@ -6,6 +6,7 @@ import { Robot } from './pkg/puma560.js';
 import { createState, createPrefs } from './state.js';
 import { createNotices } from './notices.js';
 import { parseQuery } from './url.js';
+import { applyPanels } from './layout.js';
 import { ANGLE, fmtAngle, setText } from './format.js';
 import { createView } from './view.js';
 import { createJointPanel } from './joints.js';
@@ -32,6 +33,7 @@ export function start(pkg, status) {
     document.body.classList.add('embed');
     $('show-trail').checked = false; // no trajectory panel, so no planned path
   }
+  applyPanels(query.panels, { embed: query.embed });
   $('app').hidden = false;
   status.hidden = true;
 

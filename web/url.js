@@ -1,10 +1,12 @@
 // Reads the page's query string: ?q=0,-45,-30,0,45,0 (degrees unless
-// &unit=rad), ?embed=1, ?lang=zh|en. Never throws; a malformed value is
+// &unit=rad), ?embed=1, ?panels=view,joints,readout (layout.js), ?lang=zh|en.
+// Never throws; a malformed value is
 // reported in `problems` (shown as notices, in the page's language) and
 // ignored.
 
 import { parseNumberList, DEG_PER_RAD } from './format.js';
 import { CATALOGUES, t } from './i18n/index.js';
+import { parsePanels } from './layout.js';
 
 /** The language `?lang=` names ("zh", "en"; "zh-CN", "EN" too), or null when absent or unknown. */
 export function queryLanguage(search) {
@@ -19,7 +21,8 @@ const FALSE = new Set(['0', 'false', 'no', 'off']);
 
 /**
  * @param {string} search location.search
- * @returns {{q: Float64Array|null, unit: 'deg'|'rad', embed: boolean, lang: string|null, problems: string[]}}
+ * @returns {{q: Float64Array|null, unit: 'deg'|'rad', embed: boolean, panels: string[]|null,
+ *   lang: string|null, problems: string[]}} `panels` null: the defaults for `embed`
  */
 export function parseQuery(search) {
   const params = new URLSearchParams(search);
@@ -55,13 +58,16 @@ export function parseQuery(search) {
     else if (!FALSE.has(e)) problems.push(t('url.badEmbed', { given: clip(rawEmbed) }));
   }
 
+  const { panels, problems: panelProblems } = parsePanels(params.get('panels'));
+  for (const p of panelProblems) problems.push(t(p.key, p.params));
+
   const rawLang = params.get('lang');
   const lang = queryLanguage(search);
   if (rawLang !== null && lang === null) {
     problems.push(t('url.badLang', { given: clip(rawLang), known: Object.keys(CATALOGUES).map((c) => `lang=${c}`) }));
   }
 
-  return { q, unit, embed, lang, problems };
+  return { q, unit, embed, panels, lang, problems };
 }
 
 /** At most 40 characters of user text, for a message. */

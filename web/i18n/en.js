@@ -156,6 +156,9 @@ const text = {
   'url.qCount': ({ given, count }) => `Ignored q=${given}: expected six joint angles, got ${count}; showing the default pose.`,
   'url.badEmbed': ({ given }) => `Ignored embed=${given}: use embed=1.`,
   'url.badLang': ({ given, known }) => `Ignored lang=${given}: use ${known.join(' or ')}.`,
+  // layout.js: ?panels= (the names are the URL's own words)
+  'layout.unknownPanels': ({ given, known }) => `Ignored in panels=: ${given.map((g) => `“${g}”`).join(', ')}; the parts are ${known}.`,
+  'layout.noPanels': ({ given, known }) => `Ignored panels=${given}: it names none of ${known}; showing the default parts.`,
 
   // 3D view
   'view.label': '3D view',

@@ -162,6 +162,9 @@ const text = {
   'url.qCount': ({ given, count }) => `已忽略 q=${given}：应为六个关节角，实际为 ${count} 个；显示默认位姿。`,
   'url.badEmbed': ({ given }) => `已忽略 embed=${given}：请用 embed=1。`,
   'url.badLang': ({ given, known }) => `已忽略 lang=${given}：请用 ${known.join(' 或 ')}。`,
+  // layout.js: ?panels=（名称是网址里的原词）
+  'layout.unknownPanels': ({ given, known }) => `已忽略 panels= 中的 ${given.map((g) => `“${g}”`).join('、')}；可用的部分为 ${known}。`,
+  'layout.noPanels': ({ given, known }) => `已忽略 panels=${given}：其中没有 ${known} 中的任何一项；显示默认部分。`,
 
   // 3D view
   'view.label': '三维视图',
