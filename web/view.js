@@ -84,6 +84,8 @@ export function createView(canvas, state) {
   canvas.addEventListener('pointerdown', (e) => {
     if (e.pointerType === 'mouse' && e.button !== 0 && e.button !== 2) return;
     canvas.setPointerCapture(e.pointerId);
+    // preventDefault below stops the click's own focusing; the wheel needs to know the view was clicked.
+    if (document.activeElement !== canvas) canvas.focus({ preventScroll: true });
     pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
     if (pointers.size === 2) {
       mode = 'pinch';
@@ -128,9 +130,12 @@ export function createView(canvas, state) {
   canvas.addEventListener('pointercancel', release);
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
 
+  // In an embed the wheel scrolls the host page, unless the view has focus
+  // (it was clicked or tabbed to) or Ctrl is held (a trackpad's pinch, too).
   canvas.addEventListener(
     'wheel',
     (e) => {
+      if (document.body.classList.contains('embed') && !e.ctrlKey && document.activeElement !== canvas) return;
       e.preventDefault();
       const px = e.deltaMode === 1 ? e.deltaY * 16 : e.deltaMode === 2 ? e.deltaY * 400 : e.deltaY;
       viewer.zoom(Math.exp(-px * ZOOM_PER_WHEEL_PX));
