@@ -39,6 +39,7 @@ export function start(pkg, status) {
     document.body.classList.add('embed');
     $('show-trail').checked = false; // no trajectory panel, so no planned path
   }
+  applyPanels(query.panels, { embed: query.embed });
   $('app').hidden = false;
   status.hidden = true;
 

@@ -14,6 +14,7 @@ export const PANELS = Object.freeze({
   ik: Object.freeze(['#ik-panel']),
   plots: Object.freeze(['#traj-panel']),
   program: Object.freeze(['#points-panel', '#program-panel']),
+  exercise: Object.freeze(['#exercise-panel']),
 });
 
 const NAMES = Object.keys(PANELS);

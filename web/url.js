@@ -15,6 +15,7 @@
 
 import { parseNumberList, DEG_PER_RAD, LENGTH } from './format.js';
 import { CATALOGUES, t } from './i18n/index.js';
+import { parsePanels } from './layout.js';
 
 /** The language `?lang=` names ("zh", "en"; "zh-CN", "EN" too), or null when absent or unknown. */
 export function queryLanguage(search) {
@@ -29,7 +30,10 @@ const FALSE = new Set(['0', 'false', 'no', 'off']);
 
 /**
  * @param {string} search location.search
- * @returns {{q: Float64Array|null, unit: 'deg'|'rad', embed: boolean, lang: string|null, problems: string[]}}
+ * @returns {{q: Float64Array|null, unit: 'deg'|'rad', length: 'm'|'mm', embed: boolean,
+ *   panels: string[]|null, lang: string|null, model: string|null, goal: object|null,
+ *   tol: {pos, ang}|null, lock: number[], origin: string|null, prog: string|null,
+ *   problems: string[]}} `panels` null: the defaults for `embed`
  */
 export function parseQuery(search) {
   const params = new URLSearchParams(search);
@@ -64,6 +68,9 @@ export function parseQuery(search) {
     if (TRUE.has(e)) embed = true;
     else if (!FALSE.has(e)) problems.push(t('url.badEmbed', { given: clip(rawEmbed) }));
   }
+
+  const { panels, problems: panelProblems } = parsePanels(params.get('panels'));
+  for (const p of panelProblems) problems.push(t(p.key, p.params));
 
   const rawLang = params.get('lang');
   const lang = queryLanguage(search);
@@ -135,7 +142,7 @@ export function parseQuery(search) {
 
   const prog = params.get('prog');
 
-  return { q, unit, length, embed, lang, model, goal, tol, lock, origin, prog, problems };
+  return { q, unit, length, embed, panels, lang, model, goal, tol, lock, origin, prog, problems };
 }
 
 /** The page's models (MODELS in presets.js), by id. */
