@@ -33,9 +33,12 @@ pub(crate) fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
     x.max(lo).min(hi)
 }
 
+mod annotations;
+mod arm;
 mod camera;
 mod color;
 mod display;
+mod options;
 pub mod paint;
 mod scene;
 mod state;
@@ -46,5 +49,6 @@ pub mod canvas;
 pub use camera::{Camera, View};
 pub use color::{Palette, Rgba};
 pub use display::{DisplayList, Item, Layer, Part, Primitive, ScreenPoint, Stroke, TriadKind};
-pub use scene::{lambert, ArmPose, Scene, SceneOptions};
+pub use options::SceneOptions;
+pub use scene::{lambert, ArmPose, Scene};
 pub use state::ViewState;

@@ -6,7 +6,8 @@ use nalgebra::{Matrix4, Vector3};
 
 use crate::camera::Camera;
 use crate::display::DisplayList;
-use crate::scene::{ArmPose, Scene, SceneOptions};
+use crate::options::SceneOptions;
+use crate::scene::{ArmPose, Scene};
 
 /// The state behind one 3D view: camera, options, the current pose and the tip trail, plus a
 /// dirty flag. Every mutator that changes what would be drawn sets the flag; [`ViewState::build`]

@@ -1,0 +1,303 @@
+//! The arm's solids: the pedestal, joint and link cylinders built from the frames, drawn as
+//! faceted, shaded, back-face-culled cylinders with their shadows.
+
+use nalgebra::{Matrix4, Vector3};
+
+use crate::color::Rgba;
+use crate::display::{Layer, Part};
+use crate::scene::{axis, translation, ArmPose, Builder};
+
+/// Link radius scale per link index (see [`Part::Link`]): shoulder, upper arm, forearm, wrist.
+const LINK_SCALE: [f64; 7] = [1.0, 1.0, 1.0, 0.8, 0.7, 0.7, 0.6];
+/// Joint radius scale for joints 1–6.
+const JOINT_R_SCALE: [f64; 6] = [1.0, 1.0, 0.9, 0.72, 0.68, 0.62];
+/// Joint length scale for joints 1–6 (joint 6 is a thin flange disc).
+const JOINT_L_SCALE: [f64; 6] = [1.0, 1.0, 0.9, 0.8, 0.75, 0.3];
+/// Segments shorter than this (metres) are not drawn.
+pub(crate) const EPS_LEN: f64 = 1e-6;
+
+/// A cylinder to draw (and to cast a shadow).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Solid {
+    pub(crate) a: Vector3<f64>,
+    pub(crate) b: Vector3<f64>,
+    pub(crate) radius: f64,
+    pub(crate) color: Rgba,
+    pub(crate) part: Part,
+}
+
+/// A joint cylinder centred on its frame origin, for trimming the links that plug into it.
+#[derive(Debug, Clone, Copy)]
+struct Hub {
+    center: Vector3<f64>,
+    axis: Vector3<f64>,
+    radius: f64,
+    half_length: f64,
+}
+
+/// How far (metres) a link of radius `r` leaving `end` along unit `dir` can be shortened and still
+/// reach into every joint centred on `end`: the largest `t` for which the link's end disc at
+/// `end + t·dir` lies inside one of those joints (conservative bound). 0 when no joint is there.
+fn trim_into_hubs(end: &Vector3<f64>, dir: &Vector3<f64>, r: f64, hubs: &[Option<Hub>]) -> f64 {
+    let mut best: f64 = 0.0;
+    for h in hubs.iter().flatten() {
+        if (h.center - end).norm() > 1e-6 {
+            continue;
+        }
+        let c = dir.dot(&h.axis).abs().min(1.0);
+        let s = (1.0 - c * c).sqrt();
+        // along the axis: t·c + r·s ≤ H; radially: t·s + r ≤ R
+        let along = if c > 1e-9 {
+            (h.half_length - r * s) / c
+        } else {
+            f64::INFINITY
+        };
+        let radial = if s > 1e-9 {
+            (h.radius - r) / s
+        } else {
+            f64::INFINITY
+        };
+        let t = along.min(radial);
+        if t.is_finite() {
+            best = best.max(t);
+        }
+    }
+    best
+}
+
+/// Two unit vectors completing `w` (unit) to an orthonormal basis.
+fn perpendiculars(w: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    let helper = if w.z.abs() < 0.9 {
+        Vector3::z()
+    } else {
+        Vector3::x()
+    };
+    let u = helper.cross(w).normalize();
+    let v = w.cross(&u);
+    (u, v)
+}
+
+impl Builder<'_> {
+    /// A faceted, capped cylinder from `a` to `b`.
+    pub(crate) fn cylinder(&mut self, s: &Solid) {
+        let d = s.b - s.a;
+        let len = d.norm();
+        if len < EPS_LEN || s.radius <= 0.0 {
+            return;
+        }
+        let w = d / len;
+        let (u, v) = perpendiculars(&w);
+        let n = self.facets;
+        let max_sec = self.opt.max_section_length.max(0.01);
+        let sections = ((len / max_sec).ceil() as usize).clamp(1, 64);
+        let dtheta = core::f64::consts::TAU / n as f64;
+        let apothem = s.radius * (0.5 * dtheta).cos();
+        let sec_len = len / sections as f64;
+        let bound = (0.25 * sec_len * sec_len + s.radius * s.radius).sqrt();
+        // Each section is a convex piece: with back faces culled its visible facets never overlap
+        // one another, so they are drawn together under one sort key — the view depth of the
+        // nearest point of the piece's bounding sphere. Sorting whole pieces this way keeps a thin
+        // link plugging into a fatter joint behind the joint's near surface, which per-facet
+        // centroids get wrong.
+        for j in 0..sections {
+            let p0 = s.a + d * (j as f64 / sections as f64);
+            let p1 = s.a + d * ((j + 1) as f64 / sections as f64);
+            let key = self.view.to_view(&((p0 + p1) * 0.5)).z - bound;
+            for k in 0..n {
+                let (sm, cm) = ((k as f64 + 0.5) * dtheta).sin_cos();
+                let normal = u * cm + v * sm;
+                let center = (p0 + p1) * 0.5 + normal * apothem;
+                if !self.facing(&normal, &center) {
+                    continue;
+                }
+                let (s0, c0) = (k as f64 * dtheta).sin_cos();
+                let (s1, c1) = ((k + 1) as f64 * dtheta).sin_cos();
+                let o0 = (u * c0 + v * s0) * s.radius;
+                let o1 = (u * c1 + v * s1) * s.radius;
+                let color = self.shade(s.color, &normal);
+                let stroke = self.facet_stroke(color);
+                self.scratch.clear();
+                for p in [p0 + o0, p0 + o1, p1 + o1, p1 + o0] {
+                    let q = self.view.to_view(&p);
+                    self.scratch.push(q);
+                }
+                self.emit_scratch_polygon(Layer::Scene, s.part, color, stroke, Some(key));
+            }
+            // End caps belong to the first and last pieces. Every polygon is wound
+            // counter-clockwise seen from outside (side facets: tangent × axis = outward normal),
+            // so the cap at `a`, facing −w, runs backwards.
+            let caps = [(j == 0, s.a, -w, true), (j + 1 == sections, s.b, w, false)];
+            for (present, center, normal, backwards) in caps {
+                if !present || !self.facing(&normal, &center) {
+                    continue;
+                }
+                let color = self.shade(s.color, &normal);
+                let stroke = self.facet_stroke(color);
+                self.scratch.clear();
+                for i in 0..n {
+                    let k = if backwards { n - 1 - i } else { i };
+                    let (sk, ck) = (k as f64 * dtheta).sin_cos();
+                    let q = self.view.to_view(&(center + (u * ck + v * sk) * s.radius));
+                    self.scratch.push(q);
+                }
+                self.emit_scratch_polygon(Layer::Scene, s.part, color, stroke, Some(key));
+            }
+        }
+    }
+
+    /// Collect the arm's cylinders into `self.solids`, draw them and their shadows.
+    pub(crate) fn arm(&mut self, pose: &ArmPose) {
+        let opt = self.opt;
+        let pal = opt.palette;
+        let world: [Matrix4<f64>; 7] = core::array::from_fn(|i| pose.world(i));
+        let origin: [Vector3<f64>; 7] = core::array::from_fn(|i| translation(&world[i]));
+        self.solids.clear();
+
+        // Pedestal: a vertical column from the floor to just below joint 1.
+        if opt.show_pedestal {
+            let top = origin[0] - Vector3::z() * (0.5 * opt.joint_length * JOINT_L_SCALE[0]);
+            if top.z > opt.floor_z + EPS_LEN {
+                let foot = Vector3::new(top.x, top.y, opt.floor_z);
+                self.solids.push(Solid {
+                    a: foot,
+                    b: top,
+                    radius: opt.pedestal_radius,
+                    color: pal.pedestal,
+                    part: Part::Pedestal,
+                });
+                let plinth = Vector3::new(top.x, top.y, (opt.floor_z + 0.03).min(top.z));
+                self.solids.push(Solid {
+                    a: foot,
+                    b: plinth,
+                    radius: opt.pedestal_radius * 1.5,
+                    color: pal.pedestal,
+                    part: Part::Pedestal,
+                });
+            }
+        }
+
+        // Joints: short cylinders along each joint's z axis, centred on the frame origin; joint 6
+        // is a flange disc just past the wrist so it is not hidden inside joints 4 and 5.
+        let mut hubs: [Option<Hub>; 6] = [None; 6];
+        for j in 0..6 {
+            let m = &world[j + 1];
+            let z = axis(m, 2);
+            let zn = z.norm();
+            if zn < EPS_LEN {
+                continue;
+            }
+            let z = z / zn;
+            let len = opt.joint_length * JOINT_L_SCALE[j];
+            let radius = opt.joint_radius * JOINT_R_SCALE[j];
+            let o = origin[j + 1];
+            let (a, b) = if j == 5 {
+                let start = 0.5 * opt.joint_length * JOINT_L_SCALE[3] + 0.1 * len;
+                (o + z * start, o + z * (start + len))
+            } else {
+                hubs[j] = Some(Hub {
+                    center: o,
+                    axis: z,
+                    radius,
+                    half_length: 0.5 * len,
+                });
+                (o - z * (0.5 * len), o + z * (0.5 * len))
+            };
+            self.solids.push(Solid {
+                a,
+                b,
+                radius,
+                color: pal.joint,
+                part: Part::Joint(j as u8 + 1),
+            });
+        }
+
+        // Links: origin i → origin i+1 through the corner point O_i + a_i·x_i, which is where the
+        // modified-DH offset a_i (along x_i) ends and d_{i+1} (along z_{i+1}) begins. Ends that sit
+        // on a joint centre are pulled back to just inside that joint, so the painter's sort never
+        // has to order a link against the inside of the joint it plugs into.
+        for i in 0..6 {
+            let (p, q) = (origin[i], origin[i + 1]);
+            let x = axis(&world[i], 0);
+            let corner = p + x * (q - p).dot(&x);
+            let radius = opt.link_radius * LINK_SCALE[i];
+            let part = Part::Link(i as u8);
+            let pieces: [(Vector3<f64>, Vector3<f64>); 2] =
+                if (corner - p).norm() > EPS_LEN && (q - corner).norm() > EPS_LEN {
+                    [(p, corner), (corner, q)]
+                } else {
+                    [(p, q), (q, q)]
+                };
+            for (a, b) in pieces {
+                let len = (b - a).norm();
+                if len < EPS_LEN {
+                    continue;
+                }
+                let d = (b - a) / len;
+                let ta = trim_into_hubs(&a, &d, radius, &hubs);
+                let tb = trim_into_hubs(&b, &-d, radius, &hubs);
+                if ta + tb < len - EPS_LEN {
+                    self.solids.push(Solid {
+                        a: a + d * ta,
+                        b: b - d * tb,
+                        radius,
+                        color: pal.link,
+                        part,
+                    });
+                }
+            }
+        }
+
+        let mut solids = core::mem::take(&mut self.solids);
+        solids.retain(|s| (s.b - s.a).norm() >= EPS_LEN && s.radius > 0.0);
+        if opt.show_shadow {
+            for s in &solids {
+                self.shadow(s);
+            }
+        }
+        for s in &solids {
+            self.cylinder(s);
+        }
+        self.solids = solids;
+    }
+
+    /// Shadow of a cylinder under a light straight overhead: the "stadium" swept by a disc of the
+    /// cylinder's radius along the segment's vertical projection onto the floor.
+    pub(crate) fn shadow(&mut self, s: &Solid) {
+        let z = self.opt.floor_z + 1e-4;
+        if s.a.z.max(s.b.z) < self.opt.floor_z {
+            return;
+        }
+        let a = Vector3::new(s.a.x, s.a.y, z);
+        let b = Vector3::new(s.b.x, s.b.y, z);
+        let d = b - a;
+        let len = d.norm();
+        let (dir, side) = if len > 1e-4 {
+            let dir = d / len;
+            (dir, Vector3::new(-dir.y, dir.x, 0.0))
+        } else {
+            (Vector3::x(), Vector3::y())
+        };
+        const HALF: usize = 8;
+        self.scratch.clear();
+        // half circle around b (from +side through +dir to −side), then around a
+        for (c, sign) in [(b, 1.0), (a, -1.0)] {
+            for k in 0..=HALF {
+                let t = core::f64::consts::PI * k as f64 / HALF as f64;
+                let (st, ct) = t.sin_cos();
+                let p = c + (side * ct * sign + dir * st * sign) * s.radius;
+                let q = self.view.to_view(&p);
+                self.scratch.push(q);
+            }
+        }
+        // Composited once over the floor and drawn opaque, so overlapping pieces of shadow do not
+        // stack up into dark blotches; the grid is drawn over it.
+        let pal = self.opt.palette;
+        let under = if self.opt.show_floor {
+            pal.floor
+        } else {
+            pal.background
+        };
+        let color = pal.shadow.over(under);
+        self.emit_scratch_polygon(Layer::Ground, Part::Shadow, color, None, None);
+    }
+}

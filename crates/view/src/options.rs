@@ -1,0 +1,114 @@
+//! What to draw and how: [`SceneOptions`].
+
+use nalgebra::{Matrix4, Vector3};
+
+use crate::color::Palette;
+
+/// What to draw and how. Lengths are metres, `*_width`/`label_size` are CSS px (multiplied by the
+/// camera's DPR in the display list). [`Default`] is tuned for the PUMA560.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneOptions {
+    /// World z of the floor, metres (the PUMA560's shoulder is 0.672 m above it). Default −0.672.
+    pub floor_z: f64,
+    /// Grid spacing, metres (default 0.1).
+    pub grid_spacing: f64,
+    /// The grid and floor square span ±`grid_extent` metres around the base in x and y
+    /// (default 1.0).
+    pub grid_extent: f64,
+    /// Draw the floor square.
+    pub show_floor: bool,
+    /// Draw the floor grid.
+    pub show_grid: bool,
+    /// Draw the arm's shadow (vertical projection onto the floor).
+    pub show_shadow: bool,
+    /// Draw the pedestal column from the floor up to frame 0 (visual only).
+    pub show_pedestal: bool,
+    /// Draw the base (frame 0) triad.
+    pub show_base_triad: bool,
+    /// Draw the tool (frame 6) triad.
+    pub show_tool_triad: bool,
+    /// Label triad axes x/y/z.
+    pub show_labels: bool,
+    /// Draw each joint's axis as a thin line along its z.
+    pub show_joint_axes: bool,
+    /// Draw the trail passed to [`Scene::build`].
+    pub show_trail: bool,
+    /// Draw triads, joint axes and labels in the `Overlay` layer over the solids (default);
+    /// when false they are depth-sorted with the solids.
+    pub annotations_on_top: bool,
+    /// Drop cylinder facets and caps facing away from the eye (default true).
+    pub cull_back_faces: bool,
+    /// Outline facets with their own fill colour (1 device px) to hide anti-aliasing seams.
+    pub outline_facets: bool,
+    /// Side facets per cylinder (clamped to 3–64; default 12).
+    pub facets: usize,
+    /// Longest cylinder section along its axis, metres: longer links are split so the painter's
+    /// sort stays right where links meet joints (default 0.12).
+    pub max_section_length: f64,
+    /// Radius of the upper arm, metres; other links are proportionally thinner (default 0.05).
+    pub link_radius: f64,
+    /// Radius of joints 1 and 2, metres; wrist joints are smaller (default 0.065).
+    pub joint_radius: f64,
+    /// Length of joints 1 and 2 along their axes, metres (default 0.12).
+    pub joint_length: f64,
+    /// Pedestal column radius, metres (default 0.09).
+    pub pedestal_radius: f64,
+    /// Triad axis length, metres (default 0.15).
+    pub triad_length: f64,
+    /// Total length of a joint axis line, metres, centred on the frame origin (default 0.35).
+    pub joint_axis_length: f64,
+    /// Triad line width, CSS px (default 2).
+    pub line_width: f64,
+    /// Trail line width, CSS px (default 2).
+    pub trail_width: f64,
+    /// Label font size, CSS px (default 12).
+    pub label_size: f64,
+    /// Direction towards the light **in view coordinates** (x right, y up, z towards the viewer),
+    /// so the arm stays lit however the camera orbits; normalised when used.
+    /// Default `(-0.35, 0.55, 0.75)`: upper left, over the viewer's shoulder.
+    pub light: Vector3<f64>,
+    /// Ambient fraction of the Lambert model, 0–1 (default 0.35).
+    pub ambient: f64,
+    /// Optional ghost / target tool frame, **relative to frame 0** like `ArmPose::frames`,
+    /// drawn as a translucent triad with a ring at its origin.
+    pub ghost: Option<Matrix4<f64>>,
+    /// Colours.
+    pub palette: Palette,
+}
+
+impl Default for SceneOptions {
+    fn default() -> Self {
+        Self {
+            floor_z: -0.672,
+            grid_spacing: 0.1,
+            grid_extent: 1.0,
+            show_floor: true,
+            show_grid: true,
+            show_shadow: true,
+            show_pedestal: true,
+            show_base_triad: true,
+            show_tool_triad: true,
+            show_labels: true,
+            show_joint_axes: false,
+            show_trail: true,
+            annotations_on_top: true,
+            cull_back_faces: true,
+            outline_facets: true,
+            facets: 12,
+            max_section_length: 0.12,
+            link_radius: 0.05,
+            joint_radius: 0.065,
+            joint_length: 0.12,
+            pedestal_radius: 0.09,
+            triad_length: 0.15,
+            joint_axis_length: 0.35,
+            line_width: 2.0,
+            trail_width: 2.0,
+            label_size: 12.0,
+            light: Vector3::new(-0.35, 0.55, 0.75),
+            ambient: 0.35,
+            ghost: None,
+            palette: Palette::default(),
+        }
+    }
+}
