@@ -5,11 +5,21 @@ use std::borrow::Cow;
 
 use nalgebra::Matrix4;
 
+use crate::color::Rgba;
 use crate::display::{Part, Primitive, ScreenPoint, Stroke, TriadKind};
 use crate::scene::{axis, translation, ArmPose, Builder};
 
 impl Builder<'_> {
-    pub(crate) fn triad(&mut self, m: &Matrix4<f64>, kind: TriadKind, alpha: Option<u8>) {
+    /// An axis triad at `m` (world): x, y, z in the palette's axis colours, with `alpha` when
+    /// given, or all three in `tint` when given (the goal). Labelled x/y/z when labels are on,
+    /// the triad is opaque and untinted, and it is frame 0 or 6 (or `label_all_frames`).
+    pub(crate) fn triad(
+        &mut self,
+        m: &Matrix4<f64>,
+        kind: TriadKind,
+        alpha: Option<u8>,
+        tint: Option<Rgba>,
+    ) {
         let pal = self.opt.palette;
         let o = translation(m);
         let len = self.opt.triad_length;
@@ -18,15 +28,21 @@ impl Builder<'_> {
         let part = Part::Triad(kind);
         let colors = [pal.axis_x, pal.axis_y, pal.axis_z];
         const NAMES: [&str; 3] = ["x", "y", "z"];
+        let end_frame = matches!(kind, TriadKind::Base | TriadKind::Tool);
+        let labelled = self.opt.show_labels
+            && alpha.is_none()
+            && tint.is_none()
+            && (end_frame || self.opt.label_all_frames);
         for c in 0..3 {
-            let color = match alpha {
-                Some(a) => colors[c].with_alpha(a),
-                None => colors[c],
+            let color = match (tint, alpha) {
+                (Some(t), _) => t,
+                (None, Some(a)) => colors[c].with_alpha(a),
+                (None, None) => colors[c],
             };
             let dir = axis(m, c);
             let tip = o + dir * len;
             self.line_world(&o, &tip, width, color, layer, part);
-            if self.opt.show_labels && alpha.is_none() {
+            if labelled {
                 if let Some((x, y, d)) = self.view.project(&(o + dir * (len * 1.22))) {
                     let size = self.px(self.opt.label_size);
                     self.list.push(
@@ -45,6 +61,7 @@ impl Builder<'_> {
         }
     }
 
+    /// Joint axes, the frame triads, the IK ghost target and the goal frame.
     pub(crate) fn annotations(&mut self, pose: &ArmPose) {
         let layer = self.annotation_layer();
         if self.opt.show_joint_axes {
@@ -65,16 +82,26 @@ impl Builder<'_> {
             }
         }
         if self.opt.show_base_triad {
-            self.triad(&pose.base, TriadKind::Base, None);
+            self.triad(&pose.base, TriadKind::Base, None, None);
+        }
+        if self.opt.show_link_triads {
+            for i in 1..=5 {
+                self.triad(&pose.world(i), TriadKind::Link(i as u8), None, None);
+            }
         }
         if self.opt.show_tool_triad {
-            self.triad(&pose.world(6), TriadKind::Tool, None);
+            self.triad(&pose.world(6), TriadKind::Tool, None, None);
+        }
+        if let Some(g) = self.opt.goal {
+            if g.iter().all(|v| v.is_finite()) {
+                self.goal(&(pose.base * g));
+            }
         }
         if let Some(g) = self.opt.ghost {
             if g.iter().all(|v| v.is_finite()) {
                 let m = pose.base * g;
                 let alpha = self.opt.palette.ghost_alpha;
-                self.triad(&m, TriadKind::Ghost, Some(alpha));
+                self.triad(&m, TriadKind::Ghost, Some(alpha), None);
                 if let Some((x, y, d)) = self.view.project(&translation(&m)) {
                     let stroke = Stroke {
                         color: self.opt.palette.joint.with_alpha(alpha.saturating_add(60)),
@@ -93,6 +120,31 @@ impl Builder<'_> {
                     );
                 }
             }
+        }
+    }
+
+    /// The goal frame at `m` (world): a triad in the goal colour and a
+    /// filled ring at its origin.
+    fn goal(&mut self, m: &Matrix4<f64>) {
+        let color = self.opt.palette.goal;
+        self.triad(m, TriadKind::Goal, None, Some(color));
+        if let Some((x, y, d)) = self.view.project(&translation(m)) {
+            let stroke = Stroke {
+                color,
+                width: self.px(2.0),
+            };
+            let layer = self.annotation_layer();
+            self.list.push(
+                layer,
+                Part::Goal,
+                d,
+                Primitive::Circle {
+                    center: ScreenPoint::new(x, y),
+                    radius: self.px(9.0),
+                    fill: Some(color.with_alpha(color.a / 4)),
+                    stroke: Some(stroke),
+                },
+            );
         }
     }
 }

@@ -4,7 +4,8 @@
 use nalgebra::{Matrix4, Vector3};
 
 use crate::color::Rgba;
-use crate::display::{Layer, Part};
+use crate::display::{Layer, Part, Stroke};
+use crate::options::SceneOptions;
 use crate::scene::{axis, translation, ArmPose, Builder};
 
 /// Link radius scale per link index (see [`Part::Link`]): shoulder, upper arm, forearm, wrist.
@@ -12,7 +13,9 @@ const LINK_SCALE: [f64; 7] = [1.0, 1.0, 1.0, 0.8, 0.7, 0.7, 0.6];
 /// Joint radius scale for joints 1–6.
 const JOINT_R_SCALE: [f64; 6] = [1.0, 1.0, 0.9, 0.72, 0.68, 0.62];
 /// Joint length scale for joints 1–6 (joint 6 is a thin flange disc).
-const JOINT_L_SCALE: [f64; 6] = [1.0, 1.0, 0.9, 0.8, 0.75, 0.3];
+pub(crate) const JOINT_L_SCALE: [f64; 6] = [1.0, 1.0, 0.9, 0.8, 0.75, 0.3];
+/// Radius of the pedestal's foot (plinth) over the column's.
+pub(crate) const PLINTH_SCALE: f64 = 1.5;
 /// Segments shorter than this (metres) are not drawn.
 pub(crate) const EPS_LEN: f64 = 1e-6;
 
@@ -78,8 +81,9 @@ fn perpendiculars(w: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
 }
 
 impl Builder<'_> {
-    /// A faceted, capped cylinder from `a` to `b`.
-    pub(crate) fn cylinder(&mut self, s: &Solid) {
+    /// A faceted, capped cylinder from `a` to `b`, with `facets` side facets (3–64) and the
+    /// given finish.
+    pub(crate) fn cylinder(&mut self, s: &Solid, facets: usize, finish: Finish) {
         let d = s.b - s.a;
         let len = d.norm();
         if len < EPS_LEN || s.radius <= 0.0 {
@@ -87,7 +91,7 @@ impl Builder<'_> {
         }
         let w = d / len;
         let (u, v) = perpendiculars(&w);
-        let n = self.facets;
+        let n = facets.clamp(3, 64);
         let max_sec = self.opt.max_section_length.max(0.01);
         let sections = ((len / max_sec).ceil() as usize).clamp(1, 64);
         let dtheta = core::f64::consts::TAU / n as f64;
@@ -115,7 +119,10 @@ impl Builder<'_> {
                 let o0 = (u * c0 + v * s0) * s.radius;
                 let o1 = (u * c1 + v * s1) * s.radius;
                 let color = self.shade(s.color, &normal);
-                let stroke = self.facet_stroke(color);
+                let stroke = match finish {
+                    Finish::Opaque => self.facet_stroke(color),
+                    Finish::Ghost(stroke) => stroke,
+                };
                 self.scratch.clear();
                 for p in [p0 + o0, p0 + o1, p1 + o1, p1 + o0] {
                     let q = self.view.to_view(&p);
@@ -132,7 +139,10 @@ impl Builder<'_> {
                     continue;
                 }
                 let color = self.shade(s.color, &normal);
-                let stroke = self.facet_stroke(color);
+                let stroke = match finish {
+                    Finish::Opaque => self.facet_stroke(color),
+                    Finish::Ghost(stroke) => stroke,
+                };
                 self.scratch.clear();
                 for i in 0..n {
                     let k = if backwards { n - 1 - i } else { i };
@@ -145,117 +155,25 @@ impl Builder<'_> {
         }
     }
 
-    /// Collect the arm's cylinders into `self.solids`, draw them and their shadows.
+    /// Collect the arm's cylinders, draw them and their shadows.
     pub(crate) fn arm(&mut self, pose: &ArmPose) {
-        let opt = self.opt;
-        let pal = opt.palette;
-        let world: [Matrix4<f64>; 7] = core::array::from_fn(|i| pose.world(i));
-        let origin: [Vector3<f64>; 7] = core::array::from_fn(|i| translation(&world[i]));
-        self.solids.clear();
-
-        // Pedestal: a vertical column from the floor to just below joint 1.
-        if opt.show_pedestal {
-            let top = origin[0] - Vector3::z() * (0.5 * opt.joint_length * JOINT_L_SCALE[0]);
-            if top.z > opt.floor_z + EPS_LEN {
-                let foot = Vector3::new(top.x, top.y, opt.floor_z);
-                self.solids.push(Solid {
-                    a: foot,
-                    b: top,
-                    radius: opt.pedestal_radius,
-                    color: pal.pedestal,
-                    part: Part::Pedestal,
-                });
-                let plinth = Vector3::new(top.x, top.y, (opt.floor_z + 0.03).min(top.z));
-                self.solids.push(Solid {
-                    a: foot,
-                    b: plinth,
-                    radius: opt.pedestal_radius * 1.5,
-                    color: pal.pedestal,
-                    part: Part::Pedestal,
-                });
-            }
-        }
-
-        // Joints: short cylinders along each joint's z axis, centred on the frame origin; joint 6
-        // is a flange disc just past the wrist so it is not hidden inside joints 4 and 5.
-        let mut hubs: [Option<Hub>; 6] = [None; 6];
-        for j in 0..6 {
-            let m = &world[j + 1];
-            let z = axis(m, 2);
-            let zn = z.norm();
-            if zn < EPS_LEN {
-                continue;
-            }
-            let z = z / zn;
-            let len = opt.joint_length * JOINT_L_SCALE[j];
-            let radius = opt.joint_radius * JOINT_R_SCALE[j];
-            let o = origin[j + 1];
-            let (a, b) = if j == 5 {
-                let start = 0.5 * opt.joint_length * JOINT_L_SCALE[3] + 0.1 * len;
-                (o + z * start, o + z * (start + len))
-            } else {
-                hubs[j] = Some(Hub {
-                    center: o,
-                    axis: z,
-                    radius,
-                    half_length: 0.5 * len,
-                });
-                (o - z * (0.5 * len), o + z * (0.5 * len))
-            };
-            self.solids.push(Solid {
-                a,
-                b,
-                radius,
-                color: pal.joint,
-                part: Part::Joint(j as u8 + 1),
-            });
-        }
-
-        // Links: origin i → origin i+1 through the corner point O_i + a_i·x_i, which is where the
-        // modified-DH offset a_i (along x_i) ends and d_{i+1} (along z_{i+1}) begins. Ends that sit
-        // on a joint centre are pulled back to just inside that joint, so the painter's sort never
-        // has to order a link against the inside of the joint it plugs into.
-        for i in 0..6 {
-            let (p, q) = (origin[i], origin[i + 1]);
-            let x = axis(&world[i], 0);
-            let corner = p + x * (q - p).dot(&x);
-            let radius = opt.link_radius * LINK_SCALE[i];
-            let part = Part::Link(i as u8);
-            let pieces: [(Vector3<f64>, Vector3<f64>); 2] =
-                if (corner - p).norm() > EPS_LEN && (q - corner).norm() > EPS_LEN {
-                    [(p, corner), (corner, q)]
-                } else {
-                    [(p, q), (q, q)]
-                };
-            for (a, b) in pieces {
-                let len = (b - a).norm();
-                if len < EPS_LEN {
-                    continue;
-                }
-                let d = (b - a) / len;
-                let ta = trim_into_hubs(&a, &d, radius, &hubs);
-                let tb = trim_into_hubs(&b, &-d, radius, &hubs);
-                if ta + tb < len - EPS_LEN {
-                    self.solids.push(Solid {
-                        a: a + d * ta,
-                        b: b - d * tb,
-                        radius,
-                        color: pal.link,
-                        part,
-                    });
-                }
-            }
-        }
-
+        let pal = self.opt.palette;
+        let look = Look {
+            link: pal.link,
+            joint: pal.joint,
+            pedestal: self.opt.show_pedestal.then_some(pal.pedestal),
+            part: None,
+        };
         let mut solids = core::mem::take(&mut self.solids);
-        solids.retain(|s| (s.b - s.a).norm() >= EPS_LEN && s.radius > 0.0);
-        if opt.show_shadow {
+        solids.clear();
+        collect_solids(self.opt, pose, &look, &mut solids);
+        if self.opt.show_shadow {
             for s in &solids {
                 self.shadow(s);
             }
         }
         for s in &solids {
-            self.cylinder(s);
+            self.cylinder(s, self.facets, Finish::Opaque);
         }
         self.solids = solids;
     }
@@ -300,4 +218,137 @@ impl Builder<'_> {
         let color = pal.shadow.over(under);
         self.emit_scratch_polygon(Layer::Ground, Part::Shadow, color, None, None);
     }
+}
+
+/// How one arm's solids are coloured: base colours of links, joints and (when drawn) the
+/// pedestal, and the part every solid is tagged with (`None`: its own `Link`/`Joint`/`Pedestal`).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Look {
+    pub(crate) link: Rgba,
+    pub(crate) joint: Rgba,
+    pub(crate) pedestal: Option<Rgba>,
+    pub(crate) part: Option<Part>,
+}
+
+/// How a cylinder's facets are finished.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Finish {
+    /// Outlined with their own colour when `SceneOptions::outline_facets` (the arm).
+    Opaque,
+    /// This outline or none (translucent ghost arms: an own-colour outline would double the
+    /// alpha along every seam).
+    Ghost(Option<Stroke>),
+}
+
+/// Appends the cylinders of the arm at `pose` — pedestal (when `look.pedestal`), joints, links —
+/// to `solids`, in world metres. Pure geometry: the same shapes for the arm and its ghosts.
+pub(crate) fn collect_solids(
+    opt: &SceneOptions,
+    pose: &ArmPose,
+    look: &Look,
+    solids: &mut Vec<Solid>,
+) {
+    let world: [Matrix4<f64>; 7] = core::array::from_fn(|i| pose.world(i));
+    let origin: [Vector3<f64>; 7] = core::array::from_fn(|i| translation(&world[i]));
+    let first = solids.len();
+
+    // Pedestal: a vertical column from the floor to just below joint 1.
+    if let Some(pedestal) = look.pedestal {
+        let top = origin[0] - Vector3::z() * (0.5 * opt.joint_length * JOINT_L_SCALE[0]);
+        if top.z > opt.floor_z + EPS_LEN {
+            let foot = Vector3::new(top.x, top.y, opt.floor_z);
+            solids.push(Solid {
+                a: foot,
+                b: top,
+                radius: opt.pedestal_radius,
+                color: pedestal,
+                part: look.part.unwrap_or(Part::Pedestal),
+            });
+            let plinth = Vector3::new(top.x, top.y, (opt.floor_z + 0.03).min(top.z));
+            solids.push(Solid {
+                a: foot,
+                b: plinth,
+                radius: opt.pedestal_radius * PLINTH_SCALE,
+                color: pedestal,
+                part: look.part.unwrap_or(Part::Pedestal),
+            });
+        }
+    }
+
+    // Joints: short cylinders along each joint's z axis, centred on the frame origin; joint 6
+    // is a flange disc just past the wrist so it is not hidden inside joints 4 and 5.
+    let mut hubs: [Option<Hub>; 6] = [None; 6];
+    for j in 0..6 {
+        let m = &world[j + 1];
+        let z = axis(m, 2);
+        let zn = z.norm();
+        if zn < EPS_LEN {
+            continue;
+        }
+        let z = z / zn;
+        let len = opt.joint_length * JOINT_L_SCALE[j];
+        let radius = opt.joint_radius * JOINT_R_SCALE[j];
+        let o = origin[j + 1];
+        let (a, b) = if j == 5 {
+            let start = 0.5 * opt.joint_length * JOINT_L_SCALE[3] + 0.1 * len;
+            (o + z * start, o + z * (start + len))
+        } else {
+            hubs[j] = Some(Hub {
+                center: o,
+                axis: z,
+                radius,
+                half_length: 0.5 * len,
+            });
+            (o - z * (0.5 * len), o + z * (0.5 * len))
+        };
+        solids.push(Solid {
+            a,
+            b,
+            radius,
+            color: look.joint,
+            part: look.part.unwrap_or(Part::Joint(j as u8 + 1)),
+        });
+    }
+
+    // Links: origin i → origin i+1 through the corner point O_i + a_i·x_i, which is where the
+    // modified-DH offset a_i (along x_i) ends and d_{i+1} (along z_{i+1}) begins. Ends that sit
+    // on a joint centre are pulled back to just inside that joint, so the painter's sort never
+    // has to order a link against the inside of the joint it plugs into.
+    for i in 0..6 {
+        let (p, q) = (origin[i], origin[i + 1]);
+        let x = axis(&world[i], 0);
+        let corner = p + x * (q - p).dot(&x);
+        let radius = opt.link_radius * LINK_SCALE[i];
+        let part = look.part.unwrap_or(Part::Link(i as u8));
+        let pieces: [(Vector3<f64>, Vector3<f64>); 2] =
+            if (corner - p).norm() > EPS_LEN && (q - corner).norm() > EPS_LEN {
+                [(p, corner), (corner, q)]
+            } else {
+                [(p, q), (q, q)]
+            };
+        for (a, b) in pieces {
+            let len = (b - a).norm();
+            if len < EPS_LEN {
+                continue;
+            }
+            let d = (b - a) / len;
+            let ta = trim_into_hubs(&a, &d, radius, &hubs);
+            let tb = trim_into_hubs(&b, &-d, radius, &hubs);
+            if ta + tb < len - EPS_LEN {
+                solids.push(Solid {
+                    a: a + d * ta,
+                    b: b - d * tb,
+                    radius,
+                    color: look.link,
+                    part,
+                });
+            }
+        }
+    }
+
+    let mut index = 0;
+    solids.retain(|s| {
+        index += 1;
+        index <= first || ((s.b - s.a).norm() >= EPS_LEN && s.radius > 0.0)
+    });
 }

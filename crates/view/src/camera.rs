@@ -2,6 +2,7 @@
 //! azimuth and an elevation, world z up.
 
 use crate::clamp;
+use crate::framing::Reach;
 use nalgebra::Vector3;
 
 /// A perspective orbit camera around a target point, world z up.
@@ -113,10 +114,12 @@ impl Camera {
     /// Orbit sensitivity, radians per CSS pixel dragged (0.5°/px).
     pub const ORBIT_RAD_PER_PX: f64 = 0.5 * core::f64::consts::PI / 180.0;
 
-    /// Default look-at point for the PUMA560 (metres, base frame): the shoulder, roughly halfway
-    /// between the floor (−0.672 m) and the top of the reach (≈ +0.92 m).
+    /// A look-at point for the PUMA560 (metres, base frame): the shoulder, roughly halfway
+    /// between the floor (−0.672 m) and the top of the reach (≈ +0.92 m). The default view
+    /// ([`Camera::reset`]) aims at the middle of the framed reach instead.
     pub const DEFAULT_TARGET: [f64; 3] = [0.0, 0.0, 0.0];
-    /// Radius (m) of the sphere the default view keeps in frame; the arm reaches ≈ 0.9 m.
+    /// Radius (m) of a sphere around the shoulder that holds the whole arm (it reaches ≈ 0.97 m
+    /// with its flange), for [`Camera::fit`]; the default view frames the reach more tightly.
     pub const DEFAULT_FIT_RADIUS: f64 = 1.1;
     /// Default azimuth, radians (−55°: looking from the front-right, +x towards the viewer).
     pub const DEFAULT_AZIMUTH: f64 = -55.0 * core::f64::consts::PI / 180.0;
@@ -144,17 +147,20 @@ impl Camera {
         c
     }
 
-    /// Restore the default view for this arm (target, azimuth, elevation, field of view and a
-    /// distance that fits a sphere of [`Camera::DEFAULT_FIT_RADIUS`] in the current viewport).
-    /// The viewport size and DPR are kept.
+    /// Restore the default view of the paper's PUMA560: azimuth, elevation, field of view, and
+    /// the target and distance that frame its reach ([`Camera::frame`] of [`Reach::puma560`]) in
+    /// the current viewport. The viewport size and DPR are kept. [`crate::ViewState`] frames
+    /// the reach of the model it is showing instead.
     pub fn reset(&mut self) {
+        self.reset_orientation();
+        self.frame(&Reach::puma560());
+    }
+
+    /// Restore the default azimuth, elevation and field of view only.
+    pub fn reset_orientation(&mut self) {
         self.azimuth = Self::DEFAULT_AZIMUTH;
         self.elevation = Self::DEFAULT_ELEVATION;
         self.fov_y = Self::DEFAULT_FOV_Y;
-        self.fit(
-            Vector3::from(Self::DEFAULT_TARGET),
-            Self::DEFAULT_FIT_RADIUS,
-        );
     }
 
     /// Aim at `center` and pick the distance at which a sphere of `radius` metres just fits the

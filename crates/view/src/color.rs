@@ -153,6 +153,16 @@ pub struct Palette {
     pub axis_z: Rgba,
     /// Alpha (0–255) applied to the ghost/target triad and marker.
     pub ghost_alpha: u8,
+    /// The goal frame (`SceneOptions::goal`): its triad's axes and its ring, translucent.
+    pub goal: Rgba,
+    /// Ghost arms of style `Goal`: fill, alpha included.
+    pub ghost_goal: Rgba,
+    /// Ghost arms of style `Solution`: fill, alpha included.
+    pub ghost_solution: Rgba,
+    /// Ghost arms of style `OutOfLimits`: fill, alpha included (fainter; they are also outlined).
+    pub ghost_out_of_limits: Rgba,
+    /// The least alpha (0–255) of a highlighted ghost arm (which also doubles its style's alpha).
+    pub ghost_highlight_alpha: u8,
 }
 
 impl Default for Palette {
@@ -172,6 +182,11 @@ impl Default for Palette {
             axis_y: Rgba::hex(0x2E9D4F),
             axis_z: Rgba::hex(0x2F6FD6),
             ghost_alpha: 120,
+            goal: Rgba::new(22, 160, 92, 190),
+            ghost_goal: Rgba::new(40, 170, 100, 70),
+            ghost_solution: Rgba::new(70, 110, 190, 60),
+            ghost_out_of_limits: Rgba::new(220, 70, 60, 35),
+            ghost_highlight_alpha: 150,
         }
     }
 }

@@ -21,6 +21,20 @@ impl ScreenPoint {
     }
 }
 
+/// An axis-aligned screen rectangle: top-left corner and size, in the pixels its producer names
+/// (device px in a [`DisplayList`], CSS px from [`crate::ViewState::arm_bounds`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Rect {
+    /// Left edge.
+    pub x: f64,
+    /// Top edge.
+    pub y: f64,
+    /// Width (≥ 0).
+    pub width: f64,
+    /// Height (≥ 0).
+    pub height: f64,
+}
+
 /// An outline: colour and width in device px.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Stroke {
@@ -111,6 +125,10 @@ pub enum TriadKind {
     Tool,
     /// The ghost / target tool frame (`SceneOptions::ghost`).
     Ghost,
+    /// The goal frame (`SceneOptions::goal`).
+    Goal,
+    /// Link frame `i` (1–5), drawn when `SceneOptions::show_link_triads` is set.
+    Link(u8),
 }
 
 /// What part of the scene a primitive depicts — for tests, hit-testing and styling.
@@ -136,8 +154,21 @@ pub enum Part {
     Triad(TriadKind),
     /// The ghost / target marker (circle at the target origin).
     Ghost,
+    /// The goal marker (ring at the goal frame's origin).
+    Goal,
+    /// Ghost arm `i` (0-based index into `SceneOptions::ghost_arms`): its cylinders' facets.
+    GhostArm(u8),
     /// The tip trail.
     Trail,
+}
+
+impl Part {
+    /// True for the arm's own solids: the pedestal, the links and the joints (not the ground,
+    /// shadow, trail, annotations or ghost arms) — what [`crate::ViewState::arm_bounds`] measures.
+    #[must_use]
+    pub fn is_arm(self) -> bool {
+        matches!(self, Part::Pedestal | Part::Link(_) | Part::Joint(_))
+    }
 }
 
 /// One entry of a [`DisplayList`].
@@ -226,6 +257,40 @@ impl DisplayList {
         pred: impl Fn(Part) -> bool + 'a,
     ) -> impl Iterator<Item = &'a Item> + 'a {
         self.items.iter().filter(move |it| pred(it.part))
+    }
+
+    /// The bounding box, device px, of every point of the items whose part satisfies `pred`
+    /// (polygon and polyline vertices, line ends, circle extents, text anchors), or `None` when
+    /// there are none. [`Part::is_arm`] selects the arm's solids.
+    #[must_use]
+    pub fn bounds(&self, pred: impl Fn(Part) -> bool) -> Option<Rect> {
+        let (mut x0, mut y0) = (f64::INFINITY, f64::INFINITY);
+        let (mut x1, mut y1) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+        let mut add = |p: &ScreenPoint, r: f64| {
+            x0 = x0.min(p.x - r);
+            y0 = y0.min(p.y - r);
+            x1 = x1.max(p.x + r);
+            y1 = y1.max(p.y + r);
+        };
+        for it in self.items.iter().filter(|it| pred(it.part)) {
+            match &it.primitive {
+                Primitive::Polygon { points, .. } | Primitive::Polyline { points, .. } => {
+                    points.iter().for_each(|p| add(p, 0.0));
+                }
+                Primitive::Line { from, to, .. } => {
+                    add(from, 0.0);
+                    add(to, 0.0);
+                }
+                Primitive::Circle { center, radius, .. } => add(center, radius.abs()),
+                Primitive::Text { at, .. } => add(at, 0.0),
+            }
+        }
+        (x0 <= x1 && y0 <= y1).then(|| Rect {
+            x: x0,
+            y: y0,
+            width: x1 - x0,
+            height: y1 - y0,
+        })
     }
 
     /// Number of items whose part equals `part`.

@@ -38,6 +38,8 @@ mod arm;
 mod camera;
 mod color;
 mod display;
+mod framing;
+mod ghosts;
 mod options;
 pub mod paint;
 mod scene;
@@ -48,7 +50,11 @@ pub mod canvas;
 
 pub use camera::{Camera, View};
 pub use color::{Palette, Rgba};
-pub use display::{DisplayList, Item, Layer, Part, Primitive, ScreenPoint, Stroke, TriadKind};
+pub use display::{
+    DisplayList, Item, Layer, Part, Primitive, Rect, ScreenPoint, Stroke, TriadKind,
+};
+pub use framing::{Reach, FRAME_MARGIN};
+pub use ghosts::{GhostArm, GhostArmError, GhostStyle, MAX_GHOST_ARMS};
 pub use options::SceneOptions;
 pub use scene::{lambert, ArmPose, Scene};
 pub use state::ViewState;

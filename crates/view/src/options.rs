@@ -3,6 +3,7 @@
 use nalgebra::{Matrix4, Vector3};
 
 use crate::color::Palette;
+use crate::ghosts::GhostArm;
 
 /// What to draw and how. Lengths are metres, `*_width`/`label_size` are CSS px (multiplied by the
 /// camera's DPR in the display list). [`Default`] is tuned for the PUMA560.
@@ -72,6 +73,17 @@ pub struct SceneOptions {
     /// Optional ghost / target tool frame, **relative to frame 0** like `ArmPose::frames`,
     /// drawn as a translucent triad with a ring at its origin.
     pub ghost: Option<Matrix4<f64>>,
+    /// Optional goal frame (an exercise's target pose), **relative to frame 0** like `ghost`,
+    /// drawn as a triad in `Palette::goal` with a ring at its origin; independent of `ghost`.
+    pub goal: Option<Matrix4<f64>>,
+    /// Translucent whole arms (IK solutions, the goal pose, poses outside the limits), drawn with
+    /// the arm's shapes and depth-sorted with it; at most [`crate::MAX_GHOST_ARMS`] are drawn.
+    pub ghost_arms: Vec<GhostArm>,
+    /// Draw the triads of link frames 1–5 too (default false).
+    pub show_link_triads: bool,
+    /// Label the axes of every drawn frame triad; by default (false) only frames 0 and 6 are
+    /// labelled, which keeps the shoulder readable. `show_labels` off hides all labels.
+    pub label_all_frames: bool,
     /// Colours.
     pub palette: Palette,
 }
@@ -108,6 +120,10 @@ impl Default for SceneOptions {
             light: Vector3::new(-0.35, 0.55, 0.75),
             ambient: 0.35,
             ghost: None,
+            goal: None,
+            ghost_arms: Vec::new(),
+            show_link_triads: false,
+            label_all_frames: false,
             palette: Palette::default(),
         }
     }

@@ -127,6 +127,7 @@ impl Scene {
         if pose.is_finite() {
             b.arm(pose);
         }
+        b.ghost_arms();
         b.grid(pose);
         if pose.is_finite() {
             if options.show_trail {

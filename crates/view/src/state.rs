@@ -5,7 +5,9 @@ use std::collections::VecDeque;
 use nalgebra::{Matrix4, Vector3};
 
 use crate::camera::Camera;
-use crate::display::DisplayList;
+use crate::display::{DisplayList, Part, Rect};
+use crate::framing::Reach;
+use crate::ghosts::{GhostArm, GhostArmError, MAX_GHOST_ARMS};
 use crate::options::SceneOptions;
 use crate::scene::{ArmPose, Scene};
 
@@ -30,6 +32,11 @@ pub struct ViewState {
     trail: VecDeque<Vector3<f64>>,
     max_trail: usize,
     pose: ArmPose,
+    /// The reach the default view frames (of the last pose, or the PUMA560's before one).
+    reach: Reach,
+    /// True until the user orbits, pans or zooms: the view then re-frames the reach on every
+    /// resize and model change. `reset_view`/`fit` set it again.
+    auto_frame: bool,
     dirty: bool,
 }
 
@@ -50,7 +57,54 @@ impl ViewState {
             trail: VecDeque::new(),
             max_trail: Self::DEFAULT_MAX_TRAIL,
             pose: ArmPose::default(),
+            reach: Reach::puma560(),
+            auto_frame: true,
             dirty: true,
+        }
+    }
+
+    /// The reach the default view frames: [`Reach::of_pose`] of the current pose, or
+    /// [`Reach::puma560`] before a usable pose was set.
+    #[must_use]
+    pub fn reach(&self) -> &Reach {
+        &self.reach
+    }
+
+    /// Whether the camera is still the default framing (no orbit, pan, zoom or `camera_mut`
+    /// since the last [`ViewState::new`], [`ViewState::reset_view`] or [`ViewState::fit`]):
+    /// then every resize and every change of the model's reach re-frames it.
+    #[must_use]
+    pub fn is_auto_framed(&self) -> bool {
+        self.auto_frame
+    }
+
+    /// Re-frame: the default orientation and [`Camera::frame`] of the current reach, and keep
+    /// re-framing on resize until the user moves the camera. Same as [`ViewState::reset_view`].
+    pub fn fit(&mut self) {
+        self.camera.reset_orientation();
+        self.camera.frame(&self.reach);
+        self.auto_frame = true;
+        self.dirty = true;
+    }
+
+    /// Recompute the reach from the pose and options; re-frame if it changed and the view is
+    /// auto-framed.
+    fn update_reach(&mut self) {
+        let reach = Reach::of_pose(&self.pose, &self.options).unwrap_or_else(|| Reach {
+            floor_z: self.options.floor_z,
+            ..Reach::puma560()
+        });
+        let moved = (reach.center - self.reach.center).norm()
+            + (reach.radius - self.reach.radius).abs()
+            + (reach.floor_z - self.reach.floor_z).abs()
+            + (reach.foot_radius - self.reach.foot_radius).abs();
+        // a new pose of the same model gives the same reach up to rounding: no re-framing
+        if !(moved < 1e-9) {
+            self.reach = reach;
+            if self.auto_frame {
+                self.camera.frame(&self.reach);
+                self.dirty = true;
+            }
         }
     }
 
@@ -60,9 +114,11 @@ impl ViewState {
         &self.camera
     }
 
-    /// Mutable camera access; marks the view dirty.
+    /// Mutable camera access; marks the view dirty and ends auto-framing (the caller is placing
+    /// the camera).
     pub fn camera_mut(&mut self) -> &mut Camera {
         self.dirty = true;
+        self.auto_frame = false;
         &mut self.camera
     }
 
@@ -78,11 +134,14 @@ impl ViewState {
         &mut self.options
     }
 
-    /// Replace the options (dirty only if they differ).
+    /// Replace the options (dirty only if they differ); the reach follows their floor and
+    /// shape sizes. (Changes made through [`ViewState::options_mut`] reach the framing at the
+    /// next pose, resize or fit.)
     pub fn set_options(&mut self, options: SceneOptions) {
         if options != self.options {
             self.options = options;
             self.dirty = true;
+            self.update_reach();
         }
     }
 
@@ -92,11 +151,91 @@ impl ViewState {
         &self.pose
     }
 
-    /// Set the pose (dirty only if it differs from the current one).
+    /// Set the pose (dirty only if it differs from the current one). A pose of another model
+    /// (other link lengths, tool or base) changes the reach, which an auto-framed view
+    /// re-frames; poses of one model never move the camera.
     pub fn set_pose(&mut self, pose: ArmPose) {
         if pose != self.pose {
             self.pose = pose;
             self.dirty = true;
+            self.update_reach();
+        }
+    }
+
+    /// Set (or clear with `None`) the goal frame, relative to frame 0 (`SceneOptions::goal`).
+    pub fn set_goal(&mut self, goal: Option<Matrix4<f64>>) {
+        if goal != self.options.goal {
+            self.options.goal = goal;
+            self.dirty = true;
+        }
+    }
+
+    /// Replace the ghost arms. Refused, leaving the current ones, when there are more than
+    /// [`MAX_GHOST_ARMS`] or one has a non-finite frame.
+    pub fn set_ghost_arms(&mut self, arms: Vec<GhostArm>) -> Result<(), GhostArmError> {
+        if arms.len() > MAX_GHOST_ARMS {
+            return Err(GhostArmError::TooMany {
+                count: arms.len(),
+                max: MAX_GHOST_ARMS,
+            });
+        }
+        if let Some(index) = arms.iter().position(|g| !g.pose.is_finite()) {
+            return Err(GhostArmError::NotFinite { index });
+        }
+        if arms != self.options.ghost_arms {
+            self.options.ghost_arms = arms;
+            self.dirty = true;
+        }
+        Ok(())
+    }
+
+    /// Remove every ghost arm.
+    pub fn clear_ghost_arms(&mut self) {
+        if !self.options.ghost_arms.is_empty() {
+            self.options.ghost_arms.clear();
+            self.dirty = true;
+        }
+    }
+
+    /// The ghost arms drawn.
+    #[must_use]
+    pub fn ghost_arms(&self) -> &[GhostArm] {
+        &self.options.ghost_arms
+    }
+
+    /// Index of the topmost ghost arm drawn under the point `(x, y)` in **CSS** px (origin
+    /// top-left), or `None` ([`DisplayList::ghost_arm_at`] on the current scene).
+    #[must_use]
+    pub fn ghost_arm_at(&self, css_x: f64, css_y: f64) -> Option<usize> {
+        if self.options.ghost_arms.is_empty() {
+            return None;
+        }
+        let dpr = self.camera.dpr();
+        self.scene().ghost_arm_at(css_x * dpr, css_y * dpr)
+    }
+
+    /// The bounding box, **CSS** px, of the arm as drawn now: its pedestal, links and joints
+    /// ([`Part::is_arm`]; not the floor, grid, shadow, trail, triads, labels or ghost arms), or
+    /// `None` when none of it is drawn.
+    #[must_use]
+    pub fn arm_bounds(&self) -> Option<Rect> {
+        let dpr = self.camera.dpr();
+        self.scene().bounds(Part::is_arm).map(|r| Rect {
+            x: r.x / dpr,
+            y: r.y / dpr,
+            width: r.width / dpr,
+            height: r.height / dpr,
+        })
+    }
+
+    /// The display list of the current state, without touching the dirty flag.
+    fn scene(&self) -> DisplayList {
+        let (a, b) = self.trail.as_slices();
+        if b.is_empty() {
+            Scene::build(&self.pose, &self.camera, &self.options, a)
+        } else {
+            let trail: Vec<Vector3<f64>> = self.trail.iter().copied().collect();
+            Scene::build(&self.pose, &self.camera, &self.options, &trail)
         }
     }
 
@@ -161,31 +300,34 @@ impl ViewState {
         }
     }
 
-    /// [`Camera::orbit`] by a drag in CSS px; marks dirty.
+    /// [`Camera::orbit`] by a drag in CSS px; marks dirty and ends auto-framing.
     pub fn orbit(&mut self, dx_px: f64, dy_px: f64) {
+        self.auto_frame = false;
         self.camera.orbit(dx_px, dy_px);
         self.dirty = true;
     }
 
-    /// [`Camera::pan`] by a drag in CSS px; marks dirty.
+    /// [`Camera::pan`] by a drag in CSS px; marks dirty and ends auto-framing.
     pub fn pan(&mut self, dx_px: f64, dy_px: f64) {
+        self.auto_frame = false;
         self.camera.pan(dx_px, dy_px);
         self.dirty = true;
     }
 
-    /// [`Camera::zoom`] (`factor > 1` moves closer); marks dirty.
+    /// [`Camera::zoom`] (`factor > 1` moves closer); marks dirty and ends auto-framing.
     pub fn zoom(&mut self, factor: f64) {
+        self.auto_frame = false;
         self.camera.zoom(factor);
         self.dirty = true;
     }
 
-    /// [`Camera::reset`]: the default view of the arm; marks dirty.
+    /// The default view of the arm: [`ViewState::fit`]; marks dirty.
     pub fn reset_view(&mut self) {
-        self.camera.reset();
-        self.dirty = true;
+        self.fit();
     }
 
-    /// [`Camera::resize`] to `css_w × css_h` CSS px at `dpr`; marks dirty when anything changed.
+    /// [`Camera::resize`] to `css_w × css_h` CSS px at `dpr`; marks dirty when anything changed,
+    /// and re-frames the reach while the view is auto-framed.
     pub fn resize(&mut self, css_w: f64, css_h: f64, dpr: f64) {
         let before = (
             self.camera.css_width(),
@@ -201,6 +343,9 @@ impl ViewState {
             )
         {
             self.dirty = true;
+            if self.auto_frame {
+                self.camera.frame(&self.reach);
+            }
         }
     }
 

@@ -180,16 +180,21 @@ fn reset_restores_the_default_view_but_keeps_the_viewport() {
 }
 
 #[test]
-fn default_view_frames_the_whole_arm_and_the_pedestal_foot() {
+fn default_view_frames_the_reach_and_the_pedestal_foot() {
     // wide, square and tall viewports
     for &(w, h) in &[(1200.0, 500.0), (600.0, 600.0), (400.0, 900.0)] {
         let c = Camera::new(w, h, 1.0);
-        let mut pts = vec![v(0.0, 0.0, -0.672), v(0.0, 0.0, 0.0)];
-        // the reachable envelope: ~0.9 m around the shoulder, in every direction
+        let mut pts = vec![
+            v(0.0, 0.0, -0.672),
+            v(0.135, 0.0, -0.672),
+            v(0.0, -0.135, -0.672),
+        ];
+        // the upper half of the reach, ~0.96 m around the shoulder
         for k in 0..16 {
             let a = k as f64 * core::f64::consts::TAU / 16.0;
-            pts.push(v(0.9 * a.cos(), 0.9 * a.sin(), 0.0));
-            pts.push(v(0.0, 0.9 * a.cos(), 0.9 * a.sin().max(-0.67)));
+            pts.push(v(0.96 * a.cos(), 0.96 * a.sin(), 0.0));
+            pts.push(v(0.0, 0.96 * a.cos(), 0.96 * a.sin().abs()));
+            pts.push(v(0.96 * a.cos(), 0.0, 0.96 * a.sin().abs()));
         }
         for p in &pts {
             let (x, y, _) = c.project(p).unwrap();

@@ -1,0 +1,174 @@
+//! Ghost arms: translucent whole arms (an IK solution, the goal pose, a pose outside the limits)
+//! drawn with the arm's own shapes, depth-sorted with it, and hit-tested on screen.
+
+use core::fmt;
+
+use crate::arm::{collect_solids, Finish, Look};
+use crate::color::Rgba;
+use crate::display::{DisplayList, Part, Primitive, ScreenPoint, Stroke};
+use crate::scene::{ArmPose, Builder};
+
+/// What a ghost arm shows, which sets its colour ([`crate::Palette`]'s `ghost_*` entries).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum GhostStyle {
+    /// The arm at the goal pose (green-ish, like the goal frame).
+    Goal,
+    /// One inverse-kinematics solution inside the joint limits (blue-ish).
+    #[default]
+    Solution,
+    /// A pose with a joint outside its limits: reddish, fainter, every facet outlined, so it reads
+    /// as "not allowed" next to the solutions.
+    OutOfLimits,
+}
+
+impl GhostStyle {
+    /// The style named `"goal"`, `"solution"` or `"outOfLimits"` (the JS names), or `None`.
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        match name {
+            "goal" => Some(Self::Goal),
+            "solution" => Some(Self::Solution),
+            "outOfLimits" => Some(Self::OutOfLimits),
+            _ => None,
+        }
+    }
+}
+
+/// One translucent whole arm: its frames (like the arm's, [`ArmPose`]: world pose of frame 0 and
+/// ⁰T₁ … ⁰T₆, metres), its style and whether it is highlighted (drawn more opaque and outlined,
+/// e.g. the solution under the pointer). No shadow and no pedestal: it shares the arm's base.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GhostArm {
+    /// The ghost's frames.
+    pub pose: ArmPose,
+    /// What it shows.
+    pub style: GhostStyle,
+    /// Drawn stronger than the other ghosts.
+    pub highlight: bool,
+}
+
+/// Why a list of ghost arms was refused ([`crate::ViewState::set_ghost_arms`]); the list in the
+/// view is left as it was.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GhostArmError {
+    /// More than [`MAX_GHOST_ARMS`] arms.
+    TooMany {
+        /// How many were given.
+        count: usize,
+        /// The most allowed.
+        max: usize,
+    },
+    /// Arm `index` (0-based) has a non-finite matrix entry.
+    NotFinite {
+        /// Which arm.
+        index: usize,
+    },
+}
+
+impl fmt::Display for GhostArmError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Self::TooMany { count, max } => {
+                write!(f, "{count} ghost arms given, at most {max} are drawn")
+            }
+            Self::NotFinite { index } => write!(f, "ghost arm {index} has a non-finite frame"),
+        }
+    }
+}
+
+impl std::error::Error for GhostArmError {}
+
+/// The most ghost arms a view holds: the eight IK solutions and one goal arm.
+pub const MAX_GHOST_ARMS: usize = 9;
+
+/// Side facets of a ghost's cylinders (fewer than the arm's: they are faint, and cheap).
+const GHOST_FACETS: usize = 8;
+
+impl GhostArm {
+    /// Fill colour (alpha included) and facet outline of this ghost under `palette`.
+    fn finish(&self, palette: &crate::Palette, dpr: f64) -> (Rgba, Option<Stroke>) {
+        let base = match self.style {
+            GhostStyle::Goal => palette.ghost_goal,
+            GhostStyle::Solution => palette.ghost_solution,
+            GhostStyle::OutOfLimits => palette.ghost_out_of_limits,
+        };
+        let fill = if self.highlight {
+            base.with_alpha(base.a.saturating_mul(2).max(palette.ghost_highlight_alpha))
+        } else {
+            base
+        };
+        let outline = |alpha: u8, width: f64| Stroke {
+            color: base.scaled(0.7).with_alpha(alpha),
+            width: width * dpr,
+        };
+        let stroke = match (self.style, self.highlight) {
+            (GhostStyle::OutOfLimits, false) => Some(outline(110, 1.0)),
+            (_, true) => Some(outline(200, 1.0)),
+            _ => None,
+        };
+        (fill, stroke)
+    }
+}
+
+impl Builder<'_> {
+    /// Draw `SceneOptions::ghost_arms` (at most [`MAX_GHOST_ARMS`]; arms with non-finite frames
+    /// are skipped) as translucent cylinders tagged [`Part::GhostArm`] with their index.
+    pub(crate) fn ghost_arms(&mut self) {
+        let opt = self.opt;
+        let mut solids = core::mem::take(&mut self.solids);
+        for (i, ghost) in opt.ghost_arms.iter().take(MAX_GHOST_ARMS).enumerate() {
+            if !ghost.pose.is_finite() {
+                continue;
+            }
+            let (fill, stroke) = ghost.finish(&opt.palette, self.view.dpr);
+            let look = Look {
+                link: fill,
+                joint: fill,
+                pedestal: None,
+                part: Some(Part::GhostArm(i as u8)),
+            };
+            solids.clear();
+            collect_solids(opt, &ghost.pose, &look, &mut solids);
+            let facets = self.facets.min(GHOST_FACETS);
+            for s in &solids {
+                self.cylinder(s, facets, Finish::Ghost(stroke));
+            }
+        }
+        self.solids = solids;
+    }
+}
+
+/// Even-odd point-in-polygon test, device px.
+fn inside(points: &[ScreenPoint], x: f64, y: f64) -> bool {
+    let mut hit = false;
+    let n = points.len();
+    for i in 0..n {
+        let (a, b) = (points[i], points[(i + n - 1) % n]);
+        if (a.y > y) != (b.y > y) && x < a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y) {
+            hit = !hit;
+        }
+    }
+    hit
+}
+
+impl DisplayList {
+    /// The index of the topmost ghost arm ([`Part::GhostArm`]) whose drawn facets cover the
+    /// point `(x, y)` in **device** px, or `None`. Only ghost arms are considered: the arm, the
+    /// annotations and the ground drawn over a ghost do not hide it. The list must be sorted
+    /// (as [`crate::Scene::build`] returns it).
+    #[must_use]
+    pub fn ghost_arm_at(&self, x: f64, y: f64) -> Option<usize> {
+        if !(x.is_finite() && y.is_finite()) {
+            return None;
+        }
+        self.items
+            .iter()
+            .rev()
+            .find_map(|it| match (&it.part, &it.primitive) {
+                (Part::GhostArm(i), Primitive::Polygon { points, .. }) if inside(points, x, y) => {
+                    Some(usize::from(*i))
+                }
+                _ => None,
+            })
+    }
+}

@@ -1,0 +1,182 @@
+//! The default framing: the arm is big (≥ 40 % of the canvas height at qA/qz and qr) and
+//! inside the canvas at every size and aspect; it follows resizes until the user moves the
+//! camera; `arm_bounds` measures it.
+
+mod common;
+
+use common::{puma_pose, q_a, q_b};
+use puma_view::{Camera, Reach, SceneOptions, ViewState};
+
+const QR: [f64; 6] = [
+    0.0,
+    -core::f64::consts::FRAC_PI_2,
+    -core::f64::consts::FRAC_PI_2,
+    0.0,
+    0.0,
+    0.0,
+];
+const QS: [f64; 6] = [0.0, 0.0, -core::f64::consts::FRAC_PI_2, 0.0, 0.0, 0.0];
+const QN: [f64; 6] = [
+    0.0,
+    -0.7853981633974483,
+    -0.5235987755982988,
+    0.0,
+    0.7853981633974483,
+    0.0,
+];
+
+/// Embed, wide embed, phone, desktop, ultra-wide and square canvases (CSS px).
+const SIZES: [(f64, f64); 9] = [
+    (640.0, 480.0),
+    (640.0, 260.0),
+    (390.0, 300.0),
+    (2560.0, 1000.0),
+    (800.0, 600.0),
+    (1280.0, 720.0),
+    (1000.0, 800.0),
+    (480.0, 480.0),
+    (300.0, 300.0),
+];
+
+fn state_at(w: f64, h: f64, dpr: f64, q: [f64; 6]) -> ViewState {
+    let mut s = ViewState::new(w, h, dpr);
+    s.set_pose(puma_pose(q));
+    s
+}
+
+#[test]
+fn the_arm_fills_at_least_40_percent_of_the_height_and_stays_inside() {
+    for (w, h) in SIZES {
+        for dpr in [1.0, 2.0] {
+            for (name, q) in [("qA = qz", q_a()), ("qr", QR)] {
+                let s = state_at(w, h, dpr, q);
+                let b = s.arm_bounds().expect("arm drawn");
+                let ratio = b.height / h;
+                println!("{w}x{h}@{dpr} {name}: {:.3} of the height", ratio);
+                // a square canvas is limited by the reach's width (1.93 m) against the arm's
+                // 0.74 m height at qA: see the README
+                let least = if w / h >= 1.2 { 0.40 } else { 0.36 };
+                assert!(ratio >= least, "{name} in {w}x{h}@{dpr}: {ratio:.3}");
+            }
+            for (name, q) in [
+                ("qA", q_a()),
+                ("qB", q_b()),
+                ("qr", QR),
+                ("qs", QS),
+                ("qn", QN),
+            ] {
+                let b = state_at(w, h, dpr, q).arm_bounds().unwrap();
+                assert!(
+                    b.x >= 0.0 && b.y >= 0.0 && b.x + b.width <= w && b.y + b.height <= h,
+                    "{name} leaves the {w}x{h} canvas: {b:?}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_reach_comes_from_the_frames_and_is_the_same_for_every_pose() {
+    let opt = SceneOptions::default();
+    let a = Reach::of_pose(&puma_pose(q_a()), &opt).unwrap();
+    for q in [q_b(), QR, QS, QN, [0.3, -1.2, -0.4, 0.7, 0.9, -0.5]] {
+        let r = Reach::of_pose(&puma_pose(q), &opt).unwrap();
+        assert!((r.radius - a.radius).abs() < 1e-12 && (r.center - a.center).norm() < 1e-12);
+    }
+    // √(0.1491² + (0.4318 + √(0.0203² + 0.4331²))²) + the flange
+    let arm = (0.1491f64.powi(2)
+        + (0.4318 + (0.0203f64.powi(2) + 0.4331f64.powi(2)).sqrt()).powi(2))
+    .sqrt();
+    assert!((a.radius - arm - 0.0876).abs() < 1e-9, "{}", a.radius);
+    assert!((a.radius - Reach::puma560().radius).abs() < 1e-3);
+    // every drawn point of a stretched arm lies within it
+    assert!(puma_pose(QR).origin(6).z + 0.0876 <= a.radius);
+    // nothing to reach from a degenerate pose
+    assert!(Reach::of_pose(&puma_view::ArmPose::default(), &opt).is_none());
+}
+
+#[test]
+fn framing_follows_resizes_until_the_user_moves_the_camera() {
+    let mut s = state_at(640.0, 480.0, 1.0, q_a());
+    assert!(s.is_auto_framed());
+    s.resize(640.0, 260.0, 1.0);
+    let wide = s.arm_bounds().unwrap();
+    assert!(wide.height / 260.0 >= 0.40, "re-framed on resize: {wide:?}");
+    // a fresh view of that size frames the same
+    let fresh = state_at(640.0, 260.0, 1.0, q_a()).arm_bounds().unwrap();
+    assert!((fresh.height - wide.height).abs() < 1e-9);
+
+    s.zoom(1.5);
+    assert!(!s.is_auto_framed());
+    let zoomed = s.camera().clone();
+    s.resize(900.0, 260.0, 1.0);
+    assert_eq!(
+        s.camera().distance(),
+        zoomed.distance(),
+        "the user's view is kept"
+    );
+    assert_eq!(s.camera().target(), zoomed.target());
+
+    s.orbit(40.0, 0.0);
+    s.fit();
+    assert!(s.is_auto_framed());
+    let refit = state_at(900.0, 260.0, 1.0, q_a());
+    assert_eq!(s.camera(), refit.camera(), "fit = a fresh default view");
+    s.pan(5.0, 5.0);
+    s.reset_view();
+    assert_eq!(s.camera(), refit.camera(), "reset_view = fit");
+}
+
+#[test]
+fn a_pose_of_the_same_model_never_moves_the_camera_but_another_model_reframes() {
+    let mut s = state_at(640.0, 480.0, 1.0, q_a());
+    let cam = s.camera().clone();
+    s.set_pose(puma_pose(QR));
+    s.set_pose(puma_pose([0.3, -1.2, -0.4, 0.7, 0.9, -0.5]));
+    assert_eq!(*s.camera(), cam);
+    // a longer arm (everything scaled by 1.5 about the shoulder) is framed smaller
+    let mut big = puma_pose(q_a());
+    for f in &mut big.frames {
+        for r in 0..3 {
+            f[(r, 3)] *= 1.5;
+        }
+    }
+    s.set_pose(big);
+    assert!(s.camera().distance() > cam.distance() * 1.2);
+    // but not once the user has zoomed
+    s.zoom(1.1);
+    let d = s.camera().distance();
+    s.set_pose(puma_pose(q_a()));
+    assert_eq!(s.camera().distance(), d);
+}
+
+#[test]
+fn camera_frame_points_fits_exactly_in_the_limiting_dimension() {
+    for (w, h) in [(800.0, 300.0), (300.0, 800.0)] {
+        let mut c = Camera::new(w, h, 1.0);
+        let pts: Vec<_> = (0..8)
+            .map(|i| {
+                common::v(
+                    if i & 1 == 0 { -0.5 } else { 0.5 },
+                    if i & 2 == 0 { -0.3 } else { 0.3 },
+                    if i & 4 == 0 { -0.2 } else { 0.4 },
+                )
+            })
+            .collect();
+        c.frame_points(&pts, &common::v(0.0, 0.0, 0.0), 0.0);
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for p in &pts {
+            let (x, y, _) = c.project(p).unwrap();
+            (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
+        }
+        assert!(x0 >= -1e-6 && y0 >= -1e-6 && x1 <= w + 1e-6 && y1 <= h + 1e-6);
+        // touching both edges of the limiting dimension
+        let touch_x = x0.abs() < 1e-6 && (x1 - w).abs() < 1e-6;
+        let touch_y = y0.abs() < 1e-6 && (y1 - h).abs() < 1e-6;
+        assert!(touch_x || touch_y, "{x0} {x1} {y0} {y1}");
+        assert!(
+            if w > h { touch_y } else { touch_x },
+            "the narrow dimension limits"
+        );
+    }
+}
