@@ -1,10 +1,11 @@
-//! Cost of one frame: `Scene::build` for a PUMA560 pose with a full trail, and painting the
-//! result into a no-op canvas. `cargo bench -p puma-view`.
+//! Cost of one frame: `Scene::build` for a PUMA560 pose with a full trail, with eight ghost arms
+//! and a goal frame, and painting the result into a no-op canvas. `cargo bench -p puma-view`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use nalgebra::Matrix4;
 use nalgebra::Vector3;
 use puma_view::paint::{paint, Canvas2d};
-use puma_view::{ArmPose, Camera, Scene, SceneOptions};
+use puma_view::{ArmPose, Camera, GhostArm, GhostStyle, Scene, SceneOptions};
 use std::hint::black_box;
 
 /// The link frames of the paper's PUMA560 at `q`, from the kinematics crate.
@@ -62,6 +63,33 @@ fn bench(c: &mut Criterion) {
     });
     c.bench_function("scene_build_trail_2000", |b| {
         b.iter(|| Scene::build(black_box(&p), &camera, &options, &trail))
+    });
+    // the IK panel's worst case: eight solutions (two outside the limits, one highlighted) and
+    // the goal frame
+    let ghosts = SceneOptions {
+        goal: Some(p.frames[5] * Matrix4::new_translation(&Vector3::new(0.05, 0.0, 0.0))),
+        ghost_arms: (0..8)
+            .map(|k| GhostArm {
+                pose: pose([
+                    0.3 + 0.4 * k as f64,
+                    -1.2 + 0.1 * k as f64,
+                    -0.4 - 0.2 * k as f64,
+                    0.7,
+                    0.9,
+                    -0.5,
+                ]),
+                style: if k >= 6 {
+                    GhostStyle::OutOfLimits
+                } else {
+                    GhostStyle::Solution
+                },
+                highlight: k == 2,
+            })
+            .collect(),
+        ..options.clone()
+    };
+    c.bench_function("scene_build_8_ghost_arms_goal", |b| {
+        b.iter(|| Scene::build(black_box(&p), &camera, &ghosts, &[]))
     });
     let list = Scene::build(&p, &camera, &options, &trail);
     c.bench_function("paint_null_canvas", |b| {

@@ -93,8 +93,22 @@ impl Builder<'_> {
         let (u, v) = perpendiculars(&w);
         let n = facets.clamp(3, 64);
         let max_sec = self.opt.max_section_length.max(0.01);
-        let sections = ((len / max_sec).ceil() as usize).clamp(1, 64);
+        // Ghosts are one piece: translucent and thin, they need no fine depth order, and the
+        // pieces are most of their cost.
+        let sections = match finish {
+            Finish::Opaque => ((len / max_sec).ceil() as usize).clamp(1, 64),
+            Finish::Ghost(_) => 1,
+        };
         let dtheta = core::f64::consts::TAU / n as f64;
+        // (sin, cos) of the facet edges k·dθ (k = 0..=n) and of the facet middles (k + ½)·dθ
+        let mut edge = [(0.0, 1.0); 65];
+        let mut mid = [(0.0, 1.0); 64];
+        for k in 0..=n {
+            edge[k] = (k as f64 * dtheta).sin_cos();
+            if k < n {
+                mid[k] = ((k as f64 + 0.5) * dtheta).sin_cos();
+            }
+        }
         let apothem = s.radius * (0.5 * dtheta).cos();
         let sec_len = len / sections as f64;
         let bound = (0.25 * sec_len * sec_len + s.radius * s.radius).sqrt();
@@ -108,14 +122,14 @@ impl Builder<'_> {
             let p1 = s.a + d * ((j + 1) as f64 / sections as f64);
             let key = self.view.to_view(&((p0 + p1) * 0.5)).z - bound;
             for k in 0..n {
-                let (sm, cm) = ((k as f64 + 0.5) * dtheta).sin_cos();
+                let (sm, cm) = mid[k];
                 let normal = u * cm + v * sm;
                 let center = (p0 + p1) * 0.5 + normal * apothem;
                 if !self.facing(&normal, &center) {
                     continue;
                 }
-                let (s0, c0) = (k as f64 * dtheta).sin_cos();
-                let (s1, c1) = ((k + 1) as f64 * dtheta).sin_cos();
+                let (s0, c0) = edge[k];
+                let (s1, c1) = edge[k + 1];
                 let o0 = (u * c0 + v * s0) * s.radius;
                 let o1 = (u * c1 + v * s1) * s.radius;
                 let color = self.shade(s.color, &normal);
@@ -146,7 +160,7 @@ impl Builder<'_> {
                 self.scratch.clear();
                 for i in 0..n {
                     let k = if backwards { n - 1 - i } else { i };
-                    let (sk, ck) = (k as f64 * dtheta).sin_cos();
+                    let (sk, ck) = edge[k];
                     let q = self.view.to_view(&(center + (u * ck + v * sk) * s.radius));
                     self.scratch.push(q);
                 }

@@ -82,7 +82,7 @@ impl std::error::Error for GhostArmError {}
 pub const MAX_GHOST_ARMS: usize = 9;
 
 /// Side facets of a ghost's cylinders (fewer than the arm's: they are faint, and cheap).
-const GHOST_FACETS: usize = 8;
+const GHOST_FACETS: usize = 6;
 
 impl GhostArm {
     /// Fill colour (alpha included) and facet outline of this ghost under `palette`.
