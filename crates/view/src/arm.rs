@@ -4,7 +4,7 @@
 use nalgebra::{Matrix4, Vector3};
 
 use crate::color::Rgba;
-use crate::display::{Layer, Part, Stroke};
+use crate::display::{Layer, Part};
 use crate::options::SceneOptions;
 use crate::scene::{axis, translation, ArmPose, Builder};
 
@@ -69,7 +69,7 @@ fn trim_into_hubs(end: &Vector3<f64>, dir: &Vector3<f64>, r: f64, hubs: &[Option
 }
 
 /// Two unit vectors completing `w` (unit) to an orthonormal basis.
-fn perpendiculars(w: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+pub(crate) fn perpendiculars(w: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
     let helper = if w.z.abs() < 0.9 {
         Vector3::z()
     } else {
@@ -81,9 +81,8 @@ fn perpendiculars(w: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
 }
 
 impl Builder<'_> {
-    /// A faceted, capped cylinder from `a` to `b`, with `facets` side facets (3–64) and the
-    /// given finish.
-    pub(crate) fn cylinder(&mut self, s: &Solid, facets: usize, finish: Finish) {
+    /// A faceted, capped cylinder from `a` to `b`.
+    pub(crate) fn cylinder(&mut self, s: &Solid) {
         let d = s.b - s.a;
         let len = d.norm();
         if len < EPS_LEN || s.radius <= 0.0 {
@@ -91,14 +90,9 @@ impl Builder<'_> {
         }
         let w = d / len;
         let (u, v) = perpendiculars(&w);
-        let n = facets.clamp(3, 64);
+        let n = self.facets;
         let max_sec = self.opt.max_section_length.max(0.01);
-        // Ghosts are one piece: translucent and thin, they need no fine depth order, and the
-        // pieces are most of their cost.
-        let sections = match finish {
-            Finish::Opaque => ((len / max_sec).ceil() as usize).clamp(1, 64),
-            Finish::Ghost(_) => 1,
-        };
+        let sections = ((len / max_sec).ceil() as usize).clamp(1, 64);
         let dtheta = core::f64::consts::TAU / n as f64;
         // (sin, cos) of the facet edges k·dθ (k = 0..=n) and of the facet middles (k + ½)·dθ
         let mut edge = [(0.0, 1.0); 65];
@@ -133,10 +127,7 @@ impl Builder<'_> {
                 let o0 = (u * c0 + v * s0) * s.radius;
                 let o1 = (u * c1 + v * s1) * s.radius;
                 let color = self.shade(s.color, &normal);
-                let stroke = match finish {
-                    Finish::Opaque => self.facet_stroke(color),
-                    Finish::Ghost(stroke) => stroke,
-                };
+                let stroke = self.facet_stroke(color);
                 self.scratch.clear();
                 for p in [p0 + o0, p0 + o1, p1 + o1, p1 + o0] {
                     let q = self.view.to_view(&p);
@@ -153,10 +144,7 @@ impl Builder<'_> {
                     continue;
                 }
                 let color = self.shade(s.color, &normal);
-                let stroke = match finish {
-                    Finish::Opaque => self.facet_stroke(color),
-                    Finish::Ghost(stroke) => stroke,
-                };
+                let stroke = self.facet_stroke(color);
                 self.scratch.clear();
                 for i in 0..n {
                     let k = if backwards { n - 1 - i } else { i };
@@ -187,7 +175,7 @@ impl Builder<'_> {
             }
         }
         for s in &solids {
-            self.cylinder(s, self.facets, Finish::Opaque);
+            self.cylinder(s);
         }
         self.solids = solids;
     }
@@ -242,16 +230,6 @@ pub(crate) struct Look {
     pub(crate) joint: Rgba,
     pub(crate) pedestal: Option<Rgba>,
     pub(crate) part: Option<Part>,
-}
-
-/// How a cylinder's facets are finished.
-#[derive(Debug, Clone, Copy)]
-pub(crate) enum Finish {
-    /// Outlined with their own colour when `SceneOptions::outline_facets` (the arm).
-    Opaque,
-    /// This outline or none (translucent ghost arms: an own-colour outline would double the
-    /// alpha along every seam).
-    Ghost(Option<Stroke>),
 }
 
 /// Appends the cylinders of the arm at `pose` — pedestal (when `look.pedestal`), joints, links —

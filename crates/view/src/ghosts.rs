@@ -3,9 +3,11 @@
 
 use core::fmt;
 
-use crate::arm::{collect_solids, Finish, Look};
+use nalgebra::Vector3;
+
+use crate::arm::{collect_solids, perpendiculars, Look, Solid, EPS_LEN};
 use crate::color::Rgba;
-use crate::display::{DisplayList, Part, Primitive, ScreenPoint, Stroke};
+use crate::display::{DisplayList, Layer, Part, Primitive, ScreenPoint, Stroke};
 use crate::scene::{ArmPose, Builder};
 
 /// What a ghost arm shows, which sets its colour ([`crate::Palette`]'s `ghost_*` entries).
@@ -81,8 +83,8 @@ impl std::error::Error for GhostArmError {}
 /// The most ghost arms a view holds: the eight IK solutions and one goal arm.
 pub const MAX_GHOST_ARMS: usize = 9;
 
-/// Side facets of a ghost's cylinders (fewer than the arm's: they are faint, and cheap).
-const GHOST_FACETS: usize = 6;
+/// Points around each end of a ghost cylinder whose projections' hull is its outline.
+const GHOST_RIM: usize = 10;
 
 impl GhostArm {
     /// Fill colour (alpha included) and facet outline of this ghost under `palette`.
@@ -116,6 +118,9 @@ impl Builder<'_> {
     pub(crate) fn ghost_arms(&mut self) {
         let opt = self.opt;
         let mut solids = core::mem::take(&mut self.solids);
+        let rim: [(f64, f64); GHOST_RIM] = core::array::from_fn(|k| {
+            (k as f64 * core::f64::consts::TAU / GHOST_RIM as f64).sin_cos()
+        });
         for (i, ghost) in opt.ghost_arms.iter().take(MAX_GHOST_ARMS).enumerate() {
             if !ghost.pose.is_finite() {
                 continue;
@@ -129,13 +134,84 @@ impl Builder<'_> {
             };
             solids.clear();
             collect_solids(opt, &ghost.pose, &look, &mut solids);
-            let facets = self.facets.min(GHOST_FACETS);
             for s in &solids {
-                self.cylinder(s, facets, Finish::Ghost(stroke));
+                self.ghost_cylinder(s, stroke, &rim);
             }
         }
         self.solids = solids;
     }
+}
+
+impl Builder<'_> {
+    /// A ghost's cylinder as one translucent polygon: the convex outline of its projection (the
+    /// hull of the projected rims of its two end discs), shaded by the Lambert term of its side
+    /// facing the eye, under the sort key of the nearest point of its bounding sphere. One
+    /// polygon a solid keeps eight ghosts cheap and their alpha even (no facet seams).
+    /// Skipped when any of it is behind the near plane.
+    fn ghost_cylinder(&mut self, s: &Solid, stroke: Option<Stroke>, rim: &[(f64, f64); GHOST_RIM]) {
+        let d = s.b - s.a;
+        let len = d.norm();
+        if len < EPS_LEN || s.radius <= 0.0 {
+            return;
+        }
+        let w = d / len;
+        let (u, v) = perpendiculars(&w);
+        let mut pts: Vec<ScreenPoint> = Vec::with_capacity(2 * GHOST_RIM);
+        for c in [s.a, s.b] {
+            for &(sk, ck) in rim {
+                match self.view.project(&(c + (u * ck + v * sk) * s.radius)) {
+                    Some((x, y, _)) => pts.push(ScreenPoint::new(x, y)),
+                    None => return,
+                }
+            }
+        }
+        let hull = convex_hull(pts);
+        if hull.len() < 3 {
+            return;
+        }
+        let mid = (s.a + s.b) * 0.5;
+        let to_eye = self.view.eye - mid;
+        let side: Vector3<f64> = to_eye - w * to_eye.dot(&w);
+        let color = self.shade(s.color, &side);
+        let bound = (0.25 * len * len + s.radius * s.radius).sqrt();
+        let key = self.view.to_view(&mid).z - bound;
+        self.list.push(
+            Layer::Scene,
+            s.part,
+            key,
+            Primitive::Polygon {
+                points: hull,
+                fill: color,
+                stroke,
+            },
+        );
+    }
+}
+
+/// The convex hull of `pts` (Andrew's monotone chain), counter-clockwise in a y-up frame.
+fn convex_hull(mut pts: Vec<ScreenPoint>) -> Vec<ScreenPoint> {
+    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    let cross = |o: ScreenPoint, a: ScreenPoint, b: ScreenPoint| {
+        (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x)
+    };
+    let mut hull: Vec<ScreenPoint> = Vec::with_capacity(pts.len() + 1);
+    let mut add = |hull: &mut Vec<ScreenPoint>, start: usize, p: ScreenPoint| {
+        while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0.0
+        {
+            hull.pop();
+        }
+        hull.push(p);
+    };
+    for &p in &pts {
+        add(&mut hull, 0, p);
+    }
+    hull.pop();
+    let start = hull.len();
+    for &p in pts.iter().rev() {
+        add(&mut hull, start, p);
+    }
+    hull.pop();
+    hull
 }
 
 /// Even-odd point-in-polygon test, device px.

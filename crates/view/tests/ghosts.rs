@@ -48,7 +48,7 @@ fn ghost_arms_are_translucent_depth_sorted_copies_of_the_arm() {
     let list = s.build();
     for i in 0..3u8 {
         let f = fills(&list, Part::GhostArm(i));
-        assert!(f.len() > 20, "ghost {i} drawn: {}", f.len());
+        assert!(f.len() >= 8, "ghost {i}: a polygon a solid, {}", f.len());
         assert!(f.iter().all(|c| c.a < 255), "translucent");
         assert!(list
             .parts(|p| p == Part::GhostArm(i))
