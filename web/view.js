@@ -192,5 +192,34 @@ export function createView(canvas, state) {
       viewer.setGhost(T);
       request();
     },
+    /** The goal frame (16 numbers row-major, relative to frame 0), or null to hide it. */
+    setGoal(T) {
+      viewer.setGoal(T);
+      request();
+    },
+    /** Translucent arms of the current robot: [{ q, style: 'goal'|'solution'|'outOfLimits', highlight? }]. */
+    setGhostArms(list) {
+      viewer.setGhostArms(state.robot, list);
+      request();
+    },
+    clearGhostArms() {
+      viewer.clearGhostArms();
+      request();
+    },
+    /** Index of the topmost ghost arm under CSS pixel (x, y) of the canvas, or -1. */
+    ghostArmAt(x, y) {
+      request();
+      return viewer.ghostArmAt(x, y);
+    },
+    /** Re-frames the arm (like a double-click). */
+    fit() {
+      viewer.fit();
+      request();
+    },
+    /** The drawn arm's box and the canvas size, CSS px: { x, y, width, height, canvasWidth, canvasHeight } or null. */
+    armBounds() {
+      request();
+      return viewer.armBounds();
+    },
   };
 }

@@ -285,7 +285,7 @@ impl DisplayList {
                 Primitive::Text { at, .. } => add(at, 0.0),
             }
         }
-        (x0 <= x1 && y0 <= y1).then(|| Rect {
+        (x0 <= x1 && y0 <= y1).then_some(Rect {
             x: x0,
             y: y0,
             width: x1 - x0,

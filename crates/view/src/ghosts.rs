@@ -195,7 +195,7 @@ fn convex_hull(mut pts: Vec<ScreenPoint>) -> Vec<ScreenPoint> {
         (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x)
     };
     let mut hull: Vec<ScreenPoint> = Vec::with_capacity(pts.len() + 1);
-    let mut add = |hull: &mut Vec<ScreenPoint>, start: usize, p: ScreenPoint| {
+    let add = |hull: &mut Vec<ScreenPoint>, start: usize, p: ScreenPoint| {
         while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0.0
         {
             hull.pop();

@@ -99,7 +99,7 @@ impl ViewState {
             + (reach.floor_z - self.reach.floor_z).abs()
             + (reach.foot_radius - self.reach.foot_radius).abs();
         // a new pose of the same model gives the same reach up to rounding: no re-framing
-        if !(moved < 1e-9) {
+        if moved.is_nan() || moved >= 1e-9 {
             self.reach = reach;
             if self.auto_frame {
                 self.camera.frame(&self.reach);

@@ -7,23 +7,8 @@ mod common;
 use common::{puma_pose, q_a, q_b};
 use puma_view::{Camera, Reach, SceneOptions, ViewState};
 
-const QR: [f64; 6] = [
-    0.0,
-    -core::f64::consts::FRAC_PI_2,
-    -core::f64::consts::FRAC_PI_2,
-    0.0,
-    0.0,
-    0.0,
-];
-const QS: [f64; 6] = [0.0, 0.0, -core::f64::consts::FRAC_PI_2, 0.0, 0.0, 0.0];
-const QN: [f64; 6] = [
-    0.0,
-    -0.7853981633974483,
-    -0.5235987755982988,
-    0.0,
-    0.7853981633974483,
-    0.0,
-];
+// the named poses of crates/kinematics/src/presets.rs (qz is qA, all zeros)
+use puma_kinematics::presets::{QN, QR, QS};
 
 /// Embed, wide embed, phone, desktop, ultra-wide and square canvases (CSS px).
 const SIZES: [(f64, f64); 9] = [

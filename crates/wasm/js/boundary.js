@@ -346,3 +346,69 @@ export function programPlan(t, q, qd, qdd, moves, ends, problems) {
 export function programCheck(problems) {
   return { ok: problems.length === 0, problems };
 }
+
+/** Ghost arm styles in the order of their codes (Rust: GhostStyle via from_name). */
+const GHOST_STYLES = ['goal', 'solution', 'outOfLimits'];
+
+/**
+ * Viewer.setGhostArms' list `[{ q, style, highlight? }, …]` (at most `max`) read into
+ * one Float64Array of 8 numbers an arm: q (six, rad; finiteness is the kinematics' to check),
+ * the style's code (index into GHOST_STYLES) and 1/0 for highlight. Throws a named
+ * `WrongType`, `WrongLength`, `TooManyGhostArms`, `UnknownStyle` or `Unreadable` error; then
+ * nothing was read.
+ */
+export function ghostArmsValue(list, max) {
+  const what = 'the ghost arm list';
+  if (!Array.isArray(list)) {
+    throw kinError('WrongType', '{what} must be {expected}, not {got}',
+      ['what', what, 'expected', 'an array of {q, style, highlight}', 'got', typeName(list)]);
+  }
+  let n;
+  try {
+    n = list.length;
+  } catch (cause) {
+    throw nameError(unreadable(cause), what);
+  }
+  if (n > max) {
+    throw kinError('TooManyGhostArms', '{count} ghost arms given, at most {max} are drawn', ['count', n, 'max', max]);
+  }
+  const out = new Float64Array(8 * n);
+  for (let i = 0; i < n; i++) {
+    const entry = `ghost arm ${i}`;
+    let item, q, style, highlight;
+    try {
+      item = list[i];
+      if (item === null || typeof item !== 'object') {
+        throw kinError('WrongType', '{what} must be {expected}, not {got}',
+          ['what', entry, 'expected', 'an object {q, style, highlight}', 'got', typeName(item), 'index', i]);
+      }
+      ({ q, style, highlight } = item);
+    } catch (cause) {
+      throw cause instanceof Error && 'kind' in cause ? cause : nameError(unreadable(cause), entry);
+    }
+    let joints;
+    try {
+      joints = readNumbers(q, 6, 1, 6);
+    } catch (e) {
+      throw nameError(e, `${entry} q`);
+    }
+    const code = typeof style === 'string' ? GHOST_STYLES.indexOf(style) : -1;
+    if (code < 0) {
+      throw kinError('UnknownStyle', '{what} style must be one of {styles}, not {style}',
+        ['what', entry, 'styles', GHOST_STYLES, 'style', typeof style === 'string' ? style : typeName(style), 'index', i]);
+    }
+    if (highlight !== undefined && typeof highlight !== 'boolean') {
+      throw kinError('WrongType', '{what} must be {expected}, not {got}',
+        ['what', `${entry} highlight`, 'expected', 'true, false or absent', 'got', typeName(highlight), 'index', i]);
+    }
+    out.set(joints, 8 * i);
+    out[8 * i + 6] = code;
+    out[8 * i + 7] = highlight ? 1 : 0;
+  }
+  return out;
+}
+
+/** Viewer.armBounds' result, CSS px. */
+export function armBounds(x, y, width, height, canvasWidth, canvasHeight) {
+  return { x, y, width, height, canvasWidth, canvasHeight };
+}

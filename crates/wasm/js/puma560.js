@@ -70,7 +70,7 @@ function guard(Class, className, robotArgs = {}) {
 }
 
 guard(bindings.Robot, 'Robot');
-guard(bindings.Viewer, 'Viewer', { setPose: [0] });
+guard(bindings.Viewer, 'Viewer', { setPose: [0], setGhostArms: [0] });
 
 // programToScript (a taught program as a Robotics Toolbox script) is its own
 // module, pkg/script.js: ~10 KB gzip that a page loads only when it exports

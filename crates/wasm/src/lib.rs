@@ -93,6 +93,10 @@ export interface Program { format: "puma-pendant-program"; version: 1; robot: st
 export interface PlanOptions { dt?: number; qdmax?: Numbers | null; }
 /** A planned program: n samples, q/qd/qdd n×6, move[k] the move sample k belongs to, ends each move's end time (s). */
 export interface ProgramPlan { n: number; t: Float64Array; q: Float64Array; qd: Float64Array; qdd: Float64Array; move: Int32Array; ends: Float64Array; problems: Problem[]; }
+/** One ghost arm for Viewer.setGhostArms: joint vector (rad), style, drawn stronger when highlight. */
+export interface GhostArmSpec { q: Numbers; style: "goal" | "solution" | "outOfLimits"; highlight?: boolean; }
+/** Viewer.armBounds: the drawn arm's bounding box and the canvas size, CSS px. */
+export interface ArmBounds { x: number; y: number; width: number; height: number; canvasWidth: number; canvasHeight: number; }
 /** Result of Robot.checkProgram. */
 export interface ProgramCheck { ok: boolean; problems: Problem[]; }
 "#;

@@ -1,8 +1,9 @@
 //! The `Viewer` class: a canvas, the view state and the Rust renderer.
 //! The page forwards pointer gestures and sizes; all geometry is Rust.
 
+use js_sys::Float64Array;
 use puma_kinematics::nalgebra::Vector3;
-use puma_view::{canvas, ArmPose, ViewState};
+use puma_view::{canvas, ArmPose, GhostArm, GhostArmError, GhostStyle, ViewState, MAX_GHOST_ARMS};
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -11,6 +12,18 @@ use crate::convert::{
     MAX_NUMBERS,
 };
 use crate::robot::Robot;
+
+#[wasm_bindgen(module = "/js/boundary.js")]
+extern "C" {
+    #[wasm_bindgen(catch, js_name = ghostArmsValue)]
+    fn ghost_arms_value(list: &JsValue, max: u32) -> Result<Float64Array, JsValue>;
+
+    #[wasm_bindgen(js_name = armBounds)]
+    fn arm_bounds_obj(x: f64, y: f64, w: f64, h: f64, canvas_w: f64, canvas_h: f64) -> JsValue;
+}
+
+/// The style names of `js/boundary.js`' codes, in order.
+const GHOST_STYLES: [&str; 3] = ["goal", "solution", "outOfLimits"];
 
 /// A 3D view of the arm drawn on a 2D canvas. Redraws only when something
 /// changed: call `draw()` from `requestAnimationFrame`, it returns whether
@@ -82,6 +95,113 @@ impl Viewer {
         };
         self.state.set_ghost(ghost);
         Ok(())
+    }
+
+    /// Shows the goal frame (16 numbers, row-major, relative to frame 0), or none for `null`;
+    /// independent of the IK ghost of `setGhost`.
+    #[wasm_bindgen(js_name = setGoal)]
+    pub fn set_goal(
+        &mut self,
+        #[wasm_bindgen(js_name = T, unchecked_param_type = "Numbers | null")] t: JsValue,
+    ) -> JsResult<()> {
+        let goal = if t.is_null() || t.is_undefined() {
+            None
+        } else {
+            Some(transform("goal pose T", &t)?)
+        };
+        self.state.set_goal(goal);
+        Ok(())
+    }
+
+    /// Shows translucent whole arms of `robot` at the joint vectors of `list`
+    /// (`[{ q, style: "goal" | "solution" | "outOfLimits", highlight? }]`, at
+    /// most 9), replacing the ones shown. A bad entry throws and changes nothing.
+    #[wasm_bindgen(js_name = setGhostArms)]
+    pub fn set_ghost_arms(
+        &mut self,
+        robot: &Robot,
+        #[wasm_bindgen(unchecked_param_type = "GhostArmSpec[]")] list: JsValue,
+    ) -> JsResult<()> {
+        let flat = ghost_arms_value(&list, MAX_GHOST_ARMS as u32)?.to_vec();
+        let core = robot.core();
+        let mut arms = Vec::with_capacity(flat.len() / 8);
+        for entry in flat.chunks_exact(8) {
+            let frames = core.link_frames(&entry[..6]).js()?;
+            let style = GHOST_STYLES
+                .get(entry[6] as usize)
+                .and_then(|name| GhostStyle::from_name(name))
+                .unwrap_or_default();
+            arms.push(GhostArm {
+                pose: ArmPose {
+                    base: *core.base(),
+                    frames,
+                },
+                style,
+                highlight: entry[7] != 0.0,
+            });
+        }
+        self.state.set_ghost_arms(arms).map_err(|e| match e {
+            GhostArmError::TooMany { count, max } => error(
+                "TooManyGhostArms",
+                "{count} ghost arms given, at most {max} are drawn",
+                &[
+                    ("count", (count as f64).into()),
+                    ("max", (max as f64).into()),
+                ],
+            ),
+            GhostArmError::NotFinite { index } => error(
+                "NotFinite",
+                "ghost arm {index} has a non-finite frame",
+                &[("index", (index as f64).into())],
+            ),
+        })
+    }
+
+    /// Removes every ghost arm.
+    #[wasm_bindgen(js_name = clearGhostArms)]
+    pub fn clear_ghost_arms(&mut self) {
+        self.state.clear_ghost_arms();
+    }
+
+    /// Index (in the last `setGhostArms` list) of the topmost ghost arm drawn
+    /// under the CSS pixel (`x`, `y`) of the canvas (origin top-left), or -1.
+    #[wasm_bindgen(js_name = ghostArmAt)]
+    pub fn ghost_arm_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+    ) -> i32 {
+        let (Some(x), Some(y)) = (x.as_f64(), y.as_f64()) else {
+            return -1;
+        };
+        self.state.ghost_arm_at(x, y).map_or(-1, |i| i as i32)
+    }
+
+    /// Re-frames the arm's reach in the canvas (the default view; same as
+    /// `resetView`). The view then follows canvas resizes until the user
+    /// orbits, pans or zooms.
+    pub fn fit(&mut self) {
+        self.state.fit();
+    }
+
+    /// The bounding box of the arm as drawn (pedestal, links and joints; not
+    /// the floor, grid, trail, frames, labels or ghosts) and the canvas size,
+    /// all CSS px: `{ x, y, width, height, canvasWidth, canvasHeight }`, or
+    /// null when no part of the arm is drawn.
+    #[wasm_bindgen(js_name = armBounds, unchecked_return_type = "ArmBounds | null")]
+    pub fn arm_bounds(&self) -> JsValue {
+        let cam = self.state.camera();
+        match self.state.arm_bounds() {
+            Some(b) => arm_bounds_obj(
+                b.x,
+                b.y,
+                b.width,
+                b.height,
+                cam.css_width(),
+                cam.css_height(),
+            ),
+            None => JsValue::NULL,
+        }
     }
 
     /// Appends the current tool position to the tip trail.
@@ -185,7 +305,9 @@ impl Viewer {
 
     /// Shows or hides a part of the scene: `"jointAxes"`, `"trail"`,
     /// `"shadow"`, `"grid"`, `"floor"`, `"pedestal"`, `"baseFrame"`,
-    /// `"toolFrame"`, `"labels"`.
+    /// `"toolFrame"`, `"linkFrames"` (the triads of frames 1–5), `"labels"`
+    /// (every axis label), `"allLabels"` (labels on every frame drawn, not
+    /// only frames 0 and 6).
     #[wasm_bindgen(js_name = setVisible)]
     pub fn set_visible(
         &mut self,
@@ -205,6 +327,8 @@ impl Viewer {
             "baseFrame" => &mut options.show_base_triad,
             "toolFrame" => &mut options.show_tool_triad,
             "labels" => &mut options.show_labels,
+            "linkFrames" => &mut options.show_link_triads,
+            "allLabels" => &mut options.label_all_frames,
             _ => {
                 return Err(error(
                     "UnknownPart",
