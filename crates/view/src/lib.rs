@@ -33,9 +33,14 @@ pub(crate) fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
     x.max(lo).min(hi)
 }
 
+mod annotations;
+mod arm;
 mod camera;
 mod color;
 mod display;
+mod framing;
+mod ghosts;
+mod options;
 pub mod paint;
 mod scene;
 mod state;
@@ -45,6 +50,11 @@ pub mod canvas;
 
 pub use camera::{Camera, View};
 pub use color::{Palette, Rgba};
-pub use display::{DisplayList, Item, Layer, Part, Primitive, ScreenPoint, Stroke, TriadKind};
-pub use scene::{lambert, ArmPose, Scene, SceneOptions};
+pub use display::{
+    DisplayList, Item, Layer, Part, Primitive, Rect, ScreenPoint, Stroke, TriadKind,
+};
+pub use framing::{Reach, FRAME_MARGIN};
+pub use ghosts::{GhostArm, GhostArmError, GhostStyle, MAX_GHOST_ARMS};
+pub use options::SceneOptions;
+pub use scene::{lambert, ArmPose, Scene};
 pub use state::ViewState;
