@@ -372,3 +372,32 @@ test('on the full page the wheel always zooms the view', async () => {
     assert.deepEqual(await page.evaluate(() => window.prevented), [true]);
   });
 });
+
+test('the arm is at least 40% of the canvas height at every size, embed included, and stays whole', async () => {
+  const cases = [
+    ['/?embed=1&q=90,0,-90,0,0,0', { width: 640, height: 480 }],
+    ['/?embed=1&unit=rad', { width: 640, height: 480 }],
+    ['/?embed=1&panels=view,joints,readout', { width: 640, height: 480 }],
+    ['/', { width: 360, height: 640 }],
+    ['/', { width: 390, height: 844 }],
+    ['/', { width: 768, height: 1024 }],
+    ['/', { width: 1280, height: 800 }],
+    ['/', { width: 2560, height: 1440 }],
+  ];
+  for (const [path, viewport] of cases) {
+    await withPage(path, async ({ page }) => {
+      const b = await page.evaluate(() => window.pendant.armBounds());
+      const what = `${path} at ${viewport.width}×${viewport.height}: ${JSON.stringify(b)}`;
+      assert.ok(b.height / b.canvasHeight >= 0.4, what);
+      assert.ok(b.x >= 0 && b.y >= 0 && b.x + b.width <= b.canvasWidth + 0.5 && b.y + b.height <= b.canvasHeight + 0.5, what);
+      // Stretched out sideways (the qs preset, J1 at 90°): still whole, the view widens for it.
+      await page.evaluate(() => document.getElementById('joint-1-value').scrollIntoView());
+      await page.locator('#joint-1-value').fill('90');
+      await page.locator('#joint-1-value').press('Enter');
+      await page.locator('#joint-3-value').fill('-90');
+      await page.locator('#joint-3-value').press('Enter');
+      const s = await page.evaluate(() => window.pendant.armBounds());
+      assert.ok(s.x >= -0.5 && s.y >= -0.5 && s.x + s.width <= s.canvasWidth + 0.5 && s.y + s.height <= s.canvasHeight + 0.5, `stretched: ${JSON.stringify(s)}`);
+    }, { viewport });
+  }
+});

@@ -159,6 +159,8 @@ export function start(pkg, status) {
   Object.defineProperty(window, 'pendant', {
     value: Object.freeze({
       getQ: () => state.q,
+      /** The drawn arm's box in the canvas (CSS px) and the canvas size: how big the arm shows. */
+      armBounds: () => view.armBounds(),
       /** The taught points and program as program JSON (a copy). */
       program: () => store.toProgram(),
       version: pkg.version(),

@@ -47,9 +47,9 @@ export function createGoal({ state, view }) {
       throw goalError('NoGoal');
     }
     goal = { T, q, tol };
-    view.setGoal?.(T);
-    if (q) view.setGhostArms?.([{ q: Array.from(q), style: 'goal' }]);
-    else view.clearGhostArms?.();
+    view.setGoal(T);
+    if (q) view.setGhostArms([{ q: Array.from(q), style: 'goal' }]);
+    else view.clearGhostArms();
     update(true);
   }
 
@@ -57,8 +57,8 @@ export function createGoal({ state, view }) {
     if (!goal) return;
     goal = null;
     status = null;
-    view.setGoal?.(null);
-    view.clearGhostArms?.();
+    view.setGoal(null);
+    view.clearGhostArms();
     for (const fn of listeners) fn(null);
   }
 
@@ -78,8 +78,8 @@ export function createGoal({ state, view }) {
       // The goal arm's joints on the new model: the same joints, a new pose.
       try {
         goal.T = state.robot.fkine(state.robot.checkLimits(goal.q));
-        view.setGoal?.(goal.T);
-        view.setGhostArms?.([{ q: Array.from(goal.q), style: 'goal' }]);
+        view.setGoal(goal.T);
+        view.setGhostArms([{ q: Array.from(goal.q), style: 'goal' }]);
       } catch {
         clear();
         return;

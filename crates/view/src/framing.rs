@@ -34,6 +34,20 @@ pub struct Reach {
 /// Fraction of the half-width and half-height left free around the framed reach.
 pub const FRAME_MARGIN: f64 = 0.04;
 
+/// How much of the reach to either side the framing keeps: the envelope's rings have this
+/// fraction of the reach radius horizontally. Where the canvas is wide, its height limits the
+/// fit and this changes nothing; in a square or portrait canvas (the embed's view beside its
+/// sliders is 344 × 466 px) the full sideways reach (1.93 m across) would leave the arm a
+/// quarter of the height: keeping 0.62 of it makes the arm at qA 40 % of the height, and only
+/// an arm stretched out sideways near the horizontal leaves the canvas there.
+pub const SIDE_REACH: f64 = 0.62;
+
+/// How far the drawn flange sticks out past frame 6 along its approach axis, metres.
+pub(crate) fn flange_length(options: &SceneOptions) -> f64 {
+    let joint = options.joint_length.abs();
+    0.5 * joint * JOINT_L_SCALE[3] + 1.1 * joint * JOINT_L_SCALE[5]
+}
+
 impl Reach {
     /// The PUMA560 of the paper (Table 1) with the default [`SceneOptions`]: shoulder at the
     /// origin, radius 0.966 m (see [`Reach::of_pose`]), floor at −0.672 m. Used until a pose is
@@ -64,9 +78,7 @@ impl Reach {
         let o: [Vector3<f64>; 7] = core::array::from_fn(|i| pose.origin(i));
         let rho = (o[2] - o[1]).norm();
         let s: f64 = (2..6).map(|i| (o[i + 1] - o[i]).norm()).sum();
-        let joint = options.joint_length.abs();
-        let flange = 0.5 * joint * JOINT_L_SCALE[3] + 1.1 * joint * JOINT_L_SCALE[5];
-        let radius = (rho * rho + s * s).sqrt() + flange;
+        let radius = (rho * rho + s * s).sqrt() + flange_length(options);
         if !(radius.is_finite() && rho + s > 1e-3) {
             return None;
         }
@@ -79,7 +91,8 @@ impl Reach {
     }
 
     /// World points whose hull is the framed region: rings of the upper hemisphere every 15°
-    /// (36 points each), its pole and the pedestal's foot (16 points).
+    /// (36 points each, squeezed sideways to [`SIDE_REACH`]), its pole and the pedestal's foot
+    /// (16 points).
     #[must_use]
     pub fn envelope(&self) -> Vec<Vector3<f64>> {
         const AROUND: usize = 36;
@@ -89,7 +102,8 @@ impl Reach {
             let (se, ce) = (ring as f64 * 15f64.to_radians()).sin_cos();
             for k in 0..AROUND {
                 let (sa, ca) = (k as f64 * core::f64::consts::TAU / AROUND as f64).sin_cos();
-                pts.push(self.center + Vector3::new(ce * ca, ce * sa, se) * r);
+                let side = ce * SIDE_REACH;
+                pts.push(self.center + Vector3::new(side * ca, side * sa, se) * r);
             }
         }
         pts.push(self.center + Vector3::z() * r);

@@ -53,7 +53,7 @@ pub use color::{Palette, Rgba};
 pub use display::{
     DisplayList, Item, Layer, Part, Primitive, Rect, ScreenPoint, Stroke, TriadKind,
 };
-pub use framing::{Reach, FRAME_MARGIN};
+pub use framing::{Reach, FRAME_MARGIN, SIDE_REACH};
 pub use ghosts::{GhostArm, GhostArmError, GhostStyle, MAX_GHOST_ARMS};
 pub use options::SceneOptions;
 pub use scene::{lambert, ArmPose, Scene};

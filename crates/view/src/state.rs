@@ -82,9 +82,53 @@ impl ViewState {
     /// re-framing on resize until the user moves the camera. Same as [`ViewState::reset_view`].
     pub fn fit(&mut self) {
         self.camera.reset_orientation();
-        self.camera.frame(&self.reach);
+        self.frame_now();
         self.auto_frame = true;
         self.dirty = true;
+    }
+
+    /// Frame the reach ([`Camera::frame`]) and the arm as it is now: where the reach is
+    /// squeezed sideways ([`crate::SIDE_REACH`], a square or portrait canvas) an arm stretched
+    /// out past it widens the view just enough to stay whole, and the view closes in again as
+    /// it comes back. Each frame origin counts with a cube around it that holds the drawn
+    /// joint, and the flange past frame 6.
+    fn frame_now(&mut self) {
+        let mut points = self.reach.envelope();
+        self.camera
+            .frame_points(&points, &self.reach.center, crate::framing::FRAME_MARGIN);
+        if !self.pose.is_finite() {
+            return;
+        }
+        // every drawn joint (a cylinder about its frame origin) lies in a cube of this half-size
+        let o = &self.options;
+        let pad = o
+            .joint_radius
+            .abs()
+            .max(o.link_radius.abs())
+            .max(0.5 * o.joint_length.abs());
+        let mut arm = Vec::with_capacity(57);
+        for i in 0..7 {
+            let c = self.pose.origin(i);
+            for k in 0..8 {
+                let corner = |bit: usize| if k & bit == 0 { -pad } else { pad };
+                arm.push(c + Vector3::new(corner(1), corner(2), corner(4)));
+            }
+        }
+        let tool = self.pose.world(6);
+        let approach = Vector3::new(tool[(0, 2)], tool[(1, 2)], tool[(2, 2)]);
+        arm.push(self.pose.origin(6) + approach * crate::framing::flange_length(o));
+        // only an arm that sticks out of the reach's framing moves the camera
+        let (w, h) = self.camera.device_size();
+        let inside = |p: &Vector3<f64>| {
+            self.camera.project(p).is_some_and(|(x, y, _)| {
+                (0.0..=f64::from(w)).contains(&x) && (0.0..=f64::from(h)).contains(&y)
+            })
+        };
+        if !arm.iter().all(inside) {
+            points.extend(arm);
+            self.camera
+                .frame_points(&points, &self.reach.center, crate::framing::FRAME_MARGIN);
+        }
     }
 
     /// Recompute the reach from the pose and options; re-frame if it changed and the view is
@@ -102,7 +146,7 @@ impl ViewState {
         if moved.is_nan() || moved >= 1e-9 {
             self.reach = reach;
             if self.auto_frame {
-                self.camera.frame(&self.reach);
+                self.frame_now();
                 self.dirty = true;
             }
         }
@@ -153,12 +197,18 @@ impl ViewState {
 
     /// Set the pose (dirty only if it differs from the current one). A pose of another model
     /// (other link lengths, tool or base) changes the reach, which an auto-framed view
-    /// re-frames; poses of one model never move the camera.
+    /// re-frames; poses of one model inside the framed reach never move the camera, and one
+    /// that sticks out of it (stretched sideways in a portrait canvas) widens an auto-framed
+    /// view just enough.
     pub fn set_pose(&mut self, pose: ArmPose) {
         if pose != self.pose {
             self.pose = pose;
             self.dirty = true;
+            let reach = self.reach;
             self.update_reach();
+            if self.auto_frame && self.reach == reach {
+                self.frame_now();
+            }
         }
     }
 
@@ -344,7 +394,7 @@ impl ViewState {
         {
             self.dirty = true;
             if self.auto_frame {
-                self.camera.frame(&self.reach);
+                self.frame_now();
             }
         }
     }

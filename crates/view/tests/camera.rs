@@ -189,12 +189,14 @@ fn default_view_frames_the_reach_and_the_pedestal_foot() {
             v(0.135, 0.0, -0.672),
             v(0.0, -0.135, -0.672),
         ];
-        // the upper half of the reach, ~0.96 m around the shoulder
+        // the upper half of the reach, ~0.96 m around the shoulder, squeezed sideways to
+        // SIDE_REACH (an arm stretched out past it widens the view: tests/framing.rs)
+        let side = 0.96 * puma_view::SIDE_REACH;
         for k in 0..16 {
             let a = k as f64 * core::f64::consts::TAU / 16.0;
-            pts.push(v(0.96 * a.cos(), 0.96 * a.sin(), 0.0));
-            pts.push(v(0.0, 0.96 * a.cos(), 0.96 * a.sin().abs()));
-            pts.push(v(0.96 * a.cos(), 0.0, 0.96 * a.sin().abs()));
+            pts.push(v(side * a.cos(), side * a.sin(), 0.0));
+            pts.push(v(0.0, side * a.cos(), 0.96 * a.sin().abs()));
+            pts.push(v(side * a.cos(), 0.0, 0.96 * a.sin().abs()));
         }
         for p in &pts {
             let (x, y, _) = c.project(p).unwrap();

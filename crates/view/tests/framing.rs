@@ -11,8 +11,12 @@ use puma_view::{Camera, Reach, SceneOptions, ViewState};
 use puma_kinematics::presets::{QN, QR, QS};
 
 /// Embed, wide embed, phone, desktop, ultra-wide and square canvases (CSS px).
-const SIZES: [(f64, f64); 9] = [
+const SIZES: [(f64, f64); 13] = [
     (640.0, 480.0),
+    (344.0, 466.0), // the embed's view beside its sliders
+    (372.0, 352.0), // a 390 × 844 phone
+    (702.0, 729.0), // a 1280 × 800 desktop
+    (342.0, 267.0), // a 360 × 640 phone
     (640.0, 260.0),
     (390.0, 300.0),
     (2560.0, 1000.0),
@@ -38,9 +42,8 @@ fn the_arm_fills_at_least_40_percent_of_the_height_and_stays_inside() {
                 let b = s.arm_bounds().expect("arm drawn");
                 let ratio = b.height / h;
                 println!("{w}x{h}@{dpr} {name}: {:.3} of the height", ratio);
-                // a square canvas is limited by the reach's width (1.93 m) against the arm's
-                // 0.74 m height at qA: see the README
-                let least = if w / h >= 1.2 { 0.40 } else { 0.36 };
+                // SIDE_REACH: a square or portrait canvas frames the reach squeezed sideways
+                let least = 0.40;
                 assert!(ratio >= least, "{name} in {w}x{h}@{dpr}: {ratio:.3}");
             }
             for (name, q) in [
@@ -56,6 +59,72 @@ fn the_arm_fills_at_least_40_percent_of_the_height_and_stays_inside() {
                     "{name} leaves the {w}x{h} canvas: {b:?}"
                 );
             }
+        }
+    }
+}
+
+/// Joint vectors spread over Table 1's limits (a fixed LCG: the same poses every run).
+fn spread_poses(n: usize) -> Vec<[f64; 6]> {
+    let lim = [
+        (-160.0, 160.0),
+        (-225.0, 45.0),
+        (-45.0, 225.0),
+        (-110.0, 170.0),
+        (-100.0, 100.0),
+        (-266.0, 266.0),
+    ];
+    let mut x: u64 = 0x2545_f491_4f6c_dd1d;
+    (0..n)
+        .map(|_| {
+            core::array::from_fn(|j| {
+                x = x
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1_442_695_040_888_963_407);
+                let u = (x >> 11) as f64 / (1u64 << 53) as f64;
+                (lim[j].0 + u * (lim[j].1 - lim[j].0)).to_radians()
+            })
+        })
+        .collect()
+}
+
+#[test]
+fn an_auto_framed_view_keeps_the_whole_arm_in_the_canvas_at_every_pose() {
+    // stretched sideways, forwards, up, and 400 poses over the limits, moved to one after
+    // another as a slider drag or playback does
+    let mut poses = vec![QS, QR, QN, q_a(), q_b()];
+    poses.extend([
+        [1.57, 0.0, -1.57, 0.0, 0.0, 0.0],
+        [-1.57, 0.0, -1.57, 0.0, 0.0, 0.0],
+    ]);
+    poses.extend(spread_poses(400));
+    for (w, h) in SIZES {
+        let mut s = state_at(w, h, 1.0, q_a());
+        let mut widened = 0;
+        let framed = s.camera().distance();
+        for q in &poses {
+            s.set_pose(puma_pose(*q));
+            let b = s.arm_bounds().unwrap();
+            let slack = 0.5; // px: the fit is exact on the padded frame origins
+            assert!(
+                b.x >= -slack
+                    && b.y >= -slack
+                    && b.x + b.width <= w + slack
+                    && b.y + b.height <= h + slack,
+                "{q:?} leaves the {w}x{h} canvas: {b:?}"
+            );
+            if s.camera().distance() > framed + 1e-9 {
+                widened += 1;
+            }
+        }
+        // back at qA the view is the default framing again
+        s.set_pose(puma_pose(q_a()));
+        assert!((s.camera().distance() - framed).abs() < 1e-9);
+        println!("{w}x{h}: widened for {widened} of {} poses", poses.len());
+        if w / h >= 1.2 {
+            assert!(
+                widened * 20 <= poses.len(),
+                "{w}x{h}: a wide canvas rarely needs to widen"
+            );
         }
     }
 }
