@@ -20,8 +20,9 @@ import { createProgramStorage } from './programStorage.js';
 import { createPointsPanel } from './points.js';
 import { createProgramPanel } from './program.js';
 import { createGoal } from './goal.js';
+import { createGhosts } from './ghosts.js';
 import { createExercisePanel } from './exercise.js';
-import { createLink } from './link.js';
+import { createLink, isOwnProgram } from './link.js';
 import { startHost } from './host.js';
 import { readProgram } from './programStorage.js';
 import { unpackProgram } from './programLink.js';
@@ -56,7 +57,8 @@ export function start(pkg, status) {
   createJogPanel($('jog-panel'), { state, prefs, notices, flush });
   const presets = createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices: jointNotices, flush });
   createReadout($('readout-panel'), { state, prefs, notices: notices.at($('readout-notices')) });
-  createIkPanel($('ik-panel'), { state, prefs, notices: notices.at($('ik-notices')), flush, view });
+  const ghosts = createGhosts(view);
+  createIkPanel($('ik-panel'), { state, prefs, notices: notices.at($('ik-notices')), flush, view, ghosts });
 
   let playback = null;
   const plots = createPlots($('plots'), { prefs, onScrub: (k) => playback?.scrubTo(k) });
@@ -67,8 +69,10 @@ export function start(pkg, status) {
   const program = createProgramPanel($('program-panel'), { state, prefs, notices, flush, view, store });
   createPointsPanel($('points-panel'), { state, prefs, notices, flush, view, store, goTo: program.goTo });
   const storage = createProgramStorage({ store, robot: () => state.robot, notices: notices.at($('program-notices')) });
-  // A program in the link wins over the one this browser kept.
-  if (!query.prog) storage.restore();
+  // A program in a link from elsewhere wins over the one this browser kept;
+  // on a reload of the page's own link the kept one is the newer.
+  const linkProgram = query.prog !== null && !isOwnProgram(query.prog);
+  if (!linkProgram) storage.restore();
 
   // Which panels show (?panels=, or the host's config).
   let panels = query.panels ?? defaultPanels(query.embed);
@@ -88,7 +92,7 @@ export function start(pkg, status) {
   layout.apply(panels);
 
   // The exercise: its goal, the status over the view, the teacher's panel, the link.
-  const goal = createGoal({ state, view });
+  const goal = createGoal({ state, view, ghosts });
   link = createLink({ state, prefs, goal, store, presets, layout, keep: { embed: query.embed, origin: query.origin } });
   createExercisePanel($('exercise-panel'), $('goal-status'), { state, prefs, goal, link, notices });
 
@@ -136,7 +140,7 @@ export function start(pkg, status) {
     }
   }
   if (query.lock.length > 0) state.lock(query.lock);
-  if (query.prog) {
+  if (linkProgram) {
     unpackProgram(query.prog).then((text) => {
       const read = readProgram(state.robot, text, { allowNoMoves: true });
       if (read.problem) throw read.problem;

@@ -14,9 +14,10 @@ export const DEFAULT_TOL = Object.freeze({ pos: 0.005, ang: 2 / DEG_PER_RAD });
 /**
  * @param {object} deps
  * @param {ReturnType<import('./state.js').createState>} deps.state
- * @param {object} deps.view the page's view (setGoal, setGhostArms)
+ * @param {object} deps.view the page's view (setGoal)
+ * @param {ReturnType<import('./ghosts.js').createGhosts>} deps.ghosts the ghost arms (the goal arm is one)
  */
-export function createGoal({ state, view }) {
+export function createGoal({ state, view, ghosts }) {
   let goal = null; // {T: Float64Array(16), q: Float64Array|null, tol: {pos, ang}}
   let status = null; // {reached, pos, ang}
   const listeners = new Set();
@@ -48,8 +49,8 @@ export function createGoal({ state, view }) {
     }
     goal = { T, q, tol };
     view.setGoal(T);
-    if (q) view.setGhostArms([{ q: Array.from(q), style: 'goal' }]);
-    else view.clearGhostArms();
+    if (q) ghosts.set('goal', [{ q: Array.from(q), style: 'goal' }]);
+    else ghosts.clear('goal');
     update(true);
   }
 
@@ -58,7 +59,7 @@ export function createGoal({ state, view }) {
     goal = null;
     status = null;
     view.setGoal(null);
-    view.clearGhostArms();
+    ghosts.clear('goal');
     for (const fn of listeners) fn(null);
   }
 
@@ -79,7 +80,7 @@ export function createGoal({ state, view }) {
       try {
         goal.T = state.robot.fkine(state.robot.checkLimits(goal.q));
         view.setGoal(goal.T);
-        view.setGhostArms([{ q: Array.from(goal.q), style: 'goal' }]);
+        ghosts.set('goal', [{ q: Array.from(goal.q), style: 'goal' }]);
       } catch {
         clear();
         return;

@@ -114,9 +114,9 @@ function solutionRow(s, { index, unit, current, outside, onApply }) {
 
 /**
  * @param {HTMLElement} root the IK panel
- * @param {object} deps {state, prefs, notices, flush, view}
+ * @param {object} deps {state, prefs, notices, flush, view, ghosts}
  */
-export function createIkPanel(root, { state, prefs, notices, flush, view }) {
+export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts }) {
   const $ = (id) => root.querySelector(`#${id}`);
   const modeRadios = root.querySelectorAll('input[name="ik-mode"]');
   const fields = FIELD_NAMES.map((k) => $(`ik-${k}`));
@@ -244,9 +244,43 @@ export function createIkPanel(root, { state, prefs, notices, flush, view }) {
     render();
   }
 
+  // Every solution but the arm's own as a ghost arm; hovering a row or a ghost highlights the
+  // other, clicking a ghost applies it.
+  let hoveredRow = -1;
+  let ghostRows = []; // the solution index of each drawn ghost
+  function showGhosts() {
+    ghostRows = showGhost.checked ? solutions.map((_, i) => i).filter((i) => i !== currentRow) : [];
+    ghosts.set('ik', ghostRows.map((i) => ({
+      q: Array.from(solutions[i].q),
+      style: solutions[i].withinLimits ? 'solution' : 'outOfLimits',
+      highlight: i === hoveredRow,
+    })), {
+      onPick: (g) => pickGhost(ghostRows[g]),
+      onHover: (g) => hoverRow(g >= 0 ? ghostRows[g] : -1),
+    });
+  }
+  function hoverRow(i) {
+    if (i === hoveredRow) return;
+    hoveredRow = i;
+    [...tbody.children].forEach((tr, k) => tr.classList.toggle('hovered', k === i));
+    showGhosts();
+  }
+  function pickGhost(i) {
+    const s = solutions[i];
+    if (!s) return;
+    if (!s.withinLimits) {
+      const out = state.robot.clamp(s.q).clamped.map((c) => `J${c.joint}`).join(' ');
+      notices.warn(t('ik.ghostOutside', { config: s.config, joints: out }));
+      return;
+    }
+    apply(s);
+  }
+
   function render() {
     results.hidden = solutions.length === 0;
     currentRow = findCurrent();
+    hoveredRow = -1;
+    showGhosts();
     const unit = au();
     tbody.replaceChildren(
       ...solutions.map((s, index) =>
@@ -259,6 +293,10 @@ export function createIkPanel(root, { state, prefs, notices, flush, view }) {
         }),
       ),
     );
+    [...tbody.children].forEach((tr, i) => {
+      tr.addEventListener('mouseenter', () => hoverRow(i));
+      tr.addEventListener('mouseleave', () => hoverRow(-1));
+    });
   }
 
   /** Re-shows the target in the new units, read with the units it was typed in. */
@@ -302,7 +340,10 @@ export function createIkPanel(root, { state, prefs, notices, flush, view }) {
     e.preventDefault();
     solve();
   });
-  showGhost.addEventListener('change', updateGhost);
+  showGhost.addEventListener('change', () => {
+    updateGhost();
+    showGhosts();
+  });
   prefs.subscribe((key) => (key === 'angle' || key === 'length') && unitsChanged());
 
   state.subscribe((_, { source, robotChanged }) => {

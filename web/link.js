@@ -11,6 +11,32 @@ import { language } from './i18n/index.js';
 import { packProgram } from './programLink.js';
 import { DEFAULT_TOL } from './goal.js';
 
+/**
+ * The `prog=` this tab last wrote into its address bar (sessionStorage, per
+ * tab). A reload finds it equal to the link's: the link is the page's own and
+ * may lag the program by a write, so the program this browser saved
+ * (localStorage, saved at once on leaving) is the newer one. A link opened
+ * from elsewhere has another `prog=` (or the tab none), and its program wins.
+ */
+const OWN_PROGRAM_KEY = 'puma560-pendant.link-prog';
+
+function rememberProgram(value) {
+  try {
+    sessionStorage.setItem(OWN_PROGRAM_KEY, value ?? '');
+  } catch {
+    /* no sessionStorage (a sandboxed frame): a reload then takes the link's program */
+  }
+}
+
+/** Whether `prog` (the link's prog= value) is the one this tab wrote itself. */
+export function isOwnProgram(prog) {
+  try {
+    return prog !== null && sessionStorage.getItem(OWN_PROGRAM_KEY) === prog;
+  } catch {
+    return false;
+  }
+}
+
 /** The address bar is rewritten at most this often (ms): Chromium refuses more than 200 history changes in 10 s. */
 export const LINK_DELAY_MS = 250;
 
@@ -72,6 +98,7 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep })
 
   function write() {
     timer = null;
+    rememberProgram(packed.value);
     const next = href();
     if (next !== location.href) {
       try {

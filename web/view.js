@@ -7,6 +7,8 @@
 import { Viewer } from './pkg/puma560.js';
 
 const ZOOM_PER_WHEEL_PX = 0.0015;
+/** A press that moves less than this (CSS px) is a click or tap, not an orbit. */
+const PICK_SLOP_PX = 5;
 const KEY_ORBIT_PX = 12;
 
 /**
@@ -81,8 +83,24 @@ export function createView(canvas, state) {
     return { dist: Math.hypot(a.x - b.x, a.y - b.y), cx: (a.x + b.x) / 2, cy: (a.y + b.y) / 2 };
   }
 
+  // A click or tap (a press that hardly moved) and the hover of a mouse pick ghost arms.
+  const ghostListeners = { pick: new Set(), hover: new Set() };
+  let press = null; // {moved (CSS px)} of a one-pointer press
+  let hovered = -1;
+  const canvasPoint = (e) => {
+    const r = canvas.getBoundingClientRect();
+    return [e.clientX - r.left, e.clientY - r.top];
+  };
+  function hoverAt(index) {
+    if (index === hovered) return;
+    hovered = index;
+    canvas.classList.toggle('over-ghost', index >= 0);
+    for (const fn of ghostListeners.hover) fn(index);
+  }
+
   canvas.addEventListener('pointerdown', (e) => {
     if (e.pointerType === 'mouse' && e.button !== 0 && e.button !== 2) return;
+    press = pointers.size === 0 && e.button === 0 ? { moved: 0 } : null;
     canvas.setPointerCapture(e.pointerId);
     // preventDefault below stops the click's own focusing; the wheel needs to know the view was clicked.
     if (document.activeElement !== canvas) canvas.focus({ preventScroll: true });
@@ -99,9 +117,13 @@ export function createView(canvas, state) {
 
   canvas.addEventListener('pointermove', (e) => {
     const p = pointers.get(e.pointerId);
-    if (!p) return;
+    if (!p) {
+      if (pointers.size === 0 && e.pointerType === 'mouse' && ghostListeners.hover.size > 0) hoverAt(viewer.ghostArmAt(...canvasPoint(e)));
+      return;
+    }
     const dx = e.clientX - p.x;
     const dy = e.clientY - p.y;
+    if (press) press.moved += Math.abs(dx) + Math.abs(dy);
     p.x = e.clientX;
     p.y = e.clientY;
     if (mode === 'pinch' && pointers.size >= 2) {
@@ -117,8 +139,15 @@ export function createView(canvas, state) {
     request();
   });
 
+  canvas.addEventListener('pointerleave', () => pointers.size === 0 && hoverAt(-1));
+
   function release(e) {
     if (!pointers.delete(e.pointerId)) return;
+    if (press && pointers.size === 0 && e.type === 'pointerup' && press.moved < PICK_SLOP_PX) {
+      const index = viewer.ghostArmAt(...canvasPoint(e));
+      if (index >= 0) for (const fn of ghostListeners.pick) fn(index);
+    }
+    if (pointers.size === 0) press = null;
     if (pointers.size === 1) {
       mode = 'orbit'; // lifting one finger of a pinch continues as an orbit
     } else if (pointers.size === 0) {
@@ -215,6 +244,14 @@ export function createView(canvas, state) {
     ghostArmAt(x, y) {
       request();
       return viewer.ghostArmAt(x, y);
+    },
+    /** `fn(index)` when a ghost arm is clicked or tapped (its index in the last setGhostArms list). */
+    onGhostPick(fn) {
+      ghostListeners.pick.add(fn);
+    },
+    /** `fn(index)` when the mouse comes over a ghost arm, or leaves it (-1). */
+    onGhostHover(fn) {
+      ghostListeners.hover.add(fn);
     },
     /** Re-frames the arm (like a double-click). */
     fit() {
