@@ -21,6 +21,7 @@ import { createPointsPanel } from './points.js';
 import { createProgramPanel } from './program.js';
 import { createGoal } from './goal.js';
 import { createGhosts } from './ghosts.js';
+import { createDrag } from './drag.js';
 import { createExercisePanel } from './exercise.js';
 import { createLink, isOwnProgram } from './link.js';
 import { startHost } from './host.js';
@@ -50,6 +51,7 @@ export function start(pkg, status) {
 
   const view = createView($('view'), state);
   const flush = view.flush;
+  createDrag(view, $('drag-reason'), { state, prefs, flush });
 
   // Each panel's notices appear in its own area, below its controls.
   const jointNotices = notices.at($('joints-notices'));
@@ -165,6 +167,8 @@ export function start(pkg, status) {
       getQ: () => state.q,
       /** The drawn arm's box in the canvas (CSS px) and the canvas size: how big the arm shows. */
       armBounds: () => view.armBounds(),
+      /** What a press at CSS px (x, y) of the canvas would grab (a plain value), or null. */
+      grabAt: (x, y) => view.grabAt(x, y),
       /** The taught points and program as program JSON (a copy). */
       program: () => store.toProgram(),
       version: pkg.version(),

@@ -98,14 +98,30 @@ export function createView(canvas, state) {
     for (const fn of ghostListeners.hover) fn(index);
   }
 
+  // Dragging the arm: a press on the tool, one of its handles or rings, or a link hands the
+  // moves to the drag handler (drag.js) instead of the camera; Shift, Alt or the right button
+  // keep the camera's gestures everywhere.
+  let dragHandler = null;
+  let grabbed = null; // {grab, x, y} while the arm is being dragged
+  const grabIndex = (g) => g.axis ?? g.joint ?? 0;
+
   canvas.addEventListener('pointerdown', (e) => {
     if (e.pointerType === 'mouse' && e.button !== 0 && e.button !== 2) return;
     press = pointers.size === 0 && e.button === 0 ? { moved: 0 } : null;
+    if (dragHandler && pointers.size === 0 && e.button === 0 && !e.shiftKey && !e.altKey) {
+      const [x, y] = canvasPoint(e);
+      const grab = viewer.grabAt(x, y);
+      if (grab) {
+        grabbed = { grab, x, y };
+        dragHandler.start(grab);
+      }
+    }
     canvas.setPointerCapture(e.pointerId);
     // preventDefault below stops the click's own focusing; the wheel needs to know the view was clicked.
     if (document.activeElement !== canvas) canvas.focus({ preventScroll: true });
     pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
     if (pointers.size === 2) {
+      if (grabbed) endDrag(); // a second finger: the camera's pinch
       mode = 'pinch';
       pinch = pinchState();
     } else if (pointers.size === 1) {
@@ -118,7 +134,11 @@ export function createView(canvas, state) {
   canvas.addEventListener('pointermove', (e) => {
     const p = pointers.get(e.pointerId);
     if (!p) {
-      if (pointers.size === 0 && e.pointerType === 'mouse' && ghostListeners.hover.size > 0) hoverAt(viewer.ghostArmAt(...canvasPoint(e)));
+      if (pointers.size === 0 && e.pointerType === 'mouse') {
+        const [x, y] = canvasPoint(e);
+        if (ghostListeners.hover.size > 0) hoverAt(viewer.ghostArmAt(x, y));
+        if (dragHandler) canvas.classList.toggle('over-grab', !e.shiftKey && !e.altKey && viewer.grabAt(x, y) !== null);
+      }
       return;
     }
     const dx = e.clientX - p.x;
@@ -126,11 +146,19 @@ export function createView(canvas, state) {
     if (press) press.moved += Math.abs(dx) + Math.abs(dy);
     p.x = e.clientX;
     p.y = e.clientY;
-    if (mode === 'pinch' && pointers.size >= 2) {
+    if (grabbed && pointers.size === 1) {
+      const [x, y] = canvasPoint(e);
+      const step = viewer.dragStep(grabbed.grab.kind, grabIndex(grabbed.grab), grabbed.x, grabbed.y, x, y);
+      grabbed.x = x;
+      grabbed.y = y;
+      if (step) dragHandler.move(step);
+    } else if (mode === 'pinch' && pointers.size >= 2) {
       const next = pinchState();
       if (pinch.dist > 0 && next.dist > 0) viewer.zoom(next.dist / pinch.dist);
       viewer.pan(next.cx - pinch.cx, next.cy - pinch.cy);
       pinch = next;
+    } else if (grabbed) {
+      /* the second finger of a drag ends it above; nothing for the camera until then */
     } else if (mode === 'pan' || (mode === 'orbit' && e.shiftKey)) {
       viewer.pan(dx, dy);
     } else if (mode === 'orbit') {
@@ -141,8 +169,17 @@ export function createView(canvas, state) {
 
   canvas.addEventListener('pointerleave', () => pointers.size === 0 && hoverAt(-1));
 
+  function endDrag() {
+    grabbed = null;
+    dragHandler.end();
+  }
+
   function release(e) {
     if (!pointers.delete(e.pointerId)) return;
+    if (grabbed && pointers.size === 0) {
+      endDrag();
+      press = null; // a drag is not a click
+    }
     if (press && pointers.size === 0 && e.type === 'pointerup' && press.moved < PICK_SLOP_PX) {
       const index = viewer.ghostArmAt(...canvasPoint(e));
       if (index >= 0) for (const fn of ghostListeners.pick) fn(index);
@@ -245,6 +282,13 @@ export function createView(canvas, state) {
       request();
       return viewer.ghostArmAt(x, y);
     },
+    /**
+     * Lets presses on the arm drag it: `handler.start(grab)`, `handler.move(step)` for each
+     * pointer move (Viewer.dragStep's plain value), `handler.end()`.
+     */
+    setDragHandler(handler) {
+      dragHandler = handler;
+    },
     /** `fn(index)` when a ghost arm is clicked or tapped (its index in the last setGhostArms list). */
     onGhostPick(fn) {
       ghostListeners.pick.add(fn);
@@ -252,6 +296,10 @@ export function createView(canvas, state) {
     /** `fn(index)` when the mouse comes over a ghost arm, or leaves it (-1). */
     onGhostHover(fn) {
       ghostListeners.hover.add(fn);
+    },
+    /** What a press at CSS pixel (x, y) of the canvas would grab: Viewer.grabAt's plain value, or null. */
+    grabAt(x, y) {
+      return viewer.grabAt(x, y);
     },
     /** Re-frames the arm (like a double-click). */
     fit() {

@@ -209,10 +209,12 @@ const text = {
 
   // 3D view
   'view.label': '3D view',
-  'view.canvasLabel': '3D view of the arm. Drag to orbit, right-drag or shift-drag to pan, wheel or pinch to zoom; arrow keys orbit, plus and minus zoom.',
+  'view.canvasLabel': '3D view of the arm. Drag the tool, its axis handles or rings to move the tool, a link to turn its joint; drag empty space to orbit, right-drag or shift-drag to pan, wheel or pinch to zoom; arrow keys orbit, plus and minus zoom.',
   'view.reset': 'Reset view',
   'view.resetTitle': 'Reset view (double-click the view)',
-  'view.hint': 'drag: orbit · right/shift-drag: pan · wheel: zoom',
+  'view.hint': 'drag the tool or a link: move the arm · empty space: orbit · right/shift-drag: pan · wheel: zoom',
+  'drag.stopped': ({ reason }) => `Drag stopped: ${reason}`,
+  'drag.jointLimit': ({ joint }) => `J${joint} is at its limit`,
   'view.options': 'View options',
   'view.jointAxes': 'Joint axes',
   'view.trail': 'Tip path',

@@ -218,10 +218,12 @@ const text = {
 
   // 3D view
   'view.label': '三维视图',
-  'view.canvasLabel': '机械臂的三维视图。拖动可旋转视角，右键拖动或按住 Shift 拖动可平移，滚轮或双指捏合可缩放；方向键旋转，加号和减号缩放。',
+  'view.canvasLabel': '机械臂的三维视图。拖动末端、其坐标轴手柄或旋转环可移动末端，拖动连杆可转动其关节；拖动空白处旋转视角，右键拖动或按住 Shift 拖动平移，滚轮或双指捏合缩放；方向键旋转，加号和减号缩放。',
   'view.reset': '重置视图',
   'view.resetTitle': '重置视图（或双击视图）',
-  'view.hint': '拖动：旋转 · 右键/Shift 拖动：平移 · 滚轮：缩放',
+  'view.hint': '拖动末端或连杆：移动机械臂 · 空白处：旋转视角 · 右键/Shift 拖动：平移 · 滚轮：缩放',
+  'drag.stopped': ({ reason }) => `拖动已停止：${reason}`,
+  'drag.jointLimit': ({ joint }) => `J${joint} 已到限位`,
   'view.options': '视图选项',
   'view.jointAxes': '关节轴',
   'view.trail': '末端路径',

@@ -91,6 +91,9 @@ impl Builder<'_> {
         }
         if self.opt.show_tool_triad {
             self.triad(&pose.world(6), TriadKind::Tool, None, None);
+            if self.opt.show_drag_rings {
+                self.drag_rings(&pose.world(6));
+            }
         }
         if let Some(g) = self.opt.goal {
             if g.iter().all(|v| v.is_finite()) {

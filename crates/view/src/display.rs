@@ -160,6 +160,8 @@ pub enum Part {
     GhostArm(u8),
     /// The tip trail.
     Trail,
+    /// The rotation ring around the tool's axis `0..=2` (x, y, z of frame 6), for dragging.
+    DragRing(u8),
 }
 
 impl Part {

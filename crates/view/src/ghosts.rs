@@ -215,7 +215,7 @@ fn convex_hull(mut pts: Vec<ScreenPoint>) -> Vec<ScreenPoint> {
 }
 
 /// Even-odd point-in-polygon test, device px.
-fn inside(points: &[ScreenPoint], x: f64, y: f64) -> bool {
+pub(crate) fn inside(points: &[ScreenPoint], x: f64, y: f64) -> bool {
     let mut hit = false;
     let n = points.len();
     for i in 0..n {

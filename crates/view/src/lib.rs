@@ -38,6 +38,7 @@ mod arm;
 mod camera;
 mod color;
 mod display;
+mod drag;
 mod framing;
 mod ghosts;
 mod options;
@@ -53,6 +54,7 @@ pub use color::{Palette, Rgba};
 pub use display::{
     DisplayList, Item, Layer, Part, Primitive, Rect, ScreenPoint, Stroke, TriadKind,
 };
+pub use drag::{DragStep, Grab, GRAB_PX, RING_SCALE, TOOL_GRAB_PX};
 pub use framing::{Reach, FRAME_MARGIN, SIDE_REACH};
 pub use ghosts::{GhostArm, GhostArmError, GhostStyle, MAX_GHOST_ARMS};
 pub use options::SceneOptions;

@@ -84,6 +84,9 @@ pub struct SceneOptions {
     /// Label the axes of every drawn frame triad; by default (false) only frames 0 and 6 are
     /// labelled, which keeps the shoulder readable. `show_labels` off hides all labels.
     pub label_all_frames: bool,
+    /// Draw the rotation rings around the tool origin that a drag turns the tool with (default
+    /// true; only with `show_tool_triad`).
+    pub show_drag_rings: bool,
     /// Colours.
     pub palette: Palette,
 }
@@ -124,6 +127,7 @@ impl Default for SceneOptions {
             ghost_arms: Vec::new(),
             show_link_triads: false,
             label_all_frames: false,
+            show_drag_rings: true,
             palette: Palette::default(),
         }
     }

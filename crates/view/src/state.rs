@@ -278,6 +278,11 @@ impl ViewState {
         })
     }
 
+    /// The arm part drawn topmost at device px `(x, y)` now ([`DisplayList::arm_part_at`]).
+    pub(crate) fn scene_part_at(&self, x: f64, y: f64) -> Option<Part> {
+        self.scene().arm_part_at(x, y)
+    }
+
     /// The display list of the current state, without touching the dirty flag.
     fn scene(&self) -> DisplayList {
         let (a, b) = self.trail.as_slices();

@@ -97,6 +97,10 @@ export interface ProgramPlan { n: number; t: Float64Array; q: Float64Array; qd: 
 export interface GhostArmSpec { q: Numbers; style: "goal" | "solution" | "outOfLimits"; highlight?: boolean; }
 /** Viewer.armBounds: the drawn arm's bounding box and the canvas size, CSS px. */
 export interface ArmBounds { x: number; y: number; width: number; height: number; canvasWidth: number; canvasHeight: number; }
+/** What a press on the view grabs (Viewer.grabAt). */
+export type Grab = { kind: "axis" | "ring"; axis: 0 | 1 | 2 } | { kind: "tool" } | { kind: "link"; joint: number };
+/** What a drag of a grab asks of the arm (Viewer.dragStep): world metres and radians. */
+export type DragStep = { kind: "translate"; d: Float64Array } | { kind: "rotate"; r: Float64Array } | { kind: "joint"; joint: number; angle: number };
 /** Result of Robot.checkProgram. */
 export interface ProgramCheck { ok: boolean; problems: Problem[]; }
 "#;

@@ -3,13 +3,15 @@
 
 use js_sys::Float64Array;
 use puma_kinematics::nalgebra::Vector3;
-use puma_view::{canvas, ArmPose, GhostArm, GhostArmError, GhostStyle, ViewState, MAX_GHOST_ARMS};
+use puma_view::{
+    canvas, ArmPose, DragStep, GhostArm, GhostArmError, GhostStyle, Grab, ViewState, MAX_GHOST_ARMS,
+};
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use crate::convert::{
-    boolean, error, joints, numbers, string, transform, wrong_type, IntoJs, JsResult, Len,
-    MAX_NUMBERS,
+    boolean, error, f64s, joints, numbers, string, transform, wrong_type, IntoJs, JsResult, Len,
+    Obj, MAX_NUMBERS,
 };
 use crate::robot::Robot;
 
@@ -177,6 +179,78 @@ impl Viewer {
         self.state.ghost_arm_at(x, y).map_or(-1, |i| i as i32)
     }
 
+    /// What a press at CSS pixel (`x`, `y`) takes hold of: `{ kind: "axis" |
+    /// "ring", axis: 0 | 1 | 2 }` (a handle or rotation ring of the tool
+    /// frame), `{ kind: "tool" }`, `{ kind: "link", joint: 1…6 }` (a body
+    /// joint `joint` moves), or null (empty space: the camera's).
+    #[wasm_bindgen(js_name = grabAt, unchecked_return_type = "Grab | null")]
+    pub fn grab_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+    ) -> JsValue {
+        let (Some(x), Some(y)) = (x.as_f64(), y.as_f64()) else {
+            return JsValue::NULL;
+        };
+        match self.state.grab_at(x, y) {
+            None => JsValue::NULL,
+            Some(Grab::Axis(a)) => Obj::new().set("kind", "axis").set("axis", a).build(),
+            Some(Grab::Ring(a)) => Obj::new().set("kind", "ring").set("axis", a).build(),
+            Some(Grab::Tool) => Obj::new().set("kind", "tool").build(),
+            Some(Grab::Link(k)) => Obj::new().set("kind", "link").set("joint", k).build(),
+        }
+    }
+
+    /// What dragging a grab (`kind` and `index`: the axis 0–2 or the joint
+    /// 1–6, as `grabAt` gave them) from CSS pixel (`x0`, `y0`) to (`x1`,
+    /// `y1`) asks of the arm: `{ kind: "translate", d: [x, y, z] }` (m, world),
+    /// `{ kind: "rotate", r: [x, y, z] }` (a world rotation vector, rad, about
+    /// the tool origin), `{ kind: "joint", joint, angle }` (rad), or null when
+    /// the move says nothing. Feed the first two to `robot.jog(q, [...d, 0, 0,
+    /// 0] or [0, 0, 0, ...r], "world")`.
+    #[wasm_bindgen(js_name = dragStep, unchecked_return_type = "DragStep | null")]
+    #[allow(clippy::too_many_arguments)]
+    pub fn drag_step(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] kind: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] index: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] x0: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y0: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] x1: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] y1: JsValue,
+    ) -> JsValue {
+        let index = index.as_f64().unwrap_or(0.0);
+        let small =
+            |hi: f64| (index.is_finite() && index >= 0.0 && index <= hi).then_some(index as u8);
+        let grab = match kind.as_string().as_deref() {
+            Some("axis") => small(2.0).map(Grab::Axis),
+            Some("ring") => small(2.0).map(Grab::Ring),
+            Some("tool") => Some(Grab::Tool),
+            Some("link") => small(6.0).filter(|k| *k >= 1).map(Grab::Link),
+            _ => None,
+        };
+        let pts: Option<Vec<f64>> = [x0, y0, x1, y1].iter().map(JsValue::as_f64).collect();
+        let (Some(grab), Some(p)) = (grab, pts) else {
+            return JsValue::NULL;
+        };
+        match self.state.drag_step(grab, (p[0], p[1]), (p[2], p[3])) {
+            None => JsValue::NULL,
+            Some(DragStep::Translate(d)) => Obj::new()
+                .set("kind", "translate")
+                .set("d", f64s(&[d.x, d.y, d.z]))
+                .build(),
+            Some(DragStep::Rotate(r)) => Obj::new()
+                .set("kind", "rotate")
+                .set("r", f64s(&[r.x, r.y, r.z]))
+                .build(),
+            Some(DragStep::Joint { joint, angle }) => Obj::new()
+                .set("kind", "joint")
+                .set("joint", joint)
+                .set("angle", angle)
+                .build(),
+        }
+    }
+
     /// Re-frames the arm's reach in the canvas (the default view; same as
     /// `resetView`). The view then follows canvas resizes until the user
     /// orbits, pans or zooms.
@@ -307,7 +381,7 @@ impl Viewer {
     /// `"shadow"`, `"grid"`, `"floor"`, `"pedestal"`, `"baseFrame"`,
     /// `"toolFrame"`, `"linkFrames"` (the triads of frames 1–5), `"labels"`
     /// (every axis label), `"allLabels"` (labels on every frame drawn, not
-    /// only frames 0 and 6).
+    /// only frames 0 and 6), `"dragRings"` (the tool's rotation rings).
     #[wasm_bindgen(js_name = setVisible)]
     pub fn set_visible(
         &mut self,
@@ -329,6 +403,7 @@ impl Viewer {
             "labels" => &mut options.show_labels,
             "linkFrames" => &mut options.show_link_triads,
             "allLabels" => &mut options.label_all_frames,
+            "dragRings" => &mut options.show_drag_rings,
             _ => {
                 return Err(error(
                     "UnknownPart",

@@ -1,0 +1,280 @@
+//! Dragging the arm in the view: what a press grabs ([`Grab`]: a tool axis handle, a rotation
+//! ring, the tool itself, or a link) and what a pointer move of the grab asks for
+//! ([`DragStep`]: a world translation of the tool, a world rotation about one of its axes, or a
+//! turn of one joint). Only geometry: the page hands the step to the kinematics (a jog on the
+//! arm's own configuration, or a joint move), which decides whether it can be made.
+//!
+//! Conventions: screen points in **CSS** px (origin top-left, y down), as pointer events give
+//! them; world metres and radians; the tool's axes are the columns of the world pose of frame 6.
+//! The rotation rings are drawn (part [`Part::DragRing`]) around the tool origin, one in the
+//! plane square to each tool axis, of radius [`RING_SCALE`] × the triad length.
+
+use nalgebra::{Matrix4, Vector3};
+
+use crate::display::{DisplayList, Layer, Part, Primitive, ScreenPoint};
+use crate::ghosts::inside;
+use crate::scene::{translation, Builder};
+use crate::state::ViewState;
+
+/// A ring's radius as a fraction of `SceneOptions::triad_length`.
+pub const RING_SCALE: f64 = 0.7;
+/// How near (CSS px) a press must be to an axis handle or a ring to grab it.
+pub const GRAB_PX: f64 = 7.0;
+/// How near (CSS px) to the tool origin a press grabs the tool (besides its drawn parts).
+pub const TOOL_GRAB_PX: f64 = 14.0;
+/// Segments of a drawn ring.
+const RING_SEGMENTS: usize = 32;
+
+/// What a press on the view takes hold of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Grab {
+    /// The tool's axis `0..=2` (x, y, z of frame 6): a drag moves the tool along it.
+    Axis(u8),
+    /// The ring around the tool's axis `0..=2`: a drag turns the tool about it.
+    Ring(u8),
+    /// The tool (flange, wrist or the tool frame's origin): a drag moves it in the plane facing
+    /// the camera.
+    Tool,
+    /// A link or joint body moved by joint `1..=6`: a drag turns that joint.
+    Link(u8),
+}
+
+/// What a drag from one pointer position to the next asks of the arm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DragStep {
+    /// Move the tool origin by this world vector, m (orientation kept).
+    Translate(Vector3<f64>),
+    /// Turn the tool about its origin by this world rotation vector (axis × angle, rad).
+    Rotate(Vector3<f64>),
+    /// Turn joint `joint` (1–6) by `angle`, rad.
+    Joint {
+        /// The joint, 1-based.
+        joint: u8,
+        /// The change of its angle, rad.
+        angle: f64,
+    },
+}
+
+fn axis(m: &Matrix4<f64>, c: usize) -> Vector3<f64> {
+    Vector3::new(m[(0, c)], m[(1, c)], m[(2, c)])
+}
+
+/// Distance from `p` to the segment `a`–`b` (2D).
+fn segment_distance(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 {
+        (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    ((p.0 - a.0 - t * dx).powi(2) + (p.1 - a.1 - t * dy).powi(2)).sqrt()
+}
+
+/// The world points of the ring about `axis` (unit) centred at `o`, radius `r`.
+fn ring_points(o: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> [Vector3<f64>; RING_SEGMENTS] {
+    // two unit vectors square to the axis
+    let helper = if axis.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::y()
+    };
+    let u = axis.cross(&helper).normalize();
+    let v = axis.cross(&u);
+    core::array::from_fn(|k| {
+        let (s, c) = (k as f64 * core::f64::consts::TAU / RING_SEGMENTS as f64).sin_cos();
+        o + (u * c + v * s) * r
+    })
+}
+
+impl Builder<'_> {
+    /// The three rotation rings around the tool origin (part [`Part::DragRing`]), drawn in the
+    /// axis colours, thin and translucent, as closed polylines.
+    pub(crate) fn drag_rings(&mut self, tool: &Matrix4<f64>) {
+        let o = translation(tool);
+        let r = self.opt.triad_length * RING_SCALE;
+        let pal = self.opt.palette;
+        let colors = [pal.axis_x, pal.axis_y, pal.axis_z];
+        let width = self.px(self.opt.line_width * 0.75);
+        for (c, color) in colors.iter().enumerate() {
+            let world = ring_points(&o, &axis(tool, c), r);
+            let mut points = Vec::with_capacity(RING_SEGMENTS + 1);
+            let mut depth = 0.0;
+            for p in world.iter().chain(core::iter::once(&world[0])) {
+                match self.view.project(p) {
+                    Some((x, y, d)) => {
+                        points.push(ScreenPoint::new(x, y));
+                        depth += d;
+                    }
+                    None => return, // behind the eye: no rings this frame
+                }
+            }
+            let depth = depth / points.len() as f64;
+            self.list.push(
+                Layer::Overlay,
+                Part::DragRing(c as u8),
+                depth,
+                Primitive::Polyline {
+                    points,
+                    width,
+                    color: color.with_alpha(150),
+                },
+            );
+        }
+    }
+}
+
+impl ViewState {
+    /// What a press at CSS px `(x, y)` grabs, or `None` (empty space: the camera's). In order:
+    /// an axis handle of the tool frame (its outer three quarters) or a ring, when the tool
+    /// frame is shown; the tool (within [`TOOL_GRAB_PX`] of its origin, or its last two links);
+    /// a link or joint body of joints 1–6, the topmost drawn there.
+    #[must_use]
+    pub fn grab_at(&self, x: f64, y: f64) -> Option<Grab> {
+        if !(x.is_finite() && y.is_finite() && self.pose().is_finite()) {
+            return None;
+        }
+        let dpr = self.camera().dpr();
+        let view = self.camera().view();
+        let css = |p: &Vector3<f64>| view.project(p).map(|(px, py, _)| (px / dpr, py / dpr));
+        let tool = self.pose().world(6);
+        let o = translation(&tool);
+        let here = (x, y);
+        let opt = self.options();
+        if opt.show_tool_triad {
+            let len = opt.triad_length;
+            let mut best: Option<(f64, Grab)> = None;
+            for c in 0..3 {
+                let a = axis(&tool, c);
+                if let (Some(p0), Some(p1)) = (css(&(o + a * (0.25 * len))), css(&(o + a * len))) {
+                    let d = segment_distance(here, p0, p1);
+                    if d <= GRAB_PX && best.is_none_or(|(b, _)| d < b) {
+                        best = Some((d, Grab::Axis(c as u8)));
+                    }
+                }
+            }
+            if opt.show_drag_rings {
+                for c in 0..3 {
+                    let pts = ring_points(&o, &axis(&tool, c), len * RING_SCALE);
+                    for k in 0..RING_SEGMENTS {
+                        let (Some(p0), Some(p1)) =
+                            (css(&pts[k]), css(&pts[(k + 1) % RING_SEGMENTS]))
+                        else {
+                            continue;
+                        };
+                        let d = segment_distance(here, p0, p1);
+                        if d <= GRAB_PX && best.is_none_or(|(b, _)| d < b) {
+                            best = Some((d, Grab::Ring(c as u8)));
+                        }
+                    }
+                }
+            }
+            if let Some((_, g)) = best {
+                return Some(g);
+            }
+        }
+        if let Some(p) = css(&o) {
+            if ((p.0 - x).powi(2) + (p.1 - y).powi(2)).sqrt() <= TOOL_GRAB_PX {
+                return Some(Grab::Tool);
+            }
+        }
+        let dpr = self.camera().dpr();
+        match self.scene_part_at(x * dpr, y * dpr)? {
+            // the flange and the last hub are the tool's
+            Part::Link(6) | Part::Joint(6) => Some(Grab::Tool),
+            Part::Link(k) | Part::Joint(k) if (1..=5).contains(&k) => Some(Grab::Link(k)),
+            _ => None,
+        }
+    }
+
+    /// What dragging `grab` from CSS px `from` to `to` asks for; `None` when the move says
+    /// nothing (no motion, an axis seen end-on, a point behind the eye).
+    ///
+    /// - [`Grab::Tool`]: the world vector that moves the tool origin with the pointer in the
+    ///   plane through it facing the camera.
+    /// - [`Grab::Axis`]: the pointer's motion along the axis's drawn direction, as a world
+    ///   vector along that axis (the handle stays under the pointer).
+    /// - [`Grab::Ring`] / [`Grab::Link`]: the angle the pointer turned about the projected
+    ///   centre (the tool origin, or joint k's origin), signed by which way the axis faces the
+    ///   camera — a world rotation vector about the tool axis, or a joint angle.
+    #[must_use]
+    pub fn drag_step(&self, grab: Grab, from: (f64, f64), to: (f64, f64)) -> Option<DragStep> {
+        let finite = [from.0, from.1, to.0, to.1].iter().all(|v| v.is_finite());
+        if !finite || from == to || !self.pose().is_finite() {
+            return None;
+        }
+        let dpr = self.camera().dpr();
+        let view = self.camera().view();
+        // the pointer's motion in device px, and in y-up screen axes
+        let (dx, dy) = ((to.0 - from.0) * dpr, (to.1 - from.1) * dpr);
+        let tool = self.pose().world(6);
+        let o = translation(&tool);
+        let turn = |centre: &Vector3<f64>, a: &Vector3<f64>| -> Option<f64> {
+            let (cx, cy, _) = view.project(centre)?;
+            let (ax, ay) = (from.0 * dpr - cx, cy - from.1 * dpr);
+            let (bx, by) = (to.0 * dpr - cx, cy - to.1 * dpr);
+            if ax.hypot(ay) < 2.0 || bx.hypot(by) < 2.0 {
+                return None; // too near the centre to tell a direction
+            }
+            let seen = (ax * by - ay * bx).atan2(ax * bx + ay * by);
+            // an axis pointing at the camera turns anticlockwise on screen with its angle
+            let facing = -a.dot(&view.forward);
+            Some(if facing >= 0.0 { seen } else { -seen })
+        };
+        match grab {
+            Grab::Tool => {
+                let depth = (o - view.eye).dot(&view.forward);
+                if depth <= view.near {
+                    return None;
+                }
+                let k = depth / view.focal_px;
+                Some(DragStep::Translate((view.right * dx - view.up * dy) * k))
+            }
+            Grab::Axis(c) => {
+                let a = axis(&tool, usize::from(c.min(2)));
+                let len = self.options().triad_length;
+                let (x0, y0, _) = view.project(&o)?;
+                let (x1, y1, _) = view.project(&(o + a * len))?;
+                let (sx, sy) = (x1 - x0, y1 - y0);
+                let s2 = sx * sx + sy * sy;
+                if s2 < 4.0 {
+                    return None; // end-on: no direction to drag along
+                }
+                Some(DragStep::Translate(a * ((dx * sx + dy * sy) / s2 * len)))
+            }
+            Grab::Ring(c) => {
+                let a = axis(&tool, usize::from(c.min(2)));
+                Some(DragStep::Rotate(a * turn(&o, &a)?))
+            }
+            Grab::Link(k) => {
+                let k = k.clamp(1, 6);
+                let frame = self.pose().world(usize::from(k));
+                let a = axis(&frame, 2);
+                let angle = turn(&translation(&frame), &a)?;
+                Some(DragStep::Joint { joint: k, angle })
+            }
+        }
+    }
+}
+
+impl DisplayList {
+    /// The part of the arm (pedestal, link or joint body) drawn topmost at `(x, y)` in
+    /// **device** px, or `None`. The list must be sorted (as [`crate::Scene::build`] returns it).
+    #[must_use]
+    pub fn arm_part_at(&self, x: f64, y: f64) -> Option<Part> {
+        if !(x.is_finite() && y.is_finite()) {
+            return None;
+        }
+        self.items
+            .iter()
+            .rev()
+            .find_map(|it| match (&it.part, &it.primitive) {
+                (part, Primitive::Polygon { points, .. })
+                    if part.is_arm() && inside(points, x, y) =>
+                {
+                    Some(*part)
+                }
+                _ => None,
+            })
+    }
+}
