@@ -176,10 +176,8 @@ export function createView(canvas, state) {
 
   function release(e) {
     if (!pointers.delete(e.pointerId)) return;
-    if (grabbed && pointers.size === 0) {
-      endDrag();
-      press = null; // a drag is not a click
-    }
+    // A press that hardly moved is a click, even on the arm: it picks the ghost arm under it.
+    if (grabbed && pointers.size === 0) endDrag();
     if (press && pointers.size === 0 && e.type === 'pointerup' && press.moved < PICK_SLOP_PX) {
       const index = viewer.ghostArmAt(...canvasPoint(e));
       if (index >= 0) for (const fn of ghostListeners.pick) fn(index);
