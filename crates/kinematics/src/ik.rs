@@ -188,18 +188,18 @@ const CANONICAL_TWIST: [f64; 5] = [-PI / 2.0, 0.0, -PI / 2.0, PI / 2.0, -PI / 2.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct PumaGeometry {
     /// World → canonical frame 0.
-    base_inv: Frame,
+    pub(crate) base_inv: Frame,
     /// Canonical flange → world tool, inverted.
-    tool_inv: Frame,
+    pub(crate) tool_inv: Frame,
     /// Both of those are the identity (Table 1 as it is): the target is
     /// read as it is.
     plain: bool,
-    d1: f64,
+    pub(crate) d1: f64,
     /// Shoulder offset `d2 + d3` (canonical signs).
-    shoulder_offset: f64,
-    a2: f64,
-    a3: f64,
-    d4: f64,
+    pub(crate) shoulder_offset: f64,
+    pub(crate) a2: f64,
+    pub(crate) a3: f64,
+    pub(crate) d4: f64,
     /// `atan2(d4, a3)`: `a3 c3 − d4 s3 = R cos(θ3 + φ)`, so the elbow is
     /// stretched or folded where `θ3 + φ` is a multiple of π.
     elbow_phase: f64,

@@ -14,6 +14,8 @@
 //! * Teach pendant: [`Robot::jog`] (an exact Cartesian step on the arm's own
 //!   configuration), taught [`Program`]s, [`Robot::plan_program`] and
 //!   [`Robot::check_program`].
+//! * [`Robot::workspace`]: the region the wrist centre reaches within the
+//!   limits, its boundary and [`Workspace::distance_outside`].
 //! * Orientation conversions: [`tr2rpy`], [`rpy2tr`], [`xyz_rpy2tr`], [`tr2eul`], [`eul2tr`].
 //!
 //! Units are SI (metres, radians, seconds) throughout; matrices are
@@ -60,6 +62,7 @@ pub mod program;
 mod robot;
 pub mod traj;
 mod transform;
+pub mod workspace;
 
 pub use collision::{Body, BodySizes, Contact};
 pub use error::{
@@ -86,6 +89,7 @@ pub use traj::{
     MIN_STEP,
 };
 pub use transform::{row_major, transform_from_row_major, MAX_TRANSLATION};
+pub use workspace::Workspace;
 
 /// The README's Rust examples, compiled and run as doctests.
 #[doc = include_str!("../../../README.md")]
