@@ -5,7 +5,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Matrix4;
 use nalgebra::Vector3;
 use puma_view::paint::{paint, Canvas2d};
-use puma_view::{ArmPose, Camera, GhostArm, GhostStyle, Scene, SceneOptions};
+use puma_view::{ArmPose, Camera, GhostArm, GhostStyle, Scene, SceneOptions, WorkspaceShell};
 use std::hint::black_box;
 
 /// The link frames of the paper's PUMA560 at `q`, from the kinematics crate.
@@ -90,6 +90,32 @@ fn bench(c: &mut Criterion) {
     };
     c.bench_function("scene_build_8_ghost_arms_goal", |b| {
         b.iter(|| Scene::build(black_box(&p), &camera, &ghosts, &[]))
+    });
+    // the workspace shell on: Table 1's two loops (~300 and ~250 points) over J1's ±160°
+    let loops: Vec<Vec<[f64; 2]>> = [(0.865, 300), (0.31, 250)]
+        .iter()
+        .map(|&(r, n)| {
+            (0..n)
+                .map(|k| {
+                    let a = k as f64 / n as f64 * std::f64::consts::TAU;
+                    [r * a.cos(), r * a.sin()]
+                })
+                .collect()
+        })
+        .collect();
+    let j1 = 160f64.to_radians();
+    let shell = SceneOptions {
+        show_workspace: true,
+        workspace: Some(std::sync::Arc::new(WorkspaceShell::new(
+            &Matrix4::identity(),
+            0.1491,
+            [-j1, j1],
+            &loops,
+        ))),
+        ..options.clone()
+    };
+    c.bench_function("scene_build_workspace_shell", |b| {
+        b.iter(|| Scene::build(black_box(&p), &camera, &shell, &[]))
     });
     let list = Scene::build(&p, &camera, &options, &trail);
     c.bench_function("paint_null_canvas", |b| {

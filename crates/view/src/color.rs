@@ -163,6 +163,10 @@ pub struct Palette {
     pub ghost_out_of_limits: Rgba,
     /// The least alpha (0–255) of a highlighted ghost arm (which also doubles its style's alpha).
     pub ghost_highlight_alpha: u8,
+    /// The workspace shell's lines, translucent.
+    pub workspace: Rgba,
+    /// The trail's axes, ticks and labels.
+    pub trail_axes: Rgba,
 }
 
 impl Default for Palette {
@@ -187,6 +191,8 @@ impl Default for Palette {
             ghost_solution: Rgba::new(70, 110, 190, 60),
             ghost_out_of_limits: Rgba::new(220, 70, 60, 35),
             ghost_highlight_alpha: 150,
+            workspace: Rgba::new(47, 111, 214, 60),
+            trail_axes: Rgba::hex(0x5A6472),
         }
     }
 }

@@ -160,6 +160,10 @@ pub enum Part {
     GhostArm(u8),
     /// The tip trail.
     Trail,
+    /// The axes, ticks and labels around the trail (Figure 8).
+    TrailAxes,
+    /// A line of the workspace shell.
+    Workspace,
 }
 
 impl Part {

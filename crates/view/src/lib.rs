@@ -35,6 +35,7 @@ pub(crate) fn clamp(x: f64, lo: f64, hi: f64) -> f64 {
 
 mod annotations;
 mod arm;
+mod axes;
 mod camera;
 mod color;
 mod display;
@@ -43,11 +44,13 @@ mod ghosts;
 mod options;
 pub mod paint;
 mod scene;
+mod shell;
 mod state;
 
 #[cfg(feature = "canvas")]
 pub mod canvas;
 
+pub use axes::{decimal, Ticks};
 pub use camera::{Camera, View};
 pub use color::{Palette, Rgba};
 pub use display::{
@@ -57,4 +60,5 @@ pub use framing::{Reach, FRAME_MARGIN, SIDE_REACH};
 pub use ghosts::{GhostArm, GhostArmError, GhostStyle, MAX_GHOST_ARMS};
 pub use options::SceneOptions;
 pub use scene::{lambert, ArmPose, Scene};
+pub use shell::{WorkspaceShell, MERIDIANS, RING_STEP_DEG};
 pub use state::ViewState;

@@ -4,6 +4,8 @@ use nalgebra::{Matrix4, Vector3};
 
 use crate::color::Palette;
 use crate::ghosts::GhostArm;
+use crate::shell::WorkspaceShell;
+use std::sync::Arc;
 
 /// What to draw and how. Lengths are metres, `*_width`/`label_size` are CSS px (multiplied by the
 /// camera's DPR in the display list). [`Default`] is tuned for the PUMA560.
@@ -84,6 +86,13 @@ pub struct SceneOptions {
     /// Label the axes of every drawn frame triad; by default (false) only frames 0 and 6 are
     /// labelled, which keeps the shoulder readable. `show_labels` off hides all labels.
     pub label_all_frames: bool,
+    /// Draw the workspace shell (`workspace`), default false.
+    pub show_workspace: bool,
+    /// The workspace shell to draw when `show_workspace` is set (built once per model).
+    pub workspace: Option<Arc<WorkspaceShell>>,
+    /// Draw x, y, z axes with ticks in metres around the trail's bounding box whenever the trail
+    /// is drawn (the paper's Figure 8), default true.
+    pub show_trail_axes: bool,
     /// Colours.
     pub palette: Palette,
 }
@@ -124,6 +133,9 @@ impl Default for SceneOptions {
             ghost_arms: Vec::new(),
             show_link_triads: false,
             label_all_frames: false,
+            show_workspace: false,
+            workspace: None,
+            show_trail_axes: true,
             palette: Palette::default(),
         }
     }

@@ -129,9 +129,17 @@ impl Scene {
         }
         b.ghost_arms();
         b.grid(pose);
+        if options.show_workspace {
+            if let Some(shell) = &options.workspace {
+                b.workspace_shell(shell);
+            }
+        }
         if pose.is_finite() {
             if options.show_trail {
                 b.trail(trail);
+                if options.show_trail_axes {
+                    b.trail_axes(trail);
+                }
             }
             b.annotations(pose);
         }

@@ -14,12 +14,29 @@ use crate::traj::{joint_trajectory_obj, time_arg, with_time};
 #[wasm_bindgen]
 pub struct Robot {
     inner: core::Robot,
+    /// The workspace, computed on first use (a few ms).
+    workspace: std::cell::OnceCell<Result<core::Workspace, core::KinematicsError>>,
 }
 
 impl Robot {
+    fn of(inner: core::Robot) -> Robot {
+        Robot {
+            inner,
+            workspace: std::cell::OnceCell::new(),
+        }
+    }
+
     /// The core robot, for the viewer.
     pub(crate) fn core(&self) -> &core::Robot {
         &self.inner
+    }
+
+    /// The core workspace, computed once.
+    pub(crate) fn core_workspace(&self) -> JsResult<&core::Workspace> {
+        self.workspace
+            .get_or_init(|| self.inner.workspace())
+            .as_ref()
+            .map_err(|e| js_err(e.clone()))
     }
 }
 
@@ -52,18 +69,14 @@ impl Robot {
     /// The paper's Table 1 (modified DH) with the joint limits we use
     /// (joint 3 corrected to −225…45°, SPEC erratum 3).
     pub fn puma560() -> Robot {
-        Robot {
-            inner: core::Robot::puma560(),
-        }
+        Robot::of(core::Robot::puma560())
     }
 
     /// Table 1 exactly as printed: joint 3 −45…225°, under which pose B is
     /// out of limits.
     #[wasm_bindgen(js_name = puma560AsPrinted)]
     pub fn puma560_as_printed() -> Robot {
-        Robot {
-            inner: core::Robot::puma560_as_printed(),
-        }
+        Robot::of(core::Robot::puma560_as_printed())
     }
 
     /// A robot from JSON text (the form `toJson` writes). Throws on bad JSON
@@ -74,7 +87,7 @@ impl Robot {
     ) -> JsResult<Robot> {
         let text = string("robot model JSON", &text)?;
         core::Robot::new(crate::model::from_json(&text)?)
-            .map(|inner| Robot { inner })
+            .map(Robot::of)
             .js()
     }
 
@@ -304,6 +317,65 @@ impl Robot {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<f64> {
         self.inner.manipulability(&q_arg(&q)?).js()
+    }
+
+    /// The workspace: the region of wrist-centre positions within the joint
+    /// limits, as its boundary in the arm's vertical plane. `{ boundary,
+    /// loops, j1, offset, frame }`: `boundary` the `(r, z)` pairs (m) of every
+    /// closed loop one after the other, the outer one first; `loops` the
+    /// number of points in each; `j1` `[min, max]` (rad) the angle of the
+    /// arm's plane about frame 0's z; `offset` the shoulder offset (m), the
+    /// plane's distance from that axis (a plane point `(r, z)` at angle θ is
+    /// `Rz(θ)·(r, offset, z)`); `frame` the 16 numbers of the world pose of
+    /// the frame all that is in (the base, for Table 1).
+    #[wasm_bindgen(unchecked_return_type = "Workspace")]
+    pub fn workspace(&self) -> JsResult<JsValue> {
+        let ws = self.core_workspace()?;
+        let boundary: Vec<f64> = ws.loops().iter().flatten().flatten().copied().collect();
+        let loops = array(ws.loops().iter().map(|l| JsValue::from_f64(l.len() as f64)));
+        let [lo, hi] = ws.theta1_range();
+        Ok(Obj::new()
+            .set("boundary", f64s(&boundary))
+            .set("loops", loops)
+            .set("j1", array([lo.into(), hi.into()]))
+            .set("offset", ws.shoulder_offset())
+            .set("frame", matrix4_out(&ws.frame()))
+            .build())
+    }
+
+    /// How far (m) a target is outside the workspace: positive outside, 0 or
+    /// negative (how deep) inside. `p` is 3 numbers, the wrist centre (the
+    /// tool point too for Table 1 without a tool), or 16, a tool pose `T`
+    /// whose wrist centre is checked (its orientation carries the tool
+    /// offset).
+    #[wasm_bindgen(js_name = workspaceDistance)]
+    pub fn workspace_distance(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] p: JsValue,
+    ) -> JsResult<f64> {
+        let values = numbers("point or pose", &p, Len::Multiple(1, 16))?;
+        let ws = self.core_workspace()?;
+        match values.len() {
+            3 => {
+                core::check_finite("point p", &values).js()?;
+                Ok(ws.distance_outside(&core::nalgebra::Vector3::new(
+                    values[0], values[1], values[2],
+                )))
+            }
+            16 => {
+                let t = core::transform_from_row_major(&values).js()?;
+                Ok(ws.distance_outside_pose(&t))
+            }
+            n => Err(error(
+                "WrongLength",
+                "{what} must have 3 (a point) or 16 (a pose) elements, but has {length}",
+                &[
+                    ("what", "point or pose".into()),
+                    ("expected", 3.0.into()),
+                    ("length", (n as f64).into()),
+                ],
+            )),
+        }
     }
 
     /// The pairs of bodies (`"floor"`, `"pedestal"`, `"link1"` … `"link6"`,

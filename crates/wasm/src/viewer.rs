@@ -3,7 +3,9 @@
 
 use js_sys::Float64Array;
 use puma_kinematics::nalgebra::Vector3;
-use puma_view::{canvas, ArmPose, GhostArm, GhostArmError, GhostStyle, ViewState, MAX_GHOST_ARMS};
+use puma_view::{
+    canvas, ArmPose, GhostArm, GhostArmError, GhostStyle, ViewState, WorkspaceShell, MAX_GHOST_ARMS,
+};
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -33,6 +35,9 @@ pub struct Viewer {
     canvas: HtmlCanvasElement,
     ctx: CanvasRenderingContext2d,
     state: ViewState,
+    /// The model of the last pose, and the one the workspace shell was built for.
+    model: Option<puma_kinematics::Robot>,
+    shell_model: Option<puma_kinematics::Robot>,
 }
 
 #[wasm_bindgen]
@@ -63,7 +68,13 @@ impl Viewer {
             canvas.client_height().max(1) as f64,
         );
         let state = ViewState::new(w, h, sane_dpr(dpr));
-        Ok(Viewer { canvas, ctx, state })
+        Ok(Viewer {
+            canvas,
+            ctx,
+            state,
+            model: None,
+            shell_model: None,
+        })
     }
 
     /// Shows `robot` at joint vector `q` (rad).
@@ -79,6 +90,10 @@ impl Viewer {
             base: *core.base(),
             frames,
         });
+        if self.model.as_ref() != Some(core) {
+            self.model = Some(core.clone());
+            self.refresh_shell();
+        }
         Ok(())
     }
 
@@ -307,7 +322,9 @@ impl Viewer {
     /// `"shadow"`, `"grid"`, `"floor"`, `"pedestal"`, `"baseFrame"`,
     /// `"toolFrame"`, `"linkFrames"` (the triads of frames 1–5), `"labels"`
     /// (every axis label), `"allLabels"` (labels on every frame drawn, not
-    /// only frames 0 and 6).
+    /// only frames 0 and 6), `"workspace"` (the workspace shell, default
+    /// off), `"trailAxes"` (x, y, z axes in metres around the trail, shown
+    /// with it; default on).
     #[wasm_bindgen(js_name = setVisible)]
     pub fn set_visible(
         &mut self,
@@ -329,6 +346,8 @@ impl Viewer {
             "labels" => &mut options.show_labels,
             "linkFrames" => &mut options.show_link_triads,
             "allLabels" => &mut options.label_all_frames,
+            "workspace" => &mut options.show_workspace,
+            "trailAxes" => &mut options.show_trail_axes,
             _ => {
                 return Err(error(
                     "UnknownPart",
@@ -339,6 +358,7 @@ impl Viewer {
         };
         *flag = visible;
         self.state.set_options(options);
+        self.refresh_shell();
         Ok(())
     }
 
@@ -351,6 +371,27 @@ impl Viewer {
     /// Draws if anything changed since the last draw; returns whether it drew.
     pub fn draw(&mut self) -> bool {
         canvas::redraw_if_needed(&self.canvas, &self.ctx, &mut self.state)
+    }
+}
+
+impl Viewer {
+    /// Builds the workspace shell of the current model when it is shown and
+    /// not yet built for that model (a few ms, once per model).
+    fn refresh_shell(&mut self) {
+        if !self.state.options().show_workspace || self.shell_model == self.model {
+            return;
+        }
+        let Some(model) = &self.model else { return };
+        let shell = model.workspace().ok().map(|ws| {
+            std::sync::Arc::new(WorkspaceShell::new(
+                &ws.frame(),
+                ws.shoulder_offset(),
+                ws.theta1_range(),
+                ws.loops(),
+            ))
+        });
+        self.state.options_mut().workspace = shell;
+        self.shell_model = self.model.clone();
     }
 }
 
