@@ -8,6 +8,7 @@ import { tr2rpy, xyzRpy2tr } from './pkg/puma560.js';
 import { ANGLE, LENGTH, fmt, fmtInput, matrixText, parseNumber, parseNumberList, setText } from './format.js';
 import { describeClamps } from './presets.js';
 import { t, describeError } from './i18n/index.js';
+import { length } from './i18n/words.js';
 
 const FIELD_NAMES = ['x', 'y', 'z', 'roll', 'pitch', 'yaw'];
 
@@ -206,16 +207,27 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
       solutions = state.robot.ikine(T, state.q);
     } catch (e) {
       const hint = e?.kind === 'NotATransform' ? ` ${t('ik.notTransformHint')}` : '';
-      fail(`${why}${describeError(e, prefs)}${hint}`);
+      fail(`${why}${describeError(e, prefs)}${hint}${outsideNote(T)}`);
       return;
     }
     updateGhost();
     const inside = solutions.filter((s) => s.withinLimits).length;
     setMessage(
-      `${why}${t('ik.solved', { count: solutions.length, inside })}`,
-      'ok',
+      `${why}${t('ik.solved', { count: solutions.length, inside })}${inside === 0 ? outsideNote(T) : ''}`,
+      inside === 0 && outsideNote(T) ? 'error' : 'ok',
     );
     render();
+  }
+
+  /** " Outside the workspace by 12.3 mm." when the target's wrist centre is outside it, else "". */
+  function outsideNote(T) {
+    let d;
+    try {
+      d = state.robot.workspaceDistance(T);
+    } catch {
+      return '';
+    }
+    return d > 1e-6 ? ` ${t('workspace.outsideBy', { distance: length(d, { length: prefs.get('length') }) })}` : '';
   }
 
   function fail(text) {

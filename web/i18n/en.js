@@ -218,6 +218,8 @@ const text = {
   'view.trail': 'Tip path',
   'view.shadow': 'Shadow',
   'view.toolFrame': 'Tool frame',
+  'view.workspace': 'Workspace',
+  'workspace.outsideBy': ({ distance }) => `The target is outside the workspace by ${distance}.`,
   'view.labels': 'Labels',
 
   // named poses and models (web/presets.js)

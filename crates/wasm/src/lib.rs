@@ -81,6 +81,8 @@ export interface CartesianJointPath { n: number; t: Float64Array; q: Float64Arra
 export interface Problem { kind: string; joint: number | null; message: string; move: number | null; point: string | null; t: number; [field: string]: unknown; }
 /** Two bodies of the arm closer than the clearance (Robot.selfCollisions): names ("floor", "pedestal", "link1"…"link6") and the surface distance, m (negative when they overlap). */
 export interface Contact { a: string; b: string; distance: number; }
+/** The workspace (Robot.workspace): every boundary loop's (r, z) pairs, m, one after the other (outer first), the points per loop, joint 1's plane angle range (rad), the shoulder offset (m) and the world pose (16, row-major) of the frame they are in. */
+export interface Workspace { boundary: Float64Array; loops: number[]; j1: [number, number]; offset: number; frame: Float64Array; }
 /** Result of Robot.jog. */
 export interface JogResult { q: Float64Array; moved: boolean; stoppedBy: Problem | null; }
 /** A taught point: name and joint vector (rad). */
