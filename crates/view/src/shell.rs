@@ -13,9 +13,11 @@ pub const RING_STEP_DEG: f64 = 18.0;
 /// Meridians (the whole boundary at one angle of the plane), joint 1's limits included.
 pub const MERIDIANS: usize = 5;
 /// Angle step of a ring, rad.
-const RING_ANGLE_STEP: f64 = 6.0 * PI / 180.0;
+const RING_ANGLE_STEP: f64 = 12.0 * PI / 180.0;
+/// The largest angle (rad, about the frame's origin) between a meridian's vertices.
+const MERIDIAN_STEP: f64 = 4.5 * PI / 180.0;
 /// Points per depth-sorted chunk of a shell line.
-const CHUNK: usize = 12;
+const CHUNK: usize = 24;
 
 /// The workspace shell as world polylines, built once per model ([`WorkspaceShell::new`]) and
 /// only projected per frame.
@@ -53,7 +55,7 @@ impl WorkspaceShell {
         for k in 0..MERIDIANS {
             let t = theta[0] + span * k as f64 / (MERIDIANS - 1) as f64;
             for l in loops {
-                let mut line: Vec<_> = l.iter().map(|p| at(p[0], p[1], t)).collect();
+                let mut line: Vec<_> = thinned(l).map(|p| at(p[0], p[1], t)).collect();
                 if let Some(&first) = line.first() {
                     line.push(first);
                 }
@@ -89,6 +91,28 @@ impl WorkspaceShell {
     pub fn lines(&self) -> &[Vec<Vector3<f64>>] {
         &self.lines
     }
+}
+
+/// The vertices of a loop at least [`MERIDIAN_STEP`] apart in angle about the origin (the
+/// corners kept: a vertex is dropped only where the loop is smooth).
+fn thinned(l: &[[f64; 2]]) -> impl Iterator<Item = &[f64; 2]> {
+    let mut last: Option<f64> = None;
+    l.iter()
+        .enumerate()
+        .filter(move |(i, p)| {
+            let a = p[1].atan2(p[0]);
+            let keep = *i == 0
+                || *i + 1 == l.len()
+                || last.is_none_or(|b| {
+                    let d = (a - b).abs();
+                    d.min(2.0 * PI - d) >= MERIDIAN_STEP * 0.999
+                });
+            if keep {
+                last = Some(a);
+            }
+            keep
+        })
+        .map(|(_, p)| p)
 }
 
 impl Builder<'_> {
