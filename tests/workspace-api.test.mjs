@@ -41,8 +41,8 @@ test('workspaceDistance: every pose inside the limits is inside, a point 12 mm b
     worst = Math.max(worst, robot.workspaceDistance(T), robot.workspaceDistance([T[3], T[7], T[11]]));
   }
   assert.ok(worst <= 1e-9, worst);
-  // Pose B stretched along +y: 12 mm further out radially.
-  const T = robot.fkine([Math.PI / 2, 0, -Math.PI / 2, 0, 0, 0]);
+  // Pose B with the elbow fully stretched (q3 = −atan2(d4, a3) = −92.68°), 12 mm further out radially.
+  const T = robot.fkine([Math.PI / 2, 0, -Math.atan2(0.4331, -0.0203), 0, 0, 0]);
   const p = [T[3], T[7], T[11]];
   const n = Math.hypot(...p);
   const d = robot.workspaceDistance(p.map((v) => (v * (n + 0.012)) / n));
