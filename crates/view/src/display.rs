@@ -162,6 +162,10 @@ pub enum Part {
     Trail,
     /// The rotation ring around the tool's axis `0..=2` (x, y, z of frame 6), for dragging.
     DragRing(u8),
+    /// The axes, ticks and labels around the trail (Figure 8).
+    TrailAxes,
+    /// A line of the workspace shell.
+    Workspace,
 }
 
 impl Part {
