@@ -11,7 +11,7 @@
 
 use nalgebra::{Matrix4, Vector3};
 
-use crate::display::{DisplayList, Layer, Part, Primitive, ScreenPoint};
+use crate::display::{DisplayList, Part, Primitive, ScreenPoint};
 use crate::ghosts::inside;
 use crate::scene::{translation, Builder};
 use crate::state::ViewState;
@@ -110,8 +110,9 @@ impl Builder<'_> {
                 }
             }
             let depth = depth / points.len() as f64;
+            let layer = self.annotation_layer();
             self.list.push(
-                Layer::Overlay,
+                layer,
                 Part::DragRing(c as u8),
                 depth,
                 Primitive::Polyline {
