@@ -499,4 +499,24 @@ impl Robot {
         }
         Ok((q, applied))
     }
+
+    /// How far each joint of `q` is from its nearer limit, as a fraction of
+    /// that joint's range: 0 at a limit, 0.5 mid-range, negative outside
+    /// (by how much, in ranges). A joint whose range is empty is 0 at it and
+    /// −1 anywhere else. What the view's limit tint and the joint panel's
+    /// track colour read ("within 10 % of the range from a limit").
+    pub fn limit_margins(&self, q: &Joints) -> [f64; NJOINTS] {
+        std::array::from_fn(|i| {
+            let [lo, hi] = self.links[i].qlim;
+            let range = hi - lo;
+            let from_nearer = (q[i] - lo).min(hi - q[i]);
+            if range > 0.0 {
+                from_nearer / range
+            } else if from_nearer == 0.0 {
+                0.0
+            } else {
+                -1.0
+            }
+        })
+    }
 }

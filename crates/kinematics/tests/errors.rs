@@ -68,6 +68,28 @@ fn out_of_limits() {
 }
 
 both! {
+fn limit_margins_are_fractions_of_the_range() {
+    let robot = Robot::puma560();
+    let lim = robot.qlim();
+    let lower = lim.map(|l| l[0]);
+    let upper = lim.map(|l| l[1]);
+    let middle = lim.map(|l| 0.5 * (l[0] + l[1]));
+    assert_eq!(robot.limit_margins(&lower), [0.0; 6]);
+    assert_eq!(robot.limit_margins(&upper), [0.0; 6]);
+    for m in robot.limit_margins(&middle) {
+        assert!((m - 0.5).abs() < 1e-12, "{m}");
+    }
+    // J3 (−225…45°) at 18°: 27° from the upper limit, a tenth of its 270° range
+    let mut q = [0.0; 6];
+    q[2] = 18f64.to_radians();
+    assert!((robot.limit_margins(&q)[2] - 0.1).abs() < 1e-12);
+    // outside, by how many ranges
+    q[2] = 72f64.to_radians();
+    assert!((robot.limit_margins(&q)[2] + 0.1).abs() < 1e-12);
+}
+}
+
+both! {
 fn unreachable_says_by_how_much() {
     let robot = Robot::puma560();
     let mut t = Matrix4::identity();

@@ -5,7 +5,10 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Matrix4;
 use nalgebra::Vector3;
 use puma_view::paint::{paint, Canvas2d};
-use puma_view::{ArmPose, Camera, GhostArm, GhostStyle, Scene, SceneOptions};
+use puma_view::{
+    ArmPose, ArmStatus, Camera, GhostArm, GhostStyle, Scene, SceneOptions, SingularityDistance,
+    SingularityStatus,
+};
 use std::hint::black_box;
 
 /// The link frames of the paper's PUMA560 at `q`, from the kinematics crate.
@@ -90,6 +93,41 @@ fn bench(c: &mut Criterion) {
     };
     c.bench_function("scene_build_8_ghost_arms_goal", |b| {
         b.iter(|| Scene::build(black_box(&p), &camera, &ghosts, &[]))
+    });
+    // issue 10's "before it happens", everything at once: two joints tinted (one at a limit),
+    // two bodies in contact and one near (outlined), all three singularity labels, one ringed
+    let d = |value: f64, near: f64| SingularityDistance { value, near };
+    let mut status = ArmStatus {
+        limit_margins: Some([0.0, 0.05, 0.3, 0.4, 0.2, 0.5]),
+        singularities: Some(SingularityStatus {
+            wrist: d(0.02, 0.087),
+            elbow: d(0.2, 0.087),
+            shoulder: d(0.1, 0.05),
+        }),
+        ..ArmStatus::default()
+    };
+    status.add_contact(Some(0), Some(3), -0.01);
+    status.add_contact(Some(2), Some(5), 0.02);
+    let warned = SceneOptions {
+        status,
+        ..options.clone()
+    };
+    c.bench_function("scene_build_status", |b| {
+        b.iter(|| Scene::build(black_box(&p), &camera, &warned, &[]))
+    });
+    // what `Viewer.setPose` now adds to the frames: the status from the kinematics
+    let robot = puma_kinematics::Robot::puma560();
+    let q = [0.3, -1.2, -0.4, 0.7, 0.9, -0.5];
+    c.bench_function("arm_status_kinematics", |b| {
+        b.iter(|| {
+            let q = black_box(&q);
+            let margins = robot.limit_margins(q);
+            let contacts = robot
+                .self_collisions(q, &puma_kinematics::BodySizes::default())
+                .unwrap();
+            let s = robot.singularities(q).unwrap();
+            black_box((margins, contacts, s))
+        })
     });
     let list = Scene::build(&p, &camera, &options, &trail);
     c.bench_function("paint_null_canvas", |b| {

@@ -11,7 +11,7 @@ use crate::scene::{axis, translation, ArmPose, Builder};
 /// Link radius scale per link index (see [`Part::Link`]): shoulder, upper arm, forearm, wrist.
 const LINK_SCALE: [f64; 7] = [1.0, 1.0, 1.0, 0.8, 0.7, 0.7, 0.6];
 /// Joint radius scale for joints 1–6.
-const JOINT_R_SCALE: [f64; 6] = [1.0, 1.0, 0.9, 0.72, 0.68, 0.62];
+pub(crate) const JOINT_R_SCALE: [f64; 6] = [1.0, 1.0, 0.9, 0.72, 0.68, 0.62];
 /// Joint length scale for joints 1–6 (joint 6 is a thin flange disc).
 pub(crate) const JOINT_L_SCALE: [f64; 6] = [1.0, 1.0, 0.9, 0.8, 0.75, 0.3];
 /// Radius of the pedestal's foot (plinth) over the column's.
@@ -174,8 +174,13 @@ impl Builder<'_> {
                 self.shadow(s);
             }
         }
-        for s in &solids {
+        for s in &mut solids {
+            let (color, outline) = self.status_look(s.part, s.color);
+            s.color = color;
             self.cylinder(s);
+            if let Some(stroke) = outline {
+                self.outline(s, stroke);
+            }
         }
         self.solids = solids;
     }

@@ -163,6 +163,25 @@ pub struct Palette {
     pub ghost_out_of_limits: Rgba,
     /// The least alpha (0–255) of a highlighted ghost arm (which also doubles its style's alpha).
     pub ghost_highlight_alpha: u8,
+    /// A joint within 10 % of its range from a limit: its body is tinted towards this (amber,
+    /// yellower than the joints' own orange so that a wrist joint's tint reads).
+    pub limit_near: Rgba,
+    /// A joint at a limit: its body is tinted towards this (red).
+    pub limit_at: Rgba,
+    /// A body in contact with another: filled with this.
+    pub contact: Rgba,
+    /// A body in contact: its outline.
+    pub contact_outline: Rgba,
+    /// A body within the clearance of another, not touching: its (thinner) outline.
+    pub contact_near_outline: Rgba,
+    /// A singularity label's text while far from it.
+    pub singularity_text: Rgba,
+    /// A singularity label's text, its plate's edge and the ring on the joint while near it.
+    pub singularity_near: Rgba,
+    /// The plate under a singularity label.
+    pub singularity_plate: Rgba,
+    /// The plate's edge while far from the singularity.
+    pub singularity_plate_edge: Rgba,
 }
 
 impl Default for Palette {
@@ -187,6 +206,15 @@ impl Default for Palette {
             ghost_solution: Rgba::new(70, 110, 190, 60),
             ghost_out_of_limits: Rgba::new(220, 70, 60, 35),
             ghost_highlight_alpha: 150,
+            limit_near: Rgba::hex(0xF2B705),
+            limit_at: Rgba::hex(0xD0342C),
+            contact: Rgba::hex(0xE0201B),
+            contact_outline: Rgba::hex(0x7A0E0E),
+            contact_near_outline: Rgba::new(200, 30, 30, 170),
+            singularity_text: Rgba::hex(0x4A5568),
+            singularity_near: Rgba::hex(0x9A5B00),
+            singularity_plate: Rgba::new(255, 255, 255, 215),
+            singularity_plate_edge: Rgba::hex(0xCBD2DC),
         }
     }
 }

@@ -3,6 +3,7 @@
 use std::borrow::Cow;
 
 use crate::color::Rgba;
+use crate::status::SingularityKind;
 
 /// A point on the canvas, device pixels, origin top-left, x right, y down.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -160,6 +161,11 @@ pub enum Part {
     GhostArm(u8),
     /// The tip trail.
     Trail,
+    /// The outline of body `i` in or near contact with another (0 the pedestal, `k` the body
+    /// joint `k` moves: see [`crate::status::body_of`]).
+    Contact(u8),
+    /// A singularity's distance label, its plate and, when near, the ring on its joint.
+    Singularity(SingularityKind),
 }
 
 impl Part {

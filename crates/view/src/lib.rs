@@ -44,6 +44,7 @@ mod options;
 pub mod paint;
 mod scene;
 mod state;
+pub mod status;
 
 #[cfg(feature = "canvas")]
 pub mod canvas;
@@ -58,3 +59,6 @@ pub use ghosts::{GhostArm, GhostArmError, GhostStyle, MAX_GHOST_ARMS};
 pub use options::SceneOptions;
 pub use scene::{lambert, ArmPose, Scene};
 pub use state::ViewState;
+pub use status::{
+    ArmStatus, ContactLevel, LimitLevel, SingularityDistance, SingularityKind, SingularityStatus,
+};

@@ -4,6 +4,8 @@ use nalgebra::{Matrix4, Vector3};
 
 use crate::color::Palette;
 use crate::ghosts::GhostArm;
+use crate::status::ArmStatus;
+use std::borrow::Cow;
 
 /// What to draw and how. Lengths are metres, `*_width`/`label_size` are CSS px (multiplied by the
 /// camera's DPR in the display list). [`Default`] is tuned for the PUMA560.
@@ -84,6 +86,19 @@ pub struct SceneOptions {
     /// Label the axes of every drawn frame triad; by default (false) only frames 0 and 6 are
     /// labelled, which keeps the shoulder readable. `show_labels` off hides all labels.
     pub label_all_frames: bool,
+    /// How close the arm is to its limits, to other bodies and to its singularities, as the
+    /// caller computed it ([`ArmStatus`]; default: nothing known, nothing drawn).
+    pub status: ArmStatus,
+    /// Tint each body by its joint's limit margin (default true).
+    pub show_limit_tint: bool,
+    /// Colour and outline bodies in or near contact (default true).
+    pub show_contacts: bool,
+    /// Bodies closer than this (m) are "near" (default 0.03, the kinematics crate's clearance).
+    pub contact_clearance: f64,
+    /// Label the singularity distances near the wrist, elbow and shoulder (default true).
+    pub show_singularities: bool,
+    /// The words of those labels: wrist, elbow, shoulder (default English).
+    pub singularity_names: [Cow<'static, str>; 3],
     /// Colours.
     pub palette: Palette,
 }
@@ -124,6 +139,16 @@ impl Default for SceneOptions {
             ghost_arms: Vec::new(),
             show_link_triads: false,
             label_all_frames: false,
+            status: ArmStatus::default(),
+            show_limit_tint: true,
+            show_contacts: true,
+            contact_clearance: 0.03,
+            show_singularities: true,
+            singularity_names: [
+                Cow::Borrowed("wrist"),
+                Cow::Borrowed("elbow"),
+                Cow::Borrowed("shoulder"),
+            ],
             palette: Palette::default(),
         }
     }

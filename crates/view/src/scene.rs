@@ -134,6 +134,7 @@ impl Scene {
                 b.trail(trail);
             }
             b.annotations(pose);
+            b.singularity_labels(pose);
         }
         b.list.sort();
         b.list

@@ -212,6 +212,24 @@ impl ViewState {
         }
     }
 
+    /// Set what is known of the arm's limits, contacts and singularities
+    /// ([`SceneOptions::status`]); dirty only if it differs.
+    pub fn set_status(&mut self, status: crate::status::ArmStatus) {
+        if status != self.options.status {
+            self.options.status = status;
+            self.dirty = true;
+        }
+    }
+
+    /// Set the singularity labels' words (wrist, elbow, shoulder); dirty only if they differ.
+    pub fn set_singularity_names(&mut self, names: [String; 3]) {
+        let names = names.map(std::borrow::Cow::Owned);
+        if names != self.options.singularity_names {
+            self.options.singularity_names = names;
+            self.dirty = true;
+        }
+    }
+
     /// Set (or clear with `None`) the goal frame, relative to frame 0 (`SceneOptions::goal`).
     pub fn set_goal(&mut self, goal: Option<Matrix4<f64>>) {
         if goal != self.options.goal {

@@ -53,3 +53,36 @@ pub fn count_polygons(list: &DisplayList, pred: impl Fn(Part) -> bool) -> usize 
 pub fn camera() -> Camera {
     Camera::new(800.0, 600.0, 1.0)
 }
+
+/// What the wasm adapter's `setPose` tells the view about `q` (its `arm_status`, repeated here
+/// from the same kinematics calls): limit margins, each body's nearest contact, singularities.
+pub fn puma_status(q: [f64; 6]) -> puma_view::ArmStatus {
+    use puma_kinematics::{Body, BodySizes, Robot, Singularities};
+    use puma_view::{ArmStatus, SingularityDistance, SingularityStatus};
+    let robot = Robot::puma560();
+    let mut status = ArmStatus {
+        limit_margins: Some(robot.limit_margins(&q)),
+        ..ArmStatus::default()
+    };
+    let index = |b: Body| match b {
+        Body::Floor => None,
+        Body::Pedestal => Some(0),
+        Body::Link(k) => Some(usize::from(k)),
+    };
+    for c in robot.self_collisions(&q, &BodySizes::default()).unwrap() {
+        status.add_contact(index(c.a), index(c.b), c.distance);
+    }
+    let s = robot.singularities(&q).unwrap();
+    let d = |value, near| SingularityDistance { value, near };
+    status.singularities = Some(SingularityStatus {
+        wrist: d(s.wrist, Singularities::WRIST_NEAR),
+        elbow: d(s.elbow, Singularities::ELBOW_NEAR),
+        shoulder: d(s.shoulder, Singularities::SHOULDER_NEAR),
+    });
+    status
+}
+
+/// The PUMA560's joint limits, rad.
+pub fn puma_limits() -> [[f64; 2]; 6] {
+    puma_kinematics::Robot::puma560().qlim()
+}
