@@ -10,10 +10,13 @@
 // itself: a step followed by the opposite step restores the value from
 // before it exactly.
 
-import { ANGLE, fmt, fmtInput, fmtAngle, parseNumber, setText } from './format.js';
+import { ANGLE, LENGTH, fmt, fmtInput, fmtAngle, parseNumber, setText } from './format.js';
 import { JOINT_COLORS } from './palette.js';
 import { describeClamps } from './presets.js';
 import { t } from './i18n/index.js';
+
+/** Pairs named in the collision line; more are counted. */
+const MAX_PAIRS = 3;
 
 /** Steps remembered per joint for exact reversal. */
 const MAX_UNDO = 1000;
@@ -249,12 +252,51 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
     });
   }
 
+  // The collision line under the sliders: the pairs robot.selfCollisions finds
+  // in contact (distance < 0), or else those within its 3 cm clearance.
+  const collision = document.createElement('p');
+  collision.id = 'joints-collision';
+  collision.className = 'joints-collision';
+  collision.setAttribute('role', 'status');
+  collision.hidden = true;
+  root.after(collision);
+
+  function showCollisions() {
+    let pairs = [];
+    try {
+      pairs = state.robot.selfCollisions(state.q);
+    } catch {
+      pairs = []; // a q the module refuses is the state's business, not this line's
+    }
+    const contact = pairs.some((p) => p.distance < 0);
+    const shown = contact ? pairs.filter((p) => p.distance < 0) : pairs;
+    const lu = LENGTH[prefs.get('length')] ?? LENGTH.m;
+    const len = (m) => `${fmt(lu.fromM(m), lu.id === 'm' ? 3 : 0)} ${lu.symbol}`;
+    const names = t('collision.bodies');
+    const list = shown.slice(0, MAX_PAIRS).map(({ a, b, distance }) => {
+      const words = { a: names[a] ?? a, b: names[b] ?? b };
+      return contact
+        ? t('collision.contact', { ...words, depth: len(-distance) })
+        : t('collision.near', { ...words, gap: len(distance) });
+    });
+    if (shown.length > MAX_PAIRS) list.push(t('collision.more', { n: shown.length - MAX_PAIRS }));
+    const text = list.length === 0 ? '' : t(contact ? 'collision.inContact' : 'collision.nearOnly', { list });
+    setText(collision, text);
+    collision.hidden = text === '';
+    collision.dataset.kind = contact ? 'contact' : 'near';
+  }
+
   state.subscribe((q, { robotChanged, source }) => {
     if (source === 'lock') showLocks();
     else if (robotChanged) configure();
     else show(q);
+    showCollisions();
   });
-  prefs.subscribe((key) => key === 'angle' && configure());
+  prefs.subscribe((key) => {
+    if (key === 'angle') configure();
+    if (key === 'length') showCollisions();
+  });
   configure();
   showLocks();
+  showCollisions();
 }

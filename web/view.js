@@ -5,6 +5,7 @@
 // gestures and asks it to draw.
 
 import { Viewer } from './pkg/puma560.js';
+import { t } from './i18n/index.js';
 
 const ZOOM_PER_WHEEL_PX = 0.0015;
 const KEY_ORBIT_PX = 12;
@@ -16,6 +17,9 @@ const KEY_ORBIT_PX = 12;
 export function createView(canvas, state) {
   const dpr = () => window.devicePixelRatio || 1;
   const viewer = new Viewer(canvas, dpr());
+  // setPose also tints the bodies near a limit or in contact and labels the
+  // singularity distances (computed in Rust from the robot and q).
+  viewer.setSingularityNames(...t('view.singularityNames'));
   viewer.setPose(state.robot, state.q);
 
   // --- the frame loop -------------------------------------------------------

@@ -219,6 +219,8 @@ const text = {
   'view.shadow': 'Shadow',
   'view.toolFrame': 'Tool frame',
   'view.labels': 'Labels',
+  // the labels the view draws beside joints 5, 3 and 1 near a singularity ("wrist 3.2°")
+  'view.singularityNames': ['wrist', 'elbow', 'shoulder'],
 
   // named poses and models (web/presets.js)
   'presets.groupLabel': 'Named poses',
@@ -269,6 +271,18 @@ const text = {
   'joints.boxLabel': ({ joint, name, unit }) => `J${joint} ${name} value in ${unit}`,
   'joints.sliderLabel': ({ joint, name, unit }) => `J${joint} ${name} (${unit})`,
   'joints.clampedNotice': ({ list }) => `${list}.`,
+
+  // the joint panel's collision line (web/joints.js), from robot.selfCollisions: the bodies by
+  // their module names, distances already in the page's length unit
+  'collision.bodies': {
+    floor: 'the floor', pedestal: 'the pedestal', link1: 'waist (link 1)', link2: 'upper arm (link 2)',
+    link3: 'forearm (link 3)', link4: 'wrist (link 4)', link5: 'wrist (link 5)', link6: 'flange (link 6)',
+  },
+  'collision.contact': ({ a, b, depth }) => `${b} hits ${a} (${depth} deep)`,
+  'collision.near': ({ a, b, gap }) => `${b} is ${gap} from ${a}`,
+  'collision.more': ({ n }) => `${n} more`,
+  'collision.inContact': ({ list }) => `Collision: ${list.join('; ')}.`,
+  'collision.nearOnly': ({ list }) => `Close to a collision: ${list.join('; ')}.`,
 
   // jog panel (web/jog.js): amounts arrive formatted in the page's units ("10 mm", "0.175 rad")
   'jog.title': 'Jog',

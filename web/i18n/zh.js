@@ -228,6 +228,8 @@ const text = {
   'view.shadow': '阴影',
   'view.toolFrame': '工具坐标系',
   'view.labels': '标注',
+  // 视图在关节 5、3、1 旁标注的奇异距离（“腕部 3.2°”）
+  'view.singularityNames': ['腕部', '肘部', '肩部'],
 
   // named poses and models
   'presets.groupLabel': '命名位姿',
@@ -277,6 +279,17 @@ const text = {
   'joints.boxLabel': ({ joint, name, unit }) => `J${joint} ${name}的数值，单位：${unit}`,
   'joints.sliderLabel': ({ joint, name, unit }) => `J${joint} ${name}（${unit}）`,
   'joints.clampedNotice': ({ list: l }) => `${l}。`,
+
+  // 关节面板的碰撞提示（web/joints.js），来自 robot.selfCollisions；距离已按页面长度单位格式化
+  'collision.bodies': {
+    floor: '地面', pedestal: '底座', link1: '腰部（连杆 1）', link2: '大臂（连杆 2）',
+    link3: '前臂（连杆 3）', link4: '腕部（连杆 4）', link5: '腕部（连杆 5）', link6: '法兰（连杆 6）',
+  },
+  'collision.contact': ({ a, b, depth }) => `${b}撞入${a}（深 ${depth}）`,
+  'collision.near': ({ a, b, gap }) => `${b}距${a}仅 ${gap}`,
+  'collision.more': ({ n }) => `另有 ${n} 处`,
+  'collision.inContact': ({ list }) => `碰撞：${list.join('；')}。`,
+  'collision.nearOnly': ({ list }) => `接近碰撞：${list.join('；')}。`,
 
   // jog panel
   'jog.title': '点动',

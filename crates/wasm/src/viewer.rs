@@ -3,7 +3,11 @@
 
 use js_sys::Float64Array;
 use puma_kinematics::nalgebra::Vector3;
-use puma_view::{canvas, ArmPose, GhostArm, GhostArmError, GhostStyle, ViewState, MAX_GHOST_ARMS};
+use puma_kinematics::{Body, BodySizes, Singularities};
+use puma_view::{
+    canvas, ArmPose, ArmStatus, GhostArm, GhostArmError, GhostStyle, SingularityDistance,
+    SingularityStatus, ViewState, MAX_GHOST_ARMS,
+};
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -74,11 +78,34 @@ impl Viewer {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<()> {
         let core = robot.core();
-        let frames = core.link_frames(&joints("joint vector q", &q)?).js()?;
+        let q = joints("joint vector q", &q)?;
+        let frames = core.link_frames(&q).js()?;
         self.state.set_pose(ArmPose {
             base: *core.base(),
             frames,
         });
+        // link_frames has checked the length
+        if let Ok(q) = <[f64; 6]>::try_from(q.as_slice()) {
+            self.state.set_status(arm_status(core, &q));
+        }
+        Ok(())
+    }
+
+    /// The words of the singularity labels drawn near joints 5, 3 and 1
+    /// (default `"wrist"`, `"elbow"`, `"shoulder"`): the page's language.
+    #[wasm_bindgen(js_name = setSingularityNames)]
+    pub fn set_singularity_names(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] wrist: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string")] elbow: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string")] shoulder: JsValue,
+    ) -> JsResult<()> {
+        let names = [
+            string("wrist label", &wrist)?,
+            string("elbow label", &elbow)?,
+            string("shoulder label", &shoulder)?,
+        ];
+        self.state.set_singularity_names(names);
         Ok(())
     }
 
@@ -307,7 +334,11 @@ impl Viewer {
     /// `"shadow"`, `"grid"`, `"floor"`, `"pedestal"`, `"baseFrame"`,
     /// `"toolFrame"`, `"linkFrames"` (the triads of frames 1–5), `"labels"`
     /// (every axis label), `"allLabels"` (labels on every frame drawn, not
-    /// only frames 0 and 6).
+    /// only frames 0 and 6), `"singularities"` (the wrist, elbow and shoulder
+    /// distance labels), `"limits"` (each body tinted amber within 10 % of
+    /// its joint's range from a limit, red at it), `"collisions"` (bodies in
+    /// contact red and outlined, near ones outlined faintly). The last three
+    /// are on by default.
     #[wasm_bindgen(js_name = setVisible)]
     pub fn set_visible(
         &mut self,
@@ -329,6 +360,9 @@ impl Viewer {
             "labels" => &mut options.show_labels,
             "linkFrames" => &mut options.show_link_triads,
             "allLabels" => &mut options.label_all_frames,
+            "singularities" => &mut options.show_singularities,
+            "limits" => &mut options.show_limit_tint,
+            "collisions" => &mut options.show_contacts,
             _ => {
                 return Err(error(
                     "UnknownPart",
@@ -352,6 +386,42 @@ impl Viewer {
     pub fn draw(&mut self) -> bool {
         canvas::redraw_if_needed(&self.canvas, &self.ctx, &mut self.state)
     }
+}
+
+/// How close `q` is to the limits, to self-collision and to the singularities,
+/// for the view's tints and labels: the joints' limit margins, each body's
+/// nearest contact (`Robot::self_collisions`, the same capsules the view
+/// draws) and the singularity distances with the core's "near" thresholds.
+fn arm_status(core: &puma_kinematics::Robot, q: &[f64; 6]) -> ArmStatus {
+    let mut status = ArmStatus {
+        limit_margins: Some(core.limit_margins(q)),
+        ..ArmStatus::default()
+    };
+    let index = |b: Body| match b {
+        Body::Floor => None,
+        Body::Pedestal => Some(0),
+        Body::Link(k) => Some(usize::from(k)),
+    };
+    if let Ok(contacts) = core.self_collisions(q, &BodySizes::default()) {
+        for c in contacts {
+            status.add_contact(index(c.a), index(c.b), c.distance);
+        }
+    }
+    status.singularities = core.singularities(q).ok().map(|s| SingularityStatus {
+        wrist: SingularityDistance {
+            value: s.wrist,
+            near: Singularities::WRIST_NEAR,
+        },
+        elbow: SingularityDistance {
+            value: s.elbow,
+            near: Singularities::ELBOW_NEAR,
+        },
+        shoulder: SingularityDistance {
+            value: s.shoulder,
+            near: Singularities::SHOULDER_NEAR,
+        },
+    });
+    status
 }
 
 fn sane_dpr(dpr: f64) -> f64 {
