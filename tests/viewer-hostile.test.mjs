@@ -57,6 +57,7 @@ test('a Viewer survives throwing, detached and wrong-typed arguments, and a free
     }
     each('setVisible 5', () => viewer.setVisible(5, true));
     each('setVisible "yes"', () => viewer.setVisible('trail', 'yes'));
+    each('setSingularityNames 5', () => viewer.setSingularityNames('wrist', 5, 'shoulder'));
     each('setPose {}', () => viewer.setPose({}, [0, 0, 0, 0, 0, 0]));
     each('new Viewer({})', () => new api.Viewer({}, 1));
     // Wrong-typed gestures and sizes are ignored, and change nothing.
@@ -84,6 +85,7 @@ test('a Viewer survives throwing, detached and wrong-typed arguments, and a free
     'setGhost detached': 'Unreadable',
     'setVisible 5': 'WrongType',
     'setVisible "yes"': 'WrongType',
+    'setSingularityNames 5': 'WrongType',
     'setPose {}': 'WrongThis',
     'new Viewer({})': 'WrongType',
     orbit: 'ok',
