@@ -125,3 +125,44 @@ test('in Chinese the bodies are worded from the Chinese catalogue', async () => 
     await shot(page, 'lower-limits-zh');
   });
 });
+
+test('the singularity labels and the tints follow their setVisible parts', async () => {
+  await withPage('/', async ({ page }) => {
+    const r = await page.evaluate(async () => {
+      const api = await import('./pkg/puma560.js');
+      const canvas = document.createElement('canvas');
+      canvas.style.cssText = 'width: 400px; height: 300px; position: fixed; left: 0; top: 0';
+      document.body.append(canvas);
+      const viewer = new api.Viewer(canvas, 1);
+      const robot = api.Robot.puma560();
+      const frame = () => {
+        viewer.draw();
+        const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
+        let h = 0;
+        for (let i = 0; i < data.length; i += 7) h = (h * 31 + data[i]) >>> 0;
+        return h;
+      };
+      viewer.setPose(robot, robot.named('qA')); // wrist-singular: the wrist label shows
+      const on = frame();
+      const out = {};
+      for (const part of ['singularities', 'limits', 'collisions']) {
+        viewer.setVisible(part, false);
+        out[part] = { redraw: viewer.needsRedraw(), off: frame() };
+        viewer.setVisible(part, true);
+        out[part].back = frame();
+      }
+      viewer.setSingularityNames('腕部', '肘部', '肩部');
+      out.renamed = frame();
+      viewer.free();
+      robot.free();
+      return { on, ...out };
+    });
+    assert.equal(r.singularities.redraw, true);
+    assert.notEqual(r.singularities.off, r.on, 'the wrist label goes');
+    assert.equal(r.singularities.back, r.on, 'and comes back');
+    // at qA no joint is near a limit and nothing is near contact: those parts change nothing
+    assert.equal(r.limits.off, r.on);
+    assert.equal(r.collisions.off, r.on);
+    assert.notEqual(r.renamed, r.on, 'the label in other words');
+  });
+});
