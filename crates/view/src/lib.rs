@@ -47,6 +47,7 @@ pub mod paint;
 mod scene;
 mod shell;
 mod state;
+pub mod status;
 
 #[cfg(feature = "canvas")]
 pub mod canvas;
@@ -64,3 +65,6 @@ pub use options::SceneOptions;
 pub use scene::{lambert, ArmPose, Scene};
 pub use shell::{WorkspaceShell, MERIDIANS, RING_STEP_DEG};
 pub use state::ViewState;
+pub use status::{
+    ArmStatus, ContactLevel, LimitLevel, SingularityDistance, SingularityKind, SingularityStatus,
+};

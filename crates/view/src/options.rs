@@ -5,6 +5,8 @@ use nalgebra::{Matrix4, Vector3};
 use crate::color::Palette;
 use crate::ghosts::GhostArm;
 use crate::shell::WorkspaceShell;
+use crate::status::ArmStatus;
+use std::borrow::Cow;
 use std::sync::Arc;
 
 /// What to draw and how. Lengths are metres, `*_width`/`label_size` are CSS px (multiplied by the
@@ -96,6 +98,19 @@ pub struct SceneOptions {
     /// Draw x, y, z axes with ticks in metres around the trail's bounding box whenever the trail
     /// is drawn (the paper's Figure 8), default true.
     pub show_trail_axes: bool,
+    /// How close the arm is to its limits, to other bodies and to its singularities, as the
+    /// caller computed it ([`ArmStatus`]; default: nothing known, nothing drawn).
+    pub status: ArmStatus,
+    /// Tint each body by its joint's limit margin (default true).
+    pub show_limit_tint: bool,
+    /// Colour and outline bodies in or near contact (default true).
+    pub show_contacts: bool,
+    /// Bodies closer than this (m) are "near" (default 0.03, the kinematics crate's clearance).
+    pub contact_clearance: f64,
+    /// Label the singularity distances near the wrist, elbow and shoulder (default true).
+    pub show_singularities: bool,
+    /// The words of those labels: wrist, elbow, shoulder (default English).
+    pub singularity_names: [Cow<'static, str>; 3],
     /// Colours.
     pub palette: Palette,
 }
@@ -140,6 +155,16 @@ impl Default for SceneOptions {
             show_workspace: false,
             workspace: None,
             show_trail_axes: true,
+            status: ArmStatus::default(),
+            show_limit_tint: true,
+            show_contacts: true,
+            contact_clearance: 0.03,
+            show_singularities: true,
+            singularity_names: [
+                Cow::Borrowed("wrist"),
+                Cow::Borrowed("elbow"),
+                Cow::Borrowed("shoulder"),
+            ],
             palette: Palette::default(),
         }
     }

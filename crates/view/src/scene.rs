@@ -142,6 +142,7 @@ impl Scene {
                 }
             }
             b.annotations(pose);
+            b.singularity_labels(pose);
         }
         b.list.sort();
         b.list

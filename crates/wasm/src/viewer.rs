@@ -3,9 +3,10 @@
 
 use js_sys::Float64Array;
 use puma_kinematics::nalgebra::Vector3;
+use puma_kinematics::{Body, BodySizes, Singularities};
 use puma_view::{
-    canvas, ArmPose, DragStep, GhostArm, GhostArmError, GhostStyle, Grab, ViewState,
-    WorkspaceShell, MAX_GHOST_ARMS,
+    canvas, ArmPose, ArmStatus, DragStep, GhostArm, GhostArmError, GhostStyle, Grab,
+    SingularityDistance, SingularityStatus, ViewState, WorkspaceShell, MAX_GHOST_ARMS,
 };
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
@@ -86,7 +87,8 @@ impl Viewer {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<()> {
         let core = robot.core();
-        let frames = core.link_frames(&joints("joint vector q", &q)?).js()?;
+        let q = joints("joint vector q", &q)?;
+        let frames = core.link_frames(&q).js()?;
         self.state.set_pose(ArmPose {
             base: *core.base(),
             frames,
@@ -95,6 +97,28 @@ impl Viewer {
             self.model = Some(core.clone());
             self.refresh_shell();
         }
+        // link_frames has checked the length
+        if let Ok(q) = <[f64; 6]>::try_from(q.as_slice()) {
+            self.state.set_status(arm_status(core, &q));
+        }
+        Ok(())
+    }
+
+    /// The words of the singularity labels drawn near joints 5, 3 and 1
+    /// (default `"wrist"`, `"elbow"`, `"shoulder"`): the page's language.
+    #[wasm_bindgen(js_name = setSingularityNames)]
+    pub fn set_singularity_names(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "string")] wrist: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string")] elbow: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string")] shoulder: JsValue,
+    ) -> JsResult<()> {
+        let names = [
+            string("wrist label", &wrist)?,
+            string("elbow label", &elbow)?,
+            string("shoulder label", &shoulder)?,
+        ];
+        self.state.set_singularity_names(names);
         Ok(())
     }
 
@@ -397,7 +421,12 @@ impl Viewer {
     /// (every axis label), `"allLabels"` (labels on every frame drawn, not
     /// only frames 0 and 6), `"dragRings"` (the tool's rotation rings),
     /// `"workspace"` (the workspace shell, default off), `"trailAxes"` (x, y,
-    /// z axes in metres around the trail, shown with it; default on).
+    /// z axes in metres around the trail, shown with it; default on),
+    /// `"singularities"` (the wrist, elbow and shoulder
+    /// distance labels), `"limits"` (each body tinted amber within 10 % of
+    /// its joint's range from a limit, red at it), `"collisions"` (bodies in
+    /// contact red and outlined, near ones outlined faintly). The last three
+    /// are on by default.
     #[wasm_bindgen(js_name = setVisible)]
     pub fn set_visible(
         &mut self,
@@ -422,6 +451,9 @@ impl Viewer {
             "dragRings" => &mut options.show_drag_rings,
             "workspace" => &mut options.show_workspace,
             "trailAxes" => &mut options.show_trail_axes,
+            "singularities" => &mut options.show_singularities,
+            "limits" => &mut options.show_limit_tint,
+            "collisions" => &mut options.show_contacts,
             _ => {
                 return Err(error(
                     "UnknownPart",
@@ -467,6 +499,42 @@ impl Viewer {
         self.state.options_mut().workspace = shell;
         self.shell_model = self.model.clone();
     }
+}
+
+/// How close `q` is to the limits, to self-collision and to the singularities,
+/// for the view's tints and labels: the joints' limit margins, each body's
+/// nearest contact (`Robot::self_collisions`, the same capsules the view
+/// draws) and the singularity distances with the core's "near" thresholds.
+fn arm_status(core: &puma_kinematics::Robot, q: &[f64; 6]) -> ArmStatus {
+    let mut status = ArmStatus {
+        limit_margins: Some(core.limit_margins(q)),
+        ..ArmStatus::default()
+    };
+    let index = |b: Body| match b {
+        Body::Floor => None,
+        Body::Pedestal => Some(0),
+        Body::Link(k) => Some(usize::from(k)),
+    };
+    if let Ok(contacts) = core.self_collisions(q, &BodySizes::default()) {
+        for c in contacts {
+            status.add_contact(index(c.a), index(c.b), c.distance);
+        }
+    }
+    status.singularities = core.singularities(q).ok().map(|s| SingularityStatus {
+        wrist: SingularityDistance {
+            value: s.wrist,
+            near: Singularities::WRIST_NEAR,
+        },
+        elbow: SingularityDistance {
+            value: s.elbow,
+            near: Singularities::ELBOW_NEAR,
+        },
+        shoulder: SingularityDistance {
+            value: s.shoulder,
+            near: Singularities::SHOULDER_NEAR,
+        },
+    });
+    status
 }
 
 fn sane_dpr(dpr: f64) -> f64 {
