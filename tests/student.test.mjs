@@ -415,14 +415,18 @@ test('IK errors are worded by the page in its units (describeError), not the mod
       }
       assert.equal(err?.kind, 'Unreachable');
       const inMetres = describeError(err, { angle: 'deg', length: 'm' });
-      assert.equal(await page.locator('#ik-message').textContent(), inMetres);
+      // The page adds how far outside the workspace the target is (the module's workspaceDistance).
+      const outside = robot.workspaceDistance(T);
+      assert.ok(outside > 0);
+      const note = (text) => ` The target is outside the workspace by ${text}.`;
+      assert.equal(await page.locator('#ik-message').textContent(), inMetres + note(`${outside.toFixed(4)} m`));
       assert.equal(typeof err.by, 'number', 'the error carries its distance');
       assert.match(inMetres, /by \d+\.\d{4} m\.$/, 'metres when the page is in metres');
 
       await setUnit(page, 'mm');
       await page.click('#ik-solve');
       const inMm = describeError(err, { angle: 'deg', length: 'mm' });
-      assert.equal(await page.locator('#ik-message').textContent(), inMm);
+      assert.equal(await page.locator('#ik-message').textContent(), inMm + note(`${(outside * 1000).toFixed(1)} mm`));
       assert.match(inMm, /by \d+\.\d mm\.$/);
       assert.deepEqual(await brokenText(page), []);
     });
