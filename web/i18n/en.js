@@ -72,6 +72,23 @@ const TYPES = {
   object: 'an object', array: 'a list', string: 'text', number: 'a number', 'array of 6 numbers': 'a list of 6 numbers',
 };
 
+const BODIES = {
+  floor: 'the floor',
+  pedestal: 'the pedestal',
+  link1: 'the waist (link 1)',
+  link2: 'the upper arm (link 2)',
+  link3: 'the forearm (link 3)',
+  link4: 'the wrist roll (link 4)',
+  link5: 'the wrist bend (link 5)',
+  link6: 'the flange (link 6)',
+};
+
+/** A body of selfCollisions and Collision ("link3", "pedestal", …) in words. */
+const body = (name) => {
+  if (!Object.hasOwn(BODIES, name)) throw new Error(`no words for ${name}`);
+  return BODIES[name];
+};
+
 const SINGULARITY = {
   Wrist: 'the wrist singularity (joints 4 and 6 aligned)',
   Elbow: 'the elbow singularity (arm stretched or folded)',
@@ -132,6 +149,7 @@ const errors = {
   },
   ConfigChange: (e) => `This needs configuration “${e.to}”, but the arm is in “${e.from}”; a straight-line motion cannot change configuration`,
   TooFast: (e, p) => `J${int(e.joint)} would move at ${angle(Math.abs(e.value), p)}/s, faster than its limit of ${angle(e.limit, p)}/s`,
+  Collision: (e, p) => `${body(e.b)} would hit ${body(e.a)}: they would overlap by ${length(Math.max(0, -e.distance), p)}`,
   InvalidProgram: (e, p) => {
     if (!Object.hasOwn(PROGRAM, e.problem)) throw new Error(`no text for ${e.problem}`);
     return `The program is not valid: ${PROGRAM[e.problem](e, p)}`;

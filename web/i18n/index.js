@@ -61,6 +61,7 @@ export const ERROR_FIELDS = {
   Singular: { singularity: 'string', joint: 'integer' },
   ConfigChange: { from: 'string', to: 'string', joint: 'integer' },
   TooFast: { joint: 'integer', value: 'number', limit: 'number' },
+  Collision: { a: 'string', b: 'string', distance: 'number' },
   InvalidProgram: { path: 'string', problem: 'string' },
   // the page's own (goal.js, host.js, programLink.js)
   BadGoal: { problem: 'string' },

@@ -72,6 +72,23 @@ const PROGRAM = {
   BadJoints: (e, p) => `${str(e.path)} 为 ${Number.isFinite(e.value) ? angle(e.value, p) : nonFinite(e.value)}；关节角必须是有限数且在 ±${angle(e.limit, p)} 以内`,
 };
 
+const BODIES = {
+  floor: '地面',
+  pedestal: '底座',
+  link1: '腰部（连杆 1）',
+  link2: '上臂（连杆 2）',
+  link3: '前臂（连杆 3）',
+  link4: '腕部转动部分（连杆 4）',
+  link5: '腕部弯曲部分（连杆 5）',
+  link6: '末端法兰（连杆 6）',
+};
+
+/** A body of selfCollisions and Collision ("link3", "pedestal", …) in words. */
+const body = (name) => {
+  if (!Object.hasOwn(BODIES, name)) throw new Error(`no words for ${name}`);
+  return BODIES[name];
+};
+
 const SINGULARITY = {
   Wrist: '腕部奇异位形（关节 4 与关节 6 共轴）',
   Elbow: '肘部奇异位形（手臂伸直或折叠）',
@@ -134,6 +151,7 @@ const errors = {
   },
   ConfigChange: (e) => `此运动需要构型“${e.to}”，但手臂处于“${e.from}”；直线运动不能改变构型`,
   TooFast: (e, p) => `J${int(e.joint)} 将以 ${angle(Math.abs(e.value), p)}/s 运动，超过其速度限值 ${angle(e.limit, p)}/s`,
+  Collision: (e, p) => `自碰撞：${body(e.b)}将与${body(e.a)}相碰，重叠 ${length(Math.max(0, -e.distance), p)}`,
   InvalidProgram: (e, p) => {
     if (!Object.hasOwn(PROGRAM, e.problem)) throw new Error(`no text for ${e.problem}`);
     return `程序无效：${PROGRAM[e.problem](e, p)}`;

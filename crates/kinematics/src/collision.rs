@@ -55,22 +55,32 @@ pub struct BodySizes {
     pub clearance: f64,
 }
 
-impl Default for BodySizes {
-    /// The PUMA560 as the view draws it: upper arm radius 5 cm, wrist links
-    /// thinner, joints 1 and 2 hubs 6.5 cm by 12 cm, pedestal 9 cm, floor
-    /// 0.672 m below frame 0, clearance 3 cm.
-    fn default() -> Self {
+impl BodySizes {
+    /// The PUMA560 as the view draws it (see [`BodySizes::default`]).
+    pub const VIEW: BodySizes = {
         const LINK: [f64; 6] = [1.0, 1.0, 0.8, 0.7, 0.7, 0.6];
         const HUB_R: [f64; 6] = [1.0, 1.0, 0.9, 0.72, 0.68, 0.62];
         const HUB_L: [f64; 6] = [1.0, 1.0, 0.9, 0.8, 0.75, 0.3];
-        Self {
+        const fn scaled(s: [f64; 6], k: f64) -> [f64; 6] {
+            [k * s[0], k * s[1], k * s[2], k * s[3], k * s[4], k * s[5]]
+        }
+        BodySizes {
             floor_z: -0.672,
             pedestal_radius: 0.09,
-            link_radius: LINK.map(|s| 0.05 * s),
-            hub_radius: HUB_R.map(|s| 0.065 * s),
-            hub_length: HUB_L.map(|s| 0.12 * s),
+            link_radius: scaled(LINK, 0.05),
+            hub_radius: scaled(HUB_R, 0.065),
+            hub_length: scaled(HUB_L, 0.12),
             clearance: 0.03,
         }
+    };
+}
+
+impl Default for BodySizes {
+    /// The PUMA560 as the view draws it: upper arm radius 5 cm, wrist links
+    /// thinner, joints 1 and 2 hubs 6.5 cm by 12 cm, pedestal 9 cm, floor
+    /// 0.672 m below frame 0, clearance 3 cm ([`BodySizes::VIEW`]).
+    fn default() -> Self {
+        Self::VIEW
     }
 }
 
@@ -85,12 +95,30 @@ pub struct Contact {
     pub distance: f64,
 }
 
-/// A capsule: segment `a`–`b`, radius `r`.
+/// A capsule: segment `a`–`b`, radius `r`, and the radius `bound` of its
+/// bounding sphere about the segment's midpoint, for the broad phase.
 #[derive(Debug, Clone, Copy)]
 struct Capsule {
     a: Vector3<f64>,
     b: Vector3<f64>,
     r: f64,
+    bound: f64,
+}
+
+impl Capsule {
+    /// The capsule `a`–`b` of radius `r`, its segment `length` long.
+    #[inline]
+    fn new(a: Vector3<f64>, b: Vector3<f64>, r: f64, length: f64) -> Self {
+        // (1 nm more: `length` may be a rounding short of |b − a|.)
+        let bound = 0.5 * length.abs() + r + 1e-9;
+        Self { a, b, r, bound }
+    }
+
+    /// The segment's midpoint, the bounding sphere's centre.
+    #[inline]
+    fn mid(&self) -> Vector3<f64> {
+        0.5 * (self.a + self.b)
+    }
 }
 
 /// The pairs that can meet: not neighbours (which share a joint), not within
@@ -175,6 +203,78 @@ fn segment_distance(
     (c1 - c2).norm_squared()
 }
 
+/// The capsules of one pose: each body's hub and up to two link pieces,
+/// the pedestal (vertical, from the floor to just below frame 0) and the
+/// floor's height.
+struct Capsules {
+    /// Each body's parts, the first `parts[k]` of them present.
+    bodies: [[Capsule; 3]; NJOINTS],
+    parts: [usize; NJOINTS],
+    pedestal: Capsule,
+    floor_z: f64,
+}
+
+impl Capsules {
+    /// The surface distance of a pair (m, negative when they overlap) when
+    /// it is below `cutoff`; otherwise some value at least `cutoff` (the
+    /// broad phase: a pair of pieces whose bounding spheres are `cutoff`
+    /// apart is not measured).
+    #[inline]
+    fn distance(&self, a: Body, b: Body, cutoff: f64) -> f64 {
+        let Body::Link(kb) = b else {
+            return f64::INFINITY;
+        };
+        let kb = usize::from(kb) - 1;
+        let parts_b = &self.bodies[kb][..self.parts[kb]];
+        let mut best = f64::INFINITY;
+        match a {
+            Body::Floor => {
+                for cb in parts_b {
+                    let d = cb.a.z.min(cb.b.z) - cb.r - self.floor_z;
+                    if d < best {
+                        best = d;
+                    }
+                }
+            }
+            Body::Pedestal => {
+                let p = &self.pedestal;
+                let (lo, hi) = (p.a.z.min(p.b.z), p.a.z.max(p.b.z));
+                for cb in parts_b {
+                    // The bounding sphere's distance from the vertical segment.
+                    let m = cb.mid();
+                    let (dx, dy) = (m.x - p.b.x, m.y - p.b.y);
+                    let dz = (lo - m.z).max(m.z - hi).max(0.0);
+                    let reach = cb.bound + p.r + if best < cutoff { best } else { cutoff };
+                    if reach <= 0.0 || dx * dx + dy * dy + dz * dz >= reach * reach {
+                        continue;
+                    }
+                    let d = segment_distance(&p.a, &p.b, &cb.a, &cb.b).sqrt() - p.r - cb.r;
+                    if d < best {
+                        best = d;
+                    }
+                }
+            }
+            Body::Link(ka) => {
+                let ka = usize::from(ka) - 1;
+                for ca in &self.bodies[ka][..self.parts[ka]] {
+                    let ma = ca.mid();
+                    for cb in parts_b {
+                        let reach = ca.bound + cb.bound + if best < cutoff { best } else { cutoff };
+                        if reach <= 0.0 || (ma - cb.mid()).norm_squared() >= reach * reach {
+                            continue;
+                        }
+                        let d = segment_distance(&ca.a, &ca.b, &cb.a, &cb.b).sqrt() - ca.r - cb.r;
+                        if d < best {
+                            best = d;
+                        }
+                    }
+                }
+            }
+        }
+        best
+    }
+}
+
 impl Robot {
     /// The pairs of bodies ([`Body`]) of `q` closer than `sizes.clearance`,
     /// with their surface distance (m, negative when they overlap), nearest
@@ -189,75 +289,130 @@ impl Robot {
     }
 
     pub(crate) fn contacts(&self, q: &Joints, sizes: &BodySizes) -> Vec<Contact> {
-        let base = self.base_frame.unwrap_or(Frame::IDENTITY);
-        let chain = self.chain(q);
-        let frames: [Frame; NJOINTS + 1] = std::array::from_fn(|i| {
-            if i == 0 {
-                base
-            } else {
-                base.compose(&chain[i - 1])
-            }
-        });
-        // Each body: its hub and up to two link pieces.
-        let mut bodies = [[None; 3]; NJOINTS];
-        for k in 0..NJOINTS {
-            let f = &frames[k + 1];
-            let z: Vector3<f64> = f.r.column(2).into_owned();
-            let half = 0.5 * sizes.hub_length[k];
-            bodies[k][0] = Some(Capsule {
-                a: f.p - z * half,
-                b: f.p + z * half,
-                r: sizes.hub_radius[k],
-            });
-            if k + 2 <= NJOINTS {
-                let (p, next) = (f.p, frames[k + 2].p);
-                let x: Vector3<f64> = f.r.column(0).into_owned();
-                let corner = p + x * (next - p).dot(&x);
-                let r = sizes.link_radius[k];
-                // A piece of no length (the wrist's, Table 1's d1) is inside its hub.
-                let piece = |a: Vector3<f64>, b: Vector3<f64>| {
-                    ((b - a).norm_squared() > 1e-18).then_some(Capsule { a, b, r })
-                };
-                bodies[k][1] = piece(p, corner);
-                bodies[k][2] = piece(corner, next);
-            }
-        }
-        let top = frames[0].p - Vector3::z() * (0.5 * sizes.hub_length[0]);
-        let pedestal = Capsule {
-            a: Vector3::new(top.x, top.y, sizes.floor_z),
-            b: top,
-            r: sizes.pedestal_radius,
-        };
+        let capsules = self.capsules(q, sizes);
         let mut out = Vec::new();
         for (a, b) in PAIRS {
-            let Body::Link(kb) = b else { continue };
-            let parts_b = &bodies[usize::from(kb) - 1];
-            let mut best = f64::INFINITY;
-            for cb in parts_b.iter().flatten() {
-                let d = match a {
-                    Body::Floor => cb.a.z.min(cb.b.z) - cb.r - sizes.floor_z,
-                    Body::Pedestal => {
-                        segment_distance(&pedestal.a, &pedestal.b, &cb.a, &cb.b).sqrt()
-                            - pedestal.r
-                            - cb.r
-                    }
-                    Body::Link(ka) => bodies[usize::from(ka) - 1]
-                        .iter()
-                        .flatten()
-                        .map(|ca| segment_distance(&ca.a, &ca.b, &cb.a, &cb.b).sqrt() - ca.r - cb.r)
-                        .fold(f64::INFINITY, f64::min),
-                };
-                best = best.min(d);
-            }
-            if best < sizes.clearance {
-                out.push(Contact {
-                    a,
-                    b,
-                    distance: best,
-                });
+            let distance = capsules.distance(a, b, sizes.clearance);
+            if distance < sizes.clearance {
+                out.push(Contact { a, b, distance });
             }
         }
         crate::math::sort_small_by(&mut out, |x, y| x.distance < y.distance);
         out
+    }
+
+    /// The deepest overlap (distance < 0) of `q`, if any.
+    pub(crate) fn overlap(&self, q: &Joints, sizes: &BodySizes) -> Option<Contact> {
+        let capsules = self.capsules(q, sizes);
+        let mut worst: Option<Contact> = None;
+        for (a, b) in PAIRS {
+            let cutoff = worst.map_or(0.0, |w| w.distance);
+            let distance = capsules.distance(a, b, cutoff);
+            if distance < cutoff {
+                worst = Some(Contact { a, b, distance });
+            }
+        }
+        worst
+    }
+
+    /// Whether a step from `from` to the joints with frames `to` brings a pair into contact or
+    /// further into one: the deepest pair that overlaps at `to` more than
+    /// at `from` (by more than rounding, 1e-12 m). A step that leaves an
+    /// overlap as deep as it was, or makes it shallower, is free.
+    ///
+    /// `to` is the step's frames `0T1 … 0T6` (relative to frame 0).
+    pub(crate) fn collides(
+        &self,
+        from: &Joints,
+        to: &[Frame; NJOINTS],
+        sizes: &BodySizes,
+    ) -> Option<Contact> {
+        let there = self.capsules_of(to, sizes);
+        let mut here = None;
+        let mut worst: Option<Contact> = None;
+        for (a, b) in PAIRS {
+            let cutoff = worst.map_or(0.0, |w| w.distance);
+            let distance = there.distance(a, b, cutoff);
+            if distance >= cutoff {
+                continue;
+            }
+            // Rare: only a pair in contact after the step is measured before it.
+            let before = here
+                .get_or_insert_with(|| self.capsules(from, sizes))
+                .distance(a, b, f64::INFINITY);
+            if distance < before - 1e-12 {
+                worst = Some(Contact { a, b, distance });
+            }
+        }
+        worst
+    }
+
+    /// The capsules of `q` in the world (base applied).
+    fn capsules(&self, q: &Joints, sizes: &BodySizes) -> Capsules {
+        self.capsules_of(&self.chain(q), sizes)
+    }
+
+    /// The capsules of the joints whose frames `0T1 … 0T6` are `chain`.
+    #[inline(always)]
+    fn capsules_of(&self, chain: &[Frame; NJOINTS], sizes: &BodySizes) -> Capsules {
+        let frames: [Frame; NJOINTS + 1] = match &self.base_frame {
+            Some(base) => std::array::from_fn(|i| {
+                if i == 0 {
+                    *base
+                } else {
+                    base.compose(&chain[i - 1])
+                }
+            }),
+            None => std::array::from_fn(|i| {
+                if i == 0 {
+                    Frame::IDENTITY
+                } else {
+                    chain[i - 1]
+                }
+            }),
+        };
+        let none = Capsule::new(Vector3::zeros(), Vector3::zeros(), 0.0, 0.0);
+        let mut bodies = [[none; 3]; NJOINTS];
+        let mut parts = [1; NJOINTS];
+        for k in 0..NJOINTS {
+            let f = &frames[k + 1];
+            let z: Vector3<f64> = f.r.column(2).into_owned();
+            let length = sizes.hub_length[k];
+            let half = 0.5 * length;
+            bodies[k][0] =
+                Capsule::new(f.p - z * half, f.p + z * half, sizes.hub_radius[k], length);
+            if k + 2 <= NJOINTS {
+                let (p, next) = (f.p, frames[k + 2].p);
+                let x: Vector3<f64> = f.r.column(0).into_owned();
+                let (to_next, along) = ((next - p).norm_squared(), (next - p).dot(&x));
+                let corner = p + x * along;
+                let r = sizes.link_radius[k];
+                // A piece of no length (the wrist's, Table 1's d1) is inside
+                // its hub. The corner is the foot of the perpendicular, so
+                // the second piece is √(|next − p|² − along²) long.
+                for (a, b, length) in [
+                    (p, corner, along.abs()),
+                    (corner, next, (to_next - along * along).max(0.0).sqrt()),
+                ] {
+                    if (b - a).norm_squared() > 1e-18 {
+                        bodies[k][parts[k]] = Capsule::new(a, b, r, length);
+                        parts[k] += 1;
+                    }
+                }
+            }
+        }
+        let top = frames[0].p - Vector3::z() * (0.5 * sizes.hub_length[0]);
+        let pedestal = Capsule::new(
+            Vector3::new(top.x, top.y, sizes.floor_z),
+            top,
+            sizes.pedestal_radius,
+            (top.z - sizes.floor_z).abs(),
+        );
+        Capsules {
+            bodies,
+            parts,
+            pedestal,
+            floor_z: sizes.floor_z,
+        }
     }
 }

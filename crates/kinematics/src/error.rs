@@ -20,6 +20,8 @@
 
 use std::fmt;
 
+use crate::collision::Body;
+
 /// Defines a fieldless code enum with `ALL` and `code()`.
 macro_rules! codes {
     ($(#[$m:meta])* $name:ident { $($(#[$vm:meta])* $v:ident,)+ }) => {
@@ -406,6 +408,17 @@ pub enum KinematicsError {
         /// The limit, rad/s (positive).
         limit: f64,
     },
+    /// Two bodies of the arm (or the arm and the pedestal or the floor)
+    /// would overlap: a jog that would bring them into contact, or deeper
+    /// into it, or a program sample where they touch.
+    Collision {
+        /// One body (`"floor"`, `"pedestal"` or `"link1"` … `"link6"`).
+        a: Body,
+        /// The other.
+        b: Body,
+        /// Their surface distance, m (negative: the depth of the overlap).
+        distance: f64,
+    },
     /// A program is not valid.
     InvalidProgram {
         /// Where, as a path into the program's JSON form (`"moves[2].to"`).
@@ -461,6 +474,7 @@ impl KinematicsError {
             Singular { .. } => "Singular",
             ConfigChange { .. } => "ConfigChange",
             TooFast { .. } => "TooFast",
+            Collision { .. } => "Collision",
             InvalidProgram { .. } => "InvalidProgram",
         }
     }
@@ -648,6 +662,9 @@ impl KinematicsError {
             TooFast { .. } => {
                 "joint {joint} would move at {value:deg}/s, faster than its limit of {limit:deg}/s"
             }
+            Collision { .. } => {
+                "self-collision: {a} and {b} would overlap (surface distance {distance:mm} mm)"
+            }
             InvalidProgram { problem, .. } => match problem {
                 ProgramProblem::NotJson => "invalid program: not JSON ({detail})",
                 ProgramProblem::WrongType => "invalid program: {path} must be of type {detail}",
@@ -803,6 +820,11 @@ impl KinematicsError {
                 ("joint", Int(*joint)),
                 ("value", Num(*value)),
                 ("limit", Num(*limit)),
+            ],
+            Collision { a, b, distance } => vec![
+                ("a", text(a.name())),
+                ("b", text(b.name())),
+                ("distance", Num(*distance)),
             ],
             InvalidProgram {
                 path,

@@ -100,6 +100,15 @@ impl Robot {
     /// [`Robot::singularities`] of a validated joint vector.
     #[inline(never)] // ~1 KB of wasm per inlined copy; called twice per jog step
     pub(crate) fn singularities_of(&self, q: &Joints) -> Result<Singularities> {
+        Ok(self.singularities_and_chain(q)?.0)
+    }
+
+    /// [`Robot::singularities_of`] and the frames `0T1 … 0T6` it computes
+    /// on the way (for the collision check of a jog).
+    pub(crate) fn singularities_and_chain(
+        &self,
+        q: &Joints,
+    ) -> Result<(Singularities, [Frame; NJOINTS])> {
         let g = self.ik_geometry()?;
         let wrist = off_pi(g.canonical(4, q[4]));
         // Elbow: a3 c3 − d4 s3 = R cos(θ3 + φ), stretched or folded where sin(θ3 + φ) = 0.
@@ -109,11 +118,12 @@ impl Robot {
         let wrist_centre = chain[3].p;
         let x1: Vector3<f64> = chain[0].r.column(0).into_owned();
         let shoulder = wrist_centre.dot(&x1).abs();
-        Ok(Singularities {
+        let singularities = Singularities {
             wrist,
             elbow,
             shoulder,
-        })
+        };
+        Ok((singularities, chain))
     }
 }
 

@@ -15,6 +15,7 @@ use std::str::FromStr;
 
 use nalgebra::{Matrix4, Rotation3, Vector3};
 
+use crate::collision::{BodySizes, Contact};
 use crate::error::{check_range, to_array, KinematicsError, Result, Singularity};
 use crate::ik::{Configuration, IkSolution};
 use crate::jacobian::Singularities;
@@ -66,7 +67,11 @@ pub struct Jog {
     /// [`KinematicsError::Singular`] (a singularity lies across the step) or
     /// [`KinematicsError::ConfigChange`] (the nearest solution is in another
     /// configuration although no singularity is near: a step too large to be
-    /// a jog). `None` when it moved.
+    /// a jog) or, when none of those, [`KinematicsError::Collision`] (two of
+    /// the bodies the 3D view draws, [`BodySizes::VIEW`], would overlap, or
+    /// overlap deeper than they already do; the clearance margin does not
+    /// stop a jog, only contact, and a step out of a contact is made).
+    /// `None` when it moved.
     pub stopped_by: Option<KinematicsError>,
 }
 
@@ -136,7 +141,10 @@ impl Robot {
     /// vector, rad) in `frame` (see [`JogFrame`]). The new joints are the
     /// closed-form solution of the stepped pose in `q`'s own configuration
     /// nearest `q`, so the step is exact. A step that cannot be made whole is
-    /// not made: [`Jog::stopped_by`] says why and [`Jog::q`] is `q`.
+    /// not made: [`Jog::stopped_by`] says why and [`Jog::q`] is `q`. That
+    /// includes a step that would bring two bodies into contact
+    /// ([`KinematicsError::Collision`], checked on the stepped joints after
+    /// everything else).
     ///
     /// Meant for small steps (a pendant's 0.1–10 mm or degrees): the
     /// singularity test compares the configuration-keeping solution with the
@@ -156,7 +164,21 @@ impl Robot {
         let t = self.tool_frame_of(&q);
         let config = self.configuration_at(&q, &t.to_matrix())?;
         let target = stepped(&t, &delta, frame).to_matrix();
-        let step = self.step_to(&q, config, &target)?;
+        let here = self.singularities_of(&q)?;
+        let (step, there) = self.step_with_chain(&q, config, &here, &target)?;
+        // Collisions last, on the frames the step computed: only a step that
+        // can otherwise be made is measured.
+        let collision = match (&step.problem, &step.solution, &there) {
+            (None, Some(_), Some((_, chain))) => self.collides(&q, chain, &BodySizes::VIEW),
+            _ => None,
+        };
+        if let Some(Contact { a, b, distance }) = collision {
+            return Ok(Jog {
+                q,
+                moved: false,
+                stopped_by: Some(KinematicsError::Collision { a, b, distance }),
+            });
+        }
         Ok(match (step.problem, step.solution) {
             (None, Some(s)) => Jog {
                 q: s.q,
@@ -210,6 +232,20 @@ impl Robot {
         here: &Singularities,
         target: &Matrix4<f64>,
     ) -> Result<(Step, Option<Singularities>)> {
+        let (step, there) = self.step_with_chain(q, config, here, target)?;
+        Ok((step, there.map(|(s, _)| s)))
+    }
+
+    /// [`Robot::step_from`], with the solution's frames `0T1 … 0T6` (which
+    /// its singularity distances need anyway) for the collision check.
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn step_with_chain(
+        &self,
+        q: &Joints,
+        config: Configuration,
+        here: &Singularities,
+        target: &Matrix4<f64>,
+    ) -> Result<(Step, Option<(Singularities, [Frame; NJOINTS])>)> {
         let solutions = match self.ikine_unsorted(target, q) {
             Ok(s) => s,
             Err(e @ KinematicsError::Unreachable { .. }) => {
@@ -244,18 +280,18 @@ impl Robot {
         let other = solutions[nearest].config;
         let mut crossing = dist[nearest] < dist[kept] && !keeps(&other);
         let mut solution = solutions[kept];
-        let mut there = self.singularities_of(&solution.q)?;
+        let (mut there, mut chain) = self.singularities_and_chain(&solution.q)?;
         if crossing {
             // A target on a singularity labels its two meeting branches by
             // convention: the nearest solution is then the same arm, not a
             // crossing, when it is on the singularity of every group in
             // which it differs.
-            let s = self.singularities_of(&solutions[nearest].q)?;
+            let (s, nearest_chain) = self.singularities_and_chain(&solutions[nearest].q)?;
             let same_arm = (other.wrist == config.wrist || free[2] || s.wrist < ON_SINGULARITY)
                 && (other.elbow == config.elbow || free[1] || s.elbow < ON_SINGULARITY)
                 && (other.shoulder == config.shoulder || free[0] || s.shoulder < ON_SINGULARITY);
             if same_arm {
-                (solution, there, crossing) = (solutions[nearest], s, false);
+                (solution, there, chain, crossing) = (solutions[nearest], s, nearest_chain, false);
             }
         }
         let on = [
@@ -308,7 +344,7 @@ impl Robot {
             problem,
             lands_on,
         };
-        Ok((step, Some(there)))
+        Ok((step, Some((there, chain))))
     }
 
     /// The first joint that `to` puts outside its limits, where `from` had

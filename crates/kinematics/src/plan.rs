@@ -4,6 +4,7 @@
 
 use nalgebra::Vector6;
 
+use crate::collision::{BodySizes, Contact};
 use crate::error::{check_range, KinematicsError, Result, Singularity, TimeProblem};
 use crate::ik::Configuration;
 use crate::program::{Move, Program};
@@ -42,7 +43,7 @@ pub struct PlanProblem {
     /// Program time, s, of the first sample where it happens.
     pub t: f64,
     /// What: [`KinematicsError::InvalidProgram`], `OutOfLimits`,
-    /// `Unreachable`, `ConfigChange`, `Singular` or `TooFast`.
+    /// `Unreachable`, `ConfigChange`, `Singular`, `TooFast` or `Collision`.
     pub error: KinematicsError,
 }
 
@@ -80,12 +81,13 @@ fn local_times(duration: f64, dt: f64) -> Vec<f64> {
 }
 
 /// Kinds recorded once per move.
-const KINDS: [&str; 5] = [
+const KINDS: [&str; 6] = [
     "OutOfLimits",
     "Unreachable",
     "ConfigChange",
     "Singular",
     "TooFast",
+    "Collision",
 ];
 
 /// The problems of one move, at most one of each kind.
@@ -96,6 +98,14 @@ struct MoveProblems<'a> {
 }
 
 impl MoveProblems<'_> {
+    /// Whether a problem of `kind` is already listed for this move.
+    fn has(&self, kind: &str) -> bool {
+        KINDS
+            .iter()
+            .position(|k| *k == kind)
+            .is_some_and(|k| self.seen[k])
+    }
+
     fn add(&mut self, t: f64, error: KinematicsError) {
         let kind = KINDS.iter().position(|k| *k == error.kind());
         if let Some(k) = kind {
@@ -140,7 +150,12 @@ impl Robot {
     /// sample out of reach (`Unreachable`; the sample repeats the one
     /// before), a `MoveL` whose end is in another configuration
     /// (`ConfigChange`, at the move's start) or that crosses a singularity
-    /// (`Singular`), a joint faster than `qdmax` (`TooFast`).
+    /// (`Singular`), a joint faster than `qdmax` (`TooFast`), a sample where
+    /// two bodies of the arm, the pedestal or the floor overlap
+    /// (`Collision`, the view's shapes [`BodySizes::VIEW`]: contact, not the
+    /// clearance margin; the point named when the move's target itself is in
+    /// contact; the start point in contact is a problem of the program as a
+    /// whole, as one outside the limits).
     ///
     /// # Errors
     /// [`KinematicsError::InvalidProgram`] (the first of
@@ -206,6 +221,14 @@ impl Robot {
                 error,
             });
         }
+        if let Some(Contact { a, b, distance }) = self.overlap(&q0, &BodySizes::VIEW) {
+            problems.push(PlanProblem {
+                move_index: None,
+                point: Some(program.start.clone()),
+                t: 0.0,
+                error: KinematicsError::Collision { a, b, distance },
+            });
+        }
         let mut start_time = 0.0;
         for (index, m) in program.moves.iter().enumerate() {
             let local = local_times(m.duration(), dt);
@@ -246,6 +269,13 @@ impl Robot {
                         },
                     );
                 }
+                // One collision a move: once found, the move's other
+                // samples are not measured.
+                if !found.has("Collision") {
+                    if let Some(Contact { a, b, distance }) = self.overlap(&q, &BodySizes::VIEW) {
+                        found.add(t, KinematicsError::Collision { a, b, distance });
+                    }
+                }
                 if let Some(limit) = &qdmax {
                     if let Some(j) = (0..NJOINTS).find(|&j| qd[j].abs() > limit[j]) {
                         let (joint, value, limit) = (j + 1, qd[j], limit[j]);
@@ -266,11 +296,16 @@ impl Robot {
                 moves.push(index as u32);
             }
             // (`found` borrows `problems` until here.)
-            // A target outside the limits is the point's problem: name it.
+            // A target outside the limits, or in contact, is the point's
+            // problem: name it.
             if let Some(to) = m.target() {
-                if !self.within_limits(&point(to)) {
-                    let limits = problems[first..].iter_mut();
-                    for p in limits.filter(|p| p.error.kind() == "OutOfLimits") {
+                let q_to = point(to);
+                let mine = |kind: &str| problems[first..].iter().any(|p| p.error.kind() == kind);
+                let out = !self.within_limits(&q_to);
+                let touching = mine("Collision") && self.overlap(&q_to, &BodySizes::VIEW).is_some();
+                for p in problems[first..].iter_mut() {
+                    let kind = p.error.kind();
+                    if (out && kind == "OutOfLimits") || (touching && kind == "Collision") {
                         p.point = Some(to.to_owned());
                     }
                 }
@@ -292,7 +327,7 @@ impl Robot {
     /// Everything [`Robot::plan_program`] would find wrong, and a
     /// malformed program's [`Program::problems`] (with the move they are in
     /// where the path names one), and any point that no move uses but that is
-    /// outside the limits. An empty list means the program can run.
+    /// outside the limits or in contact. An empty list means the program can run.
     ///
     /// # Errors
     /// As [`Robot::plan_program`], except that a malformed program is
@@ -328,6 +363,14 @@ impl Robot {
                         point: Some(p.name.clone()),
                         t: 0.0,
                         error,
+                    });
+                }
+                if let Some(Contact { a, b, distance }) = self.overlap(&p.q, &BodySizes::VIEW) {
+                    problems.push(PlanProblem {
+                        move_index: None,
+                        point: Some(p.name.clone()),
+                        t: 0.0,
+                        error: KinematicsError::Collision { a, b, distance },
                     });
                 }
             }

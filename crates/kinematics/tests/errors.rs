@@ -273,6 +273,11 @@ fn every_error() -> Vec<E> {
             message: "EOF".into(),
         },
         E::BadJointIndex { index: 7 },
+        E::Collision {
+            a: puma_kinematics::Body::Pedestal,
+            b: puma_kinematics::Body::Link(5),
+            distance: -0.0021,
+        },
     ];
     all.extend(
         UnreachableReason::ALL
@@ -320,7 +325,7 @@ fn every_template_names_only_fields_it_has() {
     let all = every_error();
     let mut kinds: Vec<&str> = all.iter().map(|e| e.kind()).collect();
     kinds.dedup();
-    assert_eq!(kinds.len(), 15, "one of each variant: {kinds:?}");
+    assert_eq!(kinds.len(), 16, "one of each variant: {kinds:?}");
     for e in &all {
         let fields = e.fields();
         let names: Vec<&str> = fields.iter().map(|(n, _)| *n).collect();

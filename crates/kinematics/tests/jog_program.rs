@@ -63,7 +63,14 @@ fn check_jog(robot: &Robot, q: &[f64; 6], jog: &Jog, expected: &Matrix4<f64>) ->
         assert_eq!(&jog.q, q, "a stopped jog does not move");
         let kind = jog.stopped_by.as_ref().expect("a reason").kind();
         assert!(
-            ["OutOfLimits", "Unreachable", "Singular", "ConfigChange"].contains(&kind),
+            [
+                "OutOfLimits",
+                "Unreachable",
+                "Singular",
+                "ConfigChange",
+                "Collision"
+            ]
+            .contains(&kind),
             "{kind}"
         );
     }
@@ -581,9 +588,13 @@ fn random_programs_plan_consistently() {
             }
             start = *end;
         }
-        // The check finds what the plan finds.
+        // The check finds what the plan finds, and P3 (no move goes there)
+        // when the arm there is in contact with itself, the pedestal or the floor.
         let checked = robot.check_program(&program, &options).unwrap();
-        assert_eq!(checked.len(), plan.problems.len());
+        let (spare, rest): (Vec<_>, Vec<_>) =
+            checked.into_iter().partition(|p| p.move_index.is_none() && p.point.as_deref() == Some("P3"));
+        assert_eq!(rest, plan.problems);
+        assert!(spare.iter().all(|p| p.error.kind() == "Collision"), "{spare:?}");
     }
 }
 }
