@@ -180,10 +180,27 @@ test('the real module\u2019s errors are all worded by the catalogue, none by its
       throw r.jog(q, d, 'world').stoppedBy;
     },
     'Unreachable (jog)': () => { throw r.jog(r.named('qr'), [0, 0, 0.5, 0, 0, 0], 'world').stoppedBy; },
+    'Collision (jog)': () => {
+      // The wrist jogged towards the pedestal, near the lower limits of joints 2 and 3.
+      let q = [0.05, -3.22, -3.67, 0.24, 0.77, 0];
+      for (let n = 0; n < 400; n++) {
+        const T = r.fkine(q);
+        const h = Math.hypot(T[3], T[7]);
+        const jog = r.jog(q, [-0.002 * T[3] / h, -0.002 * T[7] / h, 0, 0, 0, 0], 'world');
+        if (!jog.moved) throw jog.stoppedBy;
+        q = jog.q;
+      }
+    },
     ...Object.fromEntries(Object.entries({
       ConfigChange: line(0.4),
       Singular: line(0.4),
       TooFast: [program(), { qdmax: [1, 1, 1, 1, 1, 1] }],
+      // A MoveJ that swings the wrist through the pedestal.
+      Collision: [{
+        ...program(),
+        points: [{ name: 'A', q: [0.02, -3.4, -3.77, 0.22, 0.56, 0] }, { name: 'B', q: [-0.42, -3.86, -3.77, -0.26, -0.24, 0] }],
+        moves: [{ type: 'MoveJ', to: 'B', duration: 1 }],
+      }],
       NotJson: ['{'],
       WrongType: [{ ...program(), moves: 3 }],
       Missing: [{ ...program(), start: undefined }],

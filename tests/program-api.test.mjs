@@ -222,3 +222,68 @@ test('selfCollisions: lower limits bring the forearm to the pedestal; the named 
   for (const name of ['qA', 'qB', 'qz', 'qr', 'qs', 'qn']) assert.deepEqual(robot.selfCollisions(robot.named(name)), [], name);
   throwsKind(() => robot.selfCollisions([0, 0]), 'WrongLength');
 });
+
+/** Jogs from `q` 2 mm at a time horizontally towards the waist axis until the jog stops. */
+function jogTowardsTheAxis(q) {
+  for (let n = 0; n < 400; n++) {
+    const T = robot.fkine(q);
+    const h = Math.hypot(T[3], T[7]);
+    const jog = robot.jog(q, [-0.002 * T[3] / h, -0.002 * T[7] / h, 0, 0, 0, 0], 'world');
+    if (!jog.moved) return { q, n, jog };
+    q = jog.q;
+  }
+  return { q, n: 400, jog: null };
+}
+
+test('a jog into the pedestal stops with Collision; a jog away from it moves', () => {
+  // Near the lower limits of joints 2 and 3 the wrist (link 5's hub) reaches the pedestal first.
+  const start = [0.05, -3.22, -3.67, 0.24, 0.77, 0];
+  const { q, n, jog } = jogTowardsTheAxis(start);
+  assert.ok(n > 10, `${n} jogs before the stop`);
+  assert.equal(jog.moved, false);
+  assert.deepEqual([...jog.q], [...q], 'a stopped jog does not move');
+  const why = jog.stoppedBy;
+  assert.equal(why.kind, 'Collision');
+  assert.equal(why.a, 'pedestal');
+  assert.equal(why.b, 'link5');
+  assert.ok(why.distance < 0 && why.distance > -0.005, `${why.distance}`);
+  assert.equal(why.joint, null);
+  assert.match(why.message, /^self-collision: pedestal and link5 would overlap \(surface distance -\d+\.\d mm\)$/);
+  // Where it stopped nothing overlaps, and the way back is open.
+  assert.ok(robot.selfCollisions(q).every((c) => c.distance >= 0));
+  const T = robot.fkine(q);
+  const h = Math.hypot(T[3], T[7]);
+  const back = robot.jog(q, [0.002 * T[3] / h, 0.002 * T[7] / h, 0, 0, 0, 0], 'world');
+  assert.equal(back.moved, true);
+  assert.equal(back.stoppedBy, null);
+});
+
+test('checkProgram and planProgram report a MoveJ through the pedestal as Collision', () => {
+  const program = {
+    format: 'puma-pendant-program', version: 1, robot: 'puma560', start: 'A',
+    points: [{ name: 'A', q: [0.02, -3.4, -3.77, 0.22, 0.56, 0] }, { name: 'B', q: [-0.42, -3.86, -3.77, -0.26, -0.24, 0] }],
+    moves: [{ type: 'Wait', duration: 0.5 }, { type: 'MoveJ', to: 'B', duration: 1 }],
+  };
+  const check = robot.checkProgram(program);
+  assert.equal(check.ok, false);
+  assert.equal(check.problems.length, 1, JSON.stringify(check.problems));
+  const [p] = check.problems;
+  assert.equal(p.kind, 'Collision');
+  assert.equal(p.move, 1);
+  assert.equal(p.point, null, 'both points are clear');
+  assert.equal(p.a, 'pedestal');
+  assert.equal(p.b, 'link5');
+  assert.ok(p.distance < 0);
+  assert.ok(p.t > 0.5 && p.t < 1.5, `${p.t}`);
+  // The time is that of the first planned sample where two bodies overlap.
+  const plan = robot.planProgram(program);
+  assert.deepEqual(plan.problems, check.problems);
+  let first = -1;
+  for (let k = 0; k < plan.n && first < 0; k++) {
+    if (robot.selfCollisions(plan.q.subarray(6 * k, 6 * k + 6)).some((c) => c.distance < 0)) first = k;
+  }
+  assert.equal(plan.t[first], p.t);
+  assert.equal(plan.move[first], 1);
+  // The issue's example program stays clean.
+  assert.deepEqual(robot.checkProgram(example()).problems, []);
+});

@@ -280,8 +280,9 @@ impl Robot {
     /// The new q is the closed-form IK on q's own configuration, nearest q:
     /// exact. `{q, moved, stoppedBy}`; when the whole step cannot be made,
     /// `moved` is false, `q` the input and `stoppedBy` `{kind, joint,
-    /// message, …}` with kind `OutOfLimits`, `Unreachable`, `Singular` or
-    /// `ConfigChange`.
+    /// message, …}` with kind `OutOfLimits`, `Unreachable`, `Singular`,
+    /// `ConfigChange` or `Collision` (`a`, `b`: the bodies, `distance`: m,
+    /// negative — the step would bring them into contact or deeper into it).
     #[wasm_bindgen(unchecked_return_type = "JogResult")]
     pub fn jog(
         &self,
@@ -330,7 +331,9 @@ impl Robot {
     /// Checks a program before it runs: `{ok, problems}`, each problem
     /// `{move, point, t, kind, joint, message, …}` with kind
     /// `InvalidProgram`, `OutOfLimits`, `Unreachable`, `ConfigChange`,
-    /// `Singular` or `TooFast` (with `qdmax`, rad/s per joint). A malformed
+    /// `Singular`, `TooFast` (with `qdmax`, rad/s per joint) or `Collision`
+    /// (`a`, `b`, `distance`: the first sample of a move where two bodies
+    /// overlap). A malformed
     /// program is reported, not thrown.
     #[wasm_bindgen(js_name = checkProgram, unchecked_return_type = "ProgramCheck")]
     pub fn check_program(
