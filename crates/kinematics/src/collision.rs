@@ -315,6 +315,50 @@ impl Robot {
         worst
     }
 
+    /// The deepest overlap of `q`, if any, and a lower bound on every
+    /// pair's surface distance, at most `cap` (m): pairs farther than `cap`
+    /// are not measured.
+    pub(crate) fn overlap_and_margin(
+        &self,
+        q: &Joints,
+        sizes: &BodySizes,
+        cap: f64,
+    ) -> (Option<Contact>, f64) {
+        let capsules = self.capsules(q, sizes);
+        let mut worst: Option<Contact> = None;
+        let mut margin = cap;
+        for (a, b) in PAIRS {
+            let distance = capsules.distance(a, b, cap);
+            if distance < margin {
+                margin = distance;
+                if distance < 0.0 {
+                    worst = Some(Contact { a, b, distance });
+                }
+            }
+        }
+        (worst, margin)
+    }
+
+    /// How far (m) any point of body `k` or beyond can move, relative to
+    /// the pedestal, the floor or any body before it, per radian of joint
+    /// `k`: a bound on its distance from joint `k`'s axis (the lengths and
+    /// offsets of the links from there out, plus the largest hub or link
+    /// radius). The surface distance of every pair changes by at most
+    /// `Σ reach[j]·|Δq_j|` between two joint vectors.
+    pub(crate) fn joint_reach(&self, sizes: &BodySizes) -> Joints {
+        let links = self.links();
+        let extent = (0..NJOINTS)
+            .map(|k| {
+                (0.5 * sizes.hub_length[k].abs() + sizes.hub_radius[k]).max(sizes.link_radius[k])
+            })
+            .fold(0.0, f64::max);
+        std::array::from_fn(|j| {
+            let from = j.saturating_sub(1);
+            let lengths: f64 = links[from..].iter().map(|l| l.a.abs() + l.d.abs()).sum();
+            lengths + extent
+        })
+    }
+
     /// Whether a step from `from` to the joints with frames `to` brings a pair into contact or
     /// further into one: the deepest pair that overlaps at `to` more than
     /// at `from` (by more than rounding, 1e-12 m). A step that leaves an
@@ -355,64 +399,61 @@ impl Robot {
     /// The capsules of the joints whose frames `0T1 … 0T6` are `chain`.
     #[inline(always)]
     fn capsules_of(&self, chain: &[Frame; NJOINTS], sizes: &BodySizes) -> Capsules {
-        let frames: [Frame; NJOINTS + 1] = match &self.base_frame {
-            Some(base) => std::array::from_fn(|i| {
-                if i == 0 {
-                    *base
-                } else {
-                    base.compose(&chain[i - 1])
-                }
-            }),
-            None => std::array::from_fn(|i| {
-                if i == 0 {
-                    Frame::IDENTITY
-                } else {
-                    chain[i - 1]
-                }
-            }),
-        };
-        let none = Capsule::new(Vector3::zeros(), Vector3::zeros(), 0.0, 0.0);
-        let mut bodies = [[none; 3]; NJOINTS];
-        let mut parts = [1; NJOINTS];
-        for k in 0..NJOINTS {
-            let f = &frames[k + 1];
-            let z: Vector3<f64> = f.r.column(2).into_owned();
-            let length = sizes.hub_length[k];
-            let half = 0.5 * length;
-            bodies[k][0] =
-                Capsule::new(f.p - z * half, f.p + z * half, sizes.hub_radius[k], length);
-            if k + 2 <= NJOINTS {
-                let (p, next) = (f.p, frames[k + 2].p);
-                let x: Vector3<f64> = f.r.column(0).into_owned();
-                let (to_next, along) = ((next - p).norm_squared(), (next - p).dot(&x));
-                let corner = p + x * along;
-                let r = sizes.link_radius[k];
-                // A piece of no length (the wrist's, Table 1's d1) is inside
-                // its hub. The corner is the foot of the perpendicular, so
-                // the second piece is √(|next − p|² − along²) long.
-                for (a, b, length) in [
-                    (p, corner, along.abs()),
-                    (corner, next, (to_next - along * along).max(0.0).sqrt()),
-                ] {
-                    if (b - a).norm_squared() > 1e-18 {
-                        bodies[k][parts[k]] = Capsule::new(a, b, r, length);
-                        parts[k] += 1;
-                    }
+        match &self.base_frame {
+            Some(base) => capsules_in_world(&chain.map(|f| base.compose(&f)), &base.p, sizes),
+            None => capsules_in_world(chain, &Vector3::zeros(), sizes),
+        }
+    }
+}
+
+/// The capsules of the bodies whose world frames are `frames` (`base · 0Tk`,
+/// k = 1…6), frame 0's origin at `origin`.
+#[inline(always)]
+fn capsules_in_world(
+    frames: &[Frame; NJOINTS],
+    origin: &Vector3<f64>,
+    sizes: &BodySizes,
+) -> Capsules {
+    let none = Capsule::new(Vector3::zeros(), Vector3::zeros(), 0.0, 0.0);
+    let mut bodies = [[none; 3]; NJOINTS];
+    let mut parts = [1; NJOINTS];
+    for k in 0..NJOINTS {
+        let f = &frames[k];
+        let z: Vector3<f64> = f.r.column(2).into_owned();
+        let length = sizes.hub_length[k];
+        let half = 0.5 * length;
+        bodies[k][0] = Capsule::new(f.p - z * half, f.p + z * half, sizes.hub_radius[k], length);
+        if k + 2 <= NJOINTS {
+            let (p, next) = (f.p, frames[k + 1].p);
+            let x: Vector3<f64> = f.r.column(0).into_owned();
+            let (to_next, along) = ((next - p).norm_squared(), (next - p).dot(&x));
+            let corner = p + x * along;
+            let r = sizes.link_radius[k];
+            // A piece of no length (the wrist's, Table 1's d1) is inside
+            // its hub. The corner is the foot of the perpendicular, so
+            // the second piece is √(|next − p|² − along²) long.
+            for (a, b, length) in [
+                (p, corner, along.abs()),
+                (corner, next, (to_next - along * along).max(0.0).sqrt()),
+            ] {
+                if (b - a).norm_squared() > 1e-18 {
+                    bodies[k][parts[k]] = Capsule::new(a, b, r, length);
+                    parts[k] += 1;
                 }
             }
         }
-        let top = frames[0].p - Vector3::z() * (0.5 * sizes.hub_length[0]);
-        let pedestal = Capsule::new(
-            Vector3::new(top.x, top.y, sizes.floor_z),
-            top,
-            sizes.pedestal_radius,
-            (top.z - sizes.floor_z).abs(),
-        );
-        Capsules {
-            bodies,
-            parts,
-            pedestal,
-            floor_z: sizes.floor_z,
-        }
+    }
+    let top = origin - Vector3::z() * (0.5 * sizes.hub_length[0]);
+    let pedestal = Capsule::new(
+        Vector3::new(top.x, top.y, sizes.floor_z),
+        top,
+        sizes.pedestal_radius,
+        (top.z - sizes.floor_z).abs(),
+    );
+    Capsules {
+        bodies,
+        parts,
+        pedestal,
+        floor_z: sizes.floor_z,
     }
 }

@@ -229,6 +229,11 @@ impl Robot {
                 error: KinematicsError::Collision { a, b, distance },
             });
         }
+        // The collision check's state: the joints of the last sample, the
+        // margin (m) at the last one measured and how far the arm has moved
+        // since (see `Robot::joint_reach`).
+        let reach = self.joint_reach(&BodySizes::VIEW);
+        let (mut last, mut margin, mut moved) = (q0, f64::NEG_INFINITY, 0.0);
         let mut start_time = 0.0;
         for (index, m) in program.moves.iter().enumerate() {
             let local = local_times(m.duration(), dt);
@@ -270,9 +275,17 @@ impl Robot {
                     );
                 }
                 // One collision a move: once found, the move's other
-                // samples are not measured.
-                if !found.has("Collision") {
-                    if let Some(Contact { a, b, distance }) = self.overlap(&q, &BodySizes::VIEW) {
+                // samples are not measured. Nor are samples that cannot be
+                // in contact: the arm has moved less since the last
+                // measurement than the margin it then had.
+                moved += (0..NJOINTS)
+                    .map(|j| reach[j] * (q[j] - last[j]).abs())
+                    .sum::<f64>();
+                last = q;
+                if !found.has("Collision") && moved >= margin {
+                    let (contact, m) = self.overlap_and_margin(&q, &BodySizes::VIEW, MARGIN_CAP);
+                    (margin, moved) = (m, 0.0);
+                    if let Some(Contact { a, b, distance }) = contact {
                         found.add(t, KinematicsError::Collision { a, b, distance });
                     }
                 }
@@ -503,6 +516,11 @@ impl Robot {
         })
     }
 }
+
+/// The margin (m) beyond which the collision check does not measure pairs:
+/// a sample whose every pair is this far apart lets the next samples go
+/// unmeasured until the arm has moved as far.
+const MARGIN_CAP: f64 = 0.15;
 
 /// How far (rad) a joint may move between two samples of a `MoveL` beyond
 /// twice what its speed covers before the step counts as a jump (1.1°).
