@@ -357,3 +357,47 @@ fn the_example_programs_are_clear() {
     }
 }
 }
+
+both! {
+fn the_first_sample_in_contact_is_never_skipped() {
+    // Random MoveJ/MoveL programs near the pedestal at random steps: each
+    // move's Collision is at the first of its samples where a pair overlaps
+    // (the check skips samples it can prove clear, never one in contact),
+    // and a move with such a sample always has one.
+    let robot = Robot::puma560();
+    let lim = robot.qlim();
+    let mut rng = Rng::new(95);
+    let mut found = 0;
+    for _ in 0..60 {
+        let points: Vec<TaughtPoint> = (0..3)
+            .map(|i| {
+                let q = [
+                    rng.uniform(-0.5, 0.5),
+                    lim[1][0] + rng.uniform(0.0, 0.8),
+                    lim[2][0] + rng.uniform(0.0, 0.8),
+                    rng.uniform(-1.0, 1.0),
+                    rng.uniform(-1.5, 1.5),
+                    rng.uniform(-1.0, 1.0),
+                ];
+                point(&format!("P{i}"), q)
+            })
+            .collect();
+        let moves: Vec<Move> = (0..4)
+            .map(|i| {
+                let (to, duration) = (format!("P{}", (i + 1) % 3), rng.uniform(0.2, 2.0));
+                if i % 2 == 0 { Move::MoveJ { to, duration } } else { Move::MoveL { to, duration } }
+            })
+            .collect();
+        let program = Program::new("puma560", points, "P0", moves);
+        let plan = robot.plan_program(&program, &PlanOptions { dt: rng.uniform(0.005, 0.05), qdmax: None }).unwrap();
+        for i in 0..4 {
+            let first = (1..plan.trajectory.t.len())
+                .find(|&k| plan.moves[k] as usize == i && !overlaps(&robot, &plan.trajectory.q[k]).is_empty());
+            let reported = plan.problems.iter().find(|p| p.move_index == Some(i) && p.error.kind() == "Collision");
+            assert_eq!(reported.map(|p| p.t), first.map(|k| plan.trajectory.t[k]), "move {i}");
+            found += usize::from(reported.is_some());
+        }
+    }
+    assert!(found > 10, "{found} moves in contact");
+}
+}
