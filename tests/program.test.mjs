@@ -260,7 +260,9 @@ test('Check flags a MoveL through the wrist singularity and a point outside the 
     assert.deepEqual(await moveStatuses(page), ['bad', 'bad']);
     assert.equal(await page.locator('#program-run').isDisabled(), true, 'red problems: it cannot run');
     assert.equal(await page.locator('#program-step').isDisabled(), true);
-    assert.match(await status(page), /^Checked: 3 errors in 2 of 2 moves\. Fix them before it can run\.$/);
+    // (C, leaning forward beyond J2's limit, also puts the wrist into the floor: a Collision.)
+    assert.ok(kinds.includes('1:Collision'), kinds.join(' '));
+    assert.match(await status(page), /^Checked: 4 errors in 2 of 2 moves\. Fix them before it can run\.$/);
 
     // Each move shows its problems worded by the catalogue, errors first, with their times.
     const moveProblems = (i) => page.locator('#move-list .move-row').nth(i).locator('.problem');
@@ -289,7 +291,9 @@ test('Check flags a MoveL through the wrist singularity and a point outside the 
     sampleAt(singular.t).forEach((v, j) => assert.ok(Math.abs(qs[j] - v) < 1e-12, `q${j + 1} at the singularity`));
     assert.notDeepEqual(qs, [0, 0, 0, 0, 0, 0]);
     // … and where J2 leaves its limits: the state holds it at the limit, and says so.
-    await moveProblems(1).filter({ hasText: 'outside its limits' }).getByRole('button', { name: /^Show/ }).click();
+    const limitLine = moveProblems(1).filter({ hasText: 'outside its limits' });
+    if (!(await limitLine.isVisible())) await page.locator('#move-list .move-row').nth(1).locator('summary').click();
+    await limitLine.getByRole('button', { name: /^Show/ }).click();
     const ql = await getQ(page);
     const expected = Array.from(robot.clamp(Float64Array.from(sampleAt(limits.t))).q);
     expected.forEach((v, j) => assert.ok(Math.abs(ql[j] - v) < 1e-12, `q${j + 1} at the limit`));
@@ -302,10 +306,10 @@ test('Check flags a MoveL through the wrist singularity and a point outside the 
     await checked(page);
     await page.locator('#move-list .move-row').nth(0).locator('.move-type').selectOption('MoveJ');
     await checked(page);
-    // C is in no move now but still outside the limits: the program as a whole says so.
+    // C is in no move now but still outside the limits (and the wrist in the floor): the program as a whole says so.
     const whole = robot.checkProgram(await pageProgram(page)).problems;
-    assert.deepEqual(whole.map((p) => [p.move, p.kind, p.point]), [[null, 'OutOfLimits', 'C']]);
-    assert.equal(await page.locator('#program-problems li .problem-text').textContent(), describeError(whole[0], UNITS));
+    assert.deepEqual(whole.map((p) => [p.move, p.kind, p.point]), [[null, 'OutOfLimits', 'C'], [null, 'Collision', 'C']]);
+    assert.deepEqual(await page.locator('#program-problems li .problem-text').allTextContents(), whole.map((p) => describeError(p, UNITS)));
     // Deleting C (no move goes to it) clears that.
     await page.getByRole('button', { name: 'Delete C' }).click();
     await checked(page);
