@@ -88,3 +88,17 @@ test('solving draws the other solutions as ghosts; hover links ghost and row; a 
     await page.screenshot({ path: 'tests/screenshots/ik-ghosts.png' });
   });
 });
+
+test('the mouse over a taught point shows its ghost arm in the view', async () => {
+  await withPage('/', async ({ page }) => {
+    await page.click('#points-add-paper'); // qA and qB; the arm is at qA
+    await page.locator('#view').scrollIntoViewIfNeeded();
+    const plain = await page.locator('#view').screenshot();
+    const row = page.locator('#point-list .point-row').nth(1); // qB
+    await row.hover();
+    const over = await page.locator('#view').screenshot();
+    assert.notDeepEqual(over, plain, 'the point’s ghost is drawn');
+    await page.mouse.move(1, 1);
+    assert.deepEqual(await page.locator('#view').screenshot(), plain, 'and gone when the mouse leaves');
+  });
+});

@@ -69,7 +69,7 @@ export function start(pkg, status) {
   // Taught points and the program built from them, kept in this browser.
   const store = createProgramStore();
   const program = createProgramPanel($('program-panel'), { state, prefs, notices, flush, view, store });
-  createPointsPanel($('points-panel'), { state, prefs, notices, flush, view, store, goTo: program.goTo });
+  createPointsPanel($('points-panel'), { state, prefs, notices, flush, view, store, goTo: program.goTo, ghosts });
   const storage = createProgramStorage({ store, robot: () => state.robot, notices: notices.at($('program-notices')) });
   // A program in a link from elsewhere wins over the one this browser kept;
   // on a reload of the page's own link the kept one is the newer.

@@ -39,9 +39,9 @@ const badge = (kind, text, title) => el('span', { className: `badge badge-${kind
 
 /**
  * @param {HTMLElement} root the `#points-panel` section (filled here)
- * @param {object} ctx {state, prefs, notices, flush, store, goTo(name)}
+ * @param {object} ctx {state, prefs, notices, flush, store, goTo(name), ghosts (the view's ghost arms: a hovered point shows as one)}
  */
-export function createPointsPanel(root, { state, prefs, notices, store, goTo }) {
+export function createPointsPanel(root, { state, prefs, notices, store, goTo, ghosts }) {
   const unit = () => ANGLE[prefs.get('angle')];
 
   const teach = button(t('points.teach'), { className: 'primary', title: t('points.teachTitle'), onClick: teachHere });
@@ -160,7 +160,13 @@ export function createPointsPanel(root, { state, prefs, notices, store, goTo }) 
         dataset: { focus: `delete:${p.name}` }, onClick: () => remove(p.name),
       }));
 
-    return el('li', { className: `point-row${info.within === false ? ' is-outside' : ''}`, dataset: { name: p.name, index: n } },
+    // The mouse over a point shows where it is: its ghost arm in the view.
+    const showGhost = () => ghosts?.set('point', [{ q: Array.from(p.q), style: info.within === false ? 'outOfLimits' : 'solution', highlight: true }]);
+    const hideGhost = () => ghosts?.clear('point');
+    return el('li', {
+      className: `point-row${info.within === false ? ' is-outside' : ''}`, dataset: { name: p.name, index: n },
+      on: { mouseenter: showGhost, mouseleave: hideGhost, focusin: showGhost, focusout: hideGhost },
+    },
       el('span', { className: 'row-index', textContent: String(n), attrs: { 'aria-hidden': 'true' } }),
       el('span', { className: 'point-main' }, name),
       el('span', { className: 'point-info' }, badges, values),
@@ -168,6 +174,7 @@ export function createPointsPanel(root, { state, prefs, notices, store, goTo }) 
   }
 
   function render() {
+    ghosts?.clear('point'); // the rows are rebuilt: a hovered one is gone
     const points = store.points;
     empty.hidden = points.length > 0;
     list.hidden = points.length === 0;
