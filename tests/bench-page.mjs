@@ -67,11 +67,23 @@ async function loadOnce(browser) {
   }
 }
 
+/**
+ * Issue 10's load on the view: the IK panel's solutions as ghost arms (seven, the arm's own
+ * is not drawn), the workspace shell, and the limit, contact and singularity marks (always on).
+ */
+async function everythingOn(page) {
+  await page.click('#ik-use-current');
+  await page.click('#ik-solve');
+  await page.check('#show-workspace');
+  await page.locator('#joint-1-slider').scrollIntoViewIfNeeded();
+}
+
 /** Drags slider 1 back and forth with the mouse; returns input→frame durations (ms). */
-async function dragSamples(browser) {
+async function dragSamples(browser, { full = false } = {}) {
   const { page, context, errors } = await openPage(browser, '/');
   try {
     await waitFirstFrame(page);
+    if (full) await everythingOn(page);
     await page.evaluate(() => {
       window.__inputToFrame = [];
       new PerformanceObserver((list) => {
@@ -99,13 +111,14 @@ async function dragSamples(browser) {
 }
 
 /** Plays the paper's A→B at 1× and records frames and long tasks. */
-async function playbackStats(browser) {
+async function playbackStats(browser, { full = false } = {}) {
   const { page, context, errors } = await openPage(browser, '/');
   try {
     await waitFirstFrame(page);
     await page.waitForFunction(() => document.querySelectorAll('.plot-host canvas').length === 3, null, {
       timeout: 30_000,
     });
+    if (full) await everythingOn(page);
     await page.click('#traj-paper');
     await page.evaluate(() => {
       window.__play = { longTasks: [], work: [], intervals: [], last: 0, on: true };
@@ -217,7 +230,10 @@ async function main() {
     const drag = await dragSamples(browser);
     const play = await playbackStats(browser);
     const jog = await jogStats(browser);
-    const errors = [...runs.flatMap((r) => r.errors), ...drag.errors, ...play.errors, ...jog.errors];
+    // The same with seven ghost arms, the workspace shell and the status marks drawn.
+    const dragFull = await dragSamples(browser, { full: true });
+    const playFull = await playbackStats(browser, { full: true });
+    const errors = [...runs.flatMap((r) => r.errors), ...drag.errors, ...play.errors, ...jog.errors, ...dragFull.errors, ...playFull.errors];
 
     const frames = runs.map((r) => r.firstFrameMs);
     const { files } = runs[0];
@@ -250,6 +266,10 @@ async function main() {
         `${ms(median(jog.work))} / ${ms(quantile(jog.work, 0.95))} / ${ms(Math.max(0, ...jog.work))}`, '', true],
       ['long tasks during hold-to-jog', String(jog.longTasks.length), `${BUDGET.longTasks}`,
         jog.longTasks.length <= BUDGET.longTasks],
+      ['with ghosts + shell + marks: input→frame median / p95', `${ms(median(dragFull.samples))} / ${ms(quantile(dragFull.samples, 0.95))}`,
+        `p95 ≤ ${BUDGET.inputP95Ms} ms`, quantile(dragFull.samples, 0.95) <= BUDGET.inputP95Ms],
+      ['with ghosts + shell + marks: long tasks during playback; frame interval p95', `${playFull.longTasks.length}; ${ms(quantile(playFull.intervals, 0.95))}`,
+        `${BUDGET.longTasks}`, playFull.longTasks.length <= BUDGET.longTasks],
       ['bytes shipped, gzip', kib(totalGzip), `≤ ${BUDGET.gzipKiB} KiB`, totalGzip / 1024 <= BUDGET.gzipKiB],
     ];
     const w = Math.max(...rows.map((r) => r[0].length));
@@ -282,6 +302,10 @@ async function main() {
         interval_ms: { median: median(jog.intervals), p95: quantile(jog.intervals, 0.95), max: Math.max(...jog.intervals) },
         work_ms: { median: median(jog.work), p95: quantile(jog.work, 0.95), max: Math.max(0, ...jog.work) },
         long_tasks: jog.longTasks,
+      },
+      everything_on: {
+        input_to_frame_ms: { samples: dragFull.samples.length, median: median(dragFull.samples), p95: quantile(dragFull.samples, 0.95) },
+        playback: { long_tasks: playFull.longTasks, interval_p95_ms: quantile(playFull.intervals, 0.95) },
       },
       transfer: { bytes: total, gzip_bytes: totalGzip, files },
       budgets: BUDGET,

@@ -7,20 +7,13 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { launchBrowser } from './support/browser.mjs';
-import { loadWasm, DEG, pageRunner } from './support/pendant.mjs';
+import { launchWithOracle, closeOracle, DEG, pageRunner } from './support/pendant.mjs';
 
 let browser;
 let P;
 let robot;
-before(async () => {
-  [browser, P] = await Promise.all([launchBrowser(), loadWasm()]);
-  robot = P.Robot.puma560();
-});
-after(async () => {
-  robot?.free();
-  await browser?.close();
-});
+before(async () => ({ browser, P, robot } = await launchWithOracle()));
+after(() => closeOracle({ browser, robot }));
 
 const withPage = pageRunner(() => browser, 'ik-ghosts');
 const getQ = (page) => page.evaluate(() => Array.from(window.pendant.getQ()));

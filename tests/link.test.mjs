@@ -8,20 +8,13 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { launchBrowser } from './support/browser.mjs';
-import { loadWasm, DEG, jointBoxes, readout, noticeTexts, brokenText, pageRunner } from './support/pendant.mjs';
+import { launchWithOracle, closeOracle, DEG, jointBoxes, readout, noticeTexts, brokenText, pageRunner } from './support/pendant.mjs';
 
 let browser;
 let P;
 let robot;
-before(async () => {
-  [browser, P] = await Promise.all([launchBrowser(), loadWasm()]);
-  robot = P.Robot.puma560();
-});
-after(async () => {
-  robot?.free();
-  await browser?.close();
-});
+before(async () => ({ browser, P, robot } = await launchWithOracle()));
+after(() => closeOracle({ browser, robot }));
 
 const withPage = pageRunner(() => browser, 'link');
 const getQ = (page) => page.evaluate(() => Array.from(window.pendant.getQ()));

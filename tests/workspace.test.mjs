@@ -7,20 +7,13 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 
-import { launchBrowser } from './support/browser.mjs';
-import { loadWasm, pageRunner, SCREENSHOTS } from './support/pendant.mjs';
+import { launchWithOracle, closeOracle, pageRunner, SCREENSHOTS } from './support/pendant.mjs';
 
 let browser;
 let P;
 let robot;
-before(async () => {
-  [browser, P] = await Promise.all([launchBrowser(), loadWasm()]);
-  robot = P.Robot.puma560();
-});
-after(async () => {
-  robot?.free();
-  await browser?.close();
-});
+before(async () => ({ browser, P, robot } = await launchWithOracle()));
+after(() => closeOracle({ browser, robot }));
 
 const withPage = pageRunner(() => browser, 'workspace');
 const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));

@@ -7,7 +7,7 @@ import { fileURLToPath } from 'node:url';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
 
-import { openPage } from './browser.mjs';
+import { openPage, launchBrowser } from './browser.mjs';
 
 const root = new URL('../../', import.meta.url);
 
@@ -20,6 +20,22 @@ export async function loadWasm() {
     wasm = mod;
   }
   return wasm;
+}
+
+/**
+ * What a browser test file needs: Chromium, and the Node oracle — the wasm
+ * module `P` and a PUMA560 `robot` — for the expected numbers:
+ * `before(async () => ({ browser, P, robot } = await launchWithOracle()))`.
+ */
+export async function launchWithOracle() {
+  const [browser, P] = await Promise.all([launchBrowser(), loadWasm()]);
+  return { browser, P, robot: P.Robot.puma560() };
+}
+
+/** Undoes launchWithOracle: `after(() => closeOracle({ browser, robot }))`. */
+export async function closeOracle({ browser, robot }) {
+  robot?.free();
+  await browser?.close();
 }
 
 /** The toolbox fixtures kept in the repository (tests/fixtures, see its README). */

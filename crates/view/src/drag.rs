@@ -12,7 +12,6 @@
 use nalgebra::{Matrix4, Vector3};
 
 use crate::display::{DisplayList, Part, Primitive, ScreenPoint};
-use crate::ghosts::inside;
 use crate::scene::{translation, Builder};
 use crate::state::ViewState;
 
@@ -263,19 +262,6 @@ impl DisplayList {
     /// **device** px, or `None`. The list must be sorted (as [`crate::Scene::build`] returns it).
     #[must_use]
     pub fn arm_part_at(&self, x: f64, y: f64) -> Option<Part> {
-        if !(x.is_finite() && y.is_finite()) {
-            return None;
-        }
-        self.items
-            .iter()
-            .rev()
-            .find_map(|it| match (&it.part, &it.primitive) {
-                (part, Primitive::Polygon { points, .. })
-                    if part.is_arm() && inside(points, x, y) =>
-                {
-                    Some(*part)
-                }
-                _ => None,
-            })
+        self.topmost_polygon_at(x, y, Part::is_arm)
     }
 }

@@ -215,7 +215,7 @@ pub(crate) fn convex_hull(mut pts: Vec<ScreenPoint>) -> Vec<ScreenPoint> {
 }
 
 /// Even-odd point-in-polygon test, device px.
-pub(crate) fn inside(points: &[ScreenPoint], x: f64, y: f64) -> bool {
+fn inside(points: &[ScreenPoint], x: f64, y: f64) -> bool {
     let mut hit = false;
     let n = points.len();
     for i in 0..n {
@@ -234,17 +234,28 @@ impl DisplayList {
     /// (as [`crate::Scene::build`] returns it).
     #[must_use]
     pub fn ghost_arm_at(&self, x: f64, y: f64) -> Option<usize> {
+        match self.topmost_polygon_at(x, y, |p| matches!(p, Part::GhostArm(_)))? {
+            Part::GhostArm(i) => Some(usize::from(i)),
+            _ => None,
+        }
+    }
+
+    /// The part of the topmost polygon covering `(x, y)` (device px) among the parts `which`
+    /// accepts, or `None`; the list must be sorted, topmost last.
+    pub(crate) fn topmost_polygon_at(
+        &self,
+        x: f64,
+        y: f64,
+        which: impl Fn(Part) -> bool,
+    ) -> Option<Part> {
         if !(x.is_finite() && y.is_finite()) {
             return None;
         }
-        self.items
-            .iter()
-            .rev()
-            .find_map(|it| match (&it.part, &it.primitive) {
-                (Part::GhostArm(i), Primitive::Polygon { points, .. }) if inside(points, x, y) => {
-                    Some(usize::from(*i))
-                }
-                _ => None,
-            })
+        self.items.iter().rev().find_map(|it| match &it.primitive {
+            Primitive::Polygon { points, .. } if which(it.part) && inside(points, x, y) => {
+                Some(it.part)
+            }
+            _ => None,
+        })
     }
 }
