@@ -376,14 +376,28 @@ impl Builder<'_> {
     }
 
     fn trail(&mut self, trail: &[Vector3<f64>]) {
-        if trail.len() < 2 {
-            return;
-        }
         let width = self.px(self.opt.trail_width);
         let color = self.opt.palette.trail;
-        let mut points: Vec<ScreenPoint> = Vec::with_capacity(TRAIL_CHUNK + 1);
+        self.polyline_chunks(trail, TRAIL_CHUNK, width, color, Part::Trail);
+    }
+
+    /// A world polyline as screen polylines of at most `chunk` segments, each depth-sorted with
+    /// the scene by its mean depth (so a long line passes in front of and behind the arm where
+    /// it does); broken where a point is not finite or behind the near plane.
+    pub(crate) fn polyline_chunks(
+        &mut self,
+        line: &[Vector3<f64>],
+        chunk: usize,
+        width: f64,
+        color: Rgba,
+        part: Part,
+    ) {
+        if line.len() < 2 {
+            return;
+        }
+        let mut points: Vec<ScreenPoint> = Vec::with_capacity(chunk + 1);
         let mut depth_sum = 0.0;
-        for p in trail {
+        for p in line {
             let projected = if p.iter().all(|c| c.is_finite()) {
                 self.view.project(p)
             } else {
@@ -394,35 +408,36 @@ impl Builder<'_> {
                     let sp = ScreenPoint::new(x, y);
                     points.push(sp);
                     depth_sum += d;
-                    if points.len() > TRAIL_CHUNK {
-                        self.flush_trail(&mut points, depth_sum, width, color);
+                    if points.len() > chunk {
+                        self.flush_polyline(&mut points, depth_sum, width, color, part);
                         // the next chunk starts where this one ended
                         points.push(sp);
                         depth_sum = d;
                     }
                 }
                 None => {
-                    self.flush_trail(&mut points, depth_sum, width, color);
+                    self.flush_polyline(&mut points, depth_sum, width, color, part);
                     depth_sum = 0.0;
                 }
             }
         }
-        self.flush_trail(&mut points, depth_sum, width, color);
+        self.flush_polyline(&mut points, depth_sum, width, color, part);
     }
 
-    fn flush_trail(
+    fn flush_polyline(
         &mut self,
         points: &mut Vec<ScreenPoint>,
         depth_sum: f64,
         width: f64,
         color: Rgba,
+        part: Part,
     ) {
         if points.len() >= 2 {
             let depth = depth_sum / points.len() as f64;
-            let pts = core::mem::replace(points, Vec::with_capacity(TRAIL_CHUNK + 1));
+            let pts = core::mem::take(points);
             self.list.push(
                 Layer::Scene,
-                Part::Trail,
+                part,
                 depth,
                 Primitive::Polyline {
                     points: pts,

@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{Matrix4, Vector3};
 
-use crate::display::{Layer, Part, Primitive, ScreenPoint};
+use crate::display::Part;
 use crate::scene::Builder;
 
 /// A ring every this many degrees of a boundary point's angle about the frame's origin.
@@ -121,52 +121,7 @@ impl Builder<'_> {
         let width = self.px(1.0);
         let color = self.opt.palette.workspace;
         for line in shell.lines() {
-            let mut points = Vec::with_capacity(CHUNK + 1);
-            let mut depth = 0.0;
-            for p in line {
-                match self.view.project(p) {
-                    Some((x, y, d)) => {
-                        points.push(ScreenPoint::new(x, y));
-                        depth += d;
-                        if points.len() > CHUNK {
-                            let last = *points.last().expect("a point");
-                            self.flush_shell(&mut points, depth, width, color);
-                            points.push(last);
-                            depth = d;
-                        }
-                    }
-                    None => {
-                        self.flush_shell(&mut points, depth, width, color);
-                        depth = 0.0;
-                    }
-                }
-            }
-            self.flush_shell(&mut points, depth, width, color);
-        }
-    }
-
-    fn flush_shell(
-        &mut self,
-        points: &mut Vec<ScreenPoint>,
-        depth: f64,
-        width: f64,
-        color: crate::Rgba,
-    ) {
-        if points.len() >= 2 {
-            let d = depth / points.len() as f64;
-            let pts = std::mem::replace(points, Vec::with_capacity(CHUNK + 1));
-            self.list.push(
-                Layer::Scene,
-                Part::Workspace,
-                d,
-                Primitive::Polyline {
-                    points: pts,
-                    width,
-                    color,
-                },
-            );
-        } else {
-            points.clear();
+            self.polyline_chunks(line, CHUNK, width, color, Part::Workspace);
         }
     }
 }
