@@ -29,6 +29,23 @@ pub(crate) struct Solid {
     pub(crate) part: Part,
 }
 
+/// A solid's length and an orthonormal frame `(w, u, v)`, `w` along its axis from `a` to `b`.
+pub(crate) type SolidAxes = (f64, Vector3<f64>, Vector3<f64>, Vector3<f64>);
+
+impl Solid {
+    /// Its length and axes ([`SolidAxes`]), or `None` for a solid too short or thin to draw.
+    pub(crate) fn axes(&self) -> Option<SolidAxes> {
+        let d = self.b - self.a;
+        let len = d.norm();
+        if len < EPS_LEN || self.radius <= 0.0 {
+            return None;
+        }
+        let w = d / len;
+        let (u, v) = perpendiculars(&w);
+        Some((len, w, u, v))
+    }
+}
+
 /// A joint cylinder centred on its frame origin, for trimming the links that plug into it.
 #[derive(Debug, Clone, Copy)]
 struct Hub {
@@ -83,13 +100,9 @@ pub(crate) fn perpendiculars(w: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
 impl Builder<'_> {
     /// A faceted, capped cylinder from `a` to `b`.
     pub(crate) fn cylinder(&mut self, s: &Solid) {
-        let d = s.b - s.a;
-        let len = d.norm();
-        if len < EPS_LEN || s.radius <= 0.0 {
+        let Some((len, w, u, v)) = s.axes() else {
             return;
-        }
-        let w = d / len;
-        let (u, v) = perpendiculars(&w);
+        };
         let n = self.facets;
         let max_sec = self.opt.max_section_length.max(0.01);
         let sections = ((len / max_sec).ceil() as usize).clamp(1, 64);
@@ -112,8 +125,8 @@ impl Builder<'_> {
         // link plugging into a fatter joint behind the joint's near surface, which per-facet
         // centroids get wrong.
         for j in 0..sections {
-            let p0 = s.a + d * (j as f64 / sections as f64);
-            let p1 = s.a + d * ((j + 1) as f64 / sections as f64);
+            let p0 = s.a + w * (len * j as f64 / sections as f64);
+            let p1 = s.a + w * (len * (j + 1) as f64 / sections as f64);
             let key = self.view.to_view(&((p0 + p1) * 0.5)).z - bound;
             for k in 0..n {
                 let (sm, cm) = mid[k];

@@ -11,6 +11,7 @@
 
 use nalgebra::{Matrix4, Vector3};
 
+use crate::arm::perpendiculars;
 use crate::display::{DisplayList, Part, Primitive, ScreenPoint};
 use crate::scene::{translation, Builder};
 use crate::state::ViewState;
@@ -72,14 +73,7 @@ fn segment_distance(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
 
 /// The world points of the ring about `axis` (unit) centred at `o`, radius `r`.
 fn ring_points(o: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> [Vector3<f64>; RING_SEGMENTS] {
-    // two unit vectors square to the axis
-    let helper = if axis.x.abs() < 0.9 {
-        Vector3::x()
-    } else {
-        Vector3::y()
-    };
-    let u = axis.cross(&helper).normalize();
-    let v = axis.cross(&u);
+    let (u, v) = perpendiculars(axis);
     core::array::from_fn(|k| {
         let (s, c) = (k as f64 * core::f64::consts::TAU / RING_SEGMENTS as f64).sin_cos();
         o + (u * c + v * s) * r

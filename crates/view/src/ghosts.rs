@@ -5,7 +5,7 @@ use core::fmt;
 
 use nalgebra::Vector3;
 
-use crate::arm::{collect_solids, perpendiculars, Look, Solid, EPS_LEN};
+use crate::arm::{collect_solids, Look, Solid};
 use crate::color::Rgba;
 use crate::display::{DisplayList, Layer, Part, Primitive, ScreenPoint, Stroke};
 use crate::scene::{ArmPose, Builder};
@@ -149,13 +149,9 @@ impl Builder<'_> {
     /// polygon a solid keeps eight ghosts cheap and their alpha even (no facet seams).
     /// Skipped when any of it is behind the near plane.
     fn ghost_cylinder(&mut self, s: &Solid, stroke: Option<Stroke>, rim: &[(f64, f64); GHOST_RIM]) {
-        let d = s.b - s.a;
-        let len = d.norm();
-        if len < EPS_LEN || s.radius <= 0.0 {
+        let Some((len, w, u, v)) = s.axes() else {
             return;
-        }
-        let w = d / len;
-        let (u, v) = perpendiculars(&w);
+        };
         let mut pts: Vec<ScreenPoint> = Vec::with_capacity(2 * GHOST_RIM);
         for c in [s.a, s.b] {
             for &(sk, ck) in rim {

@@ -10,7 +10,7 @@ use std::borrow::Cow;
 
 use nalgebra::Vector3;
 
-use crate::arm::{perpendiculars, Solid, EPS_LEN};
+use crate::arm::Solid;
 use crate::color::Rgba;
 use crate::display::{Layer, Part, Primitive, ScreenPoint, Stroke};
 use crate::scene::{translation, ArmPose, Builder};
@@ -277,13 +277,9 @@ impl Builder<'_> {
     /// The silhouette of a solid drawn by [`Builder::cylinder`] (the hull of its end rims, at
     /// the facets' own angles), stroked, unfilled, just in front of its facets in the sort.
     pub(crate) fn outline(&mut self, s: &Solid, stroke: Stroke) {
-        let d = s.b - s.a;
-        let len = d.norm();
-        if len < EPS_LEN || s.radius <= 0.0 {
+        let Some((len, _, u, v)) = s.axes() else {
             return;
-        }
-        let w = d / len;
-        let (u, v) = perpendiculars(&w);
+        };
         let n = self.facets.min(OUTLINE_MAX_RIM);
         let dtheta = core::f64::consts::TAU / n as f64;
         let mut pts: Vec<ScreenPoint> = Vec::with_capacity(2 * n);
