@@ -37,6 +37,10 @@ pub struct ViewState {
     /// True until the user orbits, pans or zooms: the view then re-frames the reach on every
     /// resize and model change. `reset_view`/`fit` set it again.
     auto_frame: bool,
+    /// The camera that frames the reach alone, for this reach, viewport and default
+    /// orientation: what every pose inside it is shown with. `None` after the reach, the
+    /// viewport or the orientation changed (it is framed again on the next use).
+    reach_view: Option<Camera>,
     dirty: bool,
 }
 
@@ -59,6 +63,7 @@ impl ViewState {
             pose: ArmPose::default(),
             reach: Reach::puma560(),
             auto_frame: true,
+            reach_view: None,
             dirty: true,
         }
     }
@@ -82,6 +87,7 @@ impl ViewState {
     /// re-framing on resize until the user moves the camera. Same as [`ViewState::reset_view`].
     pub fn fit(&mut self) {
         self.camera.reset_orientation();
+        self.reach_view = None;
         self.frame_now();
         self.auto_frame = true;
         self.dirty = true;
@@ -93,9 +99,18 @@ impl ViewState {
     /// it comes back. Each frame origin counts with a cube around it that holds the drawn
     /// joint, and the flange past frame 6.
     fn frame_now(&mut self) {
-        let mut points = self.reach.envelope();
-        self.camera
-            .frame_points(&points, &self.reach.center, crate::framing::FRAME_MARGIN);
+        // the reach's own framing, once per reach and viewport: a slider drag or a playback
+        // calls this for every pose, and nearly every pose fits it
+        let reach_view = self.reach_view.get_or_insert_with(|| {
+            let mut c = self.camera.clone();
+            c.frame_points(
+                &self.reach.envelope(),
+                &self.reach.center,
+                crate::framing::FRAME_MARGIN,
+            );
+            c
+        });
+        self.camera = reach_view.clone();
         if !self.pose.is_finite() {
             return;
         }
@@ -125,6 +140,7 @@ impl ViewState {
             })
         };
         if !arm.iter().all(inside) {
+            let mut points = self.reach.envelope();
             points.extend(arm);
             self.camera
                 .frame_points(&points, &self.reach.center, crate::framing::FRAME_MARGIN);
@@ -145,6 +161,7 @@ impl ViewState {
         // a new pose of the same model gives the same reach up to rounding: no re-framing
         if moved.is_nan() || moved >= 1e-9 {
             self.reach = reach;
+            self.reach_view = None;
             if self.auto_frame {
                 self.frame_now();
                 self.dirty = true;
@@ -416,6 +433,7 @@ impl ViewState {
             )
         {
             self.dirty = true;
+            self.reach_view = None;
             if self.auto_frame {
                 self.frame_now();
             }
