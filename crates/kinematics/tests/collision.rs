@@ -197,14 +197,7 @@ fn random_jogs_never_land_in_contact() {
         let q: [f64; 6] = if n % 2 == 0 {
             std::array::from_fn(|i| rng.uniform(lim[i][0], lim[i][1]))
         } else {
-            [
-                rng.uniform(-0.5, 0.5),
-                lim[1][0] + rng.uniform(0.0, 0.8),
-                lim[2][0] + rng.uniform(0.0, 0.8),
-                rng.uniform(-1.0, 1.0),
-                rng.uniform(-1.5, 1.5),
-                rng.uniform(-1.0, 1.0),
-            ]
+            near_pedestal(&mut rng, &lim)
         };
         if !overlaps(&robot, &q).is_empty() {
             continue;
@@ -335,15 +328,7 @@ fn the_example_programs_are_clear() {
     // The issue's example program, the paper's run and the 20-move bench
     // program have no collision (nor any other problem but the known ones).
     let robot = Robot::puma560();
-    let example = Program::from_json(
-        r#"{ "format": "puma-pendant-program", "version": 1, "robot": "puma560",
-      "points": [ { "name": "P1", "q": [0, 0, 0, 0, 0, 0] }, { "name": "P2", "q": [1.5708, 0, -1.5708, 0, 0, 0] } ],
-      "start": "P1",
-      "moves": [ { "type": "MoveJ", "to": "P2", "duration": 1.96 },
-                 { "type": "MoveL", "to": "P1", "duration": 2.5 },
-                 { "type": "Wait", "duration": 0.5 } ] }"#,
-    )
-    .unwrap();
+    let example = example_program();
     let bench = Program::from_json(include_str!("../benches/program20.json")).unwrap();
     let (qa, qb) = (robot.named("qA").unwrap(), robot.named("qB").unwrap());
     let paper = Program::new("puma560", vec![point("qA", qa), point("qB", qb)], "qA", vec![Move::MoveJ { to: "qB".into(), duration: 1.96 }]);
@@ -371,14 +356,7 @@ fn the_first_sample_in_contact_is_never_skipped() {
     for _ in 0..60 {
         let points: Vec<TaughtPoint> = (0..3)
             .map(|i| {
-                let q = [
-                    rng.uniform(-0.5, 0.5),
-                    lim[1][0] + rng.uniform(0.0, 0.8),
-                    lim[2][0] + rng.uniform(0.0, 0.8),
-                    rng.uniform(-1.0, 1.0),
-                    rng.uniform(-1.5, 1.5),
-                    rng.uniform(-1.0, 1.0),
-                ];
+                let q = near_pedestal(&mut rng, &lim);
                 point(&format!("P{i}"), q)
             })
             .collect();
@@ -400,4 +378,17 @@ fn the_first_sample_in_contact_is_never_skipped() {
     }
     assert!(found > 10, "{found} moves in contact");
 }
+}
+
+/// A pose with the shoulder and elbow near their lower limits (where the wrist and forearm come
+/// down by the pedestal), the rest spread: most collisions inside the limits happen here.
+fn near_pedestal(rng: &mut Rng, lim: &[[f64; 2]; 6]) -> [f64; 6] {
+    [
+        rng.uniform(-0.5, 0.5),
+        lim[1][0] + rng.uniform(0.0, 0.8),
+        lim[2][0] + rng.uniform(0.0, 0.8),
+        rng.uniform(-1.0, 1.0),
+        rng.uniform(-1.5, 1.5),
+        rng.uniform(-1.0, 1.0),
+    ]
 }

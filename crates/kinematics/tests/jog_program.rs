@@ -341,23 +341,10 @@ fn a_straight_move_is_ctraj() {
 }
 }
 
-/// The issue's example program.
-fn example() -> Program {
-    Program::from_json(
-        r#"{ "format": "puma-pendant-program", "version": 1, "robot": "puma560",
-      "points": [ { "name": "P1", "q": [0, 0, 0, 0, 0, 0] }, { "name": "P2", "q": [1.5708, 0, -1.5708, 0, 0, 0] } ],
-      "start": "P1",
-      "moves": [ { "type": "MoveJ", "to": "P2", "duration": 1.96 },
-                 { "type": "MoveL", "to": "P1", "duration": 2.5 },
-                 { "type": "Wait", "duration": 0.5 } ] }"#,
-    )
-    .unwrap()
-}
-
 both! {
 fn plans_join_moves_at_their_boundaries() {
     let robot = Robot::puma560();
-    let program = example();
+    let program = example_program();
     let plan = robot.plan_program(&program, &PlanOptions::default()).unwrap();
     let tr = &plan.trajectory;
     assert_eq!(plan.ends, vec![1.96, 1.96 + 2.5, 1.96 + 2.5 + 0.5]);
@@ -401,7 +388,7 @@ fn plans_join_moves_at_their_boundaries() {
 both! {
 fn check_finds_a_point_outside_the_limits() {
     let robot = Robot::puma560();
-    let mut program = example();
+    let mut program = example_program();
     program.points[1].q[1] = 1.2; // joint 2 beyond its 45° upper limit
     let problems = robot.check_program(&program, &PlanOptions::default()).unwrap();
     let p = problems.iter().find(|p| p.error.kind() == "OutOfLimits").expect("found");
@@ -467,7 +454,7 @@ fn check_finds_joints_too_fast() {
 both! {
 fn malformed_programs_say_where() {
     let robot = Robot::puma560();
-    let mut program = example();
+    let mut program = example_program();
     program.moves[1] = Move::MoveL { to: "P9".into(), duration: 1.0 };
     program.moves[2] = Move::Wait { duration: 0.0 };
     program.points.push(point("P1", [0.0; 6]));
@@ -497,12 +484,12 @@ fn malformed_programs_say_where() {
     );
     // Bad options are errors.
     let bad_dt = PlanOptions { dt: 0.0, qdmax: None };
-    assert_eq!(robot.plan_program(&example(), &bad_dt).unwrap_err().kind(), "InvalidTime");
+    assert_eq!(robot.plan_program(&example_program(), &bad_dt).unwrap_err().kind(), "InvalidTime");
     let tiny = PlanOptions { dt: 1e-9, qdmax: None };
-    assert_eq!(robot.plan_program(&example(), &tiny).unwrap_err().kind(), "InvalidTime");
+    assert_eq!(robot.plan_program(&example_program(), &tiny).unwrap_err().kind(), "InvalidTime");
     assert_eq!(Program::from_json("{").unwrap_err().kind(), "InvalidProgram");
-    let json = example().to_json();
-    assert_eq!(Program::from_json(&json).unwrap(), example(), "JSON round trip");
+    let json = example_program().to_json();
+    assert_eq!(Program::from_json(&json).unwrap(), example_program(), "JSON round trip");
 }
 }
 

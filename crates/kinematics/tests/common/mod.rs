@@ -109,3 +109,16 @@ macro_rules! both {
         fn $name() $body
     };
 }
+
+/// The issue's example program.
+pub fn example_program() -> puma_kinematics::Program {
+    puma_kinematics::Program::from_json(
+        r#"{ "format": "puma-pendant-program", "version": 1, "robot": "puma560",
+      "points": [ { "name": "P1", "q": [0, 0, 0, 0, 0, 0] }, { "name": "P2", "q": [1.5708, 0, -1.5708, 0, 0, 0] } ],
+      "start": "P1",
+      "moves": [ { "type": "MoveJ", "to": "P2", "duration": 1.96 },
+                 { "type": "MoveL", "to": "P1", "duration": 2.5 },
+                 { "type": "Wait", "duration": 0.5 } ] }"#,
+    )
+    .unwrap()
+}
