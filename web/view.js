@@ -281,7 +281,6 @@ export function createView(canvas, state) {
     },
     /** Index of the topmost ghost arm under CSS pixel (x, y) of the canvas, or -1. */
     ghostArmAt(x, y) {
-      request();
       return viewer.ghostArmAt(x, y);
     },
     /**
@@ -310,7 +309,6 @@ export function createView(canvas, state) {
     },
     /** The drawn arm's box and the canvas size, CSS px: { x, y, width, height, canvasWidth, canvasHeight } or null. */
     armBounds() {
-      request();
       return viewer.armBounds();
     },
   };
