@@ -55,8 +55,8 @@ export function start(pkg, status) {
 
   // Each panel's notices appear in its own area, below its controls.
   const jointNotices = notices.at($('joints-notices'));
-  createJointPanel($('joint-rows'), { state, prefs, notices: jointNotices, flush });
-  createJogPanel($('jog-panel'), { state, prefs, notices, flush });
+  createJointPanel($('joint-rows'), { state, prefs, notices: jointNotices, flush, drawWith: view.drawWith });
+  createJogPanel($('jog-panel'), { state, prefs, notices, flush, drawWith: view.drawWith });
   const presets = createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices: jointNotices, flush });
   createReadout($('readout-panel'), { state, prefs, notices: notices.at($('readout-notices')) });
   const ghosts = createGhosts(view);

@@ -42,6 +42,9 @@ function parseFieldsTarget(fields, au, lu) {
   return xyzRpy2tr(v.slice(0, 3).map((x) => lu.toM(x)), v.slice(3).map((x) => au.toRad(x)), 'zyx');
 }
 
+/** The panel width (CSS px) at and below which the solution table takes two lines a row. */
+const NARROW_PX = 470;
+
 // --- solution table ---------------------------------------------------------------
 
 function badge(kind, text, title = '') {
@@ -129,6 +132,15 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
   const results = $('ik-results');
   const tbody = $('ik-tbody');
   const showGhost = $('ik-ghost');
+
+  // The table's two-line layout (style.css `.ik-narrow`) when the panel is at
+  // most NARROW_PX wide. A class from a ResizeObserver, not a CSS container
+  // query: with a size container on the page every style update must lay the
+  // page out first, and the view's fillText updates style, so each slider step
+  // paid a forced layout of about 3 ms (tests/bench-page.mjs).
+  new ResizeObserver(([entry]) => {
+    root.classList.toggle('ik-narrow', entry.contentRect.width <= NARROW_PX);
+  }).observe(root);
 
   // The units the fields are shown in (they change with the page's toggles).
   let shownAngle = prefs.get('angle');
@@ -311,6 +323,24 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
     });
   }
 
+  /**
+   * Moves the "current" mark to the row of the arm's own solution, if any, and
+   * draws the others as ghosts: what a move of the arm changes, without
+   * rebuilding the rows (a slider dragged through a solution's pose).
+   */
+  function markCurrent() {
+    currentRow = findCurrent();
+    [...tbody.children].forEach((tr, i) => {
+      const current = i === currentRow;
+      tr.classList.toggle('current', current);
+      const badges = tr.querySelector('.cfg-badges');
+      const mark = badges.querySelector('.badge-current');
+      if (current && !mark) badges.append(badge('current', t('ik.current')));
+      else if (!current) mark?.remove();
+    });
+    showGhosts();
+  }
+
   /** Re-shows the target in the new units, read with the units it was typed in. */
   function unitsChanged() {
     let T = null;
@@ -366,7 +396,7 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
       return;
     }
     // Marks the "current" row when the arm moves.
-    if (solutions.length > 0 && source !== 'playback' && findCurrent() !== currentRow) render();
+    if (solutions.length > 0 && source !== 'playback' && findCurrent() !== currentRow) markCurrent();
   });
 
   captureCurrent();

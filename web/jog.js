@@ -88,9 +88,11 @@ function segmented(name, values, { label, labelledBy }) {
  * @param {ReturnType<import('./state.js').createPrefs>} deps.prefs
  * @param {ReturnType<import('./notices.js').createNotices>} deps.notices the page's notices (the panel takes its own area)
  * @param {() => boolean} deps.flush draws the view now
+ * @param {(change: () => void) => boolean} [deps.drawWith] makes a change and draws it
+ *   before the panels update (a hold's frame)
  * @param {{linear:number, angular:number}} [deps.speed] hold speeds at 100 % (m/s, rad/s)
  */
-export function createJogPanel(root, { state, prefs, notices, flush, speed = DEFAULT_SPEED }) {
+export function createJogPanel(root, { state, prefs, notices, flush, drawWith = (change) => (change(), flush()), speed = DEFAULT_SPEED }) {
   const settings = { mode: 'step', frame: 'world', increment: 2, override: 100 };
 
   // --- heading and settings ---------------------------------------------------
@@ -379,8 +381,10 @@ export function createJogPanel(root, { state, prefs, notices, flush, speed = DEF
     if (dt > 0) {
       const target = hold.target;
       const v = rate();
-      const ok = move(target, (target.kind === 'cart' && !target.axis.angular ? v.linear : v.angular) * dt);
-      flush();
+      let ok = false;
+      drawWith(() => {
+        ok = move(target, (target.kind === 'cart' && !target.axis.angular ? v.linear : v.angular) * dt);
+      });
       // This frame's work, and how far it moved (read by the tests and the page benchmark).
       performance.measure('pendant:jog-frame', { start, detail: { dt, moved: ok } });
       if (++frames % 1000 === 0) performance.clearMeasures('pendant:jog-frame');

@@ -41,9 +41,11 @@ function toIndex(grid, q) {
  * @param {ReturnType<import('./state.js').createState>} deps.state
  * @param {ReturnType<import('./state.js').createPrefs>} deps.prefs
  * @param {ReturnType<import('./notices.js').createNotices>} deps.notices
- * @param {() => boolean} deps.flush draws the view now (after a slider input)
+ * @param {() => boolean} deps.flush draws the view now (after a key or a typed value)
+ * @param {(change: () => void) => boolean} deps.drawWith makes a change and draws it before
+ *   the panels update (a slider input)
  */
-export function createJointPanel(root, { state, prefs, notices, flush }) {
+export function createJointPanel(root, { state, prefs, notices, flush, drawWith = (change) => (change(), flush()) }) {
   const unit = () => ANGLE[prefs.get('angle')];
   const rows = [];
 
@@ -96,8 +98,8 @@ export function createJointPanel(root, { state, prefs, notices, flush }) {
     slider.addEventListener('input', () => {
       performance.mark('pendant:input');
       r.undo.length = 0;
-      state.setJoint(i, fromIndex(r.grid, slider.valueAsNumber), 'slider');
-      if (flush()) performance.measure('pendant:input-to-frame', 'pendant:input');
+      const drew = drawWith(() => state.setJoint(i, fromIndex(r.grid, slider.valueAsNumber), 'slider'));
+      if (drew) performance.measure('pendant:input-to-frame', 'pendant:input');
       performance.clearMarks('pendant:input');
       trimMeasures();
     });

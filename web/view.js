@@ -55,10 +55,27 @@ export function createView(canvas, state) {
     if (!raf) raf = requestAnimationFrame(run);
   }
 
+  // A change made through drawWith() is drawn by this subscriber, the first
+  // one (app.js makes the view before the panels), so the canvas is drawn
+  // before the panels write their text: the canvas's fillText brings the
+  // page's style up to date, which after those writes cost each slider step
+  // about 0.4 ms (tests/bench-page.mjs).
+  let during = null; // {drew} while drawWith's change runs
   state.subscribe((q) => {
     viewer.setPose(state.robot, q);
-    request();
+    if (during && !during.drew) during.drew = draw();
+    else request();
   });
+  /** Runs `change()` (one state change) and draws it at once; returns whether it drew. */
+  function drawWith(change) {
+    const run = (during = { drew: false });
+    try {
+      change();
+    } finally {
+      during = null;
+    }
+    return draw() || run.drew;
+  }
 
   // --- size and pixel ratio ---------------------------------------------------
   let lastSize = '';
@@ -243,6 +260,7 @@ export function createView(canvas, state) {
   return {
     /** Draws now if anything changed; returns whether it drew. */
     flush: draw,
+    drawWith,
     /** Runs `fn(now)` before every frame until removed (playback). */
     addTicker(fn) {
       tickers.add(fn);

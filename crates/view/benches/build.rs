@@ -5,6 +5,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use nalgebra::Matrix4;
 use nalgebra::Vector3;
 use puma_view::paint::{paint, Canvas2d};
+use puma_view::Rgba;
 use puma_view::{
     ArmPose, ArmStatus, Camera, GhostArm, GhostStyle, Scene, SceneOptions, SingularityDistance,
     SingularityStatus, WorkspaceShell,
@@ -26,11 +27,11 @@ impl Canvas2d for Null {
     fn reset(&mut self) {}
     fn clear(&mut self, _: f64, _: f64) {}
     fn fill_all(&mut self, _: f64, _: f64) {}
-    fn set_fill_style(&mut self, css: &str) {
-        black_box(css);
+    fn set_fill_style(&mut self, color: Rgba) {
+        black_box(color);
     }
-    fn set_stroke_style(&mut self, css: &str) {
-        black_box(css);
+    fn set_stroke_style(&mut self, color: Rgba) {
+        black_box(color);
     }
     fn set_line_width(&mut self, _: f64) {}
     fn set_font(&mut self, _: &str) {}
@@ -140,6 +141,21 @@ fn bench(c: &mut Criterion) {
     };
     c.bench_function("scene_build_status", |b| {
         b.iter(|| Scene::build(black_box(&p), &camera, &warned, &[]))
+    });
+    // issue 10's figure: eight ghost arms and the goal, the workspace shell and the status marks
+    // (collision colouring included) all on in one frame
+    let everything = SceneOptions {
+        status: warned.status,
+        show_workspace: true,
+        workspace: shell.workspace.clone(),
+        ..ghosts.clone()
+    };
+    c.bench_function("scene_build_everything", |b| {
+        b.iter(|| Scene::build(black_box(&p), &camera, &everything, &[]))
+    });
+    let list = Scene::build(&p, &camera, &everything, &[]);
+    c.bench_function("paint_null_canvas_everything", |b| {
+        b.iter(|| paint(&mut Null, black_box(&list)))
     });
     // what `Viewer.setPose` now adds to the frames: the status from the kinematics
     let robot = puma_kinematics::Robot::puma560();

@@ -106,17 +106,7 @@ impl Builder<'_> {
         let n = self.facets;
         let max_sec = self.opt.max_section_length.max(0.01);
         let sections = ((len / max_sec).ceil() as usize).clamp(1, 64);
-        let dtheta = core::f64::consts::TAU / n as f64;
-        // (sin, cos) of the facet edges k·dθ (k = 0..=n) and of the facet middles (k + ½)·dθ
-        let mut edge = [(0.0, 1.0); 65];
-        let mut mid = [(0.0, 1.0); 64];
-        for k in 0..=n {
-            edge[k] = (k as f64 * dtheta).sin_cos();
-            if k < n {
-                mid[k] = ((k as f64 + 0.5) * dtheta).sin_cos();
-            }
-        }
-        let apothem = s.radius * (0.5 * dtheta).cos();
+        let apothem = s.radius * self.turns.apothem;
         let sec_len = len / sections as f64;
         let bound = (0.25 * sec_len * sec_len + s.radius * s.radius).sqrt();
         // Each section is a convex piece: with back faces culled its visible facets never overlap
@@ -129,14 +119,14 @@ impl Builder<'_> {
             let p1 = s.a + w * (len * (j + 1) as f64 / sections as f64);
             let key = self.view.to_view(&((p0 + p1) * 0.5)).z - bound;
             for k in 0..n {
-                let (sm, cm) = mid[k];
+                let (sm, cm) = self.turns.middles[k];
                 let normal = u * cm + v * sm;
                 let center = (p0 + p1) * 0.5 + normal * apothem;
                 if !self.facing(&normal, &center) {
                     continue;
                 }
-                let (s0, c0) = edge[k];
-                let (s1, c1) = edge[k + 1];
+                let (s0, c0) = self.turns.edges[k];
+                let (s1, c1) = self.turns.edges[k + 1];
                 let o0 = (u * c0 + v * s0) * s.radius;
                 let o1 = (u * c1 + v * s1) * s.radius;
                 let color = self.shade(s.color, &normal);
@@ -161,7 +151,7 @@ impl Builder<'_> {
                 self.scratch.clear();
                 for i in 0..n {
                     let k = if backwards { n - 1 - i } else { i };
-                    let (sk, ck) = edge[k];
+                    let (sk, ck) = self.turns.edges[k];
                     let q = self.view.to_view(&(center + (u * ck + v * sk) * s.radius));
                     self.scratch.push(q);
                 }
@@ -215,13 +205,10 @@ impl Builder<'_> {
         } else {
             (Vector3::x(), Vector3::y())
         };
-        const HALF: usize = 8;
         self.scratch.clear();
         // half circle around b (from +side through +dir to −side), then around a
         for (c, sign) in [(b, 1.0), (a, -1.0)] {
-            for k in 0..=HALF {
-                let t = core::f64::consts::PI * k as f64 / HALF as f64;
-                let (st, ct) = t.sin_cos();
+            for &(st, ct) in &self.turns.half_circle {
                 let p = c + (side * ct * sign + dir * st * sign) * s.radius;
                 let q = self.view.to_view(&p);
                 self.scratch.push(q);

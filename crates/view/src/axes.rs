@@ -158,7 +158,7 @@ impl Builder<'_> {
         let tick_len = 0.03 * extent;
         let width = self.px(1.0);
         let color = self.opt.palette.trail_axes;
-        let size = self.px(self.opt.label_size * 0.85);
+        let size = self.px(self.opt.label_size);
         let layer = self.annotation_layer();
         const NAMES: [&str; 3] = ["x (m)", "y (m)", "z (m)"];
         for axis in 0..3 {

@@ -2,79 +2,151 @@
 //! `CanvasRenderingContext2d`. No geometry happens here — [`crate::paint::paint`] replays the
 //! list through the [`Canvas2d`] implementation below.
 
+use wasm_bindgen::JsValue;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use crate::camera::Camera;
+use crate::color::Rgba;
 use crate::display::DisplayList;
 use crate::paint::{paint, Canvas2d};
 use crate::state::ViewState;
 
-/// [`Canvas2d`] over a borrowed web-sys context.
-struct Ctx<'a>(&'a CanvasRenderingContext2d);
+/// Slots of a [`Painter`]'s colour cache (a power of two): a frame has a few hundred shades.
+const COLOR_SLOTS: usize = 1024;
 
-impl Canvas2d for Ctx<'_> {
-    fn reset(&mut self) {
-        let _ = self.0.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0);
-        self.0.set_global_alpha(1.0);
-        self.0.set_line_cap("round");
-        self.0.set_line_join("round");
-        self.0.set_text_align("center");
-        self.0.set_text_baseline("middle");
+/// Draws display lists on one canvas's 2D context, keeping what outlives a frame: each colour's
+/// CSS string as a JS string (a slider step's facets spent 0.4 ms decoding new strings), and the
+/// font, caps, joins and text alignment the context already has (Chromium re-resolves a font on
+/// every set). The context must be drawn on only through this painter, and
+/// [`Painter::context_reset`] told when resizing the canvas reset its state.
+pub struct Painter {
+    ctx: CanvasRenderingContext2d,
+    /// Direct-mapped by a hash of the colour: a `HashMap`'s SipHash was 75 µs a frame in wasm.
+    colors: Vec<Option<(Rgba, JsValue)>>,
+    font: Option<String>,
+    /// Whether the line caps, joins and text alignment are set on the context.
+    configured: bool,
+    buf: String,
+}
+
+impl Painter {
+    /// A painter on `ctx`.
+    #[must_use]
+    pub fn new(ctx: CanvasRenderingContext2d) -> Self {
+        Self {
+            ctx,
+            colors: vec![None; COLOR_SLOTS],
+            font: None,
+            configured: false,
+            buf: String::with_capacity(32),
+        }
     }
-    fn clear(&mut self, width: f64, height: f64) {
-        self.0.clear_rect(0.0, 0.0, width, height);
+
+    /// Clear the canvas to the list's background and draw every item in list order.
+    ///
+    /// The context's transform is reset to identity, because the list is already in device
+    /// pixels (the canvas's `width`/`height` must be the CSS size × DPR: see [`fit_canvas`]).
+    pub fn draw(&mut self, list: &DisplayList) {
+        paint(self, list);
     }
-    fn fill_all(&mut self, width: f64, height: f64) {
-        self.0.fill_rect(0.0, 0.0, width, height);
-    }
-    fn set_fill_style(&mut self, css: &str) {
-        self.0.set_fill_style_str(css);
-    }
-    fn set_stroke_style(&mut self, css: &str) {
-        self.0.set_stroke_style_str(css);
-    }
-    fn set_line_width(&mut self, width: f64) {
-        self.0.set_line_width(width);
-    }
-    fn set_font(&mut self, css: &str) {
-        self.0.set_font(css);
-    }
-    fn begin_path(&mut self) {
-        self.0.begin_path();
-    }
-    fn move_to(&mut self, x: f64, y: f64) {
-        self.0.move_to(x, y);
-    }
-    fn line_to(&mut self, x: f64, y: f64) {
-        self.0.line_to(x, y);
-    }
-    fn close_path(&mut self) {
-        self.0.close_path();
-    }
-    fn circle(&mut self, x: f64, y: f64, r: f64) {
-        let _ = self.0.arc(x, y, r, 0.0, core::f64::consts::TAU);
-    }
-    fn fill(&mut self) {
-        self.0.fill();
-    }
-    fn stroke(&mut self) {
-        self.0.stroke();
-    }
-    fn fill_text(&mut self, text: &str, x: f64, y: f64) {
-        let _ = self.0.fill_text(text, x, y);
+
+    /// Forget the context's state: after the canvas's size was set, which resets it.
+    pub fn context_reset(&mut self) {
+        self.font = None;
+        self.configured = false;
     }
 }
 
-/// Clear the canvas to the list's background and draw every item in list order.
-///
-/// The context's transform is reset to identity, because the list is already in device pixels
-/// (the canvas's `width`/`height` must be the CSS size × DPR: see [`fit_canvas`]).
-pub fn draw(ctx: &CanvasRenderingContext2d, list: &DisplayList) {
-    paint(&mut Ctx(ctx), list);
+/// The JS string of `color` from its slot of `colors`, made (through `buf`) when the slot holds
+/// another colour. (Always `Some`.)
+fn css<'a>(
+    colors: &'a mut [Option<(Rgba, JsValue)>],
+    buf: &mut String,
+    color: Rgba,
+) -> Option<&'a JsValue> {
+    let key = u32::from_le_bytes([color.r, color.g, color.b, color.a]);
+    // Fibonacci hashing: the top bits of key × 2³²/φ.
+    let slot = (key.wrapping_mul(0x9E37_79B9) >> (32 - COLOR_SLOTS.trailing_zeros())) as usize;
+    let entry = &mut colors[slot];
+    if entry.as_ref().is_none_or(|(c, _)| *c != color) {
+        use core::fmt::Write as _;
+        buf.clear();
+        let _ = write!(buf, "{color}");
+        *entry = Some((color, JsValue::from_str(buf)));
+    }
+    entry.as_ref().map(|(_, value)| value)
+}
+
+impl Canvas2d for Painter {
+    fn reset(&mut self) {
+        let _ = self.ctx.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0);
+        self.ctx.set_global_alpha(1.0);
+        if !self.configured {
+            self.ctx.set_line_cap("round");
+            self.ctx.set_line_join("round");
+            self.ctx.set_text_align("center");
+            self.ctx.set_text_baseline("middle");
+            self.configured = true;
+        }
+    }
+    fn clear(&mut self, width: f64, height: f64) {
+        self.ctx.clear_rect(0.0, 0.0, width, height);
+    }
+    fn fill_all(&mut self, width: f64, height: f64) {
+        self.ctx.fill_rect(0.0, 0.0, width, height);
+    }
+    // web-sys deprecates the `JsValue` style setters in favour of the `&str` ones, which decode
+    // a new JS string from wasm memory on every call; these pass the string made once.
+    #[allow(deprecated)]
+    fn set_fill_style(&mut self, color: Rgba) {
+        if let Some(value) = css(&mut self.colors, &mut self.buf, color) {
+            self.ctx.set_fill_style(value);
+        }
+    }
+    #[allow(deprecated)]
+    fn set_stroke_style(&mut self, color: Rgba) {
+        if let Some(value) = css(&mut self.colors, &mut self.buf, color) {
+            self.ctx.set_stroke_style(value);
+        }
+    }
+    fn set_line_width(&mut self, width: f64) {
+        self.ctx.set_line_width(width);
+    }
+    fn set_font(&mut self, css: &str) {
+        if self.font.as_deref() != Some(css) {
+            self.ctx.set_font(css);
+            self.font = Some(css.to_owned());
+        }
+    }
+    fn begin_path(&mut self) {
+        self.ctx.begin_path();
+    }
+    fn move_to(&mut self, x: f64, y: f64) {
+        self.ctx.move_to(x, y);
+    }
+    fn line_to(&mut self, x: f64, y: f64) {
+        self.ctx.line_to(x, y);
+    }
+    fn close_path(&mut self) {
+        self.ctx.close_path();
+    }
+    fn circle(&mut self, x: f64, y: f64, r: f64) {
+        let _ = self.ctx.arc(x, y, r, 0.0, core::f64::consts::TAU);
+    }
+    fn fill(&mut self) {
+        self.ctx.fill();
+    }
+    fn stroke(&mut self) {
+        self.ctx.stroke();
+    }
+    fn fill_text(&mut self, text: &str, x: f64, y: f64) {
+        let _ = self.ctx.fill_text(text, x, y);
+    }
 }
 
 /// Set the canvas's backing-store size (`width`/`height` attributes) to the camera's viewport in
-/// device pixels, if it differs. Returns true when it changed (which also clears the canvas).
+/// device pixels, if it differs. Returns true when it changed (which also clears the canvas and
+/// resets its context's state).
 /// The page keeps the canvas's CSS size; call this after [`ViewState::resize`].
 pub fn fit_canvas(canvas: &HtmlCanvasElement, camera: &Camera) -> bool {
     let (w, h) = camera.device_size();
@@ -90,16 +162,17 @@ pub fn fit_canvas(canvas: &HtmlCanvasElement, camera: &Camera) -> bool {
 /// resized), build and draw. Returns whether it drew.
 pub fn redraw_if_needed(
     canvas: &HtmlCanvasElement,
-    ctx: &CanvasRenderingContext2d,
+    painter: &mut Painter,
     state: &mut ViewState,
 ) -> bool {
     if fit_canvas(canvas, state.camera()) {
+        painter.context_reset();
         state.mark_dirty();
     }
     if !state.needs_redraw() {
         return false;
     }
     let list = state.build();
-    draw(ctx, &list);
+    painter.draw(&list);
     true
 }

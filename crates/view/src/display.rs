@@ -183,6 +183,16 @@ impl Part {
     }
 }
 
+/// `x`'s bits as an unsigned integer in the order of [`f64::total_cmp`].
+fn ordered_bits(x: f64) -> u64 {
+    let bits = x.to_bits();
+    if bits >> 63 == 1 {
+        !bits
+    } else {
+        bits | 1 << 63
+    }
+}
+
 /// One entry of a [`DisplayList`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Item {
@@ -240,15 +250,31 @@ impl DisplayList {
     /// `Scene` from far to near (descending depth; NaN depths first). The sort is stable, so
     /// equal keys keep insertion order, and `Ground`/`Overlay` keep their insertion order.
     pub fn sort(&mut self) {
-        self.items.sort_by(|a, b| {
-            a.layer.cmp(&b.layer).then_with(|| {
-                if a.layer == Layer::Scene {
-                    b.depth.total_cmp(&a.depth)
+        // Sorts 16-byte keys and moves each item once, instead of sorting the ~80-byte items
+        // themselves: the sort was 17 % of an everything-on frame (`cargo bench -p puma-view
+        // --bench build`). The index in the key keeps equal keys in insertion order.
+        let mut keys: Vec<(u8, u64, u32)> = self
+            .items
+            .iter()
+            .enumerate()
+            .map(|(i, it)| {
+                let depth = if it.layer == Layer::Scene {
+                    !ordered_bits(it.depth)
                 } else {
-                    core::cmp::Ordering::Equal
-                }
+                    0
+                };
+                (it.layer as u8, depth, i as u32)
             })
-        });
+            .collect();
+        keys.sort_unstable();
+        let mut items: Vec<Option<Item>> = core::mem::take(&mut self.items)
+            .into_iter()
+            .map(Some)
+            .collect();
+        self.items = keys
+            .iter()
+            .filter_map(|&(_, _, i)| items[i as usize].take())
+            .collect();
     }
 
     /// Number of items.

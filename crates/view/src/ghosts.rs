@@ -186,7 +186,7 @@ impl Builder<'_> {
 
 /// The convex hull of `pts` (Andrew's monotone chain), counter-clockwise in a y-up frame.
 pub(crate) fn convex_hull(mut pts: Vec<ScreenPoint>) -> Vec<ScreenPoint> {
-    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    pts.sort_unstable_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
     let cross = |o: ScreenPoint, a: ScreenPoint, b: ScreenPoint| {
         (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x)
     };

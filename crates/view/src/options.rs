@@ -66,7 +66,9 @@ pub struct SceneOptions {
     pub line_width: f64,
     /// Trail line width, CSS px (default 2).
     pub trail_width: f64,
-    /// Label font size, CSS px (default 12).
+    /// Font size of every label — frame names, singularity distances, the trail's ticks — CSS px
+    /// (default 12). One size, so the painter sets the canvas's font once (see
+    /// [`crate::paint`]).
     pub label_size: f64,
     /// Direction towards the light **in view coordinates** (x right, y up, z towards the viewer),
     /// so the arm stays lit however the camera orbits; normalised when used.

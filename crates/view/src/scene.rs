@@ -122,6 +122,7 @@ impl Scene {
             scratch: Vec::with_capacity(64),
             clipped: Vec::with_capacity(64),
             solids: Vec::with_capacity(16),
+            turns: Turns::new(options.facets.clamp(3, 64)),
         };
         b.floor(pose);
         if pose.is_finite() {
@@ -163,6 +164,41 @@ pub(crate) struct Builder<'a> {
     pub(crate) scratch: Vec<Vector3<f64>>,
     pub(crate) clipped: Vec<Vector3<f64>>,
     pub(crate) solids: Vec<Solid>,
+    /// The angles every cylinder and shadow of this frame is cut at.
+    pub(crate) turns: Turns,
+}
+
+/// `(sin, cos)` tables shared by every solid of a frame, so a frame computes them once instead
+/// of once per cylinder and shadow (they were 8 % of an everything-on frame, `cargo bench -p
+/// puma-view --bench build`).
+pub(crate) struct Turns {
+    /// Of the facet edges `k·2π/n`, `k = 0..=n`.
+    pub(crate) edges: Vec<(f64, f64)>,
+    /// Of the facet middles `(k + ½)·2π/n`, `k = 0..n`.
+    pub(crate) middles: Vec<(f64, f64)>,
+    /// `cos(π/n)`: a facet's distance from the axis over the radius.
+    pub(crate) apothem: f64,
+    /// Of `k·π/SHADOW_HALF`, `k = 0..=SHADOW_HALF`: a shadow's half circles.
+    pub(crate) half_circle: [(f64, f64); SHADOW_HALF + 1],
+}
+
+/// Segments of each half circle of a shadow's outline.
+pub(crate) const SHADOW_HALF: usize = 8;
+
+impl Turns {
+    fn new(facets: usize) -> Self {
+        let step = core::f64::consts::TAU / facets as f64;
+        Self {
+            edges: (0..=facets).map(|k| (k as f64 * step).sin_cos()).collect(),
+            middles: (0..facets)
+                .map(|k| ((k as f64 + 0.5) * step).sin_cos())
+                .collect(),
+            apothem: (0.5 * step).cos(),
+            half_circle: core::array::from_fn(|k| {
+                (core::f64::consts::PI * k as f64 / SHADOW_HALF as f64).sin_cos()
+            }),
+        }
+    }
 }
 
 /// The origin of a homogeneous transform.

@@ -324,7 +324,7 @@ impl Builder<'_> {
         if !opt.show_singularities {
             return;
         }
-        let size = self.px(opt.label_size * 0.92);
+        let size = self.px(opt.label_size);
         let pad = self.px(3.0);
         let mut placed: Vec<(f64, f64, f64, f64)> = Vec::with_capacity(3);
         for (i, kind) in SingularityKind::ALL.into_iter().enumerate() {

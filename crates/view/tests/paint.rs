@@ -23,11 +23,11 @@ impl Canvas2d for Recorder {
     fn fill_all(&mut self, w: f64, h: f64) {
         self.calls.push(format!("fillRect {w} {h}"));
     }
-    fn set_fill_style(&mut self, css: &str) {
-        self.calls.push(format!("fillStyle {css}"));
+    fn set_fill_style(&mut self, color: Rgba) {
+        self.calls.push(format!("fillStyle {color}"));
     }
-    fn set_stroke_style(&mut self, css: &str) {
-        self.calls.push(format!("strokeStyle {css}"));
+    fn set_stroke_style(&mut self, color: Rgba) {
+        self.calls.push(format!("strokeStyle {color}"));
     }
     fn set_line_width(&mut self, w: f64) {
         self.calls.push(format!("lineWidth {w}"));
@@ -191,18 +191,15 @@ fn paints_each_primitive_with_the_right_calls() {
         "close",
         "fill",
         "stroke",
-        // line
+        // the line and the polyline after it, of the same colour and width: one path
         "begin",
         "M 1 1",
         "L 2 2",
-        "strokeStyle rgba(0,0,255,0.200)",
-        "lineWidth 3",
-        "stroke",
-        // polyline, same stroke
-        "begin",
         "M 0 0",
         "L 1 0",
         "L 1 1",
+        "strokeStyle rgba(0,0,255,0.200)",
+        "lineWidth 3",
         "stroke",
         // circle outline only
         "begin",
@@ -228,9 +225,15 @@ fn a_real_scene_paints_every_item_once() {
     );
     let mut r = Recorder::default();
     paint(&mut r, &list);
-    let filled_or_stroked_paths = r.calls.iter().filter(|c| *c == "begin").count();
-    let texts = r.calls.iter().filter(|c| c.starts_with("text ")).count();
-    assert_eq!(filled_or_stroked_paths + texts, list.len());
+    // every polygon, line and polyline is one subpath (one moveTo), a circle an arc
+    let count = |prefix: &str| r.calls.iter().filter(|c| c.starts_with(prefix)).count();
+    assert_eq!(count("M ") + count("circle ") + count("text "), list.len());
+    // and the runs of lines and of opaque shadows are far fewer paths
+    assert!(
+        count("begin") < list.len() * 3 / 4,
+        "{} paths",
+        count("begin")
+    );
     // style changes are far fewer than primitives thanks to the cache
     let style_calls = r
         .calls
@@ -247,4 +250,86 @@ fn a_real_scene_paints_every_item_once() {
         r.calls.iter().filter(|c| **c == grid_style).count() <= 3,
         "grid lines share one stroke style"
     );
+}
+
+#[test]
+fn every_label_of_a_busy_frame_is_in_one_font() {
+    // frame names, the singularity labels and the trail's ticks: one `font` set a frame
+    let trail: Vec<_> = (0..50)
+        .map(|i| v(0.4, 0.01 * i as f64, -0.3 + 0.004 * i as f64))
+        .collect();
+    let options = SceneOptions {
+        show_trail_axes: true,
+        status: common::puma_status(q_a()),
+        ..SceneOptions::default()
+    };
+    let list = Scene::build(&puma_pose(q_a()), &camera(), &options, &trail);
+    let mut r = Recorder::default();
+    paint(&mut r, &list);
+    let texts = r.calls.iter().filter(|c| c.starts_with("text ")).count();
+    let fonts = r.calls.iter().filter(|c| c.starts_with("font ")).count();
+    assert!(texts > 8, "{texts} labels");
+    assert_eq!(fonts, 1);
+}
+
+#[test]
+fn runs_of_one_style_are_drawn_as_one_path_and_nothing_else_is() {
+    let (red, grey) = (Rgba::hex(0xFF0000), Rgba::hex(0x808080));
+    let square = |x: f64, ccw: bool| {
+        let pts = vec![p(x, 0.0), p(x + 1.0, 0.0), p(x + 1.0, 1.0), p(x, 1.0)];
+        Primitive::Polygon {
+            points: if ccw {
+                pts.into_iter().rev().collect()
+            } else {
+                pts
+            },
+            fill: red,
+            stroke: None,
+        }
+    };
+    let line = |color: Rgba, width: f64| Primitive::Line {
+        from: p(0.0, 0.0),
+        to: p(1.0, 1.0),
+        width,
+        color,
+    };
+    let mut list = DisplayList::new(20.0, 10.0, Rgba::new(0, 0, 0, 0));
+    for primitive in [
+        square(0.0, false),
+        square(2.0, false), // same fill and winding: same path
+        square(4.0, true),  // the other winding would cut a hole where they overlap: new path
+        Primitive::Polygon {
+            points: vec![p(0.0, 0.0), p(1.0, 0.0), p(0.0, 1.0)],
+            fill: red.with_alpha(100), // translucent: on its own
+            stroke: None,
+        },
+        line(grey, 1.0),
+        line(grey, 1.0), // same stroke: same path
+        line(grey, 2.0), // another width: new path
+        line(red, 2.0),  // another colour: new path
+        square(6.0, false),
+    ] {
+        list.push(Layer::Scene, Part::Grid, 0.0, primitive);
+    }
+    let mut r = Recorder::default();
+    paint(&mut r, &list);
+    let ends: Vec<&str> = r
+        .calls
+        .iter()
+        .filter(|c| *c == "fill" || *c == "stroke" || *c == "begin")
+        .map(String::as_str)
+        .collect();
+    assert_eq!(
+        ends,
+        [
+            "begin", "fill", // squares 1 and 2
+            "begin", "fill", // square 3
+            "begin", "fill", // the translucent triangle
+            "begin", "stroke", // lines 1 and 2
+            "begin", "stroke", // line 3
+            "begin", "stroke", // line 4
+            "begin", "fill", // the last square
+        ]
+    );
+    assert_eq!(r.calls.iter().filter(|c| c.starts_with("M ")).count(), 9);
 }

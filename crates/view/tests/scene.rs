@@ -220,6 +220,70 @@ fn a_near_polygon_is_drawn_after_a_far_one() {
 }
 
 #[test]
+fn sorting_matches_a_stable_sort_by_layer_then_far_to_near() {
+    // 3,000 items over the three layers with repeated depths, ±0, ±∞ and NaNs of both signs:
+    // the list's key sort must give exactly the order of the contract's stable sort.
+    let depths = [
+        1.0,
+        0.5,
+        -0.25,
+        0.0,
+        -0.0,
+        2.0,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        -f64::NAN,
+        1e-300,
+        -1e300,
+    ];
+    let layers = [Layer::Ground, Layer::Scene, Layer::Overlay];
+    let mut list = DisplayList::new(10.0, 10.0, Rgba::rgb(255, 255, 255));
+    let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
+    for i in 0..3000 {
+        seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+        let depth = if seed >> 60 < 4 {
+            depths[(seed >> 33) as usize % depths.len()]
+        } else {
+            ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 4.0
+        };
+        let point = puma_view::ScreenPoint::new(i as f64, 0.0);
+        list.push(
+            layers[(seed >> 40) as usize % 3],
+            Part::Link((i % 7) as u8),
+            depth,
+            Primitive::Line {
+                from: point,
+                to: point,
+                width: 1.0,
+                color: Rgba::rgb(0, 0, 0),
+            },
+        );
+    }
+    let mut expected = list.items.clone();
+    expected.sort_by(|a, b| {
+        a.layer.cmp(&b.layer).then_with(|| {
+            if a.layer == Layer::Scene {
+                b.depth.total_cmp(&a.depth)
+            } else {
+                core::cmp::Ordering::Equal
+            }
+        })
+    });
+    list.sort();
+    let order = |items: &[puma_view::Item]| -> Vec<u64> {
+        items
+            .iter()
+            .map(|it| match it.primitive {
+                Primitive::Line { from, .. } => from.x as u64,
+                _ => unreachable!("only lines were pushed"),
+            })
+            .collect()
+    };
+    assert_eq!(order(&list.items), order(&expected));
+}
+
+#[test]
 fn back_face_culling_drops_about_half_the_facets_and_keeps_one_winding() {
     let pose = puma_pose([0.3, -1.2, -0.4, 0.7, 0.9, -0.5]);
     let solid = |p: Part| matches!(p, Part::Link(_) | Part::Joint(_) | Part::Pedestal);

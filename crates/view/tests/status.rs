@@ -386,8 +386,8 @@ impl Canvas2d for Texts {
     fn reset(&mut self) {}
     fn clear(&mut self, _: f64, _: f64) {}
     fn fill_all(&mut self, _: f64, _: f64) {}
-    fn set_fill_style(&mut self, _: &str) {}
-    fn set_stroke_style(&mut self, _: &str) {}
+    fn set_fill_style(&mut self, _: Rgba) {}
+    fn set_stroke_style(&mut self, _: Rgba) {}
     fn set_line_width(&mut self, _: f64) {}
     fn set_font(&mut self, _: &str) {}
     fn begin_path(&mut self) {}

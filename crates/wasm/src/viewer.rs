@@ -35,7 +35,7 @@ const GHOST_STYLES: [&str; 3] = ["goal", "solution", "outOfLimits"];
 #[wasm_bindgen]
 pub struct Viewer {
     canvas: HtmlCanvasElement,
-    ctx: CanvasRenderingContext2d,
+    painter: canvas::Painter,
     state: ViewState,
     /// The model of the last pose, and the one the workspace shell was built for.
     model: Option<puma_kinematics::Robot>,
@@ -72,7 +72,7 @@ impl Viewer {
         let state = ViewState::new(w, h, sane_dpr(dpr));
         Ok(Viewer {
             canvas,
-            ctx,
+            painter: canvas::Painter::new(ctx),
             state,
             model: None,
             shell_model: None,
@@ -476,7 +476,7 @@ impl Viewer {
 
     /// Draws if anything changed since the last draw; returns whether it drew.
     pub fn draw(&mut self) -> bool {
-        canvas::redraw_if_needed(&self.canvas, &self.ctx, &mut self.state)
+        canvas::redraw_if_needed(&self.canvas, &mut self.painter, &mut self.state)
     }
 }
 
