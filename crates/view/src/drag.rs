@@ -73,9 +73,16 @@ fn segment_distance(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
 
 /// The world points of the ring about `axis` (unit) centred at `o`, radius `r`.
 fn ring_points(o: &Vector3<f64>, axis: &Vector3<f64>, r: f64) -> [Vector3<f64>; RING_SEGMENTS] {
+    // (sin, cos) of the ring's angles, computed once: three rings a frame.
+    static TURNS: std::sync::OnceLock<[(f64, f64); RING_SEGMENTS]> = std::sync::OnceLock::new();
+    let turns = TURNS.get_or_init(|| {
+        core::array::from_fn(|k| {
+            (k as f64 * core::f64::consts::TAU / RING_SEGMENTS as f64).sin_cos()
+        })
+    });
     let (u, v) = perpendiculars(axis);
     core::array::from_fn(|k| {
-        let (s, c) = (k as f64 * core::f64::consts::TAU / RING_SEGMENTS as f64).sin_cos();
+        let (s, c) = turns[k];
         o + (u * c + v * s) * r
     })
 }

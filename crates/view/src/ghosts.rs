@@ -84,7 +84,7 @@ impl std::error::Error for GhostArmError {}
 pub const MAX_GHOST_ARMS: usize = 9;
 
 /// Points around each end of a ghost cylinder whose projections' hull is its outline.
-const GHOST_RIM: usize = 10;
+const GHOST_RIM: usize = 8;
 
 impl GhostArm {
     /// Fill colour (alpha included) and facet outline of this ghost under `palette`.

@@ -220,10 +220,6 @@ pub fn body_of(part: Part) -> Option<usize> {
     }
 }
 
-/// Points on each end rim of an outlined cylinder: the facet count, so the outline is the drawn
-/// cylinder's own silhouette.
-const OUTLINE_MAX_RIM: usize = 64;
-
 impl Builder<'_> {
     /// The base colour of an arm solid after its limit tint and contact colour, and the outline
     /// (the silhouette, drawn over its facets) a body near or in contact gets.
@@ -275,17 +271,15 @@ impl Builder<'_> {
     }
 
     /// The silhouette of a solid drawn by [`Builder::cylinder`] (the hull of its end rims, at
-    /// the facets' own angles), stroked, unfilled, just in front of its facets in the sort.
+    /// the facets' own angles, so it is the drawn cylinder's own silhouette), stroked, unfilled, just in front of its facets in the sort.
     pub(crate) fn outline(&mut self, s: &Solid, stroke: Stroke) {
         let Some((len, _, u, v)) = s.axes() else {
             return;
         };
-        let n = self.facets.min(OUTLINE_MAX_RIM);
-        let dtheta = core::f64::consts::TAU / n as f64;
+        let n = self.facets;
         let mut pts: Vec<ScreenPoint> = Vec::with_capacity(2 * n);
         for c in [s.a, s.b] {
-            for k in 0..n {
-                let (sk, ck) = (k as f64 * dtheta).sin_cos();
+            for &(sk, ck) in &self.turns.edges[..n] {
                 match self.view.project(&(c + (u * ck + v * sk) * s.radius)) {
                     Some((x, y, _)) => pts.push(ScreenPoint::new(x, y)),
                     None => return,
