@@ -2,7 +2,8 @@
 //! `CanvasRenderingContext2d`. No geometry happens here — [`crate::paint::paint`] replays the
 //! list through the [`Canvas2d`] implementation below.
 
-use wasm_bindgen::JsValue;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use crate::camera::Camera;
@@ -10,6 +11,30 @@ use crate::color::Rgba;
 use crate::display::DisplayList;
 use crate::paint::{paint, Canvas2d};
 use crate::state::ViewState;
+
+#[wasm_bindgen]
+extern "C" {
+    /// The 2D context seen with integer path coordinates: a wasm `i32` reaches JS as a small
+    /// integer, where every `f64` argument of web-sys's `moveTo`/`lineTo` became a new heap
+    /// number — 100 KiB of garbage a frame with everything on, and a minor GC every frame or two
+    /// in the slider's tail (`tests/bench-page.mjs`, Chromium's heap sampler).
+    #[wasm_bindgen(js_name = CanvasRenderingContext2D)]
+    type IntPath;
+    #[wasm_bindgen(method, js_name = moveTo)]
+    fn move_to(this: &IntPath, x: i32, y: i32);
+    #[wasm_bindgen(method, js_name = lineTo)]
+    fn line_to(this: &IntPath, x: i32, y: i32);
+}
+
+/// Path coordinates go to the context in 1/`SUBPIXELS` device px, as integers, under a
+/// `1/SUBPIXELS` transform: finer than the rasteriser's own subpixel grid.
+const SUBPIXELS: f64 = 16.0;
+
+/// `v` device px in path units, saturating far off the canvas (the near plane keeps drawn
+/// points within about 10⁵ px; `i32` holds ±1.3·10⁸ px).
+fn units(v: f64) -> i32 {
+    (v * SUBPIXELS).round() as i32
+}
 
 /// Slots of a [`Painter`]'s colour cache (a power of two): a frame has a few hundred shades.
 const COLOR_SLOTS: usize = 1024;
@@ -50,6 +75,12 @@ impl Painter {
         paint(self, list);
     }
 
+    /// The transform from path units ([`SUBPIXELS`]) to device px.
+    fn device_units(&self) {
+        let k = 1.0 / SUBPIXELS;
+        let _ = self.ctx.set_transform(k, 0.0, 0.0, k, 0.0, 0.0);
+    }
+
     /// Forget the context's state: after the canvas's size was set, which resets it.
     pub fn context_reset(&mut self) {
         self.font = None;
@@ -79,7 +110,7 @@ fn css<'a>(
 
 impl Canvas2d for Painter {
     fn reset(&mut self) {
-        let _ = self.ctx.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0);
+        self.device_units();
         self.ctx.set_global_alpha(1.0);
         if !self.configured {
             self.ctx.set_line_cap("round");
@@ -90,10 +121,12 @@ impl Canvas2d for Painter {
         }
     }
     fn clear(&mut self, width: f64, height: f64) {
-        self.ctx.clear_rect(0.0, 0.0, width, height);
+        self.ctx
+            .clear_rect(0.0, 0.0, width * SUBPIXELS, height * SUBPIXELS);
     }
     fn fill_all(&mut self, width: f64, height: f64) {
-        self.ctx.fill_rect(0.0, 0.0, width, height);
+        self.ctx
+            .fill_rect(0.0, 0.0, width * SUBPIXELS, height * SUBPIXELS);
     }
     // web-sys deprecates the `JsValue` style setters in favour of the `&str` ones, which decode
     // a new JS string from wasm memory on every call; these pass the string made once.
@@ -110,7 +143,7 @@ impl Canvas2d for Painter {
         }
     }
     fn set_line_width(&mut self, width: f64) {
-        self.ctx.set_line_width(width);
+        self.ctx.set_line_width(width * SUBPIXELS);
     }
     fn set_font(&mut self, css: &str) {
         if self.font.as_deref() != Some(css) {
@@ -122,15 +155,20 @@ impl Canvas2d for Painter {
         self.ctx.begin_path();
     }
     fn move_to(&mut self, x: f64, y: f64) {
-        self.ctx.move_to(x, y);
+        self.ctx
+            .unchecked_ref::<IntPath>()
+            .move_to(units(x), units(y));
     }
     fn line_to(&mut self, x: f64, y: f64) {
-        self.ctx.line_to(x, y);
+        self.ctx
+            .unchecked_ref::<IntPath>()
+            .line_to(units(x), units(y));
     }
     fn close_path(&mut self) {
         self.ctx.close_path();
     }
     fn circle(&mut self, x: f64, y: f64, r: f64) {
+        let (x, y, r) = (x * SUBPIXELS, y * SUBPIXELS, r * SUBPIXELS);
         let _ = self.ctx.arc(x, y, r, 0.0, core::f64::consts::TAU);
     }
     fn fill(&mut self) {
@@ -140,7 +178,10 @@ impl Canvas2d for Painter {
         self.ctx.stroke();
     }
     fn fill_text(&mut self, text: &str, x: f64, y: f64) {
+        // In device px: Chromium draws text under a scaling transform far more slowly.
+        let _ = self.ctx.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0);
         let _ = self.ctx.fill_text(text, x, y);
+        self.device_units();
     }
 }
 
