@@ -6,7 +6,8 @@
 //    `performance.mark('first-frame')`), over BENCH_RUNS cold loads;
 //  - main-thread time from a slider 'input' event to the drawn frame, during
 //    a real mouse drag (the page measures `pendant:input-to-frame` from a mark
-//    at the start of the input handler to just after viewer.draw());
+//    at the start of the input handler to just after viewer.draw()), pooled
+//    over BENCH_DRAG_PAGES fresh pages;
 //  - frame intervals, per-frame main-thread work (`pendant:frame`) and long
 //    tasks (PerformanceObserver 'longtask') during the paper's A→B playback;
 //  - frame intervals, the jog panel's per-frame work (`pendant:jog-frame`) and
@@ -17,7 +18,7 @@
 //
 // Prints a table against the budgets and writes tests/results/bench-page.json.
 
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
@@ -26,6 +27,9 @@ import { launchBrowser, openPage } from './support/browser.mjs';
 
 const RUNS = Number(process.env.BENCH_RUNS || 5);
 const DRAG_MOVES = Number(process.env.BENCH_DRAG_MOVES || 240);
+// Drags pooled over this many fresh pages: one page's p95 is its 12th-worst step, which a
+// virtual machine's stolen CPU moves by ±1.5 ms from run to run.
+const DRAG_PAGES = Number(process.env.BENCH_DRAG_PAGES || 3);
 const RESULTS = join(dirname(fileURLToPath(import.meta.url)), 'results', 'bench-page.json');
 
 const JOG_MS = Number(process.env.BENCH_JOG_MS || 3000);
@@ -109,6 +113,32 @@ async function dragSamples(browser, { full = false } = {}) {
     await context.close();
   }
 }
+
+/** dragSamples over DRAG_PAGES fresh pages, pooled. */
+async function pooledDragSamples(browser, options) {
+  const samples = [];
+  const errors = [];
+  for (let i = 0; i < DRAG_PAGES; i++) {
+    const run = await dragSamples(browser, options);
+    samples.push(...run.samples);
+    errors.push(...run.errors);
+  }
+  return { samples, errors };
+}
+
+/**
+ * The share of CPU time the hypervisor took from this machine between two readings of
+ * /proc/stat (the `steal` column), or null where there is none.
+ */
+function cpuTimes() {
+  try {
+    const fields = readFileSync('/proc/stat', 'utf8').split('\n')[0].trim().split(/\s+/).slice(1).map(Number);
+    return { total: fields.reduce((a, b) => a + b, 0), steal: fields[7] ?? 0 };
+  } catch {
+    return null;
+  }
+}
+const stolenShare = (a, b) => (a && b && b.total > a.total ? (b.steal - a.steal) / (b.total - a.total) : null);
 
 /** Plays the paper's A→B at 1× and records frames and long tasks. */
 async function playbackStats(browser, { full = false } = {}) {
@@ -227,12 +257,14 @@ async function main() {
   try {
     const runs = [];
     for (let i = 0; i < RUNS; i++) runs.push(await loadOnce(browser));
-    const drag = await dragSamples(browser);
+    const cpu0 = cpuTimes();
+    const drag = await pooledDragSamples(browser);
     const play = await playbackStats(browser);
     const jog = await jogStats(browser);
     // The same with seven ghost arms, the workspace shell and the status marks drawn.
-    const dragFull = await dragSamples(browser, { full: true });
+    const dragFull = await pooledDragSamples(browser, { full: true });
     const playFull = await playbackStats(browser, { full: true });
+    const stolen = stolenShare(cpu0, cpuTimes());
     const errors = [...runs.flatMap((r) => r.errors), ...drag.errors, ...play.errors, ...jog.errors, ...dragFull.errors, ...playFull.errors];
 
     const frames = runs.map((r) => r.firstFrameMs);
@@ -271,6 +303,7 @@ async function main() {
       ['with ghosts + shell + marks: long tasks during playback; frame interval p95', `${playFull.longTasks.length}; ${ms(quantile(playFull.intervals, 0.95))}`,
         `${BUDGET.longTasks}`, playFull.longTasks.length <= BUDGET.longTasks],
       ['bytes shipped, gzip', kib(totalGzip), `≤ ${BUDGET.gzipKiB} KiB`, totalGzip / 1024 <= BUDGET.gzipKiB],
+      ['CPU stolen by the hypervisor during the timed runs', stolen === null ? 'n/a' : `${(100 * stolen).toFixed(1)} %`, '', true],
     ];
     const w = Math.max(...rows.map((r) => r[0].length));
     console.log(`${'measure'.padEnd(w)}  ${'value'.padStart(30)}  budget`);
@@ -309,6 +342,7 @@ async function main() {
       },
       transfer: { bytes: total, gzip_bytes: totalGzip, files },
       budgets: BUDGET,
+      cpu_stolen_share: stolen,
     };
     writeFileSync(RESULTS, JSON.stringify(summary, null, 2) + '\n');
     console.log(`bench-page: wrote ${RESULTS}`);

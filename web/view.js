@@ -74,7 +74,9 @@ export function createView(canvas, state) {
     } finally {
       during = null;
     }
-    return draw() || run.drew;
+    // What the other subscribers changed in the view (an IK row's ghosts)
+    // waits for the next animation frame rather than a second draw now.
+    return run.drew || draw();
   }
 
   // --- size and pixel ratio ---------------------------------------------------
