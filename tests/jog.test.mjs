@@ -224,7 +224,7 @@ test('a hold into the edge of the workspace stops there and says why', async () 
     assert.deepEqual(await getQ(page), q1, 'the hold stopped while the button is still down');
     await page.mouse.up();
     assert.notDeepEqual(q1, q0, 'it moved up to the edge first');
-    assert.match(await reason(page), /^Jog \+x stopped\. The target is out of reach: the wrist centre is farther from the shoulder than the stretched arm reaches, by \d\.\d{4} m\.$/);
+    assert.match(await reason(page), /^Jog \+x stopped\. The target is out of reach: the wrist centre is farther from the shoulder than the stretched arm reaches, by \d\.\d{4} m\. The target is outside the workspace by \d\.\d{4} m\.$/);
     assert.match(await page.locator('#jog-x-plus').getAttribute('class'), /jog-blocked/);
     // The last step (speed × at most 50 ms) was too far: from q1 the module refuses one that long too.
     const step = robot.jog(Float64Array.from(q1), [LINEAR_SPEED * 0.05, 0, 0, 0, 0, 0], 'world');
@@ -258,7 +258,11 @@ test('a jog that would take J1 past its limit is refused: the reason names J1, q
     await ready(page);
     await pick(page, 'unit-mm');
     await page.click('#jog-x-plus');
-    assert.match(await reason(page), /^Jog \+x stopped\. The target is out of reach: .* by 4\.7 mm\.$/);
+    // and how far outside the workspace the target is: the module's distance, in mm
+    const far = robot.jog(Float64Array.from(await getQ(page)), [0.01, 0, 0, 0, 0, 0], 'world');
+    assert.ok(far.outsideWorkspace > 0.004 && far.outsideWorkspace < 0.005, `${far.outsideWorkspace}`);
+    const mm = (1000 * far.outsideWorkspace).toFixed(1);
+    assert.match(await reason(page), new RegExp(`^Jog \\+x stopped\\. The target is out of reach: .* by 4\\.7 mm\\. The target is outside the workspace by ${mm.replace('.', '\\.')} mm\\.$`));
   });
 });
 

@@ -52,6 +52,9 @@ test('jog +10 mm in x, world and tool, is exact', () => {
   const expected = Float64Array.from(T);
   expected[3] += 0.01;
   assert.ok(maxDiff(Tw, expected) < 1e-12, `world: ${maxDiff(Tw, expected)}`);
+  // It says what it aimed at, and nothing is outside.
+  assert.ok(world.target instanceof Float64Array && maxDiff(world.target, expected) < 1e-15);
+  assert.equal(world.outsideWorkspace, 0);
   // Tool: along the tool's own x axis, the first column of R.
   const tool = robot.jog(q, [0.01, 0, 0, 0, 0, 0], 'tool');
   const Tt = robot.fkine(tool.q);
@@ -79,6 +82,15 @@ test('a stopped jog says why and does not move', () => {
   assert.equal(far.stoppedBy.kind, 'Unreachable');
   assert.equal(far.stoppedBy.joint, null);
   assert.ok(far.stoppedBy.by > 0);
+  // The target it could not reach, and how far outside the workspace it is: what
+  // workspaceDistance says of that target (half a metre above the arm stretched up,
+  // less a fraction of a millimetre, measured off the plane of the arm).
+  const up = Float64Array.from(robot.fkine(robot.named('qr')));
+  up[11] += 0.5;
+  assert.ok(maxDiff(far.target, up) < 1e-15);
+  assert.equal(far.outsideWorkspace, robot.workspaceDistance(up));
+  assert.ok(far.outsideWorkspace > 0.499 && far.outsideWorkspace < 0.5, `${far.outsideWorkspace}`);
+  assert.equal(stop.outsideWorkspace, 0, 'past the waist limit is still inside: the other shoulder reaches it');
   // Across the wrist singularity: about joint 5's axis from θ5 = +0.5° by −1°.
   const q = [0.3, -0.5, -1.0, 0.4, 0.5 * deg, 0.2];
   const frames = robot.fkineAll(q);

@@ -7,8 +7,7 @@
 import { tr2rpy, xyzRpy2tr } from './pkg/puma560.js';
 import { ANGLE, LENGTH, fmt, fmtInput, matrixText, parseNumber, parseNumberList, setText } from './format.js';
 import { describeClamps } from './presets.js';
-import { t, describeError } from './i18n/index.js';
-import { length } from './i18n/words.js';
+import { t, describeError, outsideWorkspace } from './i18n/index.js';
 
 const FIELD_NAMES = ['x', 'y', 'z', 'roll', 'pitch', 'yaw'];
 
@@ -239,7 +238,7 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
     } catch {
       return '';
     }
-    return d > 1e-6 ? ` ${t('workspace.outsideBy', { distance: length(d, { length: prefs.get('length') }) })}` : '';
+    return outsideWorkspace(d, prefs);
   }
 
   function fail(text) {

@@ -10,6 +10,7 @@
 // from the page itself), describeError falls back to the Error's message.
 
 import en from './en.js';
+import { length } from './words.js';
 import zh from './zh.js';
 
 /** Every catalogue, by language code. A new language adds one line here. */
@@ -88,6 +89,15 @@ function sentence(text) {
   if (s === '') return s;
   const first = s.charAt(0).toUpperCase() + s.slice(1);
   return /[.!?…。！？]$/.test(first) ? first : `${first}${current.fullStop ?? '.'}`;
+}
+
+/**
+ * " The target is outside the workspace by 12.3 mm." for a distance (m) past a
+ * micrometre, else "": what the IK panel, a stopped jog and a stopped drag add.
+ */
+export function outsideWorkspace(distance, prefs) {
+  if (!(distance > 1e-6)) return '';
+  return ` ${t('workspace.outsideBy', { distance: length(distance, unitPrefs(prefs)) })}`;
 }
 
 /**

@@ -73,6 +73,11 @@ pub struct Jog {
     /// stop a jog, only contact, and a step out of a contact is made).
     /// `None` when it moved.
     pub stopped_by: Option<KinematicsError>,
+    /// The stepped tool pose the jog aimed at (4×4, world frame, metres): where
+    /// it landed when it moved, and what a stopped jog could not reach (whose
+    /// distance outside the workspace, [`crate::Workspace::distance_outside_pose`],
+    /// tells a student how far off it is).
+    pub target: Matrix4<f64>,
 }
 
 /// One step towards a pose on the current configuration ([`Robot::step_to`]).
@@ -177,6 +182,7 @@ impl Robot {
                 q,
                 moved: false,
                 stopped_by: Some(KinematicsError::Collision { a, b, distance }),
+                target,
             });
         }
         Ok(match (step.problem, step.solution) {
@@ -184,11 +190,13 @@ impl Robot {
                 q: s.q,
                 moved: true,
                 stopped_by: None,
+                target,
             },
             (problem, _) => Jog {
                 q,
                 moved: false,
                 stopped_by: problem,
+                target,
             },
         })
     }

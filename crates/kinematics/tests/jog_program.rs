@@ -48,6 +48,9 @@ fn stepped(t: &Matrix4<f64>, delta: &[f64; 6], frame: JogFrame) -> Matrix4<f64> 
 /// Jogs `q` and checks the step: when it moved, the new pose is `expected`
 /// to 1e-12 and the configuration is kept; when it stopped, q is unchanged.
 fn check_jog(robot: &Robot, q: &[f64; 6], jog: &Jog, expected: &Matrix4<f64>) -> bool {
+    // moved or not, the jog reports the pose it aimed at
+    let (dp, dr) = pose_error(&jog.target, expected);
+    assert!(dp < 1e-14 && dr < 1e-14, "target: {dp:e} m, {dr:e}");
     if jog.moved {
         assert!(jog.stopped_by.is_none());
         let got = robot.fkine(&jog.q).unwrap();
@@ -199,6 +202,24 @@ fn a_jog_out_of_reach_stops() {
     let jog = robot.jog(&q, &[0.0, 0.0, 0.5, 0.0, 0.0, 0.0], JogFrame::World).unwrap();
     assert!(!jog.moved);
     assert_eq!(jog.stopped_by.unwrap().kind(), "Unreachable");
+    // the target it could not reach is 0.5 m above qr's tool point, outside the workspace by
+    // its distance from the surface the stretched arm sweeps (Table 1: no tool, so the tool
+    // point is the wrist centre; the shoulder at the origin; the arm's plane 0.1491 m off the
+    // waist axis; reach a2 + √(a3² + d4²); J2, J3's limits do not cut it above the shoulder),
+    // found here by brute force over a million angles of joint 1
+    let up = robot.fkine(&q).unwrap();
+    let p = translation(&up) + Vector3::new(0.0, 0.0, 0.5);
+    assert_eq!(translation(&jog.target), p);
+    let reach = 0.4318 + (0.0203f64.powi(2) + 0.4331f64.powi(2)).sqrt();
+    let expected = (0..1_000_000)
+        .map(|k| {
+            let (s, c) = (-0.5 + k as f64 * 1e-6).sin_cos();
+            let (u, v) = (p.x * c + p.y * s, -p.x * s + p.y * c);
+            (v - 0.1491).hypot(u.hypot(p.z) - reach)
+        })
+        .fold(f64::INFINITY, f64::min);
+    let outside = robot.workspace().unwrap().distance_outside_pose(&jog.target);
+    assert!((outside - expected).abs() < 1e-9, "{outside} {expected}");
 }
 }
 

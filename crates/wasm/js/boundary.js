@@ -331,9 +331,9 @@ export function planProblem(move, point, t, kind, template, pairs) {
   return out;
 }
 
-/** `{q, moved, stoppedBy}`. */
-export function jogResult(q, moved, stoppedBy) {
-  return { q: new Float64Array(q), moved, stoppedBy };
+/** `{q, moved, stoppedBy, target, outsideWorkspace}`. */
+export function jogResult(q, moved, stoppedBy, target, outsideWorkspace) {
+  return { q: new Float64Array(q), moved, stoppedBy, target: new Float64Array(target), outsideWorkspace };
 }
 
 /** `{n, t, q, qd, qdd, move, ends, problems}`. */

@@ -84,7 +84,7 @@ export interface Contact { a: string; b: string; distance: number; }
 /** The workspace (Robot.workspace): every boundary loop's (r, z) pairs, m, one after the other (outer first), the points per loop, joint 1's plane angle range (rad), the shoulder offset (m) and the world pose (16, row-major) of the frame they are in. */
 export interface Workspace { boundary: Float64Array; loops: number[]; j1: [number, number]; offset: number; frame: Float64Array; }
 /** Result of Robot.jog. */
-export interface JogResult { q: Float64Array; moved: boolean; stoppedBy: Problem | null; }
+export interface JogResult { q: Float64Array; moved: boolean; stoppedBy: Problem | null; target: Float64Array; outsideWorkspace: number; }
 /** A taught point: name and joint vector (rad). */
 export interface ProgramPoint { name: string; q: number[]; }
 /** One move: MoveJ/MoveL to a point, or Wait; duration in s. */

@@ -40,7 +40,13 @@ extern "C" {
     ) -> JsValue;
 
     #[wasm_bindgen(js_name = jogResult)]
-    fn jog_result(q: &[f64], moved: bool, stopped_by: &JsValue) -> JsValue;
+    fn jog_result(
+        q: &[f64],
+        moved: bool,
+        stopped_by: &JsValue,
+        target: &[f64],
+        outside_workspace: f64,
+    ) -> JsValue;
 
     #[wasm_bindgen(js_name = programPlan)]
     fn program_plan(
@@ -278,11 +284,14 @@ impl Robot {
     /// vector, rad) in `frame` (`"world"`: along world axes, turning about
     /// world axes through the tool point; `"tool"`: `T · Trans(d) · Rot(r)`).
     /// The new q is the closed-form IK on q's own configuration, nearest q:
-    /// exact. `{q, moved, stoppedBy}`; when the whole step cannot be made,
+    /// exact. `{q, moved, stoppedBy, target, outsideWorkspace}`; when the whole step cannot be made,
     /// `moved` is false, `q` the input and `stoppedBy` `{kind, joint,
     /// message, …}` with kind `OutOfLimits`, `Unreachable`, `Singular`,
     /// `ConfigChange` or `Collision` (`a`, `b`: the bodies, `distance`: m,
     /// negative — the step would bring them into contact or deeper into it).
+    /// `target` is the stepped pose it aimed at (16 numbers, row-major) and
+    /// `outsideWorkspace` (m) how far that pose's wrist centre is outside the
+    /// workspace when the jog stopped (0 when it moved or is inside).
     #[wasm_bindgen(unchecked_return_type = "JogResult")]
     pub fn jog(
         &self,
@@ -298,7 +307,22 @@ impl Robot {
             .stopped_by
             .as_ref()
             .map_or(JsValue::NULL, |e| problem_obj(None, None, 0.0, e));
-        Ok(jog_result(&jog.q, jog.moved, &stopped))
+        // How far a target it could not reach is outside the workspace (only worked out for a
+        // stop: up to 0.14 ms where it is outside, `cargo bench -p puma-kinematics --bench
+        // workspace`).
+        let outside = if jog.moved {
+            0.0
+        } else {
+            self.core_workspace()
+                .map_or(0.0, |ws| ws.distance_outside_pose(&jog.target).max(0.0))
+        };
+        Ok(jog_result(
+            &jog.q,
+            jog.moved,
+            &stopped,
+            &puma_kinematics::row_major(&jog.target),
+            outside,
+        ))
     }
 
     /// Samples a program (JSON text or a value of the program format) every
