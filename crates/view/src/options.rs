@@ -97,6 +97,12 @@ pub struct SceneOptions {
     pub show_workspace: bool,
     /// The workspace shell to draw when `show_workspace` is set (built once per model).
     pub workspace: Option<Arc<WorkspaceShell>>,
+    /// How far (metres, world) the shell is drawn shifted: the tool point's offset from the wrist
+    /// centre, `R · t`, for the tool orientation `R` the shell is shown for, so it bounds the
+    /// tool points reachable with that orientation (`Workspace::tool_offset` in the kinematics
+    /// crate). Zero (the default) draws the wrist centres' region, which is also the tool
+    /// points' for a model without a tool offset (Table 1).
+    pub workspace_offset: Vector3<f64>,
     /// Draw x, y, z axes with ticks in metres around the trail's bounding box whenever the trail
     /// is drawn (the paper's Figure 8), default true.
     pub show_trail_axes: bool,
@@ -156,6 +162,7 @@ impl Default for SceneOptions {
             show_drag_rings: true,
             show_workspace: false,
             workspace: None,
+            workspace_offset: Vector3::zeros(),
             show_trail_axes: true,
             status: ArmStatus::default(),
             show_limit_tint: true,

@@ -116,11 +116,21 @@ fn thinned(l: &[[f64; 2]]) -> impl Iterator<Item = &[f64; 2]> {
 }
 
 impl Builder<'_> {
-    /// The workspace shell, faint lines depth-sorted in chunks with the arm.
+    /// The workspace shell, faint lines depth-sorted in chunks with the arm, shifted by
+    /// `SceneOptions::workspace_offset`.
     pub(crate) fn workspace_shell(&mut self, shell: &WorkspaceShell) {
         let width = self.px(1.0);
         let color = self.opt.palette.workspace;
+        let offset = self.opt.workspace_offset;
+        let mut shifted = Vec::new();
         for line in shell.lines() {
+            let line = if offset == Vector3::zeros() {
+                line
+            } else {
+                shifted.clear();
+                shifted.extend(line.iter().map(|p| p + offset));
+                &shifted
+            };
             self.polyline_chunks(line, CHUNK, width, color, Part::Workspace);
         }
     }

@@ -188,3 +188,53 @@ fn the_trail_gets_axes_with_round_labels() {
         0
     );
 }
+
+#[test]
+fn an_offset_shell_is_the_shell_of_the_shifted_region() {
+    // The tool points reachable with one orientation: the wrist centres' region shifted by
+    // R·t. Drawn through `workspace_offset`, it must be exactly the shell built in a frame
+    // translated by that offset.
+    let d = Vector3::new(0.05, -0.02, 0.1);
+    let j1 = 160f64.to_radians();
+    let shifted = WorkspaceShell::new(&Matrix4::new_translation(&d), 0.1491, [-j1, j1], &loops());
+    let pose = puma_pose(q_a());
+    let base = SceneOptions {
+        show_workspace: true,
+        ..SceneOptions::default()
+    };
+    let by_offset = SceneOptions {
+        workspace: Some(Arc::new(shell())),
+        workspace_offset: d,
+        ..base.clone()
+    };
+    let by_frame = SceneOptions {
+        workspace: Some(Arc::new(shifted)),
+        ..base
+    };
+    let lines = |o: &SceneOptions| -> Vec<Vec<puma_view::ScreenPoint>> {
+        Scene::build(&pose, &camera(), o, &[])
+            .parts(|p| p == Part::Workspace)
+            .map(|it| match &it.primitive {
+                Primitive::Polyline { points, .. } => points.clone(),
+                other => panic!("{other:?}"),
+            })
+            .collect()
+    };
+    let (a, b) = (lines(&by_offset), lines(&by_frame));
+    assert!(a.len() > 50);
+    assert_eq!(a.len(), b.len());
+    for (la, lb) in a.iter().zip(&b) {
+        for (p, q) in la.iter().zip(lb) {
+            assert!(
+                (p.x - q.x).abs() < 1e-9 && (p.y - q.y).abs() < 1e-9,
+                "{p:?} {q:?}"
+            );
+        }
+    }
+    // and it moved
+    let unshifted = lines(&SceneOptions {
+        workspace_offset: Vector3::zeros(),
+        ..by_offset.clone()
+    });
+    assert!((unshifted[0][0].x - a[0][0].x).abs() > 1.0);
+}

@@ -40,6 +40,10 @@ pub struct Viewer {
     /// The model of the last pose, and the one the workspace shell was built for.
     model: Option<puma_kinematics::Robot>,
     shell_model: Option<puma_kinematics::Robot>,
+    /// That model's workspace, for the shell's shift with the tool's orientation.
+    workspace: Option<puma_kinematics::Workspace>,
+    /// The joints of the last pose.
+    q: Option<[f64; 6]>,
 }
 
 #[wasm_bindgen]
@@ -76,6 +80,8 @@ impl Viewer {
             state,
             model: None,
             shell_model: None,
+            workspace: None,
+            q: None,
         })
     }
 
@@ -100,7 +106,9 @@ impl Viewer {
         // link_frames has checked the length
         if let Ok(q) = <[f64; 6]>::try_from(q.as_slice()) {
             self.state.set_status(arm_status(core, &q));
+            self.q = Some(q);
         }
+        self.shift_shell();
         Ok(())
     }
 
@@ -465,6 +473,7 @@ impl Viewer {
         *flag = visible;
         self.state.set_options(options);
         self.refresh_shell();
+        self.shift_shell();
         Ok(())
     }
 
@@ -497,7 +506,27 @@ impl Viewer {
             ))
         });
         self.state.options_mut().workspace = shell;
+        self.workspace = model.workspace().ok();
         self.shell_model = self.model.clone();
+        self.shift_shell();
+    }
+
+    /// Shifts the shown shell by the tool point's offset from the wrist centre
+    /// for the current tool orientation, so it bounds the tool points reachable
+    /// with that orientation (no shift for a model without a tool offset).
+    fn shift_shell(&mut self) {
+        if !self.state.options().show_workspace {
+            return;
+        }
+        let (Some(ws), Some(model), Some(q)) = (&self.workspace, &self.model, &self.q) else {
+            return;
+        };
+        let offset = model.fkine(q).map_or(Vector3::zeros(), |t| {
+            ws.tool_offset(&t.fixed_view::<3, 3>(0, 0).into_owned())
+        });
+        if self.state.options().workspace_offset != offset {
+            self.state.options_mut().workspace_offset = offset;
+        }
     }
 }
 
