@@ -4,7 +4,7 @@
 use nalgebra::{Matrix4, Vector3};
 
 use crate::color::Rgba;
-use crate::display::{Layer, Part};
+use crate::display::{Layer, Part, Primitive, ScreenPoint};
 use crate::options::SceneOptions;
 use crate::scene::{axis, translation, ArmPose, Builder};
 
@@ -109,6 +109,30 @@ impl Builder<'_> {
         let apothem = s.radius * self.turns.apothem;
         let sec_len = len / sections as f64;
         let bound = (0.25 * sec_len * sec_len + s.radius * s.radius).sqrt();
+        // The facets' corners: ring `j` (section boundary `j`, 0..=sections) at edge angle `k`
+        // (0..=n), in view space, each computed once and shared by the facets and caps that
+        // meet there (a frame with ghosts, shell and marks spent a fifth of its time
+        // re-projecting corners facet by facet).
+        let stride = n + 1;
+        self.rings.clear();
+        for j in 0..=sections {
+            let c = s.a + w * (len * j as f64 / sections as f64);
+            for &(sk, ck) in &self.turns.edges[..=n] {
+                let q = self.view.to_view(&(c + (u * ck + v * sk) * s.radius));
+                self.rings.push(q);
+            }
+        }
+        // In front of the near plane (nearly always), corners are projected once too and the
+        // polygons need no clipping.
+        let near = self.view.near;
+        let in_front = self.rings.iter().all(|q| q.z >= near && q.z.is_finite());
+        self.ring_screen.clear();
+        if in_front {
+            for q in &self.rings {
+                let (x, y) = self.view.view_to_screen(q);
+                self.ring_screen.push(ScreenPoint::new(x, y));
+            }
+        }
         // Each section is a convex piece: with back faces culled its visible facets never overlap
         // one another, so they are drawn together under one sort key — the view depth of the
         // nearest point of the piece's bounding sphere. Sorting whole pieces this way keeps a thin
@@ -125,18 +149,15 @@ impl Builder<'_> {
                 if !self.facing(&normal, &center) {
                     continue;
                 }
-                let (s0, c0) = self.turns.edges[k];
-                let (s1, c1) = self.turns.edges[k + 1];
-                let o0 = (u * c0 + v * s0) * s.radius;
-                let o1 = (u * c1 + v * s1) * s.radius;
                 let color = self.shade(s.color, &normal);
-                let stroke = self.facet_stroke(color);
-                self.scratch.clear();
-                for p in [p0 + o0, p0 + o1, p1 + o1, p1 + o0] {
-                    let q = self.view.to_view(&p);
-                    self.scratch.push(q);
-                }
-                self.emit_scratch_polygon(Layer::Scene, s.part, color, stroke, Some(key));
+                // p0 + o0, p0 + o1, p1 + o1, p1 + o0
+                let corners = [
+                    j * stride + k,
+                    j * stride + k + 1,
+                    (j + 1) * stride + k + 1,
+                    (j + 1) * stride + k,
+                ];
+                self.ring_polygon(&corners, s.part, color, key);
             }
             // End caps belong to the first and last pieces. Every polygon is wound
             // counter-clockwise seen from outside (side facets: tangent × axis = outward normal),
@@ -147,16 +168,37 @@ impl Builder<'_> {
                     continue;
                 }
                 let color = self.shade(s.color, &normal);
-                let stroke = self.facet_stroke(color);
-                self.scratch.clear();
-                for i in 0..n {
-                    let k = if backwards { n - 1 - i } else { i };
-                    let (sk, ck) = self.turns.edges[k];
-                    let q = self.view.to_view(&(center + (u * ck + v * sk) * s.radius));
-                    self.scratch.push(q);
-                }
-                self.emit_scratch_polygon(Layer::Scene, s.part, color, stroke, Some(key));
+                let ring = if backwards { 0 } else { sections * stride };
+                let corners: Vec<usize> = (0..n)
+                    .map(|i| ring + if backwards { n - 1 - i } else { i })
+                    .collect();
+                self.ring_polygon(&corners, s.part, color, key);
             }
+        }
+    }
+
+    /// A facet or cap of the cylinder whose corners are in `self.rings`, by index.
+    fn ring_polygon(&mut self, corners: &[usize], part: Part, color: Rgba, key: f64) {
+        let stroke = self.facet_stroke(color);
+        if self.ring_screen.is_empty() {
+            self.scratch.clear();
+            for &i in corners {
+                let q = self.rings[i];
+                self.scratch.push(q);
+            }
+            self.emit_scratch_polygon(Layer::Scene, part, color, stroke, Some(key));
+        } else {
+            let points = corners.iter().map(|&i| self.ring_screen[i]).collect();
+            self.list.push(
+                Layer::Scene,
+                part,
+                key,
+                Primitive::Polygon {
+                    points,
+                    fill: color,
+                    stroke,
+                },
+            );
         }
     }
 

@@ -122,6 +122,8 @@ impl Scene {
             scratch: Vec::with_capacity(64),
             clipped: Vec::with_capacity(64),
             solids: Vec::with_capacity(16),
+            rings: Vec::with_capacity(128),
+            ring_screen: Vec::with_capacity(128),
             turns: Turns::new(options.facets.clamp(3, 64)),
         };
         b.floor(pose);
@@ -164,6 +166,10 @@ pub(crate) struct Builder<'a> {
     pub(crate) scratch: Vec<Vector3<f64>>,
     pub(crate) clipped: Vec<Vector3<f64>>,
     pub(crate) solids: Vec<Solid>,
+    /// A cylinder's facet corners, view space, and (when all are in front of the near plane)
+    /// on screen ([`Builder::cylinder`]).
+    pub(crate) rings: Vec<Vector3<f64>>,
+    pub(crate) ring_screen: Vec<ScreenPoint>,
     /// The angles every cylinder and shadow of this frame is cut at.
     pub(crate) turns: Turns,
 }
