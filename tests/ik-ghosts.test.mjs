@@ -28,10 +28,14 @@ async function findGhost(page, skipRows = []) {
       const x = box.x + gx * box.width;
       const y = box.y + gy * box.height;
       await page.mouse.move(x, y);
-      const lit = await page.evaluate(() => ({
-        over: document.getElementById('view').classList.contains('over-ghost'),
-        row: [...document.querySelectorAll('#ik-tbody tr')].findIndex((tr) => tr.classList.contains('hovered')),
-      }));
+      // the view tests what the mouse is over once an animation frame
+      const lit = await page.evaluate(async () => {
+        await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+        return {
+          over: document.getElementById('view').classList.contains('over-ghost'),
+          row: [...document.querySelectorAll('#ik-tbody tr')].findIndex((tr) => tr.classList.contains('hovered')),
+        };
+      });
       if (lit.over && lit.row >= 0 && !skipRows.includes(lit.row)) return { x, y, row: lit.row };
     }
   }

@@ -154,13 +154,26 @@ export function createView(canvas, state) {
     e.preventDefault();
   });
 
+  // What the mouse is over (a ghost arm, something a press would grab), tested
+  // once an animation frame at most: grabAt builds the scene's display list for
+  // its link test (about 0.3 ms), and a mouse reports up to a few moves a frame.
+  let hoverPoint = null; // {x, y, plain} of the last move without a button
+  let hoverFrame = 0;
+  function hoverTest() {
+    hoverFrame = 0;
+    if (!hoverPoint || pointers.size > 0) return;
+    const { x, y, plain } = hoverPoint;
+    if (ghostListeners.hover.size > 0) hoverAt(viewer.ghostArmAt(x, y));
+    if (dragHandler) canvas.classList.toggle('over-grab', plain && viewer.grabAt(x, y) !== null);
+  }
+
   canvas.addEventListener('pointermove', (e) => {
     const p = pointers.get(e.pointerId);
     if (!p) {
       if (pointers.size === 0 && e.pointerType === 'mouse') {
         const [x, y] = canvasPoint(e);
-        if (ghostListeners.hover.size > 0) hoverAt(viewer.ghostArmAt(x, y));
-        if (dragHandler) canvas.classList.toggle('over-grab', !e.shiftKey && !e.altKey && viewer.grabAt(x, y) !== null);
+        hoverPoint = { x, y, plain: !e.shiftKey && !e.altKey };
+        if (!hoverFrame) hoverFrame = requestAnimationFrame(hoverTest);
       }
       return;
     }
@@ -190,7 +203,10 @@ export function createView(canvas, state) {
     request();
   });
 
-  canvas.addEventListener('pointerleave', () => pointers.size === 0 && hoverAt(-1));
+  canvas.addEventListener('pointerleave', () => {
+    hoverPoint = null;
+    if (pointers.size === 0) hoverAt(-1);
+  });
 
   function endDrag() {
     grabbed = null;
