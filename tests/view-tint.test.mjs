@@ -166,3 +166,30 @@ test('the singularity labels and the tints follow their setVisible parts', async
     assert.notEqual(r.renamed, r.on, 'the label in other words');
   });
 });
+
+test('the Singularities box hides the singularity labels and brings them back', async () => {
+  // Pose A has θ5 = 0: the wrist label shows beside joint 5, in the palette's "near" colour
+  // (#9A5B00, its text, plate edge and ring); nothing else in the view is drawn in it.
+  await withPage('/', async ({ page }) => {
+    const box = page.locator('#show-singularities');
+    assert.equal(await box.isChecked(), true, 'on by default');
+    await page.locator('#view').scrollIntoViewIfNeeded();
+    const nearPixels = () => page.$eval('#view', async (canvas) => {
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      const { data } = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height);
+      let n = 0;
+      for (let i = 0; i < data.length; i += 4) {
+        if (Math.abs(data[i] - 0x9a) < 8 && Math.abs(data[i + 1] - 0x5b) < 8 && data[i + 2] < 8) n++;
+      }
+      return n;
+    });
+    const on = await nearPixels();
+    assert.ok(on > 50, `the label and ring are drawn: ${on} px`);
+    await box.click();
+    const off = await nearPixels();
+    await page.locator('#view').screenshot({ path: join(SCREENSHOTS, 'view-tint-singularities-off.png') });
+    assert.ok(off < on / 10, `unticked, they are gone: ${on} → ${off} px`);
+    await box.click();
+    assert.equal(await nearPixels(), on, 'ticked again, drawn as before');
+  });
+});

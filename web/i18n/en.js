@@ -238,6 +238,7 @@ const text = {
   'view.trail': 'Tip path',
   'view.shadow': 'Shadow',
   'view.toolFrame': 'Tool frame',
+  'view.singularities': 'Singularities',
   'view.workspace': 'Workspace',
   'workspace.outsideBy': ({ distance }) => `The target is outside the workspace by ${distance}.`,
   'view.labels': 'Labels',

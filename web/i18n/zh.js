@@ -247,6 +247,7 @@ const text = {
   'view.trail': '末端路径',
   'view.shadow': '阴影',
   'view.toolFrame': '工具坐标系',
+  'view.singularities': '奇异位形',
   'view.workspace': '工作空间',
   'workspace.outsideBy': ({ distance }) => `目标在工作空间之外 ${distance}。`,
   'view.labels': '标注',
