@@ -42,7 +42,7 @@ const COLOR_SLOTS: usize = 1024;
 /// Draws display lists on one canvas's 2D context, keeping what outlives a frame: each colour's
 /// CSS string as a JS string (a slider step's facets spent 0.4 ms decoding new strings), and the
 /// font, caps, joins and text alignment the context already has (Chromium re-resolves a font on
-/// every set). The context must be drawn on only through this painter, and
+/// every set). Path coordinates are sent as integers (see `IntPath`). The context must be drawn on only through this painter, and
 /// [`Painter::context_reset`] told when resizing the canvas reset its state.
 pub struct Painter {
     ctx: CanvasRenderingContext2d,
@@ -69,8 +69,9 @@ impl Painter {
 
     /// Clear the canvas to the list's background and draw every item in list order.
     ///
-    /// The context's transform is reset to identity, because the list is already in device
-    /// pixels (the canvas's `width`/`height` must be the CSS size × DPR: see [`fit_canvas`]).
+    /// The list is in device pixels (the canvas's `width`/`height` must be the CSS size × DPR:
+    /// see [`fit_canvas`]); the context's transform is set to path units (`1/SUBPIXELS`) and
+    /// stays so after drawing.
     pub fn draw(&mut self, list: &DisplayList) {
         paint(self, list);
     }

@@ -36,7 +36,7 @@ pub struct SceneOptions {
     pub show_labels: bool,
     /// Draw each joint's axis as a thin line along its z.
     pub show_joint_axes: bool,
-    /// Draw the trail passed to [`Scene::build`].
+    /// Draw the trail passed to [`crate::Scene::build`].
     pub show_trail: bool,
     /// Draw triads, joint axes and labels in the `Overlay` layer over the solids (default);
     /// when false they are depth-sorted with the solids.

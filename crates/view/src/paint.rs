@@ -159,7 +159,7 @@ fn counter_clockwise(points: &[ScreenPoint]) -> bool {
 
 /// Clear to the list's background and draw every item in list order. Degenerate items
 /// (polygons with fewer than 3 points, polylines with fewer than 2) are skipped. Runs of lines
-/// and of opaque polygons are drawn as one path each (see [`Open`]).
+/// and of opaque polygons are drawn as one path each.
 pub fn paint<C: Canvas2d + ?Sized>(c: &mut C, list: &DisplayList) {
     c.reset();
     c.clear(list.width, list.height);
