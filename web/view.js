@@ -68,11 +68,12 @@ export function createView(canvas, state) {
   });
   /** Runs `change()` (one state change) and draws it at once; returns whether it drew. */
   function drawWith(change) {
+    const outer = during;
     const run = (during = { drew: false });
     try {
       change();
     } finally {
-      during = null;
+      during = outer;
     }
     // What the other subscribers changed in the view (an IK row's ghosts)
     // waits for the next animation frame rather than a second draw now.

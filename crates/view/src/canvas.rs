@@ -31,9 +31,10 @@ extern "C" {
 const SUBPIXELS: f64 = 16.0;
 
 /// `v` device px in path units, saturating far off the canvas (the near plane keeps drawn
-/// points within about 10⁵ px; `i32` holds ±1.3·10⁸ px).
-fn units(v: f64) -> i32 {
-    (v * SUBPIXELS).round() as i32
+/// points within about 10⁵ px; `i32` holds ±1.3·10⁸ px); `None` for a non-finite `v`, which the
+/// canvas would have ignored.
+fn units(v: f64) -> Option<i32> {
+    v.is_finite().then(|| (v * SUBPIXELS).round() as i32)
 }
 
 /// Slots of a [`Painter`]'s colour cache (a power of two): a frame has a few hundred shades.
@@ -42,8 +43,9 @@ const COLOR_SLOTS: usize = 1024;
 /// Draws display lists on one canvas's 2D context, keeping what outlives a frame: each colour's
 /// CSS string as a JS string (a slider step's facets spent 0.4 ms decoding new strings), and the
 /// font, caps, joins and text alignment the context already has (Chromium re-resolves a font on
-/// every set). Path coordinates are sent as integers (see `IntPath`). The context must be drawn on only through this painter, and
-/// [`Painter::context_reset`] told when resizing the canvas reset its state.
+/// every set). Path coordinates are sent as integers (see `IntPath`). The context must be drawn
+/// on only through this painter; a reset of its state (resizing the canvas, a lost context) is
+/// noticed at the next frame.
 pub struct Painter {
     ctx: CanvasRenderingContext2d,
     /// Direct-mapped by a hash of the colour: a `HashMap`'s SipHash was 75 µs a frame in wasm.
@@ -111,6 +113,11 @@ fn css<'a>(
 
 impl Canvas2d for Painter {
     fn reset(&mut self) {
+        // Anything that reset the context (a size set to the same value, a lost and restored
+        // context) also put textAlign back to "start": then nothing set before is there.
+        if self.configured && self.ctx.text_align() != "center" {
+            self.context_reset();
+        }
         self.device_units();
         self.ctx.set_global_alpha(1.0);
         if !self.configured {
@@ -156,14 +163,14 @@ impl Canvas2d for Painter {
         self.ctx.begin_path();
     }
     fn move_to(&mut self, x: f64, y: f64) {
-        self.ctx
-            .unchecked_ref::<IntPath>()
-            .move_to(units(x), units(y));
+        if let (Some(x), Some(y)) = (units(x), units(y)) {
+            self.ctx.unchecked_ref::<IntPath>().move_to(x, y);
+        }
     }
     fn line_to(&mut self, x: f64, y: f64) {
-        self.ctx
-            .unchecked_ref::<IntPath>()
-            .line_to(units(x), units(y));
+        if let (Some(x), Some(y)) = (units(x), units(y)) {
+            self.ctx.unchecked_ref::<IntPath>().line_to(x, y);
+        }
     }
     fn close_path(&mut self) {
         self.ctx.close_path();

@@ -247,7 +247,7 @@ impl DisplayList {
     }
 
     /// Put the items in drawing order: by layer (`Ground`, `Scene`, `Overlay`), and within
-    /// `Scene` from far to near (descending depth; NaN depths first). The sort is stable, so
+    /// `Scene` from far to near (descending depth by `f64::total_cmp`: positive NaN first, negative NaN last). The sort is stable, so
     /// equal keys keep insertion order, and `Ground`/`Overlay` keep their insertion order.
     pub fn sort(&mut self) {
         // Sorts 16-byte keys and moves each item once, instead of sorting the ~80-byte items

@@ -22,7 +22,8 @@ pub const FONT_FAMILY: &str = "system-ui, -apple-system, 'Segoe UI', sans-serif"
 /// device pixels; colours are [`Rgba`] (CSS `rgb()`/`rgba()` by its `Display`), the font a CSS
 /// string.
 pub trait Canvas2d {
-    /// Identity transform, global alpha 1, round line caps and joins, text centred on its point
+    /// The transform that maps the list's device px onto the canvas, global alpha 1, round line
+    /// caps and joins, text centred on its point
     /// (`textAlign = "center"`, `textBaseline = "middle"`).
     fn reset(&mut self);
     /// `clearRect(0, 0, width, height)`.
@@ -99,8 +100,8 @@ impl Styles {
 /// one path, consecutive opaque polygons of one colour and winding without an outline filled as
 /// one. The grid's lines, the workspace shell's chunks and the shadows were a call each (a
 /// canvas call is 0.2–0.5 µs in Chromium, and a frame with everything on made ~3,000). Lines
-/// stroked together do not darken each other where they cross; opaque polygons of one winding
-/// look the same filled together (nonzero rule).
+/// stroked together do not darken each other where they cross; opaque simple (not
+/// self-intersecting) polygons of one winding look the same filled together (nonzero rule).
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Open {
     Nothing,

@@ -497,7 +497,8 @@ impl Viewer {
             return;
         }
         let Some(model) = &self.model else { return };
-        let shell = model.workspace().ok().map(|ws| {
+        let workspace = model.workspace().ok(); // a few ms: once
+        let shell = workspace.as_ref().map(|ws| {
             std::sync::Arc::new(WorkspaceShell::new(
                 &ws.frame(),
                 ws.shoulder_offset(),
@@ -506,7 +507,7 @@ impl Viewer {
             ))
         });
         self.state.options_mut().workspace = shell;
-        self.workspace = model.workspace().ok();
+        self.workspace = workspace;
         self.shell_model = self.model.clone();
         self.shift_shell();
     }
