@@ -103,7 +103,7 @@ impl Builder<'_> {
         let Some((len, w, u, v)) = s.axes() else {
             return;
         };
-        let n = self.facets;
+        let n = self.turns.facets();
         let max_sec = self.opt.max_section_length.max(0.01);
         let sections = ((len / max_sec).ceil() as usize).clamp(1, 64);
         let apothem = s.radius * self.turns.apothem;
@@ -157,7 +157,7 @@ impl Builder<'_> {
                     (j + 1) * stride + k + 1,
                     (j + 1) * stride + k,
                 ];
-                self.ring_polygon(&corners, s.part, color, key);
+                self.ring_polygon(corners, s.part, color, key);
             }
             // End caps belong to the first and last pieces. Every polygon is wound
             // counter-clockwise seen from outside (side facets: tangent × axis = outward normal),
@@ -169,26 +169,30 @@ impl Builder<'_> {
                 }
                 let color = self.shade(s.color, &normal);
                 let ring = if backwards { 0 } else { sections * stride };
-                let corners: Vec<usize> = (0..n)
-                    .map(|i| ring + if backwards { n - 1 - i } else { i })
-                    .collect();
-                self.ring_polygon(&corners, s.part, color, key);
+                let corners = (0..n).map(|i| ring + if backwards { n - 1 - i } else { i });
+                self.ring_polygon(corners, s.part, color, key);
             }
         }
     }
 
     /// A facet or cap of the cylinder whose corners are in `self.rings`, by index.
-    fn ring_polygon(&mut self, corners: &[usize], part: Part, color: Rgba, key: f64) {
+    fn ring_polygon(
+        &mut self,
+        corners: impl IntoIterator<Item = usize>,
+        part: Part,
+        color: Rgba,
+        key: f64,
+    ) {
         let stroke = self.facet_stroke(color);
         if self.ring_screen.is_empty() {
             self.scratch.clear();
-            for &i in corners {
+            for i in corners {
                 let q = self.rings[i];
                 self.scratch.push(q);
             }
             self.emit_scratch_polygon(Layer::Scene, part, color, stroke, Some(key));
         } else {
-            let points = corners.iter().map(|&i| self.ring_screen[i]).collect();
+            let points = corners.into_iter().map(|i| self.ring_screen[i]).collect();
             self.list.push(
                 Layer::Scene,
                 part,

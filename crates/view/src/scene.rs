@@ -118,7 +118,6 @@ impl Scene {
             opt: options,
             list: DisplayList::new(w, h, options.palette.background),
             light: view.view_dir_to_world(&options.light),
-            facets: options.facets.clamp(3, 64),
             scratch: Vec::with_capacity(64),
             clipped: Vec::with_capacity(64),
             solids: Vec::with_capacity(16),
@@ -161,7 +160,6 @@ pub(crate) struct Builder<'a> {
     pub(crate) list: DisplayList,
     /// Direction towards the light, world coordinates (not necessarily unit).
     pub(crate) light: Vector3<f64>,
-    pub(crate) facets: usize,
     /// Reusable buffers (view-space polygon before/after clipping).
     pub(crate) scratch: Vec<Vector3<f64>>,
     pub(crate) clipped: Vec<Vector3<f64>>,
@@ -182,7 +180,8 @@ pub(crate) struct Turns {
     pub(crate) edges: Vec<(f64, f64)>,
     /// Of the facet middles `(k + ½)·2π/n`, `k = 0..n`.
     pub(crate) middles: Vec<(f64, f64)>,
-    /// `cos(π/n)`: a facet's distance from the axis over the radius.
+    /// `cos(π/n)`: a facet's distance from the axis over the radius (`n` the facet count,
+    /// `SceneOptions::facets` clamped to 3–64).
     pub(crate) apothem: f64,
     /// Of `k·π/SHADOW_HALF`, `k = 0..=SHADOW_HALF`: a shadow's half circles.
     pub(crate) half_circle: [(f64, f64); SHADOW_HALF + 1],
@@ -192,6 +191,11 @@ pub(crate) struct Turns {
 pub(crate) const SHADOW_HALF: usize = 8;
 
 impl Turns {
+    /// Side facets a cylinder has this frame.
+    pub(crate) fn facets(&self) -> usize {
+        self.middles.len()
+    }
+
     fn new(facets: usize) -> Self {
         let step = core::f64::consts::TAU / facets as f64;
         Self {
@@ -420,15 +424,24 @@ impl Builder<'_> {
     fn trail(&mut self, trail: &[Vector3<f64>]) {
         let width = self.px(self.opt.trail_width);
         let color = self.opt.palette.trail;
-        self.polyline_chunks(trail, TRAIL_CHUNK, width, color, Part::Trail);
+        self.polyline_chunks(
+            trail,
+            &Vector3::zeros(),
+            TRAIL_CHUNK,
+            width,
+            color,
+            Part::Trail,
+        );
     }
 
-    /// A world polyline as screen polylines of at most `chunk` segments, each depth-sorted with
-    /// the scene by its mean depth (so a long line passes in front of and behind the arm where
-    /// it does); broken where a point is not finite or behind the near plane.
+    /// A world polyline, moved by `shift` (m), as screen polylines of at most `chunk` segments,
+    /// each depth-sorted with the scene by its mean depth (so a long line passes in front of and
+    /// behind the arm where it does); broken where a point is not finite or behind the near
+    /// plane.
     pub(crate) fn polyline_chunks(
         &mut self,
         line: &[Vector3<f64>],
+        shift: &Vector3<f64>,
         chunk: usize,
         width: f64,
         color: Rgba,
@@ -441,7 +454,7 @@ impl Builder<'_> {
         let mut depth_sum = 0.0;
         for p in line {
             let projected = if p.iter().all(|c| c.is_finite()) {
-                self.view.project(p)
+                self.view.project(&(p + shift))
             } else {
                 None
             };

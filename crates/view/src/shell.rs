@@ -121,17 +121,9 @@ impl Builder<'_> {
     pub(crate) fn workspace_shell(&mut self, shell: &WorkspaceShell) {
         let width = self.px(1.0);
         let color = self.opt.palette.workspace;
-        let offset = self.opt.workspace_offset;
-        let mut shifted = Vec::new();
+        let shift = self.opt.workspace_offset;
         for line in shell.lines() {
-            let line = if offset == Vector3::zeros() {
-                line
-            } else {
-                shifted.clear();
-                shifted.extend(line.iter().map(|p| p + offset));
-                &shifted
-            };
-            self.polyline_chunks(line, CHUNK, width, color, Part::Workspace);
+            self.polyline_chunks(line, &shift, CHUNK, width, color, Part::Workspace);
         }
     }
 }

@@ -271,12 +271,13 @@ impl Builder<'_> {
     }
 
     /// The silhouette of a solid drawn by [`Builder::cylinder`] (the hull of its end rims, at
-    /// the facets' own angles, so it is the drawn cylinder's own silhouette), stroked, unfilled, just in front of its facets in the sort.
+    /// the facets' own angles, so it is the drawn cylinder's own silhouette), stroked, unfilled,
+    /// just in front of its facets in the sort.
     pub(crate) fn outline(&mut self, s: &Solid, stroke: Stroke) {
         let Some((len, _, u, v)) = s.axes() else {
             return;
         };
-        let n = self.facets;
+        let n = self.turns.facets();
         let mut pts: Vec<ScreenPoint> = Vec::with_capacity(2 * n);
         for c in [s.a, s.b] {
             for &(sk, ck) in &self.turns.edges[..n] {
