@@ -88,11 +88,11 @@ function segmented(name, values, { label, labelledBy }) {
  * @param {ReturnType<import('./state.js').createPrefs>} deps.prefs
  * @param {ReturnType<import('./notices.js').createNotices>} deps.notices the page's notices (the panel takes its own area)
  * @param {() => boolean} deps.flush draws the view now
- * @param {(change: () => void) => boolean} [deps.drawWith] makes a change and draws it
+ * @param {(change: () => void) => boolean} deps.drawWith makes a change and draws it
  *   before the panels update (a hold's frame)
  * @param {{linear:number, angular:number}} [deps.speed] hold speeds at 100 % (m/s, rad/s)
  */
-export function createJogPanel(root, { state, prefs, notices, flush, drawWith = (change) => (change(), flush()), speed = DEFAULT_SPEED }) {
+export function createJogPanel(root, { state, prefs, notices, flush, drawWith, speed = DEFAULT_SPEED }) {
   const settings = { mode: 'step', frame: 'world', increment: 2, override: 100 };
 
   // --- heading and settings ---------------------------------------------------

@@ -45,7 +45,7 @@ function toIndex(grid, q) {
  * @param {(change: () => void) => boolean} deps.drawWith makes a change and draws it before
  *   the panels update (a slider input)
  */
-export function createJointPanel(root, { state, prefs, notices, flush, drawWith = (change) => (change(), flush()) }) {
+export function createJointPanel(root, { state, prefs, notices, flush, drawWith }) {
   const unit = () => ANGLE[prefs.get('angle')];
   const rows = [];
 
