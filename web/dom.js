@@ -26,17 +26,45 @@ export function button(text, { className, label, title, disabled, onClick, datas
   });
 }
 
+/** The roots whose children `rebuild` is replacing right now. */
+const rebuilding = new Set();
+/** Roots whose rebuild was asked for while they were being rebuilt, with the latest request. */
+const again = new Map();
+
 /**
  * Replaces `root`'s children with `build()`'s, keeping focus on the
  * control with the same `data-focus` key when focus was inside `root`
  * (or on the `fallback` key's control when that one is gone).
+ *
+ * The focused control is blurred before anything is removed, so its
+ * `blur`/`change` handlers run while the list is still whole (removing a
+ * focused element fires them in Chromium, and a handler that re-renders the
+ * list would otherwise remove nodes the outer `replaceChildren` is about to
+ * remove: a NotFoundError). A rebuild asked for from inside a rebuild of the
+ * same root runs once the outer one is done, with the latest `build`.
  */
 export function rebuild(root, build, fallback = null) {
-  const active = document.activeElement;
-  const key = active && root.contains(active) ? active.dataset.focus : undefined;
-  root.replaceChildren(...build());
-  if (key === undefined) return;
-  const find = (k) => (k == null ? null : [...root.querySelectorAll('[data-focus]')].find((n) => n.dataset.focus === k));
-  const target = find(key) ?? find(fallback);
-  if (target && !target.disabled) target.focus();
+  if (rebuilding.has(root)) {
+    again.set(root, { build, fallback });
+    return;
+  }
+  rebuilding.add(root);
+  try {
+    const active = document.activeElement;
+    const key = active && root.contains(active) ? active.dataset.focus : undefined;
+    if (active && active !== document.body && root.contains(active)) active.blur();
+    root.replaceChildren(...build());
+    if (key !== undefined) {
+      const find = (k) => (k == null ? null : [...root.querySelectorAll('[data-focus]')].find((n) => n.dataset.focus === k));
+      const target = find(key) ?? find(fallback);
+      if (target && !target.disabled) target.focus();
+    }
+  } finally {
+    rebuilding.delete(root);
+  }
+  const next = again.get(root);
+  if (next) {
+    again.delete(root);
+    rebuild(root, next.build, next.fallback);
+  }
 }

@@ -350,7 +350,11 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
     }
     shownAngle = prefs.get('angle');
     shownLength = prefs.get('length');
-    if (T) fillFromT(T);
+    try {
+      if (T) fillFromT(T);
+    } catch {
+      /* a typed matrix that is not a rigid transform has no roll, pitch, yaw: leave it as typed (Solve says why) */
+    }
     for (const el of root.querySelectorAll('.ik-angle-unit')) setText(el, au().symbol);
     for (const el of root.querySelectorAll('.ik-length-unit')) setText(el, lu().symbol);
     render();
