@@ -121,10 +121,13 @@ impl Capsule {
     }
 }
 
+/// How many pairs of bodies can meet.
+pub(crate) const NPAIRS: usize = 16;
+
 /// The pairs that can meet: not neighbours (which share a joint), not within
 /// the wrist (bodies 4–6 share the wrist centre), and the pedestal not with
 /// the two bodies on top of it.
-const PAIRS: [(Body, Body); 16] = {
+pub(crate) const PAIRS: [(Body, Body); NPAIRS] = {
     use Body::{Floor, Link, Pedestal};
     [
         (Pedestal, Link(3)),
@@ -299,6 +302,19 @@ impl Robot {
         }
         crate::math::sort_small_by(&mut out, |x, y| x.distance < y.distance);
         out
+    }
+
+    /// Every pair's surface distance at `q` (m, negative when they overlap),
+    /// in [`PAIRS`]' order; a pair `cutoff` or more apart may be given as any
+    /// value at least `cutoff` (the broad phase does not measure it).
+    pub(crate) fn pair_distances(
+        &self,
+        q: &Joints,
+        sizes: &BodySizes,
+        cutoff: f64,
+    ) -> [f64; NPAIRS] {
+        let capsules = self.capsules(q, sizes);
+        PAIRS.map(|(a, b)| capsules.distance(a, b, cutoff))
     }
 
     /// The deepest overlap (distance < 0) of `q`, if any.

@@ -48,12 +48,14 @@
 //! # Ok::<(), puma_kinematics::KinematicsError>(())
 //! ```
 
+mod approach;
 pub mod collision;
 mod error;
 pub mod fk;
 pub mod ik;
 pub mod jacobian;
 pub mod jog;
+mod joint_move;
 mod math;
 pub mod orientation;
 pub mod plan;
@@ -64,6 +66,7 @@ pub mod traj;
 mod transform;
 pub mod workspace;
 
+pub use approach::{approach_duration, APPROACH_SPEED, MIN_APPROACH_DURATION};
 pub use collision::{Body, BodySizes, Contact};
 pub use error::{
     check_finite, js_number, placeholders, render, to_fixed, Field, GeometryProblem,
@@ -73,6 +76,7 @@ pub use error::{
 pub use ik::{Configuration, Elbow, IkSolution, Shoulder, Wrist};
 pub use jacobian::Singularities;
 pub use jog::{Jog, JogFrame, Step, MAX_JOG_STEP};
+pub use joint_move::{JointMove, CONTACT_TOLERANCE};
 pub use orientation::{eul2tr, noa, pose_distance, rpy2tr, tr2eul, tr2rpy, xyz_rpy2tr, RpyOrder};
 pub use plan::{PlanOptions, PlanProblem, ProgramPlan};
 pub use program::{

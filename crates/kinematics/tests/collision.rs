@@ -379,16 +379,3 @@ fn the_first_sample_in_contact_is_never_skipped() {
     assert!(found > 10, "{found} moves in contact");
 }
 }
-
-/// A pose with the shoulder and elbow near their lower limits (where the wrist and forearm come
-/// down by the pedestal), the rest spread: most collisions inside the limits happen here.
-fn near_pedestal(rng: &mut Rng, lim: &[[f64; 2]; 6]) -> [f64; 6] {
-    [
-        rng.uniform(-0.5, 0.5),
-        lim[1][0] + rng.uniform(0.0, 0.8),
-        lim[2][0] + rng.uniform(0.0, 0.8),
-        rng.uniform(-1.0, 1.0),
-        rng.uniform(-1.5, 1.5),
-        rng.uniform(-1.0, 1.0),
-    ]
-}
