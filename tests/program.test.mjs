@@ -61,7 +61,7 @@ const badProgram = () => program(
 const getQ = (page) => page.evaluate(() => Array.from(window.pendant.getQ()));
 const pageProgram = (page) => page.evaluate(() => window.pendant.program());
 const pointNames = (page) => page.$$eval('#point-list .point-name', (els) => els.map((e) => e.value));
-const moveStatuses = (page) => page.$$eval('#move-list .move-row', (lis) => lis.map((li) => li.dataset.status));
+const moveStatuses = (page) => page.$$eval('#move-list .move-row:not(.move-approach)', (lis) => lis.map((li) => li.dataset.status));
 const status = (page) => page.locator('#program-status').textContent();
 
 async function typeJoint(page, joint, value) {
@@ -158,11 +158,11 @@ test('teach three points, build MoveJ/MoveL/Wait, Check is green, Run and Step e
     await page.click('#program-add-wait');
     const targets = await page.$$eval('#move-list .move-target', (els) => els.map((e) => e.value ?? e.textContent));
     assert.deepEqual(targets.slice(0, 2), ['P2', 'P3']);
-    const duration1 = page.locator('#move-list .move-row').nth(0).locator('.move-duration');
+    const duration1 = page.locator('#move-list .move-row:not(.move-approach)').nth(0).locator('.move-duration');
     await duration1.fill('1.5');
     await duration1.press('Enter');
     // A bad duration is refused with a notice and the box reverts.
-    const duration3 = page.locator('#move-list .move-row').nth(2).locator('.move-duration');
+    const duration3 = page.locator('#move-list .move-row:not(.move-approach)').nth(2).locator('.move-duration');
     await duration3.fill('-2');
     await duration3.press('Enter');
     assert.equal(await duration3.inputValue(), '1');
@@ -215,7 +215,7 @@ test('teach three points, build MoveJ/MoveL/Wait, Check is green, Run and Step e
     assert.deepEqual(await moveStatuses(page), ['warn', 'ok', 'ok']);
     const fast = robot.checkProgram(expectedProgram, { qdmax: Array(6).fill(30 / DEG) }).problems;
     assert.equal(fast.length, 1);
-    assert.equal(await page.locator('#move-list .move-row').nth(0).locator('.problem-text').textContent(), describeError(fast[0], UNITS));
+    assert.equal(await page.locator('#move-list .move-row:not(.move-approach)').nth(0).locator('.problem-text').textContent(), describeError(fast[0], UNITS));
     assert.match(await status(page), /1 warning\. It can run\./);
     assert.equal(await page.locator('#program-run').isEnabled(), true);
     await page.fill('#program-speed', '');
@@ -265,7 +265,7 @@ test('Check flags a MoveL through the wrist singularity and a point outside the 
     assert.match(await status(page), /^Checked: 4 errors in 2 of 2 moves\. Fix them before it can run\.$/);
 
     // Each move shows its problems worded by the catalogue, errors first, with their times.
-    const moveProblems = (i) => page.locator('#move-list .move-row').nth(i).locator('.problem');
+    const moveProblems = (i) => page.locator('#move-list .move-row:not(.move-approach)').nth(i).locator('.problem');
     for (const i of [0, 1]) {
       const mine = problems.filter((p) => p.move === i);
       const texts = await moveProblems(i).locator('.problem-text').allTextContents();
@@ -285,14 +285,14 @@ test('Check flags a MoveL through the wrist singularity and a point outside the 
       return Array.from(plan.q.subarray(6 * k, 6 * k + 6));
     };
     const singularLine = moveProblems(0).filter({ hasText: 'wrist singularity' });
-    if (!(await singularLine.isVisible())) await page.locator('#move-list .move-row').nth(0).locator('summary').click();
+    if (!(await singularLine.isVisible())) await page.locator('#move-list .move-row:not(.move-approach)').nth(0).locator('summary').click();
     await singularLine.getByRole('button', { name: /^Show the arm at t = / }).click();
     const qs = await getQ(page);
     sampleAt(singular.t).forEach((v, j) => assert.ok(Math.abs(qs[j] - v) < 1e-12, `q${j + 1} at the singularity`));
     assert.notDeepEqual(qs, [0, 0, 0, 0, 0, 0]);
     // … and where J2 leaves its limits: the state holds it at the limit, and says so.
     const limitLine = moveProblems(1).filter({ hasText: 'outside its limits' });
-    if (!(await limitLine.isVisible())) await page.locator('#move-list .move-row').nth(1).locator('summary').click();
+    if (!(await limitLine.isVisible())) await page.locator('#move-list .move-row:not(.move-approach)').nth(1).locator('summary').click();
     await limitLine.getByRole('button', { name: /^Show/ }).click();
     const ql = await getQ(page);
     const expected = Array.from(robot.clamp(Float64Array.from(sampleAt(limits.t))).q);
@@ -302,9 +302,9 @@ test('Check flags a MoveL through the wrist singularity and a point outside the 
     assert.match(await page.locator('#program-time').textContent(), new RegExp(`^t = ${limits.t.toFixed(2)} s of 4\\.00 s · move 2 of 2$`));
 
     // Fixing the program by gestures: C's move becomes a Wait, the MoveL a MoveJ — all green.
-    await page.locator('#move-list .move-row').nth(1).locator('.move-type').selectOption('Wait');
+    await page.locator('#move-list .move-row:not(.move-approach)').nth(1).locator('.move-type').selectOption('Wait');
     await checked(page);
-    await page.locator('#move-list .move-row').nth(0).locator('.move-type').selectOption('MoveJ');
+    await page.locator('#move-list .move-row:not(.move-approach)').nth(0).locator('.move-type').selectOption('MoveJ');
     await checked(page);
     // C is in no move now but still outside the limits (and the wrist in the floor): the program as a whole says so.
     const whole = robot.checkProgram(await pageProgram(page)).problems;
@@ -386,7 +386,7 @@ test('export, reload (restored from localStorage), clear, import the file: the s
     await page.click('#program-add-movel');
     await page.click('#program-add-wait');
     await page.getByRole('button', { name: 'Move move 3 up' }).click();
-    await page.locator('#move-list .move-row').nth(0).locator('.move-target').selectOption('P1');
+    await page.locator('#move-list .move-row:not(.move-approach)').nth(0).locator('.move-target').selectOption('P1');
     const made = await pageProgram(page);
     assert.deepEqual(made.moves.map((m) => m.type), ['MoveJ', 'Wait', 'MoveL']);
 
@@ -410,7 +410,7 @@ test('export, reload (restored from localStorage), clear, import the file: the s
     assert.equal(await page.locator('#program-clear').textContent(), 'Clear all? Click again');
     await page.click('#program-clear');
     assert.deepEqual(await pointNames(page), []);
-    assert.equal(await page.locator('#move-list .move-row').count(), 0);
+    assert.equal(await page.locator('#move-list .move-row:not(.move-approach)').count(), 0);
     await page.waitForFunction((key) => localStorage.getItem(key) === null, STORAGE_KEY);
 
     await importFile(page, 'puma560-program.json', exported);
@@ -488,7 +488,7 @@ test('screenshots at 1280×800 and 390×844: the panels fit, touch targets are 4
       await page.click('#program-add-wait');
       await page.click('#program-check');
       await page.waitForFunction(() => document.querySelectorAll('#program-plots .plot-host canvas').length === 3);
-      await page.locator('#move-list .move-row').nth(0).locator('.problem-jump').first().click();
+      await page.locator('#move-list .move-row:not(.move-approach)').nth(0).locator('.problem-jump').first().click();
       await page.locator('#points-panel').scrollIntoViewIfNeeded();
       await page.screenshot({ path: join(SHOTS, `program-${w}x${h}.png`) });
       await page.locator('#program-panel').scrollIntoViewIfNeeded();

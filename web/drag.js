@@ -47,7 +47,8 @@ export function createDrag(view, reasonEl, { state, prefs, flush }) {
   function turn(joint, angle) {
     if (state.locked.includes(joint - 1)) return t('exercise.lockedReason', { joint });
     const q = state.q;
-    const clamped = state.setJoint(joint - 1, q[joint - 1] + angle, 'drag');
+    const { clamped, collision } = state.moveJoint(joint - 1, q[joint - 1] + angle, 'drag');
+    if (collision) return describeError(collision, prefs);
     return clamped.length > 0 ? t('drag.jointLimit', { joint }) : '';
   }
 

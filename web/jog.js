@@ -301,7 +301,7 @@ export function createJogPanel(root, { state, prefs, notices, flush, drawWith, s
   /**
    * Moves `target` by `amount` (m or rad, ≥ 0; the sign is the target's).
    * Returns whether the whole move was made; otherwise q is unchanged (a
-   * Cartesian jog) or at the limit (a joint) and the reason is shown.
+   * Cartesian jog) or at the limit or the contact (a joint) and the reason is shown.
    */
   function move(target, amount) {
     if (target.kind === 'joint') {
@@ -310,7 +310,11 @@ export function createJogPanel(root, { state, prefs, notices, flush, drawWith, s
         stopped(target, t('jog.stopped', { move: moveName(target), reason: t('exercise.lockedReason', { joint: target.joint }) }));
         return false;
       }
-      const clamped = state.setJoint(i, state.q[i] + target.sign * amount, 'jog');
+      const { clamped, collision } = state.moveJoint(i, state.q[i] + target.sign * amount, 'jog');
+      if (collision) {
+        stopped(target, t('jog.stopped', { move: moveName(target), reason: describeError(collision, prefs) }));
+        return false;
+      }
       if (clamped.length === 0) {
         clearReason();
         return true;

@@ -13,7 +13,7 @@
 import { ANGLE, LENGTH, fmt, fmtInput, fmtAngle, parseNumber, setText } from './format.js';
 import { JOINT_COLORS } from './palette.js';
 import { describeClamps } from './presets.js';
-import { t } from './i18n/index.js';
+import { t, describeError } from './i18n/index.js';
 
 /** Pairs named in the collision line; more are counted. */
 const MAX_PAIRS = 3;
@@ -98,7 +98,9 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
     slider.addEventListener('input', () => {
       performance.mark('pendant:input');
       r.undo.length = 0;
-      const drew = drawWith(() => state.setJoint(i, fromIndex(r.grid, slider.valueAsNumber), 'slider'));
+      let moved;
+      const drew = drawWith(() => (moved = state.moveJoint(i, fromIndex(r.grid, slider.valueAsNumber), 'slider')));
+      showStop(i, moved.collision);
       if (drew) performance.measure('pendant:input-to-frame', 'pendant:input');
       performance.clearMarks('pendant:input');
       trimMeasures();
@@ -111,7 +113,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
       if (e.key === 'Home' || e.key === 'End') {
         e.preventDefault();
         r.undo.length = 0;
-        state.setJoint(i, e.key === 'Home' ? r.grid.lo : r.grid.hi, 'slider');
+        showStop(i, state.moveJoint(i, e.key === 'Home' ? r.grid.lo : r.grid.hi, 'slider').collision);
         flush();
         return;
       }
@@ -178,10 +180,10 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
     if (last && last.after !== q) r.undo.length = 0; // q was moved some other way since
     if (last && last.after === q && last.delta === -delta) {
       r.undo.pop();
-      state.setJoint(i, last.before, 'slider');
+      showStop(i, state.moveJoint(i, last.before, 'slider').collision);
       return;
     }
-    state.setJoint(i, q + unit().toRad(delta), 'slider');
+    showStop(i, state.moveJoint(i, q + unit().toRad(delta), 'slider').collision);
     const after = state.q[i];
     if (after !== q) {
       r.undo.push({ before: q, after, delta });
@@ -193,8 +195,9 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
     const u = unit();
     rows[i].dirty = false;
     rows[i].undo.length = 0;
-    const clamped = state.setJoint(i, u.toRad(typedInUnit), 'box');
+    const { clamped, collision } = state.moveJoint(i, u.toRad(typedInUnit), 'box');
     if (clamped.length > 0) notices.warn(t('joints.clampedNotice', { list: describeClamps(clamped, u) }));
+    showStop(i, collision);
     show(state.q); // also when clamping left q unchanged
     flush();
   }
@@ -263,6 +266,24 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
   collision.hidden = true;
   root.after(collision);
 
+  // The stop line: why the last slider, key or typed move of a joint ended
+  // short of where it was asked to go (two bodies would have touched).
+  const stop = document.createElement('p');
+  stop.id = 'joints-stop';
+  stop.className = 'joints-stop message';
+  stop.dataset.kind = 'warn';
+  stop.setAttribute('role', 'status');
+  stop.hidden = true;
+  collision.before(stop);
+
+  /** Shows (or clears) why joint `i`'s move stopped, and puts its slider where the arm is. */
+  function showStop(i, problem) {
+    const text = problem ? t('joints.stopped', { joint: i + 1, reason: describeError(problem, prefs) }) : '';
+    if (problem) show(state.q, true);
+    setText(stop, text);
+    stop.hidden = text === '';
+  }
+
   function showCollisions() {
     let pairs = [];
     try {
@@ -289,6 +310,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
   }
 
   state.subscribe((q, { robotChanged, source }) => {
+    stop.hidden = true; // a joint move that stops says so again, after this
     if (source === 'lock') showLocks();
     else if (robotChanged) configure();
     else show(q);

@@ -14,6 +14,7 @@ import { colon, jtraj, trapezoidal, timeVector } from './pkg/puma560.js';
 import { ANGLE, fmt, parseNumber, setText } from './format.js';
 import { PRESETS } from './presets.js';
 import { createTransport, thinTipPath } from './transport.js';
+import { planApproach } from './approach.js';
 import { download } from './files.js';
 import { t as msg, describeError } from './i18n/index.js';
 
@@ -173,7 +174,11 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
       timeOut: $('traj-time-readout'),
     },
     { state, view },
-    { describe: (t, k, p) => msg('traj.time', { t: fmt(t, 3), of: fmt(p.tmax, 3), k: k + 1, n: p.n }) },
+    {
+      describe: (t, k, p) => msg('traj.time', { t: fmt(t, 3), of: fmt(p.tmax, 3), k: k + 1, n: p.n }),
+      approach: (from, to) => planApproach(state.robot, from, to),
+      onRefuse: (problem) => notices.warn(msg('transport.refused', { reason: describeError(problem, prefs) })),
+    },
   );
 
   const au = () => ANGLE[prefs.get('angle')];

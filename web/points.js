@@ -9,7 +9,6 @@
 
 import { ANGLE, fmt } from './format.js';
 import { el, button, rebuild } from './dom.js';
-import { GOTO_DURATION } from './programRun.js';
 import { t, describeError } from './i18n/index.js';
 
 const SINGULARITIES = [
@@ -144,7 +143,7 @@ export function createPointsPanel(root, { state, prefs, notices, store, goTo, gh
 
     const actions = el('span', { className: 'row-actions' },
       button(t('points.goTo'), {
-        className: 'point-goto', label: t('points.goToLabel', { name: p.name }), title: t('points.goToTitle', { duration: GOTO_DURATION }),
+        className: 'point-goto', label: t('points.goToLabel', { name: p.name }), title: t('points.goToTitle'),
         dataset: { focus: `goto:${p.name}` }, onClick: () => goTo(p.name, say),
       }),
       button('\u2191', {

@@ -11,7 +11,8 @@
 import { ANGLE, fmt, parseNumber, fmtInput } from './format.js';
 import { el, button, rebuild } from './dom.js';
 import { MOVE_TYPES } from './programStore.js';
-import { createProgramRunner, ordered, severity } from './programRun.js';
+import { createProgramRunner } from './programRun.js';
+import { ordered, severity } from './problems.js';
 import { createProgramFiles } from './programFiles.js';
 import { t, describeError } from './i18n/index.js';
 
@@ -266,6 +267,19 @@ export function createProgramPanel(root, ctx) {
     return li;
   }
 
+  /**
+   * Move 0: the approach a run makes first, from where the arm was when the
+   * program was checked to its start point (not editable; it follows the arm).
+   */
+  function approachRow(result) {
+    const mine = result.problems.filter((p) => p.move === -1);
+    const state = mine.length === 0 ? 'ok' : mine.some((p) => severity(p) === 'bad') ? 'bad' : 'warn';
+    return el('li', { className: `move-row move-approach status-${state}${playingMove === -1 ? ' is-current' : ''}`, dataset: { index: 0, status: state } },
+      el('span', { className: 'row-index', textContent: '0', attrs: { 'aria-hidden': 'true' } }),
+      el('span', { className: 'move-approach-text', textContent: t('program.approach', { to: store.start ?? '', duration: fmt(result.approach, 2) }) }),
+      moveStatus(mine));
+  }
+
   function statusText(result, moves) {
     if (moves.length === 0) return { kind: 'info', text: t('program.statusEmpty') };
     if (pending) return { kind: 'info', text: t('program.statusChecking') };
@@ -312,7 +326,10 @@ export function createProgramPanel(root, ctx) {
 
     empty.hidden = moves.length > 0;
     list.hidden = moves.length === 0;
-    rebuild(list, () => moves.map((m, i) => moveRow(m, i, moves.length, points, result)));
+    rebuild(list, () => [
+      ...(result && result.approach !== null ? [approachRow(result)] : []),
+      ...moves.map((m, i) => moveRow(m, i, moves.length, points, result)),
+    ]);
 
     const s = statusText(result, moves);
     status.textContent = s.text;

@@ -12,23 +12,13 @@ import { ANGLE, fmt } from './format.js';
 import { describeClamps } from './presets.js';
 import { el } from './dom.js';
 import { t, describeError } from './i18n/index.js';
+import { severity } from './problems.js';
+import { planApproach, sameQ } from './approach.js';
 
 /** The sample step of a checked program, s (the module's default). */
 export const PLAN_DT = 0.01;
 /** Few enough samples for the plots and the scrubber: a longer program is sampled more coarsely. */
 const MAX_PLAN_SAMPLES = 100_000;
-/** Duration of a "go to" move, s, and its sample step (the display rate). */
-export const GOTO_DURATION = 2;
-const GOTO_DT = 1 / 120;
-/** Problem kinds that warn (amber) but let the program run; every other kind is an error (red). */
-export const WARNING_KINDS = new Set(['TooFast']);
-
-export const severity = (problem) => (WARNING_KINDS.has(problem.kind) ? 'warn' : 'bad');
-
-/** The problems in the order a move shows them: errors first, each group by time. */
-export function ordered(problems) {
-  return [...problems.filter((p) => severity(p) === 'bad'), ...problems.filter((p) => severity(p) === 'warn')];
-}
 
 /** The plots of the program, built in `host` the first time there is a plan. */
 function programPlots(host, { prefs, onScrub }) {
@@ -60,14 +50,23 @@ function programPlots(host, { prefs, onScrub }) {
  * @param {object} ctx {state, prefs, view, store, notices, onResult(result), onPlaying(playing), onShowMove(index|null)}
  */
 export function createProgramRunner(els, { state, prefs, view, store, notices, onResult, onPlaying, onShowMove }) {
-  let result = null; // {problems, plan, motion, total} of the last check, or null
+  // {problems, plan, motion, total, approach, from} of the last check, or null. `approach`
+  // is the duration (s) of move 0, the approach from `from` (the arm's pose when it was
+  // checked) to the start, or null when the arm was at the start. Problems are numbered
+  // by the store's moves (0-based; the approach's are move -1) and timed on the motion,
+  // which is the program's own: the transport plays the approach first (transport.js).
+  let result = null;
   let shownMove = null;
+  let speedLimit = null; // rad/s of the last check, or null
 
   const transport = createTransport(els, { state, view }, {
     label: (playing) => t(playing ? 'program.pause' : 'program.run'),
     describe: (time, k, m) => (m.goTo
       ? t('program.goToTime', { name: m.goTo, t: fmt(time, 2), of: fmt(m.tmax, 2) })
       : t('program.time', { t: fmt(time, 2), of: fmt(m.tmax, 2), move: m.move[k] + 1, moves: m.ends.length })),
+    // Move 0 of the check: the same MoveJ from the same pose at the same pace.
+    approach: (from, to) => planApproach(state.robot, from, to, { qdmax: qdmax(speedLimit) }),
+    onRefuse: (problem) => notices.warn(t('transport.refused', { reason: describeError(problem, prefs) })),
     onShow: (_, k, m) => {
       const i = m && !m.goTo && k !== null ? m.move[k] : null;
       if (i !== shownMove) {
@@ -94,26 +93,55 @@ export function createProgramRunner(els, { state, prefs, view, store, notices, o
     return transport.scrubTo(k);
   }
 
+  /** The joint speed limits (rad/s, six) of a speed limit (rad/s, or null). */
+  const qdmax = (limit) => (limit === null ? null : Array(6).fill(limit));
+
   /** The check's options: the step (coarser for a long program) and the joint speed limit. */
-  function options(speedLimit) {
+  function options(limit) {
     const total = store.moves.reduce((s, m) => s + m.duration, 0);
     const dt = Math.max(PLAN_DT, total / MAX_PLAN_SAMPLES);
-    return { total, dt, qdmax: speedLimit === null ? null : Array(6).fill(speedLimit) };
+    return { total, dt, qdmax: qdmax(limit) };
   }
 
   /**
-   * Checks the store's program (speed limit in rad/s, or null) and plans
-   * it: the problems (robot.checkProgram) and, unless it is malformed, the
-   * motion (robot.planProgram), loaded into the transport and the plots.
+   * The problems of the store's `program` as run from where the arm is
+   * (`here`): checked with the approach as move 0 (robot.withApproach)
+   * unless the arm is at the start point, and given back numbered by the
+   * store's moves (the approach's as move -1) and timed on the program's own
+   * motion (the approach's on its own). `approach` is move 0's duration, s,
+   * or null. A program the module refuses is checked as it is (and says why).
    */
-  function check(speedLimit) {
+  function checkFrom(robot, program, here, options) {
+    let run = null;
+    try {
+      run = robot.withApproach(program, here, { qdmax: options.qdmax });
+    } catch {
+      /* an ill-formed program: its check says why */
+    }
+    const { problems } = robot.checkProgram(run ?? program, options);
+    if (!run) return { problems, approach: null };
+    const approach = run.moves[0].duration;
+    const mine = (p) => (p.move === null ? p : { ...p, move: p.move - 1, t: p.move === 0 ? p.t : p.t - approach });
+    return { problems: problems.map(mine), approach };
+  }
+
+  /**
+   * Checks the store's program (speed limit in rad/s, or null) as run from
+   * the arm's pose and plans it: the problems (robot.checkProgram) and,
+   * unless it is malformed, the motion (robot.planProgram), loaded into the
+   * transport and the plots.
+   */
+  function check(limit) {
+    speedLimit = limit;
     const robot = state.robot;
+    const here = state.q;
     const program = store.toProgram();
-    const { total, dt, qdmax } = options(speedLimit);
+    const { total, dt, qdmax } = options(limit);
     let problems;
+    let approach = null;
     let plan = null;
     try {
-      ({ problems } = robot.checkProgram(program, { dt, qdmax }));
+      ({ problems, approach } = checkFrom(robot, program, here, { dt, qdmax }));
       if (!problems.some((p) => p.kind === 'InvalidProgram')) plan = robot.planProgram(program, { dt, qdmax });
     } catch (e) {
       // Options the module refuses (too many samples): one problem for the whole program.
@@ -130,7 +158,7 @@ export function createProgramRunner(els, { state, prefs, view, store, notices, o
     } else {
       plots.hide();
     }
-    result = { problems, plan, motion, total };
+    result = { problems, plan, motion, total, approach, from: here };
     loadProgram();
     onResult?.(result);
     return result;
@@ -148,17 +176,28 @@ export function createProgramRunner(els, { state, prefs, view, store, notices, o
   /** Whether the last check found no errors and there is a motion to run. */
   const runnable = () => Boolean(result?.motion) && !result.problems.some((p) => severity(p) === 'bad');
 
-  function run() {
-    if (!runnable()) return;
+  /**
+   * Before a run or a step from the program's start: checked again from
+   * where the arm is now, when it moved since the check (its approach is
+   * another move). Whether it can run.
+   */
+  function readyToRun() {
+    if (!runnable()) return false;
+    const atStart = transport.motion !== result.motion || transport.time === 0 || transport.time >= result.motion.tmax - 1e-12;
+    if (atStart && !sameQ(state.q, result.from)) check(speedLimit);
     if (transport.motion !== result.motion) loadProgram();
+    return runnable();
+  }
+
+  function run() {
+    if (!readyToRun()) return;
     transport.play();
   }
 
   /** Plays from where it is to the end of the current move (from the start at the end). */
   function step() {
-    if (!runnable()) return;
     transport.pause();
-    if (transport.motion !== result.motion) loadProgram();
+    if (!readyToRun()) return;
     const { ends, tmax } = result.motion;
     const now = transport.time;
     const until = now >= tmax - 1e-12 ? ends[0] : ends.find((e) => e > now + 1e-9) ?? tmax;
@@ -191,20 +230,20 @@ export function createProgramRunner(els, { state, prefs, view, store, notices, o
       say.info(t('points.alreadyThere', { name }));
       return;
     }
-    let plan;
+    let approach;
     try {
-      plan = robot.planProgram({
-        format: 'puma-pendant-program', version: 1, robot: 'puma560',
-        points: [{ name: 'from', q: Array.from(here) }, { name: 'to', q: point.q }],
-        start: 'from',
-        moves: [{ type: 'MoveJ', to: 'to', duration: GOTO_DURATION }],
-      }, { dt: GOTO_DT });
+      approach = planApproach(robot, here, robot.clamp(point.q).q, { qdmax: qdmax(speedLimit) });
     } catch (e) {
       say.warn(describeError(e, prefs));
       return;
     }
+    if (approach.problem) {
+      say.warn(t('points.goToBlocked', { name, reason: describeError(approach.problem, prefs) }));
+      return;
+    }
     if (outside.length > 0) say.warn(t('points.goToOutside', { name, list: describeClamps(outside, u) }));
-    transport.load({ ...plan, tmax: plan.t[plan.n - 1], goTo: name }, { plots: null });
+    if (!approach.motion) return;
+    transport.load({ ...approach.motion, goTo: name }, { plots: null });
     transport.play();
   }
 

@@ -2,6 +2,9 @@
 // Every source — slider, number box, URL, preset, IK "Apply", playback,
 // model switch — goes through `set`/`setJoint`/`setRobot`, which clamp into
 // the model's limits with robot.clamp (Rust) and then notify subscribers.
+// The sources that move the arm through space joint by joint (slider, box,
+// joint jog, link drag) go through `move`/`moveJoint`, which also stop at
+// contact (robot.moveJoints).
 // An exercise can lock joints (`lock`): a student's source (slider, jog, IK,
 // preset, playback) then leaves them where they are; the teacher's sources
 // (URL, host page, model switch) still move them.
@@ -27,6 +30,28 @@ export function createState(robot, q0) {
     for (const fn of listeners) fn(q, { source, robotChanged });
   }
 
+  /** `next` with the locked joints kept (for a student's source), clamped: robot.clamp's `{q, clamped}`. */
+  function clampedFor(next, source) {
+    const arr = Float64Array.from(next);
+    if (arr.length !== 6 || !arr.every(Number.isFinite)) {
+      throw new Error('a joint vector needs six finite numbers');
+    }
+    if (locked.size > 0 && !TEACHER_SOURCES.has(source)) {
+      for (const i of locked) arr[i] = q[i];
+    }
+    return model.clamp(arr);
+  }
+
+  /** Makes `next` (inside the limits) the joint vector and notifies when it changed. */
+  function moveTo(next, source) {
+    let changed = false;
+    for (let i = 0; i < 6; i++) {
+      if (next[i] !== q[i]) changed = true;
+    }
+    q = Float64Array.from(next);
+    if (changed) notify(source);
+  }
+
   return {
     /** The current model (a wasm Robot; do not keep it across setRobot). */
     get robot() {
@@ -42,20 +67,8 @@ export function createState(robot, q0) {
      * @returns {{joint:number,bound:'min'|'max',limit:number}[]} the limits that applied
      */
     set(next, source = 'api') {
-      const arr = Float64Array.from(next);
-      if (arr.length !== 6 || !arr.every(Number.isFinite)) {
-        throw new Error('a joint vector needs six finite numbers');
-      }
-      if (locked.size > 0 && !TEACHER_SOURCES.has(source)) {
-        for (const i of locked) arr[i] = q[i];
-      }
-      const { q: clamped, clamped: which } = model.clamp(arr);
-      let changed = false;
-      for (let i = 0; i < 6; i++) {
-        if (clamped[i] !== q[i]) changed = true;
-      }
-      q = Float64Array.from(clamped);
-      if (changed) notify(source);
+      const { q: clamped, clamped: which } = clampedFor(next, source);
+      moveTo(clamped, source);
       return which;
     },
     /** Sets one joint (`i` 0-based, rad). Same return as `set`. */
@@ -63,6 +76,28 @@ export function createState(robot, q0) {
       const next = q.slice();
       next[i] = value;
       return this.set(next, source);
+    },
+    /**
+     * Moves towards `next` (6 numbers, rad) as the arm itself would: a
+     * slider drag, a typed value, a joint jog, a link drag. Like `set`
+     * (clamped, locked joints kept for a student's source), and then along
+     * the straight line in joint space only as far as two bodies can go
+     * before they touch (robot.moveJoints: within 0.1 mm of the contact; a
+     * move out of a contact is made).
+     * @returns {{clamped: {joint:number,bound:'min'|'max',limit:number}[], collision: object|null}}
+     *   the limits that applied, and the Collision problem that stopped it (or null)
+     */
+    move(next, source) {
+      const { q: clamped, clamped: which } = clampedFor(next, source);
+      const { q: reached, stoppedBy } = model.moveJoints(q, clamped);
+      moveTo(reached, source);
+      return { clamped: which, collision: stoppedBy };
+    },
+    /** Moves one joint (`i` 0-based, rad) as `move` does. Same return as `move`. */
+    moveJoint(i, value, source) {
+      const next = q.slice();
+      next[i] = value;
+      return this.move(next, source);
     },
     /**
      * Replaces the model (e.g. "Table 1 as printed") and clamps q into its

@@ -4,10 +4,14 @@
 // playhead. A motion is `{n, t, q, tmax}` (coarse samples: scrubber, plots)
 // and optionally `{denseT, denseQ}` (smoother samples for playback); every
 // sample comes from the wasm module. Nothing is interpolated here: playback
-// shows the last sample with t ≤ the elapsed time.
+// shows the last sample with t ≤ the elapsed time. Nothing jumps either: a
+// playback started where the arm is not, or a loop whose end is not its
+// start, first plays the approach `options.approach` plans (approach.js),
+// or does not start and says why (`options.onRefuse`).
 
-import { setText } from './format.js';
+import { fmt, setText } from './format.js';
 import { t } from './i18n/index.js';
+import { sameQ } from './approach.js';
 
 /** How long a looping playback stays at the end before it starts again (ms of wall time). */
 export const LOOP_HOLD_MS = 400;
@@ -55,6 +59,9 @@ export function thinTipPath(robot, qs, max = MAX_TRAIL) {
  * @param {(t: number, k: number, motion: object) => string} [options.describe] the time readout
  * @param {(t: number|null, k: number|null, motion: object|null) => void} [options.onShow] after each shown sample
  * @param {(playing: boolean) => void} [options.onPlaying] when playback starts or stops
+ * @param {(from: Float64Array, to: Float64Array) => ({motion: object|null}|{problem: object})} [options.approach]
+ *   the move from where the arm is to where the motion goes on (approach.js's planApproach)
+ * @param {(problem: object) => void} [options.onRefuse] when an approach cannot be made (playback does not start)
  */
 export function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub, timeOut }, { state, view }, options = {}) {
   const label = options.label ?? ((playing) => t(playing ? 'traj.pause' : 'traj.play'));
@@ -67,6 +74,7 @@ export function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub,
   let anchor = null; // {wall, t} while playing
   let removeTicker = null;
   let holdUntil = null; // wall time (ms) until which a loop stays at the end
+  let leg = null; // {motion, then}: an approach played first, then the motion goes on at `then` (s)
   let writing = false;
 
   function setState(q) {
@@ -82,6 +90,43 @@ export function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub,
     setText(timeOut, motion ? describe(t, k, motion) : '');
     plots?.setTime(t, k);
     options.onShow?.(t, k, motion);
+  }
+
+  /** The joints the motion shows at time t (as showAt). */
+  function sampleAt(t) {
+    if (t >= motion.tmax) return motion.q.subarray((motion.n - 1) * 6, motion.n * 6);
+    if (motion.denseT) {
+      const d = lastAtOrBefore(motion.denseT, t);
+      return motion.denseQ.subarray(d * 6, d * 6 + 6);
+    }
+    const k = lastAtOrBefore(motion.t, t);
+    return motion.q.subarray(k * 6, k * 6 + 6);
+  }
+
+  /**
+   * Before the motion goes on at time t from where the arm is: the
+   * approach leg to its sample there, if the arm is elsewhere. Returns
+   * false when the approach cannot be made (refused, and said why).
+   */
+  function approachTo(t) {
+    const to = sampleAt(t);
+    const here = state.q;
+    if (!options.approach || sameQ(here, to)) return true;
+    const a = options.approach(here, to);
+    if (a.problem) {
+      options.onRefuse?.(a.problem);
+      return false;
+    }
+    leg = a.motion ? { motion: a.motion, then: t } : null;
+    return true;
+  }
+
+  /** Shows the approach leg at its time `time` (s). */
+  function showLeg(time) {
+    const m = leg.motion;
+    const k = lastAtOrBefore(m.t, time);
+    setState(m.q.subarray(k * 6, k * 6 + 6));
+    setText(timeOut, t('transport.approach', { t: fmt(Math.min(time, m.tmax), 2), of: fmt(m.tmax, 2) }));
   }
 
   /** Shows the motion at time t during playback (dense samples when there are). */
@@ -123,10 +168,27 @@ export function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub,
         pause();
         return;
       }
+      if (!approachTo(0)) {
+        pause();
+        return;
+      }
       anchor = { wall: now, t: 0 };
     }
     const speed = Number(speedSelect.value) || 1;
     const t = anchor.t + Math.max(0, now - anchor.wall) / 1000 * speed;
+    if (leg) {
+      if (t < leg.motion.tmax) {
+        showLeg(t);
+        return;
+      }
+      // The approach is made: the arm is where the motion goes on.
+      const then = leg.then;
+      showLeg(leg.motion.tmax);
+      leg = null;
+      anchor = { wall: now, t: then };
+      showAt(then);
+      return;
+    }
     if (until !== null && t >= until) {
       showAt(until);
       pause();
@@ -150,10 +212,12 @@ export function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub,
   function play({ until: stopAt = null } = {}) {
     if (!motion) return;
     if (shownT >= motion.tmax - 1e-12) shownT = 0;
+    leg = null;
+    if (!approachTo(shownT)) return;
     until = stopAt === null ? null : Math.min(stopAt, motion.tmax);
     playing = true;
     holdUntil = null;
-    anchor = { wall: 0, t: shownT };
+    anchor = { wall: 0, t: leg ? 0 : shownT };
     setPlayButton();
     removeTicker = view.addTicker(tick);
     options.onPlaying?.(true);
@@ -162,6 +226,8 @@ export function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub,
   function pause() {
     if (!playing) return;
     playing = false;
+    if (leg) shownT = leg.then; // a paused approach goes on from where the arm is, with a new one
+    leg = null;
     until = null;
     removeTicker?.();
     removeTicker = null;

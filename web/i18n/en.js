@@ -293,6 +293,7 @@ const text = {
     `J${joint}: ${typed === '' ? 'an empty box' : `“${typed}”`} is not a number; kept ${kept}.`,
   'joints.boxLabel': ({ joint, name, unit }) => `J${joint} ${name} value in ${unit}`,
   'joints.sliderLabel': ({ joint, name, unit }) => `J${joint} ${name} (${unit})`,
+  'joints.stopped': ({ joint, reason }) => `J${joint} stopped at contact: ${reason}.`,
   'joints.clampedNotice': ({ list }) => `${list}.`,
 
   // the joint panel's collision line (web/joints.js), from robot.selfCollisions: the bodies by
@@ -440,6 +441,8 @@ const text = {
   'traj.captured': 'captured pose',
   'traj.capturedAt': ({ end }) => `captured pose (${end})`,
   'traj.setToCurrent': ({ end }) => `${end} set to the current pose.`,
+  'transport.approach': ({ t, of }) => `Approaching the start from where the arm is: t = ${t} s of ${of} s`,
+  'transport.refused': ({ reason }) => `The arm cannot move there from where it is: ${reason}`,
   'traj.time': ({ t, of, k, n }) => `t = ${t} s of ${of} s · sample ${k} of ${n}`,
   'traj.exported': ({ n, file }) => `Exported ${n} samples as ${file} (SI units: s, rad, rad/s, rad/s², m).`,
   'traj.outside': ({ count, n, from, joints }) =>
@@ -529,7 +532,8 @@ const text = {
   'points.clear': 'clear',
   'points.clearTitle': 'Clear of the wrist, elbow and shoulder singularities.',
   'points.goTo': 'Go to',
-  'points.goToTitle': ({ duration }) => `Move the arm to this point: a ${duration} s joint move (MoveJ) from the current pose, played like a program`,
+  'points.goToTitle': () => 'Move the arm to this point: a joint move (MoveJ) from the current pose at the program’s speed, checked and played like a program',
+  'points.goToBlocked': ({ name, reason }) => `The arm cannot go to ${name} from here: ${reason}`,
   'points.goToLabel': ({ name }) => `Go to ${name}`,
   'points.up': ({ name }) => `Move ${name} up`,
   'points.down': ({ name }) => `Move ${name} down`,
@@ -598,6 +602,7 @@ const text = {
   'program.speedFactor': 'Playback speed',
   'program.loop': 'Loop',
   'program.scrubLabel': 'Program time',
+  'program.approach': ({ to, duration }) => `MoveJ from where the arm is to ${to}, ${duration} s (the approach a run makes first)`,
   'program.time': ({ t, of, move, moves }) => `t = ${t} s of ${of} s · move ${move} of ${moves}`,
   'program.goToTime': ({ name, t, of }) => `Going to ${name}: t = ${t} s of ${of} s`,
   'program.figure': ({ n }) => `Figure ${n}`,

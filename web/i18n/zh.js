@@ -301,6 +301,7 @@ const text = {
     `J${joint}：${typed === '' ? '输入框为空' : `“${typed}”`}不是数值；保持 ${kept}。`,
   'joints.boxLabel': ({ joint, name, unit }) => `J${joint} ${name}的数值，单位：${unit}`,
   'joints.sliderLabel': ({ joint, name, unit }) => `J${joint} ${name}（${unit}）`,
+  'joints.stopped': ({ joint, reason }) => `J${joint} 在接触处停止：${reason}。`,
   'joints.clampedNotice': ({ list: l }) => `${l}。`,
 
   // 关节面板的碰撞提示（web/joints.js），来自 robot.selfCollisions；距离已按页面长度单位格式化
@@ -445,6 +446,8 @@ const text = {
   'traj.captured': '捕获的位姿',
   'traj.capturedAt': ({ end }) => `捕获的位姿（${end}）`,
   'traj.setToCurrent': ({ end }) => `${end} 已设为当前位姿。`,
+  'transport.approach': ({ t, of }) => `从机械臂当前位置趋近起点：t = ${t} s / ${of} s`,
+  'transport.refused': ({ reason }) => `机械臂无法从当前位置移到那里：${reason}`,
   'traj.time': ({ t, of, k, n }) => `t = ${t} s / ${of} s · 第 ${k} 个采样点，共 ${n} 个`,
   'traj.exported': ({ n, file }) => `已将 ${n} 个采样点导出为 ${file}（国际单位：s、rad、rad/s、rad/s²、m）。`,
   'traj.outside': ({ count, n, from, joints }) =>
@@ -534,7 +537,8 @@ const text = {
   'points.clear': '远离奇异',
   'points.clearTitle': '远离腕部、肘部和肩部奇异位形。',
   'points.goTo': '前往',
-  'points.goToTitle': ({ duration }) => `将手臂移到此示教点：从当前位姿出发、时长 ${duration} s 的关节运动（MoveJ），像程序一样播放`,
+  'points.goToTitle': () => '将手臂移到此示教点：从当前位姿出发、以程序的速度进行的关节运动（MoveJ），像程序一样检查并播放',
+  'points.goToBlocked': ({ name, reason }) => `手臂无法从此处移到 ${name}：${reason}`,
   'points.goToLabel': ({ name }) => `前往 ${name}`,
   'points.up': ({ name }) => `上移 ${name}`,
   'points.down': ({ name }) => `下移 ${name}`,
@@ -603,6 +607,7 @@ const text = {
   'program.speedFactor': '播放速度',
   'program.loop': '循环',
   'program.scrubLabel': '程序时间',
+  'program.approach': ({ to, duration }) => `从手臂当前位置到 ${to} 的关节运动（MoveJ），${duration} s（运行前先进行的趋近）`,
   'program.time': ({ t, of, move, moves }) => `t = ${t} s / ${of} s · 第 ${move} 条运动指令，共 ${moves} 条`,
   'program.goToTime': ({ name, t, of }) => `正在前往 ${name}：t = ${t} s / ${of} s`,
   'program.figure': ({ n }) => `图 ${n}`,

@@ -336,6 +336,22 @@ export function jogResult(q, moved, stoppedBy, target, outsideWorkspace) {
   return { q: new Float64Array(q), moved, stoppedBy, target: new Float64Array(target), outsideWorkspace };
 }
 
+/**
+ * A program as the plain value of the program format (Robot.withApproach):
+ * `names[i]` with joints `q[6i … 6i+5]`, and move `k` of `types[k]` to
+ * `tos[k]` (null for a Wait) lasting `durations[k]` s.
+ */
+export function programOut(format, version, robot, names, q, start, types, tos, durations) {
+  const points = names.map((name, i) => ({ name, q: Array.from(q.subarray(6 * i, 6 * i + 6)) }));
+  const moves = types.map((type, k) => (tos[k] === null ? { type, duration: durations[k] } : { type, to: tos[k], duration: durations[k] }));
+  return { format, version, robot, points, start, moves };
+}
+
+/** `{q, reached, stoppedBy}` (Robot.moveJoints). */
+export function jointMoveResult(q, reached, stoppedBy) {
+  return { q: new Float64Array(q), reached, stoppedBy };
+}
+
 /** `{n, t, q, qd, qdd, move, ends, problems}`. */
 export function programPlan(t, q, qd, qdd, moves, ends, problems) {
   const [tc, qc, qdc, qddc, endsc] = copies(t, q, qd, qdd, ends);

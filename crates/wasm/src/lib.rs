@@ -85,6 +85,7 @@ export interface Contact { a: string; b: string; distance: number; }
 export interface Workspace { boundary: Float64Array; loops: number[]; j1: [number, number]; offset: number; frame: Float64Array; }
 /** Result of Robot.jog. */
 export interface JogResult { q: Float64Array; moved: boolean; stoppedBy: Problem | null; target: Float64Array; outsideWorkspace: number; }
+export interface JointMoveResult { q: Float64Array; reached: boolean; stoppedBy: Problem | null; }
 /** A taught point: name and joint vector (rad). */
 export interface ProgramPoint { name: string; q: number[]; }
 /** One move: MoveJ/MoveL to a point, or Wait; duration in s. */

@@ -48,6 +48,23 @@ extern "C" {
         outside_workspace: f64,
     ) -> JsValue;
 
+    #[wasm_bindgen(js_name = programOut)]
+    #[allow(clippy::too_many_arguments)]
+    fn program_out(
+        format: &str,
+        version: u32,
+        robot: &str,
+        names: &Array,
+        q: &[f64],
+        start: &str,
+        types: &Array,
+        tos: &Array,
+        durations: &[f64],
+    ) -> JsValue;
+
+    #[wasm_bindgen(js_name = jointMoveResult)]
+    fn joint_move_result(q: &[f64], reached: bool, stopped_by: &JsValue) -> JsValue;
+
     #[wasm_bindgen(js_name = programPlan)]
     fn program_plan(
         t: &[f64],
@@ -325,6 +342,88 @@ impl Robot {
         ))
     }
 
+    /// Moves the joints from `from` towards `to` (rad, six each) in a
+    /// straight line in joint space, stopping at contact: `{q, reached,
+    /// stoppedBy}`. `q` is `to`, or the last pose before two of the bodies
+    /// the view draws would come into contact (within 0.1 mm of it), or
+    /// deeper into a contact they were in at `from` (a move out of one is
+    /// made); `stoppedBy` is then a `Collision` problem `{kind, a, b,
+    /// distance, message}` (the pair, and the deepest overlap the rest of the
+    /// move would have taken them to, m, negative), else `null`. Limits are not
+    /// checked: clamp both ends first (`clamp`). What a slider, a typed
+    /// joint value, a joint jog or a link drag does.
+    #[wasm_bindgen(js_name = moveJoints, unchecked_return_type = "JointMoveResult")]
+    pub fn move_joints(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] from: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] to: JsValue,
+    ) -> JsResult<JsValue> {
+        let from = joints("joint vector from", &from)?;
+        let to = joints("joint vector to", &to)?;
+        let m = self
+            .core()
+            .move_joints(&from, &to, &puma_kinematics::BodySizes::VIEW)
+            .js()?;
+        let stopped = m
+            .stopped_by
+            .as_ref()
+            .map_or(JsValue::NULL, |e| problem_obj(None, None, 0.0, e));
+        Ok(joint_move_result(&m.q, m.reached, &stopped))
+    }
+
+    /// The program (JSON text or a value of the program format) as run from
+    /// the arm's pose `q` (rad): `null` when `q` is exactly the start point's
+    /// joints, else a new program value whose start is `q` as a point named
+    /// `"here"` (`"here 2"`, … when taken) and whose move 0 is a `MoveJ` from
+    /// it to the old start, the program's moves following from index 1. The
+    /// approach's fastest joint peaks at `options.qdmax` (rad/s, six) when
+    /// given, else at 0.5 rad/s; its duration is rounded up to 10 ms, at
+    /// least 0.5 s. Check and plan that program to run from where the arm is.
+    #[wasm_bindgen(js_name = withApproach, unchecked_return_type = "Program | null")]
+    pub fn with_approach(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Program | string")] program: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
+        #[wasm_bindgen(unchecked_optional_param_type = "PlanOptions")] options: JsValue,
+    ) -> JsResult<JsValue> {
+        let program = read_program(&program).js()?;
+        let q = joints("joint vector q", &q)?;
+        let options = read_options(&options)?;
+        let Some(run) = program.with_approach(&q, options.qdmax.as_ref()).js()? else {
+            return Ok(JsValue::NULL);
+        };
+        let names: Array = run.points.iter().map(|p| JsValue::from_str(&p.name)).collect();
+        let qs: Vec<f64> = run.points.iter().flat_map(|p| p.q).collect();
+        let types: Array = run
+            .moves
+            .iter()
+            .map(|m| {
+                JsValue::from_str(match m {
+                    Move::MoveJ { .. } => "MoveJ",
+                    Move::MoveL { .. } => "MoveL",
+                    Move::Wait { .. } => "Wait",
+                })
+            })
+            .collect();
+        let tos: Array = run
+            .moves
+            .iter()
+            .map(|m| m.target().map_or(JsValue::NULL, JsValue::from_str))
+            .collect();
+        let durations: Vec<f64> = run.moves.iter().map(Move::duration).collect();
+        Ok(program_out(
+            &run.format,
+            run.version,
+            &run.robot,
+            &names,
+            &qs,
+            &run.start,
+            &types,
+            &tos,
+            &durations,
+        ))
+    }
+
     /// Samples a program (JSON text or a value of the program format) every
     /// `dt` s (default 0.01) within each move plus its exact end: `{n, t, q,
     /// qd, qdd, move, ends, problems}`, q/qd/qdd n×6, `move[k]` the move
@@ -378,4 +477,25 @@ impl Robot {
         };
         Ok(program_check(&problems_out(&problems)))
     }
+}
+
+/// The duration (s) of an approach `MoveJ` from `from` to `to` (rad, six
+/// each) whose fastest joint peaks at `qdmax` (rad/s, six; omitted or null:
+/// 0.5 rad/s): `max_j 15/8·|Δq_j| / v_j` rounded up to 10 ms, at least 0.5 s,
+/// at most 3600 s — the duration `Robot.withApproach` gives its move 0.
+#[wasm_bindgen(js_name = approachDuration)]
+pub fn approach_duration(
+    #[wasm_bindgen(unchecked_param_type = "Numbers")] from: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "Numbers")] to: JsValue,
+    #[wasm_bindgen(unchecked_optional_param_type = "Numbers | null")] qdmax: JsValue,
+) -> JsResult<f64> {
+    let from = core::Robot::joints(&joints("joint vector from", &from)?).js()?;
+    let to = core::Robot::joints(&joints("joint vector to", &to)?).js()?;
+    let qdmax = if qdmax.is_undefined() || qdmax.is_null() {
+        None
+    } else {
+        let v = numbers("joint speed limits qdmax", &qdmax, Len::Exactly(NJOINTS))?;
+        Some(core::Robot::joints(&v).js()?)
+    };
+    Ok(core::approach_duration(&from, &to, qdmax.as_ref()))
 }
