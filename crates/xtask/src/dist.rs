@@ -4,6 +4,7 @@
 use std::path::{Component, Path, PathBuf};
 
 use crate::page::{self, file_size, UPLOT_FILES, UPLOT_URL};
+use crate::say;
 use crate::util::{announce, human_bytes, repo_root, show_path, Context, Result};
 
 /// Builds the page and writes it to `out` (default `<root>/dist`).
@@ -89,15 +90,15 @@ fn print_sizes(out: &Path) -> Result<()> {
         let size = file_size(file);
         total += size;
         let rel = file.strip_prefix(out).unwrap_or(file);
-        println!("    {:>10}  {}", human_bytes(size), rel.display());
+        say!("    {:>10}  {}", human_bytes(size), rel.display());
     }
-    println!(
+    say!(
         "    {:>10}  total, {} files in {}",
         human_bytes(total),
         files.len(),
         show_path(out)
     );
-    println!("    (compressed transfer sizes: `cargo xtask bench --only build,page`)");
+    say!("    (compressed transfer sizes: `cargo xtask bench --only build,page`)");
     Ok(())
 }
 

@@ -68,14 +68,14 @@ fn serve(opts: &ServeOptions) -> Result<()> {
         }
     };
     let server = Server::bind((opts.host.as_str(), opts.port), mounts, Log::All)?;
-    println!();
+    say!();
     announce(format_args!(
         "serving {what} at {}  (Ctrl-C to stop)",
         server.url()?
     ));
     let ip = server.local_addr()?.ip();
     if !ip.is_loopback() {
-        println!("    note: bound to {ip}, so other machines on the network can reach this server");
+        say!("    note: bound to {ip}, so other machines on the network can reach this server");
     }
     server.run()
 }

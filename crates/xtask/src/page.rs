@@ -4,6 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::say;
 use crate::server::Mount;
 use crate::setup::{self, WasmBindgen, WASM_TARGET};
 use crate::util::{
@@ -187,7 +188,7 @@ fn install_facade(out: &Path) -> Result<()> {
 fn optimize_wasm(wasm: &Path) {
     let tool = setup::wasm_opt();
     if !tool.is_file() {
-        println!(
+        say!(
             "    note: {} not found; skipping wasm-opt",
             show_path(&tool)
         );
@@ -204,14 +205,14 @@ fn optimize_wasm(wasm: &Path) {
         .arg(&tmp))
     .and_then(|()| std::fs::rename(&tmp, wasm).context(|| "replacing the wasm with wasm-opt's"));
     match optimized {
-        Ok(()) => println!(
+        Ok(()) => say!(
             "    wasm-opt {WASM_OPT_LEVEL}: {} -> {}",
             human_bytes(before),
             human_bytes(file_size(wasm))
         ),
         Err(e) => {
             let _ = std::fs::remove_file(&tmp);
-            println!("    note: skipping wasm-opt, keeping the unoptimised module ({e})");
+            say!("    note: skipping wasm-opt, keeping the unoptimised module ({e})");
         }
     }
 }
@@ -223,7 +224,7 @@ fn print_package_sizes() -> Result<()> {
         if !path.is_file() {
             return Err(format!("wasm-bindgen did not produce {}", path.display()).into());
         }
-        println!(
+        say!(
             "    {:>10}  {}",
             human_bytes(file_size(&path)),
             show_path(&path)

@@ -2,6 +2,7 @@
 
 use std::time::Instant;
 
+use crate::say;
 use crate::util::{announce, Result};
 
 /// How a step ended.
@@ -65,7 +66,7 @@ impl Report {
 
     /// Runs `step` under `name`, recording whether it passed and how long it took.
     pub fn run(&mut self, name: &str, step: impl FnOnce() -> Result<()>) -> &Outcome {
-        println!();
+        say!();
         announce(format_args!("step `{name}`"));
         let start = Instant::now();
         let outcome = match step() {
@@ -142,8 +143,8 @@ impl Report {
 
     /// Prints the summary; the last line is the plain `N passed, N failed`.
     pub fn print(&self) {
-        println!();
+        say!();
         announce("summary");
-        print!("{}", self.render());
+        say!("{}", self.render().trim_end());
     }
 }

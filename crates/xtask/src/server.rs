@@ -27,6 +27,7 @@ use percent_encoding::percent_decode_str;
 use tokio::sync::Semaphore;
 use tower_http::services::fs::{ServeFile, ServeFileSystemResponseBody};
 
+use crate::say;
 use crate::util::{Context, Result};
 
 /// The Content-Security-Policy sent with every response.
@@ -239,7 +240,7 @@ async fn respond(mounts: &[Mount], log: Log, request: Request<Incoming>) -> Resp
     };
     add_site_headers(response.headers_mut());
     if log == Log::All || response.status().as_u16() >= 400 {
-        println!("http: {method} {path} -> {}", response.status().as_u16());
+        say!("http: {method} {path} -> {}", response.status().as_u16());
     }
     response
 }

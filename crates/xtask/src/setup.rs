@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::time::SystemTime;
 
+use crate::say;
 use crate::util::{announce, capture, cargo, command, repo_root, run, show_path, Context, Result};
 
 /// The Rust target the page's WebAssembly is built for.
@@ -19,14 +20,12 @@ pub fn ensure_wasm_target() -> Result<()> {
     let installed = match capture(command("rustup").args(["target", "list", "--installed"])) {
         Ok(list) => list,
         Err(e) => {
-            println!(
-                "    note: cannot ask rustup ({e}); assuming the target is provided otherwise"
-            );
+            say!("    note: cannot ask rustup ({e}); assuming the target is provided otherwise");
             return Ok(());
         }
     };
     if installed.lines().any(|l| l.trim() == WASM_TARGET) {
-        println!("    already installed");
+        say!("    already installed");
         return Ok(());
     }
     run(command("rustup").args(["target", "add", WASM_TARGET]))
@@ -65,10 +64,10 @@ pub fn ensure_wasm_bindgen() -> Result<WasmBindgen> {
         root.display()
     ));
     if reports_version(&tools, &version) {
-        println!("    already installed");
+        say!("    already installed");
         return Ok(tools);
     }
-    println!("    not installed yet: building it from crates.io (takes a few minutes, once)");
+    say!("    not installed yet: building it from crates.io (takes a few minutes, once)");
     run(cargo()
         .args(["install", "wasm-bindgen-cli", "--version"])
         .arg(format!("={version}"))
@@ -142,7 +141,7 @@ pub fn ensure_node_modules() -> Result<()> {
     let root = repo_root();
     announce("checking node_modules against package-lock.json");
     if !needs_npm_ci(&root)? {
-        println!("    up to date");
+        say!("    up to date");
         return Ok(());
     }
     run(command("npm").args(["ci", "--no-audit", "--no-fund"]))
@@ -186,7 +185,7 @@ pub fn ensure_chromium() -> Result<PathBuf> {
     if let Some(path) = std::env::var_os("CHROMIUM_PATH").filter(|p| !p.is_empty()) {
         let path = PathBuf::from(path);
         return if path.is_file() {
-            println!("    using CHROMIUM_PATH={}", path.display());
+            say!("    using CHROMIUM_PATH={}", path.display());
             Ok(path)
         } else {
             Err(format!("CHROMIUM_PATH={} does not exist", path.display()).into())
@@ -194,7 +193,7 @@ pub fn ensure_chromium() -> Result<PathBuf> {
     }
     let path = PathBuf::from(DEFAULT_CHROMIUM);
     if path.is_file() {
-        println!("    found {}", show_path(&path));
+        say!("    found {}", show_path(&path));
         return Ok(path);
     }
     if !is_root() {
@@ -214,7 +213,7 @@ pub fn ensure_chromium() -> Result<PathBuf> {
 
 /// `apt-get update && apt-get install -y chromium`, non-interactively.
 fn install_chromium_with_apt() -> Result<()> {
-    println!("    not installed: installing Debian's chromium package");
+    say!("    not installed: installing Debian's chromium package");
     run(command("apt-get")
         .arg("update")
         .env("DEBIAN_FRONTEND", "noninteractive"))?;

@@ -55,9 +55,21 @@ pub fn command(program: impl AsRef<std::ffi::OsStr>) -> Command {
     cmd
 }
 
+/// `println!` that ignores a failed write: a reader that went away
+/// (`cargo xtask serve | head`) must not stop the work. `println!` panics on
+/// a closed pipe instead (Rust ignores SIGPIPE), which in the server dropped
+/// the connection being logged, and every later one, with an empty reply.
+#[macro_export]
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use ::std::io::Write as _;
+        let _ = ::std::writeln!(::std::io::stdout().lock(), $($arg)*);
+    }};
+}
+
 /// Prints a step header, the way every xtask announces what it is doing.
 pub fn announce(what: impl Display) {
-    println!("==> {what}");
+    crate::say!("==> {what}");
 }
 
 /// Renders a command line for display: `cargo` by name, paths inside the

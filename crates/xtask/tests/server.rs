@@ -317,9 +317,16 @@ fn slow_senders_neither_block_others_nor_stay_forever() {
     );
 }
 
-#[test]
-fn serve_prints_its_url_and_listens_on_loopback_by_default() {
-    let dir = temp_site();
+/// `cargo xtask serve --port 0 --dir <site>/web` as a child process with its
+/// stdout a pipe, read up to the `serving … at <url>` line; the child, the
+/// pipe (still open) and the URL.
+fn spawn_serve(
+    dir: &TempSite,
+) -> (
+    std::process::Child,
+    std::io::BufReader<std::process::ChildStdout>,
+    String,
+) {
     let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_xtask"))
         .args(["serve", "--port", "0", "--dir"])
         .arg(dir.0.join("web"))
@@ -336,11 +343,38 @@ fn serve_prints_its_url_and_listens_on_loopback_by_default() {
     let url = line
         .split_whitespace()
         .find(|w| w.starts_with("http://"))
-        .unwrap();
-    let response = get(url, "/", "");
+        .unwrap()
+        .to_string();
+    (child, stdout, url)
+}
+
+#[test]
+fn serve_prints_its_url_and_listens_on_loopback_by_default() {
+    let dir = temp_site();
+    let (mut child, _stdout, url) = spawn_serve(&dir);
+    let response = get(&url, "/", "");
     let _ = child.kill();
     let _ = child.wait();
-    assert!(url.starts_with("http://127.0.0.1:"), "{line}");
+    assert!(url.starts_with("http://127.0.0.1:"), "{url}");
     assert!(response.starts_with("HTTP/1.1 200 OK\r\n"), "{response}");
     assert_eq!(header(&response, "content-security-policy"), Some(CSP));
+}
+
+/// `cargo xtask serve | head -c 60`: once the reader is gone, every request
+/// is still answered (the log line is lost, not the response).
+#[test]
+fn serve_keeps_answering_after_its_stdout_is_closed() {
+    let dir = temp_site();
+    let (mut child, stdout, url) = spawn_serve(&dir);
+    drop(stdout);
+    let responses: Vec<String> = (0..5).map(|_| get(&url, "/", "")).collect();
+    let missing = get(&url, "/missing", "");
+    let alive = child.try_wait().unwrap().is_none();
+    let _ = child.kill();
+    let _ = child.wait();
+    for response in responses {
+        assert!(response.starts_with("HTTP/1.1 200 OK\r\n"), "{response:?}");
+    }
+    assert!(missing.starts_with("HTTP/1.1 404 "), "{missing:?}");
+    assert!(alive, "serve exited once its stdout was closed");
 }
