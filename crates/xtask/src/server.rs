@@ -10,21 +10,27 @@
 //! sees), `nosniff` and `Cache-Control: no-cache`; files also get an ETag, so
 //! the browser always revalidates and a rebuilt file is never stale. A
 //! connection must send its request head within [`HEADER_READ_TIMEOUT`], and
-//! at most [`MAX_CONNECTIONS`] are served at once.
+//! at most [`MAX_CONNECTIONS`] are served at once; a new one arriving at the
+//! cap takes the place of the one that has waited longest for a request head
+//! (see [`Connections`]), so idle or trickling sockets cannot lock others out.
 
+use std::collections::HashMap;
 use std::convert::Infallible;
 use std::net::{SocketAddr, TcpListener, ToSocketAddrs};
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::time::{Duration, UNIX_EPOCH};
+use std::pin::Pin;
+use std::sync::{Arc, Mutex, PoisonError};
+use std::task::{Context as TaskContext, Poll};
+use std::time::{Duration, Instant, UNIX_EPOCH};
 
 use http_body_util::{Either, Full};
-use hyper::body::{Bytes, Incoming};
+use hyper::body::{Bytes, Frame, Incoming, SizeHint};
 use hyper::header::{self, HeaderMap, HeaderName, HeaderValue};
 use hyper::{Method, Request, Response, StatusCode};
 use hyper_util::rt::{TokioIo, TokioTimer};
 use percent_encoding::percent_decode_str;
 use tokio::sync::Semaphore;
+use tokio::task::AbortHandle;
 use tower_http::services::fs::{ServeFile, ServeFileSystemResponseBody};
 
 use crate::say;
@@ -39,7 +45,9 @@ base-uri 'none'; frame-ancestors *";
 /// the server starts waiting for one (so it also ends idle keep-alives).
 pub const HEADER_READ_TIMEOUT: Duration = Duration::from_secs(10);
 
-/// The most connections served at once; more wait in the listen backlog.
+/// The most connections served at once. One more arriving closes the
+/// connection that has waited longest for a request head; only when every
+/// connection is answering a request does it wait for one to finish.
 pub const MAX_CONNECTIONS: usize = 256;
 
 /// A response body: a file from `ServeFile`, or a short text of our own.
@@ -185,15 +193,18 @@ impl Server {
         Ok(url)
     }
 
-    /// Accepts connections, each served by its own task once a slot is free.
+    /// Accepts connections, each served by its own task in one of the
+    /// [`MAX_CONNECTIONS`] slots: a connection arriving when all are taken
+    /// closes the one that has waited longest for a request head, and waits
+    /// only if none is waiting (every slot is answering a request).
     async fn accept_loop(self) -> Result<()> {
         let listener = tokio::net::TcpListener::from_std(self.listener)?;
         let slots = Arc::new(Semaphore::new(MAX_CONNECTIONS));
+        let open = Arc::new(Mutex::new(Connections::default()));
         let mut http = hyper::server::conn::http1::Builder::new();
         http.timer(TokioTimer::new())
             .header_read_timeout(self.header_timeout);
         loop {
-            let slot = Arc::clone(&slots).acquire_owned().await?;
             let stream = match listener.accept().await {
                 Ok((stream, _)) => stream,
                 Err(e) => {
@@ -202,18 +213,164 @@ impl Server {
                     continue;
                 }
             };
-            let (mounts, log) = (Arc::clone(&self.mounts), self.log);
+            let slot = match Arc::clone(&slots).try_acquire_owned() {
+                Ok(slot) => slot,
+                Err(_) => {
+                    // The evicted task frees its slot as it is dropped.
+                    lock(&open).evict_longest_waiting();
+                    Arc::clone(&slots).acquire_owned().await?
+                }
+            };
+            let tracker = Tracker::register(&open);
+            let (mounts, log, conn) = (Arc::clone(&self.mounts), self.log, Arc::clone(&tracker));
             let service = hyper::service::service_fn(move |request| {
-                let mounts = Arc::clone(&mounts);
-                async move { Ok::<_, Infallible>(respond(&mounts, log, request).await) }
+                let (mounts, conn) = (Arc::clone(&mounts), Arc::clone(&conn));
+                async move {
+                    conn.waiting(None);
+                    let response = respond(&mounts, log, request).await;
+                    Ok::<_, Infallible>(response.map(|body| Sending::new(body, conn)))
+                }
             });
             let connection = http.serve_connection(TokioIo::new(stream), service);
-            tokio::spawn(async move {
+            let task = tokio::spawn(async move {
                 // A dropped or timed-out connection is not worth reporting.
                 let _ = connection.await;
                 drop(slot);
             });
+            tracker.abort_with(task.abort_handle());
         }
+    }
+}
+
+/// The connections being served, each with the time it began waiting for a
+/// request head (`None` while it answers one), so that a connection arriving
+/// at the cap can take the place of the one that has waited longest.
+///
+/// Why this one: a connection that has not finished a request head has
+/// given the server nothing to do yet, and the longest such wait is the
+/// likeliest slow or idle client (a slowloris, or a keep-alive the browser
+/// no longer needs: it retries an idempotent request on a new connection).
+/// A newcomer gets the longest time of all before its turn comes, so a
+/// normal request is answered however many sockets sit idle or trickle a
+/// byte at a time, and a connection that is sending a response is never cut.
+#[derive(Default)]
+struct Connections {
+    next_id: u64,
+    open: HashMap<u64, Open>,
+}
+
+/// One served connection in [`Connections`].
+struct Open {
+    /// When it began waiting for a request head; `None` while answering one.
+    waiting_since: Option<Instant>,
+    /// Ends its task (closing the socket); set right after the spawn.
+    abort: Option<AbortHandle>,
+}
+
+impl Connections {
+    /// Closes the connection that has waited longest for a request head, if
+    /// any is waiting, and forgets it.
+    fn evict_longest_waiting(&mut self) {
+        let oldest = self
+            .open
+            .iter()
+            .filter(|(_, c)| c.abort.is_some())
+            .filter_map(|(id, c)| Some((*id, c.waiting_since?)))
+            .min_by_key(|&(_, since)| since);
+        let conn = oldest.and_then(|(id, _)| self.open.remove(&id));
+        if let Some(abort) = conn.and_then(|c| c.abort) {
+            abort.abort();
+        }
+    }
+}
+
+/// Locks the registry; a panic elsewhere leaves it usable.
+fn lock(open: &Mutex<Connections>) -> std::sync::MutexGuard<'_, Connections> {
+    open.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// One connection's entry in [`Connections`], shared by its service and the
+/// bodies it sends; the last one dropped (the connection ended) removes it.
+struct Tracker {
+    id: u64,
+    open: Arc<Mutex<Connections>>,
+}
+
+impl Tracker {
+    /// Registers a connection that starts out waiting for its first head.
+    fn register(open: &Arc<Mutex<Connections>>) -> Arc<Tracker> {
+        let mut all = lock(open);
+        let id = all.next_id;
+        all.next_id += 1;
+        let conn = Open {
+            waiting_since: Some(Instant::now()),
+            abort: None,
+        };
+        all.open.insert(id, conn);
+        let open = Arc::clone(open);
+        Arc::new(Tracker { id, open })
+    }
+
+    /// Gives the registry the way to end this connection's task.
+    fn abort_with(&self, abort: AbortHandle) {
+        if let Some(conn) = lock(&self.open).open.get_mut(&self.id) {
+            conn.abort = Some(abort);
+        }
+    }
+
+    /// Marks the connection waiting for a head since `since`, or busy.
+    fn waiting(&self, since: Option<Instant>) {
+        if let Some(conn) = lock(&self.open).open.get_mut(&self.id) {
+            conn.waiting_since = since;
+        }
+    }
+}
+
+impl Drop for Tracker {
+    fn drop(&mut self) {
+        lock(&self.open).open.remove(&self.id);
+    }
+}
+
+/// A response body that marks its connection waiting for the next request
+/// head once it is dropped, which hyper does after sending its last frame.
+struct Sending {
+    body: Pin<Box<Body>>,
+    conn: Arc<Tracker>,
+}
+
+impl Sending {
+    fn new(body: Body, conn: Arc<Tracker>) -> Sending {
+        Sending {
+            body: Box::pin(body),
+            conn,
+        }
+    }
+}
+
+impl Drop for Sending {
+    fn drop(&mut self) {
+        self.conn.waiting(Some(Instant::now()));
+    }
+}
+
+impl hyper::body::Body for Sending {
+    type Data = Bytes;
+    type Error = <Body as hyper::body::Body>::Error;
+
+    fn poll_frame(
+        mut self: Pin<&mut Self>,
+        cx: &mut TaskContext<'_>,
+    ) -> Poll<Option<std::result::Result<Frame<Bytes>, Self::Error>>> {
+        self.body.as_mut().poll_frame(cx)
+    }
+
+    fn is_end_stream(&self) -> bool {
+        self.body.is_end_stream()
+    }
+
+    fn size_hint(&self) -> SizeHint {
+        self.body.size_hint()
     }
 }
 

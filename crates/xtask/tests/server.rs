@@ -317,6 +317,41 @@ fn slow_senders_neither_block_others_nor_stay_forever() {
     );
 }
 
+#[test]
+fn a_slowloris_does_not_keep_a_normal_request_waiting() {
+    let (_dir, url) = serve(Duration::from_secs(10));
+    // More idle sockets than the server has slots, then some that trickle a
+    // request head a byte a second (so it never completes during the test).
+    let idle: Vec<TcpStream> = (0..300).map(|_| connect(&url)).collect();
+    let mut trickling: Vec<TcpStream> = (0..20).map(|_| connect(&url)).collect();
+    let (stop, stopped) = std::sync::mpsc::channel::<()>();
+    let trickler = std::thread::spawn(move || {
+        let head = b"GET / HTTP/1.1\r\nHost: t\r\nX-Slow: aaaaaaaaaaaaaaaaaaaaaaaa";
+        for byte in head.iter().cycle() {
+            for stream in &mut trickling {
+                let _ = stream.write_all(&[*byte]);
+            }
+            // The attacker's pace, a byte a second; ends as soon as told.
+            if stopped.recv_timeout(Duration::from_secs(1)).is_ok() {
+                break;
+            }
+        }
+    });
+    let mut waits = Vec::new();
+    for _ in 0..5 {
+        let start = Instant::now();
+        let response = get(&url, "/", "");
+        waits.push(start.elapsed());
+        assert!(response.starts_with("HTTP/1.1 200 OK\r\n"), "{response}");
+    }
+    let _ = stop.send(());
+    trickler.join().unwrap();
+    drop(idle);
+    let worst = waits.iter().max().unwrap();
+    println!("GET under 300 idle and 20 trickling sockets: {waits:?}");
+    assert!(*worst < Duration::from_secs(2), "waited {waits:?}");
+}
+
 /// `cargo xtask serve --port 0 --dir <site>/web` as a child process with its
 /// stdout a pipe, read up to the `serving … at <url>` line; the child, the
 /// pipe (still open) and the URL.
