@@ -35,8 +35,8 @@ pub enum Task {
         #[arg(long, value_name = "PATH")]
         out: Option<PathBuf>,
     },
-    /// Every check: fmt, clippy, test, wasm-test, build, browser; one summary
-    /// at the end.
+    /// Every check: fmt, clippy, test, wasm-test, build, node, browser; one
+    /// summary at the end.
     Test(TestOptions),
     /// Benchmarks: cargo (criterion), peer (rs-opw-kinematics), build, wasm (Node), page (Chromium).
     Bench(BenchOptions),
@@ -67,7 +67,8 @@ pub struct TestOptions {
     #[arg(long, value_name = "STEP", value_delimiter = ',',
           value_parser = PossibleValuesParser::new(crate::suite::STEPS))]
     pub only: Vec<String>,
-    /// Leave out the browser tests.
+    /// Leave out the browser tests (the JS files that launch Chromium; the
+    /// Node-only ones still run).
     #[arg(long)]
     pub skip_browser: bool,
 }

@@ -4,7 +4,7 @@
 //! - `serve`: build the page and serve `web/` on <http://127.0.0.1:8080/>
 //! - `build`: install missing tools, compile `puma-wasm`, generate `web/pkg/`
 //! - `dist`: the page as a self-contained static folder
-//! - `test`: fmt, clippy, native tests, wasm tests, build, browser tests
+//! - `test`: fmt, clippy, native tests, wasm tests, build, Node-only JS tests, browser tests
 //! - `bench`: criterion, the peer comparison, the build, the wasm module in Node, the page in Chromium
 //!
 //! Arguments are parsed by clap, `Cargo.lock` is read with the toml crate,

@@ -1,29 +1,48 @@
 //! `cargo xtask test`: every check the project has, in order, with one
 //! summary at the end. This is what `.ci/run` calls.
+//!
+//! The JS test files, `tests/*.test.mjs`, run in two steps: `node`, the ones
+//! that need only Node and the built package (the JS-API fuzz, i18n, …),
+//! and `browser`, the ones that launch Chromium, which `--skip-browser`
+//! leaves out. A file launches Chromium through `launchBrowser` or
+//! `launchWithOracle` of `tests/support/` (the only way the tests start
+//! one), so a file that calls either is a browser test: see [`test_files`].
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+use std::process::Command;
 
 use crate::browser::BrowserSession;
 use crate::cli::TestOptions;
 use crate::page;
 use crate::report::Report;
 use crate::setup::{self, WASM_TARGET};
-use crate::util::{cargo, repo_root, run, Context, Result};
+use crate::util::{cargo, command, repo_root, run, Context, Result};
 
 /// The crates whose tests also run as wasm32 in Node.
 const WASM_TEST_PACKAGES: [&str; 2] = ["puma-kinematics", "puma-wasm"];
 
-/// A per-test timeout for the browser tests, so a hung page cannot hang CI.
-const BROWSER_TEST_TIMEOUT_MS: u32 = 120_000;
+/// A per-test timeout for the JS tests, so a hung page cannot hang CI.
+const JS_TEST_TIMEOUT_MS: u32 = 120_000;
+
+/// What a test file calls to start Chromium (`tests/support/`).
+const LAUNCHES_CHROMIUM: [&str; 2] = ["launchBrowser(", "launchWithOracle("];
 
 /// The steps, in the order they run.
-pub const STEPS: [&str; 6] = ["fmt", "clippy", "test", "wasm-test", "build", "browser"];
+pub const STEPS: [&str; 7] = [
+    "fmt",
+    "clippy",
+    "test",
+    "wasm-test",
+    "build",
+    "node",
+    "browser",
+];
 
 /// Runs the selected steps and returns the report (the caller prints it).
 pub fn test(opts: &TestOptions) -> Report {
     let blocked = |step: &str, report: &Report| match step {
         "browser" if opts.skip_browser => Some("--skip-browser"),
-        "browser" if report.build_failed(&opts.only) => Some("the build failed"),
+        "node" | "browser" if report.build_failed(&opts.only) => Some("the build failed"),
         _ => None,
     };
     Report::steps(&opts.only, &STEPS, blocked, run_step)
@@ -44,6 +63,7 @@ fn run_step(step: &str) -> Result<()> {
         "test" => run(cargo().args(["test", "--workspace"])),
         "wasm-test" => wasm_tests(),
         "build" => page::build(),
+        "node" => node_tests(),
         "browser" => browser_tests(),
         other => Err(format!("no step `{other}`").into()),
     }
@@ -67,29 +87,66 @@ fn wasm_tests() -> Result<()> {
     run(&mut cmd)
 }
 
-/// `node --test` over `tests/*.test.mjs` against the page served in-process.
-fn browser_tests() -> Result<()> {
-    let files = browser_test_files()?;
-    let session = BrowserSession::start()?;
-    run(session
-        .node()
-        .arg("--test")
-        .arg("--test-reporter=spec")
-        .arg(format!("--test-timeout={BROWSER_TEST_TIMEOUT_MS}"))
-        .args(&files))
+/// `node --test` over the test files that need only Node and the package.
+fn node_tests() -> Result<()> {
+    let files = test_files()?.node;
+    setup::ensure_node_modules()?;
+    page::require_built_package()?;
+    run_js_tests(command("node"), &files)
 }
 
-/// The browser test files, `tests/*.test.mjs`, sorted.
-fn browser_test_files() -> Result<Vec<PathBuf>> {
+/// `node --test` over the test files that launch Chromium, against the page
+/// served in-process.
+fn browser_tests() -> Result<()> {
+    let files = test_files()?.browser;
+    let session = BrowserSession::start()?;
+    run_js_tests(session.node(), &files)
+}
+
+/// Runs `files` under node:test with the spec reporter.
+fn run_js_tests(mut node: Command, files: &[PathBuf]) -> Result<()> {
+    run(node
+        .arg("--test")
+        .arg("--test-reporter=spec")
+        .arg(format!("--test-timeout={JS_TEST_TIMEOUT_MS}"))
+        .args(files))
+}
+
+/// The JS test files, `tests/*.test.mjs`, sorted, by the step that runs them.
+#[derive(Debug, Default)]
+pub struct TestFiles {
+    /// Those that need only Node and the built package.
+    pub node: Vec<PathBuf>,
+    /// Those that launch Chromium (they call `launchBrowser` or
+    /// `launchWithOracle`), which `--skip-browser` leaves out.
+    pub browser: Vec<PathBuf>,
+}
+
+/// Lists `tests/*.test.mjs` and sorts each into [`TestFiles`] by its text.
+pub fn test_files() -> Result<TestFiles> {
     let dir = repo_root().join("tests");
     let entries = std::fs::read_dir(&dir).context(|| format!("reading {}", dir.display()))?;
-    let mut files: Vec<PathBuf> = entries
+    let mut paths: Vec<PathBuf> = entries
         .filter_map(|entry| Some(entry.ok()?.path()))
         .filter(|path| path.is_file() && path.to_string_lossy().ends_with(".test.mjs"))
         .collect();
-    files.sort();
-    if files.is_empty() {
+    paths.sort();
+    if paths.is_empty() {
         return Err(format!("no *.test.mjs files in {}", dir.display()).into());
     }
+    let mut files = TestFiles::default();
+    for path in paths {
+        if launches_chromium(&path)? {
+            files.browser.push(path);
+        } else {
+            files.node.push(path);
+        }
+    }
     Ok(files)
+}
+
+/// Whether the test file at `path` starts Chromium.
+fn launches_chromium(path: &Path) -> Result<bool> {
+    let text = std::fs::read_to_string(path).context(|| format!("reading {}", path.display()))?;
+    Ok(LAUNCHES_CHROMIUM.iter().any(|call| text.contains(call)))
 }
