@@ -1,9 +1,11 @@
-//! Running named steps and printing one summary table at the end.
+//! Running named steps and printing one summary table at the end, with each
+//! JS test file's time above it.
 
+use std::path::Path;
 use std::time::Instant;
 
 use crate::say;
-use crate::util::{announce, Result};
+use crate::util::{announce, show_path, Result};
 
 /// How a step ended.
 #[derive(Debug, Clone, PartialEq)]
@@ -24,10 +26,45 @@ struct Row {
     seconds: f64,
 }
 
-/// The outcomes of a sequence of steps, in order.
+/// How long one JS test file took, as `tests/support/file-times.mjs`
+/// reports it: the whole run of its process, hooks and all.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FileTime {
+    /// The step that ran it (`node`, `browser`).
+    pub step: String,
+    /// The file, relative to the repository root when inside it.
+    pub file: String,
+    /// Its time in seconds.
+    pub seconds: f64,
+    /// Whether all of its tests passed.
+    pub passed: bool,
+}
+
+impl FileTime {
+    /// The reporter's lines, `<file>\t<milliseconds>\t<ok|failed>`, as run by
+    /// `step`; lines that are not of that form are left out.
+    pub fn parse(step: &str, text: &str) -> Vec<FileTime> {
+        text.lines()
+            .filter_map(|line| {
+                let mut fields = line.split('\t');
+                let (file, ms, result) = (fields.next()?, fields.next()?, fields.next()?);
+                let ms: f64 = ms.parse().ok().filter(|ms: &f64| ms.is_finite())?;
+                Some(FileTime {
+                    step: step.to_string(),
+                    file: show_path(Path::new(file)),
+                    seconds: ms / 1000.0,
+                    passed: result == "ok",
+                })
+            })
+            .collect()
+    }
+}
+
+/// The outcomes of a sequence of steps, in order, and the JS files' times.
 #[derive(Debug, Default)]
 pub struct Report {
     rows: Vec<Row>,
+    files: Vec<FileTime>,
 }
 
 /// Whether `--only` (empty: everything) selects `step`.
@@ -79,6 +116,11 @@ impl Report {
         self.push(name, outcome, start.elapsed().as_secs_f64())
     }
 
+    /// Adds JS test files' times, listed above the steps.
+    pub fn add_file_times(&mut self, files: impl IntoIterator<Item = FileTime>) {
+        self.files.extend(files);
+    }
+
     /// Records a step that was not run.
     pub fn skip(&mut self, name: &str, why: &str) {
         self.push(name, Outcome::Skipped(why.to_string()), 0.0);
@@ -109,8 +151,10 @@ impl Report {
         self.rows.iter().filter(|r| pred(&r.outcome)).count()
     }
 
-    /// The table plus the closing `N passed, N failed` line, as text.
+    /// The files' times (each step's files, slowest first), then the table
+    /// of steps and the closing `N passed, N failed` line, as text.
     pub fn render(&self) -> String {
+        let mut out = self.render_files();
         let width = self
             .rows
             .iter()
@@ -118,7 +162,10 @@ impl Report {
             .max()
             .unwrap_or(4)
             .max(4);
-        let mut out = format!("{:<width$}  {:<7}  {:>8}  note\n", "step", "result", "time");
+        out.push_str(&format!(
+            "{:<width$}  {:<7}  {:>8}  note\n",
+            "step", "result", "time"
+        ));
         for row in &self.rows {
             let (result, note) = match &row.outcome {
                 Outcome::Passed => ("ok", ""),
@@ -136,6 +183,33 @@ impl Report {
         out.push_str(&format!("\n{passed} passed, {} failed", self.failures()));
         if skipped > 0 {
             out.push_str(&format!(", {skipped} skipped"));
+        }
+        out.push('\n');
+        out
+    }
+
+    /// The table of file times with a blank line after it; empty without any.
+    fn render_files(&self) -> String {
+        if self.files.is_empty() {
+            return String::new();
+        }
+        let mut files: Vec<&FileTime> = self.files.iter().collect();
+        let first_run = |step: &str| self.files.iter().position(|f| f.step == step);
+        files.sort_by(|a, b| {
+            let by_step = first_run(&a.step).cmp(&first_run(&b.step));
+            by_step.then(b.seconds.total_cmp(&a.seconds))
+        });
+        let width = files.iter().map(|f| f.file.len()).max().unwrap_or(4).max(4);
+        let mut out = format!(
+            "{:<width$}  {:<7}  {:<7}  {:>8}\n",
+            "file", "step", "result", "time"
+        );
+        for f in files {
+            let result = if f.passed { "ok" } else { "FAILED" };
+            out.push_str(&format!(
+                "{:<width$}  {:<7}  {result:<7}  {:>7.1}s\n",
+                f.file, f.step, f.seconds
+            ));
         }
         out.push('\n');
         out

@@ -7,22 +7,27 @@
 //! leaves out. A file launches Chromium through `launchBrowser` or
 //! `launchWithOracle` of `tests/support/` (the only way the tests start
 //! one), so a file that calls either is a browser test: see [`test_files`].
+//! Both steps record each file's time, which the summary lists.
 
+use std::cell::RefCell;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::browser::BrowserSession;
 use crate::cli::TestOptions;
 use crate::page;
-use crate::report::Report;
+use crate::report::{FileTime, Report};
 use crate::setup::{self, WASM_TARGET};
-use crate::util::{cargo, command, repo_root, run, Context, Result};
+use crate::util::{cargo, command, repo_root, run, target_dir, Context, Result};
 
 /// The crates whose tests also run as wasm32 in Node.
 const WASM_TEST_PACKAGES: [&str; 2] = ["puma-kinematics", "puma-wasm"];
 
 /// A per-test timeout for the JS tests, so a hung page cannot hang CI.
 const JS_TEST_TIMEOUT_MS: u32 = 120_000;
+
+/// The node:test reporter that writes each file's time (run from the root).
+const FILE_TIMES_REPORTER: &str = "./tests/support/file-times.mjs";
 
 /// What a test file calls to start Chromium (`tests/support/`).
 const LAUNCHES_CHROMIUM: [&str; 2] = ["launchBrowser(", "launchWithOracle("];
@@ -45,11 +50,14 @@ pub fn test(opts: &TestOptions) -> Report {
         "node" | "browser" if report.build_failed(&opts.only) => Some("the build failed"),
         _ => None,
     };
-    Report::steps(&opts.only, &STEPS, blocked, run_step)
+    let times = RefCell::new(Vec::new());
+    let mut report = Report::steps(&opts.only, &STEPS, blocked, |step| run_step(step, &times));
+    report.add_file_times(times.into_inner());
+    report
 }
 
-/// Runs one named step.
-fn run_step(step: &str) -> Result<()> {
+/// Runs one named step; the JS steps add their files' times to `times`.
+fn run_step(step: &str, times: &RefCell<Vec<FileTime>>) -> Result<()> {
     match step {
         "fmt" => run(cargo().args(["fmt", "--all", "--check"])),
         "clippy" => run(cargo().args([
@@ -63,8 +71,8 @@ fn run_step(step: &str) -> Result<()> {
         "test" => run(cargo().args(["test", "--workspace"])),
         "wasm-test" => wasm_tests(),
         "build" => page::build(),
-        "node" => node_tests(),
-        "browser" => browser_tests(),
+        "node" => node_tests(times),
+        "browser" => browser_tests(times),
         other => Err(format!("no step `{other}`").into()),
     }
 }
@@ -88,28 +96,49 @@ fn wasm_tests() -> Result<()> {
 }
 
 /// `node --test` over the test files that need only Node and the package.
-fn node_tests() -> Result<()> {
+fn node_tests(times: &RefCell<Vec<FileTime>>) -> Result<()> {
     let files = test_files()?.node;
     setup::ensure_node_modules()?;
     page::require_built_package()?;
-    run_js_tests(command("node"), &files)
+    run_js_tests("node", command("node"), &files, times)
 }
 
 /// `node --test` over the test files that launch Chromium, against the page
 /// served in-process.
-fn browser_tests() -> Result<()> {
+fn browser_tests(times: &RefCell<Vec<FileTime>>) -> Result<()> {
     let files = test_files()?.browser;
     let session = BrowserSession::start()?;
-    run_js_tests(session.node(), &files)
+    run_js_tests("browser", session.node(), &files, times)
 }
 
-/// Runs `files` under node:test with the spec reporter.
-fn run_js_tests(mut node: Command, files: &[PathBuf]) -> Result<()> {
-    run(node
+/// Runs `files` under node:test with the spec reporter on stdout and
+/// [`FILE_TIMES_REPORTER`] into `target/xtask/<step>-file-times.tsv`, whose
+/// lines are added to `times` whether or not the run passed.
+fn run_js_tests(
+    step: &str,
+    mut node: Command,
+    files: &[PathBuf],
+    times: &RefCell<Vec<FileTime>>,
+) -> Result<()> {
+    let out = target_dir()
+        .join("xtask")
+        .join(format!("{step}-file-times.tsv"));
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).context(|| format!("creating {}", dir.display()))?;
+    }
+    let _ = std::fs::remove_file(&out);
+    let result = run(node
         .arg("--test")
         .arg("--test-reporter=spec")
+        .arg("--test-reporter-destination=stdout")
+        .arg(format!("--test-reporter={FILE_TIMES_REPORTER}"))
+        .arg(format!("--test-reporter-destination={}", out.display()))
         .arg(format!("--test-timeout={JS_TEST_TIMEOUT_MS}"))
-        .args(files))
+        .args(files));
+    if let Ok(text) = std::fs::read_to_string(&out) {
+        times.borrow_mut().extend(FileTime::parse(step, &text));
+    }
+    result
 }
 
 /// The JS test files, `tests/*.test.mjs`, sorted, by the step that runs them.

@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+use xtask::report::FileTime;
 use xtask::suite::test_files;
 
 fn names(paths: &[PathBuf]) -> Vec<String> {
@@ -38,5 +39,49 @@ fn the_node_step_has_the_files_that_never_launch_chromium() {
         for call in ["openPage(", "pendantUrl(", "PENDANT_URL", "chromium."] {
             assert!(!text.contains(call), "{} uses {call}", path.display());
         }
+    }
+}
+
+/// The reporter `cargo xtask test` adds, run by real node:test on two
+/// throwaway test files, one passing and one failing.
+#[test]
+fn the_file_times_reporter_gives_each_files_time_and_result() {
+    let dir = std::env::temp_dir().join(format!("xtask-file-times-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let test = "import { test } from 'node:test';\nimport assert from 'node:assert/strict';\n";
+    let pass = dir.join("pass.test.mjs");
+    std::fs::write(
+        &pass,
+        format!("{test}test('one', () => assert.ok(true));\n"),
+    )
+    .unwrap();
+    let fail = dir.join("fail.test.mjs");
+    std::fs::write(
+        &fail,
+        format!("{test}test('two', () => assert.ok(false));\n"),
+    )
+    .unwrap();
+    let out = dir.join("times.tsv");
+    let reporter = xtask::util::repo_root().join("tests/support/file-times.mjs");
+    let status = std::process::Command::new("node")
+        .arg("--test")
+        .arg(format!("--test-reporter={}", reporter.display()))
+        .arg(format!("--test-reporter-destination={}", out.display()))
+        .args([&pass, &fail])
+        .status()
+        .unwrap();
+    assert!(!status.success(), "one file fails");
+    let times = FileTime::parse("node", &std::fs::read_to_string(&out).unwrap());
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(times.len(), 2, "{times:?}");
+    for (path, passed) in [(&pass, true), (&fail, false)] {
+        let file = path.display().to_string();
+        let time = times
+            .iter()
+            .find(|t| t.file == file)
+            .expect("a line per file");
+        assert_eq!((time.step.as_str(), time.passed), ("node", passed));
+        assert!(time.seconds > 0.0 && time.seconds < 60.0, "{time:?}");
     }
 }

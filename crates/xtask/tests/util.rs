@@ -3,7 +3,7 @@
 
 use std::process::Command;
 
-use xtask::report::Report;
+use xtask::report::{FileTime, Report};
 use xtask::util::{describe, human_bytes, repo_root, Context};
 
 #[test]
@@ -57,4 +57,33 @@ fn mentions_skips_only_when_there_are_some() {
         report.render().lines().last(),
         Some("1 passed, 0 failed, 1 skipped")
     );
+}
+
+#[test]
+fn lists_each_test_files_time_above_the_steps() {
+    let text = "tests/a.test.mjs\t1500\tok\nnot a line\ntests/b.test.mjs\t32000\tfailed\n";
+    let files = FileTime::parse("browser", text);
+    assert_eq!(files.len(), 2);
+    assert_eq!(files[1].file, "tests/b.test.mjs");
+    assert_eq!((files[1].seconds, files[1].passed), (32.0, false));
+    let mut report = Report::default();
+    report.run("node", || Ok(()));
+    report.run("browser", || Err("1 failed".into()));
+    report.add_file_times(FileTime::parse("node", "tests/n.test.mjs\t200\tok\n"));
+    report.add_file_times(files);
+    let text = report.render();
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(lines[0].starts_with("file "), "{text}");
+    // Each step's files in the order the steps ran, slowest first.
+    for (line, (file, step, result, time)) in lines[1..4].iter().zip([
+        ("tests/n.test.mjs", "node", "ok", "0.2s"),
+        ("tests/b.test.mjs", "browser", "FAILED", "32.0s"),
+        ("tests/a.test.mjs", "browser", "ok", "1.5s"),
+    ]) {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        assert_eq!(words, [file, step, result, time], "{text}");
+    }
+    assert_eq!(lines[4], "");
+    assert!(lines[5].starts_with("step "), "{text}");
+    assert_eq!(text.lines().last(), Some("1 passed, 1 failed"));
 }
