@@ -9,7 +9,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 import { launchBrowser, openPage } from './support/browser.mjs';
-import { loadWasm, DEG, num, shown, ready, readout, brokenText, pageRunner } from './support/pendant.mjs';
+import { loadWasm, DEG, num, shown, ready, readout, brokenText, pageRunner, frames } from './support/pendant.mjs';
 
 const SHOTS = join(dirname(fileURLToPath(import.meta.url)), 'screenshots');
 /** A pose clear of every singularity, with roll, pitch and yaw away from ±180°. */
@@ -64,6 +64,26 @@ const heldFor = (page) =>
     pressed: (window.__press.at(-1) - window.__press[0]) / 1000,
     dts: performance.getEntriesByName('pendant:jog-frame').filter((e) => e.detail.moved).map((e) => e.detail.dt),
   }));
+
+/**
+ * Waits until the hold recorded since watchHold has moved for `seconds` of
+ * its own frame time (the sum of its moved frames' intervals): the hold has
+ * run that long, however slow the machine's frames.
+ */
+const holdFor = (page, seconds) =>
+  page.waitForFunction(
+    (s) => performance.getEntriesByName('pendant:jog-frame')
+      .filter((e) => e.detail.moved)
+      .reduce((sum, e) => sum + e.detail.dt, 0) >= s,
+    seconds,
+    { polling: 'raf', timeout: 10_000 },
+  );
+
+/**
+ * A running hold moves on every animation frame: after a few frames with q
+ * unchanged, nothing is moving it.
+ */
+const STILL_FRAMES = 3;
 
 /**
  * A hold moved speed × the sum of its frame intervals, every interval at most
@@ -170,10 +190,10 @@ test('hold-to-jog moves continuously at about the speed and stops on release', a
     await page.mouse.move(x, y);
     await watchHold(page);
     await page.mouse.down();
-    await page.waitForTimeout(250);
+    await holdFor(page, 0.25);
     assert.match(await page.locator('#jog-x-plus').getAttribute('class'), /jog-active/);
     const qMid = await getQ(page);
-    await page.waitForTimeout(250);
+    await holdFor(page, 0.5);
     await page.mouse.up();
     const q1 = await getQ(page);
     const tipX = (q) => robot.fkine(Float64Array.from(q))[3];
@@ -183,16 +203,17 @@ test('hold-to-jog moves continuously at about the speed and stops on release', a
     assertHold(held, tipX(q1) - tipX(q0), LINEAR_SPEED, '+x held');
     assert.deepEqual((await readout(page)).xyz.slice(1), yz0, 'only x moves');
     assert.doesNotMatch(await page.locator('#jog-x-plus').getAttribute('class'), /jog-active/);
-    await page.waitForTimeout(300);
+    await frames(page, STILL_FRAMES);
     assert.deepEqual(await getQ(page), q1, 'nothing moves after the release');
 
     // Leaving the button ends the hold too.
     await page.mouse.move(x, y);
+    await watchHold(page);
     await page.mouse.down();
-    await page.waitForTimeout(150);
+    await holdFor(page, 0.15);
     await page.mouse.move(box.x - 200, box.y - 200);
     const q2 = await getQ(page);
-    await page.waitForTimeout(200);
+    await frames(page, STILL_FRAMES);
     assert.deepEqual(await getQ(page), q2, 'nothing moves once the pointer has left');
     await page.mouse.up();
     assert.ok(q2[0] !== q1[0] || q2[1] !== q1[1], 'the second hold moved');
@@ -205,7 +226,7 @@ test('hold-to-jog moves continuously at about the speed and stops on release', a
     await page.mouse.move(x, y);
     await watchHold(page);
     await page.mouse.down();
-    await page.waitForTimeout(300);
+    await holdFor(page, 0.3);
     await page.mouse.up();
     assertHold(await heldFor(page), tipX(await getQ(page)) - tipX(q3), LINEAR_SPEED / 10, '+x held at 10 %');
   });
@@ -220,7 +241,7 @@ test('a hold into the edge of the workspace stops there and says why', async () 
     await page.mouse.down();
     await page.waitForFunction(() => document.querySelector('#jog-reason').textContent !== '', null, { timeout: 3000 });
     const q1 = await getQ(page);
-    await page.waitForTimeout(150);
+    await frames(page, STILL_FRAMES);
     assert.deepEqual(await getQ(page), q1, 'the hold stopped while the button is still down');
     await page.mouse.up();
     assert.notDeepEqual(q1, q0, 'it moved up to the edge first');
@@ -300,20 +321,21 @@ test('keys: Q/A … Y/H jog by step or while held, never from a text box or slid
     const qBefore = await getQ(page);
     await watchHold(page);
     await page.keyboard.down('w');
-    await page.waitForTimeout(300);
+    await holdFor(page, 0.3);
     await page.keyboard.up('w');
     const q3 = await getQ(page);
     const tipY = (q) => robot.fkine(Float64Array.from(q))[7];
     assertHold(await heldFor(page), tipY(q3) - tipY(qBefore), LINEAR_SPEED, 'W held');
     assert.ok(num((await readout(page)).xyz[1]) > y0);
-    await page.waitForTimeout(200);
+    await frames(page, STILL_FRAMES);
     assert.deepEqual(await getQ(page), q3, 'stops on key-up');
     // Esc ends a hold.
+    await watchHold(page);
     await page.keyboard.down('e');
-    await page.waitForTimeout(100);
+    await holdFor(page, 0.1);
     await page.keyboard.press('Escape');
     const q4 = await getQ(page);
-    await page.waitForTimeout(200);
+    await frames(page, STILL_FRAMES);
     assert.deepEqual(await getQ(page), q4, 'Esc stops');
     await page.keyboard.up('e');
 
@@ -357,7 +379,7 @@ test('joint jog ± moves exactly one joint by the increment; a limit stops it an
     await page.mouse.move(x, y);
     await watchHold(page);
     await page.mouse.down();
-    await page.waitForTimeout(300);
+    await holdFor(page, 0.3);
     await page.mouse.up();
     const q4 = await getQ(page);
     assertHold(await heldFor(page), q4[5] - q3[5], 20 / DEG, 'J6 held');

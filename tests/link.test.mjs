@@ -8,7 +8,8 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { launchWithOracle, closeOracle, DEG, jointBoxes, readout, noticeTexts, brokenText, pageRunner } from './support/pendant.mjs';
+import { launchWithOracle, closeOracle, DEG, jointBoxes, readout, noticeTexts, brokenText, pageRunner, frames } from './support/pendant.mjs';
+import { unpackProgram } from '../web/programLink.js';
 
 let browser;
 let P;
@@ -18,10 +19,22 @@ after(() => closeOracle({ browser, robot }));
 
 const withPage = pageRunner(() => browser, 'link');
 const getQ = (page) => page.evaluate(() => Array.from(window.pendant.getQ()));
-/** The page's address once it has caught up with the state (the writes are throttled). */
+/**
+ * The page's address once it has caught up with the state. The writes are
+ * throttled (link.js), so this looks frame by frame until the address bar
+ * carries the program as the page has it now: the program is the last thing
+ * the test changes, and every write takes the whole state as it is then.
+ */
 async function settledUrl(page) {
-  await page.waitForTimeout(400);
-  return page.evaluate(() => location.href);
+  const want = await page.evaluate(() => JSON.stringify(window.pendant.program()));
+  for (let tries = 0; ; tries++) {
+    const href = await page.evaluate(() => location.href);
+    const prog = new URL(href).searchParams.get('prog');
+    if (prog !== null && (await unpackProgram(prog).catch(() => null)) === want) return href;
+    // 600 frames: 10 s at 60 Hz, far past the 250 ms throttle.
+    assert.ok(tries < 600, `the address bar never caught up with the program: ${href}`);
+    await frames(page, 1);
+  }
 }
 
 test('the address bar follows the pose, units and program; the link restores exactly that state', async () => {

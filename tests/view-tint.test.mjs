@@ -12,7 +12,7 @@ import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 
 import { launchBrowser } from './support/browser.mjs';
-import { loadWasm, DEG, pageRunner, SCREENSHOTS } from './support/pendant.mjs';
+import { loadWasm, DEG, pageRunner, SCREENSHOTS, frames } from './support/pendant.mjs';
 
 let browser;
 let P;
@@ -45,7 +45,7 @@ async function typeJoints(page, deg) {
     await page.keyboard.type(String(Math.round(deg[i] * 100) / 100));
     await page.keyboard.press('Enter');
   }
-  await page.waitForTimeout(100); // a frame
+  await frames(page); // the view draws the last pose in the next frame
 }
 
 /** The collision line: shown?, its text and kind. */
@@ -110,7 +110,6 @@ test('the lower limits: the joint panel warns of the forearm at the pedestal, th
 
     // pose A (a preset button) clears it
     await page.click('#presets .preset >> text="A"');
-    await page.waitForTimeout(100);
     assert.equal((await line(page)).hidden, true);
   });
 });

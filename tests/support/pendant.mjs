@@ -72,6 +72,18 @@ export async function ready(page, errors = []) {
     });
 }
 
+/**
+ * Waits for `n` of the page's animation frames. Whatever the page had asked
+ * a frame for before this call (a hold's step, the view's draw) has then run
+ * `n` times over: the wait for "the next frames", not for a guessed time.
+ */
+export async function frames(page, n = 2) {
+  await page.evaluate((count) => new Promise((resolve) => {
+    const next = () => (--count <= 0 ? resolve() : requestAnimationFrame(next));
+    requestAnimationFrame(next);
+  }), n);
+}
+
 /** The six joint number boxes' values. */
 export async function jointBoxes(page) {
   return page.$$eval('.joint-value', (els) => els.map((e) => e.value));
