@@ -4,7 +4,7 @@
 //! - `serve`: build the page and serve `web/` on <http://127.0.0.1:8080/>
 //! - `build`: install missing tools, compile `puma-wasm`, generate `web/pkg/`
 //! - `dist`: the page as a self-contained static folder
-//! - `test`: fmt, clippy, native tests, wasm tests, build, browser tests
+//! - `test`: fmt, clippy, native tests, wasm tests, build, Node-only JS tests, browser tests
 //! - `bench`: criterion, the peer comparison, the build, the wasm module in Node, the page in Chromium
 //!
 //! Arguments are parsed by clap, `Cargo.lock` is read with the toml crate,
@@ -68,14 +68,14 @@ fn serve(opts: &ServeOptions) -> Result<()> {
         }
     };
     let server = Server::bind((opts.host.as_str(), opts.port), mounts, Log::All)?;
-    println!();
+    say!();
     announce(format_args!(
         "serving {what} at {}  (Ctrl-C to stop)",
         server.url()?
     ));
     let ip = server.local_addr()?.ip();
     if !ip.is_loopback() {
-        println!("    note: bound to {ip}, so other machines on the network can reach this server");
+        say!("    note: bound to {ip}, so other machines on the network can reach this server");
     }
     server.run()
 }
