@@ -494,7 +494,7 @@ pub fn approach_duration(
     let qdmax = if qdmax.is_undefined() || qdmax.is_null() {
         None
     } else {
-        let v = numbers("joint speed limits qdmax", &qdmax, Len::Exactly(NJOINTS))?;
+        let v = numbers("joint speed limits qdmax", &qdmax, Len::Exactly(6))?;
         Some(core::Robot::joints(&v).js()?)
     };
     Ok(core::approach_duration(&from, &to, qdmax.as_ref()))
