@@ -17,6 +17,7 @@ import { createPlayback } from './playback.js';
 import { createPlots } from './plots.js';
 import { createProgramStore } from './programStore.js';
 import { createProgramStorage } from './programStorage.js';
+import { isFramed } from './webStorage.js';
 import { createPointsPanel } from './points.js';
 import { createProgramPanel } from './program.js';
 import { createGoal } from './goal.js';
@@ -70,10 +71,13 @@ export function start(pkg, status) {
   const store = createProgramStore();
   const program = createProgramPanel($('program-panel'), { state, prefs, notices, flush, view, store });
   createPointsPanel($('points-panel'), { state, prefs, notices, flush, view, store, goTo: program.goTo, ghosts });
-  const storage = createProgramStorage({ store, robot: () => state.robot, notices: notices.at($('program-notices')) });
+  // A framed pendant (a course page's embed) keeps its program in the frame: it
+  // neither restores nor overwrites the one the student saved here (programStorage.js).
+  const framed = isFramed();
+  const storage = createProgramStorage({ store, robot: () => state.robot, notices: notices.at($('program-notices')), framed });
   // A program in a link from elsewhere wins over the one this browser kept;
   // on a reload of the page's own link the kept one is the newer.
-  const linkProgram = query.prog !== null && !isOwnProgram(query.prog);
+  const linkProgram = query.prog !== null && (framed || !isOwnProgram(query.prog));
   if (!linkProgram) storage.restore();
 
   // Which panels show (?panels=, or the host's config).
@@ -95,7 +99,7 @@ export function start(pkg, status) {
 
   // The exercise: its goal, the status over the view, the teacher's panel, the link.
   const goal = createGoal({ state, view, ghosts });
-  link = createLink({ state, prefs, goal, store, presets, layout, keep: { embed: query.embed, origin: query.origin } });
+  link = createLink({ state, prefs, goal, store, presets, layout, keep: { embed: query.embed, origin: query.origin }, framed });
   createExercisePanel($('exercise-panel'), $('goal-status'), { state, prefs, goal, link, notices });
 
   // The language switch reloads the page in the other language with the same state.

@@ -7,8 +7,12 @@
 //     panels: ['view', 'joints', 'readout'] });
 //   await p.set([0, 0, 0, 0, 0, 0]);        // rad unless {unit: 'deg'}
 //   p.on('pose', ({ q, T }) => …);          // after every change, q in rad, T row-major 16
-//   await p.goal({ q: qB, tol: { pos: 0.005, ang: 0.035 } });
-//   await p.load(program); await p.run();
+//   await p.goal({ q: [90, 0, -90, 0, 0, 0], unit: 'deg', tol: { pos: 0.005, ang: 0.035 } });
+//                                            // qB; tol in m and rad whatever the unit (the link's tol= is in the page's units)
+//   await p.load(program); await p.run();   // run rejects with NotRunnable when the program cannot run
+//
+// The pendant's server must send this module with `Access-Control-Allow-Origin`
+// for a page on another origin to import it (`cargo xtask serve` does).
 //
 // Every request returns a promise that settles with the pendant's reply: it
 // resolves with the reply's fields and rejects with an Error whose `kind`
@@ -99,7 +103,14 @@ export function embedPendant(element, options = {}) {
         reject(Object.assign(new Error(`the pendant did not answer "${type}" within ${timeout} ms`), { kind: 'Timeout' }));
       }, timeout);
       waiting.set(id, { resolve, reject, timer });
-      frame.contentWindow.postMessage({ ...fields, pendant: PROTOCOL, type, id }, pendantOrigin);
+      try {
+        frame.contentWindow.postMessage({ ...fields, pendant: PROTOCOL, type, id }, pendantOrigin);
+      } catch (err) {
+        // A value the browser cannot copy to the frame (a function, a DOM node): refused here, as the pendant would.
+        clearTimeout(timer);
+        waiting.delete(id);
+        reject(badMessage(`the message cannot be sent: ${err.message}`));
+      }
     });
   }
 
@@ -114,14 +125,28 @@ export function embedPendant(element, options = {}) {
     set: (q, { unit = 'rad' } = {}) => request('set', { q: Array.from(q), unit }),
     /** The current `{q, T, config, withinLimits, goal}`. */
     get: () => request('get'),
-    /** Sets the exercise goal: `{q}` (joints, rad or `unit: 'deg'`) or `{T}` (16 numbers), `tol: {pos (m), ang (rad)}`. */
+    /**
+     * Sets the exercise goal: `{q}` (joints, rad or `unit: 'deg'`) or `{T}` (16 numbers, m), `tol: {pos (m), ang (rad)}`.
+     * `tol` is always in m and rad, whatever `unit` says (the link's `tol=` is in the page's units instead).
+     */
     goal: (spec) => request('goal', toPlain(spec)),
     clearGoal: () => request('clearGoal'),
     /** Changes `{lang, unit, panels, lock}` (a new language reloads the frame; `ready` comes again). */
     config: (changes) => request('config', toPlain(changes)),
     /** Replaces the taught points and program (program JSON: an object or text). */
-    load: (program) => request('load', { program: typeof program === 'string' ? program : JSON.parse(JSON.stringify(program)) }),
-    /** Checks and runs the loaded program; rejects with NotRunnable and the first problem when it has errors. */
+    load(program) {
+      let value = program;
+      try {
+        if (typeof program !== 'string') value = JSON.parse(JSON.stringify(program));
+      } catch (err) {
+        return Promise.reject(badMessage(`the program is not JSON data: ${err.message}`, 'program'));
+      }
+      return request('load', { program: value });
+    },
+    /**
+     * Checks and runs the loaded program. When it cannot run, rejects with kind `NotRunnable`: `problem` is the
+     * first problem's kind (`Collision`, `OutOfLimits`, …, or `NoProgram`), `move` its move, `message` its words.
+     */
     run: () => request('run'),
     /** Pauses whatever the pendant is playing. */
     stop: () => request('stop'),
@@ -163,6 +188,11 @@ export function embedPendant(element, options = {}) {
     await p.goal(options.goal);
     return p;
   });
+}
+
+/** A request refused before it was sent, as the pendant refuses one: kind BadMessage, problem BadValue. */
+function badMessage(message, field) {
+  return Object.assign(new Error(message), { kind: 'BadMessage', problem: 'BadValue', ...(field && { field }) });
 }
 
 function cssSize(v, fallback) {

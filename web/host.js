@@ -22,7 +22,9 @@ import { readProgram } from './programStorage.js';
 /** The protocol's version: the `pendant` field of every message. */
 export const PROTOCOL = 1;
 /** A message larger than this (JSON characters) is refused: a program of 1000 points is about 100 kB. */
-const MAX_MESSAGE_CHARS = 4 * 1024 * 1024;
+export const MAX_MESSAGE_CHARS = 4 * 1024 * 1024;
+/** A message nested deeper than this (objects and arrays) is refused: a program is 4 deep. */
+export const MAX_MESSAGE_DEPTH = 32;
 
 /**
  * Starts answering the parent page, if there is one (a page that is not in
@@ -144,9 +146,11 @@ export function startHost(ctx) {
     run() {
       const result = ctx.program.check();
       if (!ctx.program.runner.runnable()) {
+        // NotRunnable: `problem` is the first problem's kind ("Collision", …, or "NoProgram"), `move` its move.
         const first = result?.problems?.find((p) => p.kind !== 'TooFast') ?? null;
-        const e = bad(first ? describeError(first.error ?? first, ctx.prefs) : 'there is no program to run', 'NotRunnable', 'program');
-        if (first) Object.assign(e, { move: first.move, problem: first.kind });
+        const e = new Error(first ? describeError(first.error ?? first, ctx.prefs) : 'there is no program to run');
+        Object.assign(e, { kind: 'NotRunnable', problem: first ? first.kind : 'NoProgram' });
+        if (first && Number.isInteger(first.move)) e.move = first.move;
         throw e;
       }
       ctx.program.runner.run();
@@ -171,7 +175,7 @@ export function startHost(ctx) {
       if (typeof msg.type !== 'string' || !Object.hasOwn(handlers, msg.type)) {
         throw bad(`unknown message type ${JSON.stringify(String(msg.type)).slice(0, 40)}; known: ${Object.keys(handlers).join(', ')}`, 'UnknownType', 'type');
       }
-      if (JSON.stringify(msg).length > MAX_MESSAGE_CHARS) throw bad('the message is too large', 'TooLarge', 'program');
+      checkShape(msg);
       result = handlers[msg.type](msg);
     } catch (err) {
       const error = errorValue(err, ctx.prefs);
@@ -202,11 +206,59 @@ function joints(value, unit = 'rad') {
 
 function numbers(value, n, field) {
   if (!Array.isArray(value) && !ArrayBuffer.isView(value)) throw bad(`${field} must be a list of ${n} numbers`, 'MissingField', field);
+  // The length first: nothing is copied out of a list of the wrong size.
+  if (value.length !== n) throw bad(`${field} must be ${n} finite numbers, not ${value.length}`, 'BadValue', field);
   const v = Array.from(value);
-  if (v.length !== n || !v.every((x) => typeof x === 'number' && Number.isFinite(x))) {
+  if (!v.every((x) => typeof x === 'number' && Number.isFinite(x))) {
     throw bad(`${field} must be ${n} finite numbers`, 'BadValue', field);
   }
   return v;
+}
+
+/**
+ * Refuses, naming the top-level field at fault, a message that JSON could
+ * not carry — one that refers to itself, holds a BigInt or nests deeper
+ * than MAX_MESSAGE_DEPTH — or whose JSON would be longer than
+ * MAX_MESSAGE_CHARS (BadMessage, problem BadValue or TooLarge). It counts
+ * about the least JSON the message could be (a character an element and
+ * one between elements, a string's and a key's length and quotes), an
+ * array's length before any element is read, so a huge message is refused
+ * at once, before anything is copied out of it.
+ */
+function checkShape(msg) {
+  let budget = MAX_MESSAGE_CHARS;
+  const open = new Set(); // the objects being walked: meeting one again is a cycle
+  const spend = (chars, field) => {
+    budget -= chars;
+    if (budget < 0) throw bad(`${field} is too large: a message is at most ${MAX_MESSAGE_CHARS} characters of JSON`, 'TooLarge', field);
+  };
+  function walk(v, field, depth) {
+    if (typeof v === 'string') spend(v.length + 2, field);
+    else if (typeof v === 'bigint') throw bad(`${field} holds a BigInt: numbers must be plain numbers`, 'BadValue', field);
+    else if (v !== null && typeof v === 'object') {
+      if (depth > MAX_MESSAGE_DEPTH) throw bad(`${field} is nested more than ${MAX_MESSAGE_DEPTH} deep`, 'BadValue', field);
+      if (open.has(v)) throw bad(`${field} refers to itself: a message must be plain JSON data`, 'BadValue', field);
+      if (ArrayBuffer.isView(v) || v instanceof ArrayBuffer) {
+        spend(2 * (v.length ?? v.byteLength), field); // a digit and a comma an element
+        return;
+      }
+      open.add(v);
+      if (Array.isArray(v)) {
+        spend(v.length + 2, field); // the commas and brackets, before any element is read
+        for (let i = 0; i < v.length; i++) walk(v[i], field, depth + 1);
+      } else {
+        for (const key of Object.keys(v)) {
+          spend(key.length + 4, field);
+          walk(v[key], field, depth + 1);
+        }
+      }
+      open.delete(v);
+    } else spend(1, field);
+  }
+  for (const key of Object.keys(msg)) {
+    spend(key.length + 4, key);
+    walk(msg[key], key, 1);
+  }
 }
 
 function tolerance(tol) {

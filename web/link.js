@@ -10,6 +10,7 @@ import { ANGLE, LENGTH } from './format.js';
 import { language } from './i18n/index.js';
 import { packProgram } from './programLink.js';
 import { DEFAULT_TOL } from './goal.js';
+import { webStorage } from './webStorage.js';
 
 /**
  * The `prog=` this tab last wrote into its address bar (sessionStorage, per
@@ -17,21 +18,24 @@ import { DEFAULT_TOL } from './goal.js';
  * may lag the program by a write, so the program this browser saved
  * (localStorage, saved at once on leaving) is the newer one. A link opened
  * from elsewhere has another `prog=` (or the tab none), and its program wins.
+ * A framed pendant saves no program, so it neither writes nor asks this.
  */
 const OWN_PROGRAM_KEY = 'puma560-pendant.link-prog';
 
 function rememberProgram(value) {
+  const { storage } = webStorage('sessionStorage');
   try {
-    sessionStorage.setItem(OWN_PROGRAM_KEY, value ?? '');
+    storage?.setItem(OWN_PROGRAM_KEY, value ?? '');
   } catch {
-    /* no sessionStorage (a sandboxed frame): a reload then takes the link's program */
+    /* storage refused (a sandboxed or third-party frame): a reload then takes the link's program */
   }
 }
 
 /** Whether `prog` (the link's prog= value) is the one this tab wrote itself. */
 export function isOwnProgram(prog) {
+  const { storage } = webStorage('sessionStorage');
   try {
-    return prog !== null && sessionStorage.getItem(OWN_PROGRAM_KEY) === prog;
+    return prog !== null && storage !== null && storage.getItem(OWN_PROGRAM_KEY) === prog;
   } catch {
     return false;
   }
@@ -54,9 +58,9 @@ const list = (values) => values.map(linkNumber).join(',');
 
 /**
  * @param {object} ctx {state, prefs, goal, store, presets, layout: {current, isDefault()},
- *   keep: {embed, origin} (carried over from the opening link)}
+ *   keep: {embed, origin} (carried over from the opening link), framed (the page is in a frame)}
  */
-export function createLink({ state, prefs, goal, store, presets, layout, keep }) {
+export function createLink({ state, prefs, goal, store, presets, layout, keep, framed = false }) {
   let timer = null;
   let packed = { text: null, value: null }; // the program last packed
   let packing = null;
@@ -98,7 +102,7 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep })
 
   function write() {
     timer = null;
-    rememberProgram(packed.value);
+    if (!framed) rememberProgram(packed.value);
     const next = href();
     if (next !== location.href) {
       try {

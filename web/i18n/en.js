@@ -106,10 +106,9 @@ const errors = {
   BadGoal: (e) => (e.problem === 'BadTolerance'
     ? 'A tolerance needs a position and an angle, both positive'
     : 'A goal needs a pose (T, or x, y, z with roll, pitch, yaw) or six joint angles'),
-  BadMessage: (e) => {
-    if (e.problem === 'NotRunnable') throw new Error('the message says which problem');
-    return `The message was refused: ${e.message}`;
-  },
+  BadMessage: (e) => `The message was refused: ${e.message}`,
+  // host.js run: `problem` is the first problem's kind, `message` its words
+  NotRunnable: (e) => (e.problem === 'NoProgram' ? 'There is no program to run' : `The program cannot run: ${e.message}`),
   BadLink: () => 'The program in the link is damaged (it may have been cut off when it was copied)',
   WrongLength: (e) => (e.expected !== undefined
     ? `${e.what} needs ${int(e.expected)} values, but has ${e.length}`
@@ -624,6 +623,7 @@ const text = {
   'program.restoreIgnored': ({ detail }) => `The program saved in this browser could not be read and was ignored: ${detail}`,
   'program.storageUnavailable': ({ detail }) => `This browser does not let the page keep the program (${detail}); export it to keep it.`,
   'program.saveFailed': ({ detail }) => `The program could not be saved in this browser (${detail}); export it to keep it.`,
+  'program.framedNotSaved': 'In a course page the program stays in this frame and is not saved in this browser: export it to keep it.',
 };
 
 export default { lang: 'en', errors, text };

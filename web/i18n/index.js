@@ -67,6 +67,7 @@ export const ERROR_FIELDS = {
   // the page's own (goal.js, host.js, programLink.js)
   BadGoal: { problem: 'string' },
   BadMessage: { problem: 'string', field: 'string' },
+  NotRunnable: { problem: 'string' },
   BadLink: { problem: 'string' },
 };
 

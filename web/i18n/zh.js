@@ -113,6 +113,7 @@ const errors = {
     BadVersion: '不支持的协议版本',
     TooLarge: '消息过大',
   }[e.problem] ?? (() => { throw new Error('no words'); })()),
+  NotRunnable: (e) => (e.problem === 'NoProgram' ? '没有可运行的程序' : `程序无法运行：${e.message}`),
   BadLink: () => '链接中的程序已损坏（可能在复制时被截断）',
   WrongLength: (e) => (e.expected !== undefined
     ? `${e.what} 需要 ${int(e.expected)} 个值，但有 ${e.length} 个`
@@ -629,6 +630,7 @@ const text = {
   'program.restoreIgnored': ({ detail }) => `无法读取保存在此浏览器中的程序，已忽略：${detail}`,
   'program.storageUnavailable': ({ detail }) => `此浏览器不允许页面保存程序（${detail}）；请导出以保存。`,
   'program.saveFailed': ({ detail }) => `无法在此浏览器中保存程序（${detail}）；请导出以保存。`,
+  'program.framedNotSaved': '在课程页面中，程序只留在此框架内，不会保存在此浏览器中；请导出以保存。',
 };
 
 export default { lang: 'zh', fullStop: '。', errors, text };
