@@ -98,6 +98,11 @@ fn print_sizes(out: &Path) -> Result<()> {
         show_path(out)
     );
     println!("    (compressed transfer sizes: `cargo xtask bench --only build,page`)");
+    // What the web server must add (README "Putting it in a course page").
+    println!(
+        "    serve .wasm as application/wasm, and every file with `Access-Control-Allow-Origin: *`"
+    );
+    println!("    if course pages on other sites import embed.js or pkg/puma560.js from it");
     Ok(())
 }
 

@@ -343,11 +343,16 @@ fn text(status: StatusCode, message: &str, headers: &[(HeaderName, &str)]) -> Re
 /// The headers every response carries. Text types also get `charset=utf-8`
 /// (every file of the page is UTF-8), and `.mjs`, which mime_guess calls
 /// `application/javascript`, is sent as `text/javascript` like `.js`.
+/// `Access-Control-Allow-Origin: *`: every file is static and public, and a
+/// course page on another site imports `embed.js` (or `pkg/puma560.js`, which
+/// fetches its `.wasm`) from here, which a browser allows only with it; no
+/// cookies or credentials are involved.
 fn add_site_headers(headers: &mut HeaderMap) {
     for (name, value) in [
         (header::CONTENT_SECURITY_POLICY, CSP),
         (header::X_CONTENT_TYPE_OPTIONS, "nosniff"),
         (header::CACHE_CONTROL, "no-cache"),
+        (header::ACCESS_CONTROL_ALLOW_ORIGIN, "*"),
     ] {
         headers.insert(name, HeaderValue::from_static(value));
     }

@@ -220,6 +220,8 @@ fn every_response_has_the_security_headers() {
         );
         assert_eq!(header(&response, "x-content-type-options"), Some("nosniff"));
         assert_eq!(header(&response, "cache-control"), Some("no-cache"));
+        // Static public files: a course page on another origin may import them.
+        assert_eq!(header(&response, "access-control-allow-origin"), Some("*"));
     }
     assert!(CSP
         .starts_with("default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'"));
