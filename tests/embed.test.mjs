@@ -5,19 +5,10 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { createServer } from 'node:http';
-import { readFile } from 'node:fs/promises';
 
 import { launchBrowser, pendantUrl } from './support/browser.mjs';
+import { startCourseServer, withCourse as openCourse, call, events, maxDiff } from './support/course.mjs';
 import { loadWasm, DEG } from './support/pendant.mjs';
-
-const FILES = {
-  '/': ['tests/host/index.html', 'text/html'],
-  '/course.js': ['tests/host/course.js', 'text/javascript'],
-  '/embed.js': ['web/embed.js', 'text/javascript'],
-  '/blank.html': ['tests/host/blank.html', 'text/html'],
-};
-const root = new URL('../', import.meta.url);
 
 let browser;
 let P;
@@ -25,61 +16,18 @@ let robot;
 let host; // the course page's server
 let hostUrl;
 before(async () => {
-  [browser, P] = await Promise.all([launchBrowser(), loadWasm()]);
+  [browser, P, host] = await Promise.all([launchBrowser(), loadWasm(), startCourseServer()]);
   robot = P.Robot.puma560();
-  host = createServer(async (req, res) => {
-    const file = FILES[new URL(req.url, 'http://x').pathname];
-    if (!file) {
-      res.writeHead(404).end();
-      return;
-    }
-    res.writeHead(200, { 'content-type': file[1], 'cache-control': 'no-store' });
-    res.end(await readFile(new URL(file[0], root)));
-  });
-  await new Promise((resolve) => host.listen(0, '127.0.0.1', resolve));
-  hostUrl = `http://127.0.0.1:${host.address().port}/`;
+  hostUrl = host.url;
 });
 after(async () => {
   robot?.free();
   await browser?.close();
-  await new Promise((resolve) => host?.close(resolve));
+  await host?.close();
 });
 
 /** Opens the course page with its two pendants ready; `fn({page, frames})`, then checks for errors. */
-async function withCourse(fn, { lang } = {}) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 1100 } });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('console', (m) => m.type() === 'error' && errors.push(`${m.text()} (${m.location()?.url})`));
-  page.on('pageerror', (e) => errors.push(e.stack || e.message));
-  try {
-    const url = new URL(hostUrl);
-    url.searchParams.set('pendant', new URL('index.html', pendantUrl()).href);
-    if (lang) url.searchParams.set('lang', lang);
-    await page.goto(url.href);
-    const info = await page.evaluate(() => window.course.ready);
-    assert.equal(info.length, 2);
-    const frames = await Promise.all((await page.$$('iframe')).map((h) => h.contentFrame()));
-    assert.equal(frames.length, 2, 'two pendant frames');
-    await fn({ page, frames, info });
-    assert.deepEqual(errors, [], 'no console or page errors');
-  } finally {
-    await context.close();
-  }
-}
-
-const call = (page, i, method, ...args) => page.evaluate(
-  async ([k, m, a]) => {
-    try {
-      return { ok: true, value: await window.course.pendants[k][m](...a) };
-    } catch (e) {
-      return { ok: false, error: { ...e, message: e.message, kind: e.kind } };
-    }
-  },
-  [i, method, args],
-);
-const events = (page, i, type) => page.evaluate(([k, t]) => window.course.events[k].filter((m) => m.type === t), [i, type]);
-const maxDiff = (a, b) => Math.max(...a.map((v, k) => Math.abs(v - b[k])));
+const withCourse = (fn, { lang } = {}) => openCourse(browser, hostUrl, fn, { query: { lang } });
 
 test('two pendants on another origin: set qB and read T = TB to 1e-9, independently', async () => {
   const qB = Array.from(robot.named('qB'));
@@ -226,7 +174,7 @@ test('bad messages are answered with an error and change nothing', async () => {
       [['config', { lock: [7] }], 'BadMessage'],
       [['load', { format: 'nope' }], 'InvalidProgram'],
       [['load', 42], 'BadMessage'],
-      [['run'], 'BadMessage'],
+      [['run'], 'NotRunnable'],
     ];
     for (const [[method, ...args], kind] of bad) {
       const r = await call(page, 0, method, ...args);
@@ -253,8 +201,12 @@ test('bad messages are answered with an error and change nothing', async () => {
       frame.contentWindow.postMessage({ pendant: 1, type: 'set', q: 'up' }, origin);
       frame.contentWindow.postMessage({ hello: 'not for a pendant', id: 'c' }, origin);
       frame.contentWindow.postMessage('a string', origin);
+      const last = new Promise((resolve) => window.addEventListener('message', function done(e) {
+        if (e.source === frame.contentWindow && e.data?.id === 'd') resolve(window.removeEventListener('message', done));
+      }));
       frame.contentWindow.postMessage({ pendant: 1, type: 'get', id: 'd' }, origin);
-      await new Promise((r) => setTimeout(r, 500));
+      // Messages are answered in order: once `d` is, every earlier one has been (or never will be).
+      await last;
       window.removeEventListener('message', listen);
       return got.filter((m) => m.type === 'reply' || m.type === 'error');
     });
@@ -289,12 +241,17 @@ test('a program loaded and run through the host ends at its last point', async (
     const before = (await events(page, 1, 'pose')).length;
     const run = await call(page, 1, 'run');
     assert.ok(run.ok, JSON.stringify(run.error));
-    // The run lasts 1.5 s and passes B at 0.5 s: wait for its end.
-    await page.waitForTimeout(1600);
-    await page.waitForFunction(([n, b]) => {
-      const p = window.course.events[1].filter((m) => m.type === 'pose');
-      return p.length > n + 5 && p.at(-1).q.every((v, i) => Math.abs(v - b[i]) < 1e-12);
-    }, [before, qB], { timeout: 10_000 });
+    // The run goes A → B → A → B (after a move or a jump to A, its start) and passes B on the
+    // way: its end is the second arrival from A's side at B itself.
+    await page.waitForFunction(([n, a, b]) => {
+      const p = window.course.events[1].filter((m) => m.type === 'pose').slice(n);
+      const dist = (q, r) => Math.max(...q.map((v, i) => Math.abs(v - r[i])));
+      let fromA = 0;
+      for (let k = 1; k < p.length; k++) {
+        if (dist(p[k - 1].q, a) < dist(p[k - 1].q, b) && dist(p[k].q, b) <= dist(p[k].q, a)) fromA++;
+      }
+      return fromA >= 2 && dist(p.at(-1).q, b) < 1e-12;
+    }, [before, qA, qB], { timeout: 10_000 });
     const poses = (await events(page, 1, 'pose')).slice(before);
     assert.ok(poses.length > 20, `the run streamed ${poses.length} poses`);
     assert.ok(maxDiff(poses.at(-1).T, Array.from(robot.fkine(qB))) <= 1e-12);
@@ -307,22 +264,135 @@ test('a pendant told another host origin ignores this page', async () => {
   const page = await context.newPage();
   try {
     await page.goto(`${hostUrl}blank.html`);
-    const answered = await page.evaluate(async (src) => {
+    await page.evaluate((src) => {
       const frame = document.createElement('iframe');
       frame.src = src;
       document.body.append(frame);
-      const got = [];
-      window.addEventListener('message', (e) => got.push(e.data));
-      await new Promise((r) => frame.addEventListener('load', r));
-      await new Promise((r) => setTimeout(r, 1500));
-      frame.contentWindow.postMessage({ pendant: 1, type: 'set', id: 1, q: [0.5, 0, 0, 0, 0, 0] }, '*');
-      await new Promise((r) => setTimeout(r, 500));
-      return got;
+      window.got = [];
+      window.addEventListener('message', (e) => window.got.push(e.data));
     }, new URL('index.html?embed=1&origin=https://course.example', pendantUrl()).href);
-    assert.deepEqual(answered, [], 'nothing posted to, and nothing taken from, a page that is not the named origin');
-    const frame = page.frames().find((f) => f !== page.mainFrame());
+    const frame = await (await page.waitForSelector('iframe')).contentFrame();
+    // Started: the pendant has posted its ready and first pose (to course.example alone).
+    await frame.waitForFunction(() => window.pendant !== undefined);
+    // A listener added after the pendant's runs after it: when it has seen the set, the pendant has too;
+    // its marker, posted after anything the pendant could have posted, ends what this page receives.
+    await frame.evaluate(() => {
+      window.seen = new Promise((resolve) => addEventListener('message', () => {
+        parent.postMessage('marker', '*');
+        resolve();
+      }, { once: true }));
+    });
+    await page.evaluate(() => document.querySelector('iframe').contentWindow.postMessage({ pendant: 1, type: 'set', id: 1, q: [0.5, 0, 0, 0, 0, 0] }, '*'));
+    await frame.evaluate(() => window.seen);
+    await page.waitForFunction(() => window.got.includes('marker'));
+    const answered = await page.evaluate(() => window.got);
+    assert.deepEqual(answered, ['marker'], 'nothing posted to, and nothing taken from, a page that is not the named origin');
     const q = await frame.evaluate(() => Array.from(window.pendant.getQ()));
     assert.notEqual(q[0], 0.5);
+  } finally {
+    await context.close();
+  }
+});
+
+test('run of a program that cannot run rejects with NotRunnable, the first problem\u2019s kind and move', async () => {
+  // A MoveJ through the pedestal (program-api.test.mjs checks the module says Collision at move 1).
+  const program = {
+    format: 'puma-pendant-program', version: 1, robot: 'puma560', start: 'A',
+    points: [{ name: 'A', q: [0.02, -3.4, -3.77, 0.22, 0.56, 0] }, { name: 'B', q: [-0.42, -3.86, -3.77, -0.26, -0.24, 0] }],
+    moves: [{ type: 'Wait', duration: 0.5 }, { type: 'MoveJ', to: 'B', duration: 1 }],
+  };
+  await withCourse(async ({ page }) => {
+    const q0 = (await call(page, 0, 'get')).value.q;
+    assert.ok((await call(page, 0, 'load', program)).ok);
+    const run = await call(page, 0, 'run');
+    assert.equal(run.ok, false);
+    assert.equal(run.error.kind, 'NotRunnable', JSON.stringify(run.error));
+    assert.equal(run.error.problem, 'Collision');
+    assert.equal(run.error.move, 1);
+    assert.match(run.error.message, /^The program cannot run: .*pedestal/);
+    assert.deepEqual((await call(page, 0, 'get')).value.q, q0, 'nothing moved');
+  });
+});
+
+test('a message JSON cannot carry, or a huge one, is refused at once with BadMessage naming its field', async () => {
+  await withCourse(async ({ page }) => {
+    const q0 = (await call(page, 0, 'get')).value.q;
+    const replies = await page.evaluate(async () => {
+      const frame = document.querySelectorAll('iframe')[0];
+      const origin = new URL(frame.src).origin;
+      // One request, answered by its reply: the reply and the time (ms) from posting it.
+      const ask = (msg) => new Promise((resolve) => {
+        window.addEventListener('message', function reply(e) {
+          if (e.source !== frame.contentWindow || e.data?.id !== msg.id) return;
+          window.removeEventListener('message', reply);
+          resolve({ ...e.data, ms: performance.now() - t0 });
+        });
+        const t0 = performance.now();
+        frame.contentWindow.postMessage({ pendant: 1, ...msg }, origin);
+      });
+      const tol = { pos: 0.005, ang: 0.03 };
+      tol.self = tol;
+      const ring = [0, 0, 0, 0, 0];
+      ring.push(ring);
+      const out = {};
+      out.cyclicTol = await ask({ type: 'goal', id: 'cyclicTol', q: [0, 0, 0, 0, 0, 0], tol });
+      out.cyclicQ = await ask({ type: 'set', id: 'cyclicQ', q: ring });
+      out.bigint = await ask({ type: 'set', id: 'bigint', q: [0n, 0, 0, 0, 0, 0] });
+      out.bigintProgram = await ask({ type: 'load', id: 'bigintProgram', program: { format: 'puma-pendant-program', version: 1n } });
+      out.huge = await ask({ type: 'set', id: 'huge', q: new Array(1e7).fill(0) });
+      out.hugeTyped = await ask({ type: 'goal', id: 'hugeTyped', T: new Float64Array(1e7) });
+      out.long = await ask({ type: 'set', id: 'long', q: new Array(1e6).fill(0) }); // under the size limit
+      // Through embed.js: a cyclic program is refused before it is sent, a BigInt by the pendant.
+      const refusal = (promise) => promise.then(() => ({ ok: true }), (e) => ({ ok: false, error: { kind: e.kind, field: e.field, problem: e.problem, message: e.message } }));
+      out.embedLoad = await refusal(window.course.pendants[0].load(tol));
+      out.embedSet = await refusal(window.course.pendants[0].set([0, 0, 0, 0, 0, 1n]));
+      return out;
+    });
+    const expect = {
+      cyclicTol: ['tol', 'BadValue', /refers to itself/],
+      cyclicQ: ['q', 'BadValue', /refers to itself/],
+      bigint: ['q', 'BadValue', /BigInt/],
+      bigintProgram: ['program', 'BadValue', /BigInt/],
+      huge: ['q', 'TooLarge', /too large/],
+      hugeTyped: ['T', 'TooLarge', /too large/],
+      long: ['q', 'BadValue', /6 finite numbers, not 1000000/],
+      embedLoad: ['program', 'BadValue', /not JSON data/],
+      embedSet: ['q', 'BadValue', /BigInt/],
+    };
+    for (const [name, [field, problem, words]] of Object.entries(expect)) {
+      const r = replies[name];
+      assert.equal(r.ok, false, name);
+      assert.deepEqual([r.error.kind, r.error.field, r.error.problem], ['BadMessage', field, problem], `${name}: ${JSON.stringify(r.error)}`);
+      assert.match(r.error.message, words, name);
+    }
+    // Refused before the elements are read (it took 3 s when the whole message was turned into JSON first);
+    // what is left is the browser's copy of 80 MB between the pages.
+    for (const name of ['huge', 'hugeTyped', 'long']) assert.ok(replies[name].ms < 1000, `${name}: ${replies[name].ms.toFixed(0)} ms`);
+    assert.deepEqual((await call(page, 0, 'get')).value.q, q0, 'nothing moved');
+    assert.equal((await call(page, 0, 'get')).value.goal, null, 'no goal was set');
+  });
+});
+
+test('the README\u2019s host example runs as written, importing embed.js from the pendant\u2019s server', async () => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => m.type() === 'error' && errors.push(`${m.text()} (${m.location()?.url})`));
+  page.on('pageerror', (e) => errors.push(e.stack || e.message));
+  try {
+    await page.goto(`${hostUrl}readme.html`);
+    await page.waitForFunction(() => window.readme?.done || window.readme?.error, null, { timeout: 30_000 });
+    const r = await page.evaluate(() => ({ ...window.readme, pendant: undefined }));
+    assert.equal(r.error, undefined, JSON.stringify(r.error));
+    assert.equal(r.done, true);
+    assert.ok(r.poses > 0, 'plot was called with poses');
+    // Its last line switched the pendant to English: the frame reloaded and said ready again, in English.
+    await page.waitForFunction(() => window.readme.pendant.info?.lang === 'en');
+    const got = await page.evaluate(() => window.readme.pendant.get());
+    assert.equal(got.withinLimits, true);
+    const frame = await (await page.waitForSelector('iframe')).contentFrame();
+    assert.equal(await frame.locator('#joint-1-slider').isDisabled(), true, 'J1 locked by the last config');
+    assert.deepEqual(errors, []);
   } finally {
     await context.close();
   }
