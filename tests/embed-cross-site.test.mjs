@@ -73,7 +73,7 @@ test('on another site with its storage blocked the pendant starts, says it does 
     await frames[1].locator('#points-teach').click();
     assert.deepEqual(await frames[1].evaluate(() => window.pendant.program().points.map((p) => p.name)), ['P1']);
     // The notice says the program is not saved, in the page's words.
-    const notice = frames[1].locator('#notices .notice-text', { hasText: en.text['program.framedNotSaved'] });
+    const notice = frames[1].locator('.notice-text', { hasText: en.text['program.framedNotSaved'] });
     await notice.waitFor({ state: 'visible' });
   }, { query: { panels: 'view,joints,program' } });
 });
@@ -93,8 +93,10 @@ test('embed.js and the kinematics module import from the pendant\u2019s server i
   });
 });
 
-/** A program of one point named `name` at `q` (rad), no moves. */
-const onePoint = (name, q) => ({ format: 'puma-pendant-program', version: 1, robot: 'puma560', points: [{ name, q }], start: name, moves: [] });
+/** A program of one point named `name` at `q` (rad) and a wait there. */
+const onePoint = (name, q) => ({
+  format: 'puma-pendant-program', version: 1, robot: 'puma560', points: [{ name, q }], start: name, moves: [{ type: 'Wait', duration: 1 }],
+});
 
 test('a program loaded through a frame does not change what a direct visit restores', async () => {
   // The worst case: a page of the pendant's own origin frames it (one storage for both), without origin=.
@@ -156,7 +158,7 @@ test('a browser that refuses the page its storage: the page starts, says it cann
     await page.goto(new URL('index.html', pendantUrl()).href);
     await page.waitForFunction(() => window.pendant !== undefined);
     assert.equal(await storageIn(page.mainFrame()), 'SecurityError');
-    const notice = page.locator('#notices .notice-text', { hasText: 'This browser does not let the page keep the program' });
+    const notice = page.locator('#program-notices .notice-text', { hasText: 'This browser does not let the page keep the program' });
     await notice.waitFor({ state: 'visible' });
     // It works: a slider moves the arm, Teach records a point.
     const q0 = await page.evaluate(() => Array.from(window.pendant.getQ()));

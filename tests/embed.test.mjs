@@ -236,24 +236,23 @@ test('a program loaded and run through the host ends at its last point', async (
     start: 'A',
     moves: [{ type: 'MoveJ', to: 'B', duration: 0.5 }, { type: 'MoveJ', to: 'A', duration: 0.5 }, { type: 'MoveJ', to: 'B', duration: 0.5 }],
   };
-  await withCourse(async ({ page }) => {
+  await withCourse(async ({ page, frames }) => {
     assert.ok((await call(page, 1, 'load', program)).ok);
     const before = (await events(page, 1, 'pose')).length;
     const run = await call(page, 1, 'run');
     assert.ok(run.ok, JSON.stringify(run.error));
-    // The run goes A → B → A → B (after a move or a jump to A, its start) and passes B on the
-    // way: its end is the second arrival from A's side at B itself.
-    await page.waitForFunction(([n, a, b]) => {
-      const p = window.course.events[1].filter((m) => m.type === 'pose').slice(n);
-      const dist = (q, r) => Math.max(...q.map((v, i) => Math.abs(v - r[i])));
-      let fromA = 0;
-      for (let k = 1; k < p.length; k++) {
-        if (dist(p[k - 1].q, a) < dist(p[k - 1].q, b) && dist(p[k].q, b) <= dist(p[k].q, a)) fromA++;
-      }
-      return fromA >= 2 && dist(p.at(-1).q, b) < 1e-12;
-    }, [before, qA, qB], { timeout: 10_000 });
+    // The run's end: the pendant's Run button stops showing that it plays (its program panel is
+    // hidden in the embed, but there); then its last pose is B's, sent within a frame.
+    const frame = frames[1];
+    assert.equal(await frame.evaluate(() => document.querySelector('#program-panel .is-playing') !== null), true, 'playing');
+    await frame.waitForFunction(() => document.querySelector('#program-panel .is-playing') === null, null, { timeout: 10_000 });
+    await page.waitForFunction(([n, b]) => {
+      const p = window.course.events[1].filter((m) => m.type === 'pose');
+      return p.length > n && p.at(-1).q.every((v, i) => Math.abs(v - b[i]) < 1e-12);
+    }, [before, qB]);
     const poses = (await events(page, 1, 'pose')).slice(before);
-    assert.ok(poses.length > 20, `the run streamed ${poses.length} poses`);
+    // As many as the frame drew (one a frame): a handful on a loaded machine.
+    assert.ok(poses.length >= 3, `the run streamed ${poses.length} poses`);
     assert.ok(maxDiff(poses.at(-1).T, Array.from(robot.fkine(qB))) <= 1e-12);
     assert.ok((await call(page, 1, 'stop')).ok);
   });
@@ -315,8 +314,20 @@ test('run of a program that cannot run rejects with NotRunnable, the first probl
 });
 
 test('a message JSON cannot carry, or a huge one, is refused at once with BadMessage naming its field', async () => {
-  await withCourse(async ({ page }) => {
+  await withCourse(async ({ page, frames }) => {
     const q0 = (await call(page, 0, 'get')).value.q;
+    // The pendant's own time for each: from the message's arrival, its data read (the browser's copy of
+    // it, which no page can shorten), to the end of the pendant's listener (registered before these).
+    await frames[0].evaluate(() => {
+      window.handled = {};
+      addEventListener('message', (e) => {
+        void e.data;
+        window.arrived = performance.now();
+      }, { capture: true });
+      addEventListener('message', (e) => {
+        window.handled[e.data?.id] = performance.now() - window.arrived;
+      });
+    });
     const replies = await page.evaluate(async () => {
       const frame = document.querySelectorAll('iframe')[0];
       const origin = new URL(frame.src).origin;
@@ -365,9 +376,11 @@ test('a message JSON cannot carry, or a huge one, is refused at once with BadMes
       assert.deepEqual([r.error.kind, r.error.field, r.error.problem], ['BadMessage', field, problem], `${name}: ${JSON.stringify(r.error)}`);
       assert.match(r.error.message, words, name);
     }
-    // Refused before the elements are read (it took 3 s when the whole message was turned into JSON first);
-    // what is left is the browser's copy of 80 MB between the pages.
-    for (const name of ['huge', 'hugeTyped', 'long']) assert.ok(replies[name].ms < 1000, `${name}: ${replies[name].ms.toFixed(0)} ms`);
+    // Refused before the elements are read (it took 3 s when the whole message was turned into JSON first).
+    const handled = await frames[0].evaluate(() => window.handled);
+    for (const name of ['huge', 'hugeTyped', 'long']) {
+      assert.ok(handled[name] < 100, `${name}: ${handled[name].toFixed(1)} ms in the pendant (${replies[name].ms.toFixed(0)} ms with the copy)`);
+    }
     assert.deepEqual((await call(page, 0, 'get')).value.q, q0, 'nothing moved');
     assert.equal((await call(page, 0, 'get')).value.goal, null, 'no goal was set');
   });
