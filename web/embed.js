@@ -109,7 +109,7 @@ export function embedPendant(element, options = {}) {
         // A value the browser cannot copy to the frame (a function, a DOM node): refused here, as the pendant would.
         clearTimeout(timer);
         waiting.delete(id);
-        reject(badMessage(`the message cannot be sent: ${err.message}`));
+        reject(badMessage(`the message cannot be sent (${err})`));
       }
     });
   }
@@ -139,7 +139,7 @@ export function embedPendant(element, options = {}) {
       try {
         if (typeof program !== 'string') value = JSON.parse(JSON.stringify(program));
       } catch (err) {
-        return Promise.reject(badMessage(`the program is not JSON data: ${err.message}`, 'program'));
+        return Promise.reject(badMessage(`the program is not JSON data (${err})`, 'program'));
       }
       return request('load', { program: value });
     },
