@@ -279,19 +279,26 @@ pub enum KinematicsError {
     OutOfLimits {
         /// Joint number, 1-based as in the paper.
         joint: usize,
-        /// The value, rad.
+        /// The value, rad: where a stopped motion would have taken the
+        /// joint, outside the limits.
         value: f64,
         /// Lower limit, rad.
         min: f64,
         /// Upper limit, rad.
         max: f64,
+        /// Where the joint is now (rad), for a motion that stops rather than
+        /// take it to `value` (a jog, a step); `None` where nothing moves
+        /// (a joint vector checked as given).
+        current: Option<f64>,
     },
     /// The target pose cannot be reached by the arm.
     Unreachable {
         /// Which geometric condition fails (`reason` code: `"TooFar"`,
         /// `"TooClose"` or `"InsideShoulderOffset"`).
         reason: UnreachableReason,
-        /// How far (m) the wrist centre lies outside the reachable region.
+        /// How far (m) the target's wrist centre lies outside the workspace:
+        /// [`crate::Workspace::distance_outside`], the one distance every
+        /// out-of-reach report gives.
         by: f64,
     },
     /// No solution of the inverse kinematics has the requested configuration.
@@ -385,9 +392,14 @@ pub enum KinematicsError {
     Singular {
         /// Which singularity.
         singularity: Singularity,
-        /// The joint that would spin (5 for the wrist, 3 for the elbow, 1
-        /// for the shoulder), 1-based.
+        /// The joint whose sign decides the configuration group that would
+        /// change (5 for the wrist, 3 for the elbow, 1 for the shoulder), or
+        /// for a sampled path the first joint that jumps; 1-based.
         joint: usize,
+        /// The joints that keeping the configuration would make jump, and by
+        /// how much (empty where the motion lands on the singularity and no
+        /// joint jumps).
+        jumps: Vec<Jump>,
     },
     /// A motion would need the arm to change configuration (shoulder,
     /// elbow or wrist), which a Cartesian motion cannot do.
@@ -398,15 +410,22 @@ pub enum KinematicsError {
         to: String,
         /// The joint the changing group turns first (1 shoulder, 3 elbow, 5 wrist).
         joint: usize,
+        /// The joints that keeping the configuration would make jump, and by
+        /// how much (a jog's stop; empty for a planned move, whose end is
+        /// given as joints).
+        jumps: Vec<Jump>,
     },
     /// A joint would move faster than its speed limit.
     TooFast {
-        /// Joint number, 1-based.
+        /// Joint number, 1-based: the joint that needs the longest move.
         joint: usize,
-        /// The speed, rad/s (signed).
+        /// Its peak speed over the move, rad/s (signed).
         value: f64,
-        /// The limit, rad/s (positive).
+        /// Its limit, rad/s (positive).
         limit: f64,
+        /// The shortest duration (s) of the move that keeps every joint
+        /// within its limit.
+        min_duration: f64,
     },
     /// Two bodies of the arm (or the arm and the pedestal or the floor)
     /// would overlap: a jog that would bring them into contact, or deeper
@@ -445,6 +464,19 @@ pub enum Field {
     Text(String),
     /// A list of names.
     List(Vec<String>),
+    /// Joints that would jump, and by how much (rad).
+    Jumps(Vec<Jump>),
+}
+
+/// A joint that would jump: what keeping the configuration would do to it
+/// ([`KinematicsError::Singular`], [`KinematicsError::ConfigChange`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Jump {
+    /// Joint number, 1-based.
+    pub joint: usize,
+    /// How far (rad, signed) the configuration-keeping solution would turn
+    /// it in one step.
+    pub by: f64,
 }
 
 /// The crate's result type.
@@ -492,21 +524,26 @@ impl KinematicsError {
             OutOfRange { .. } => {
                 "{what} element {index} is {value}, but its magnitude may be at most {limit}"
             }
-            OutOfLimits { .. } => {
+            OutOfLimits { current: None, .. } => {
                 "joint {joint} is {value:deg} ({value:rad} rad), outside its limits {min:deg}…{max:deg}"
+            }
+            OutOfLimits { current: Some(_), .. } => {
+                "joint {joint} would reach {value:deg} ({value:rad} rad), outside its limits \
+                 {min:deg}…{max:deg}; it is at {current:deg}"
             }
             Unreachable { reason, .. } => match reason {
                 UnreachableReason::TooFar => {
                     "target is out of reach: the wrist centre is farther than the stretched \
-                     arm reaches, by {by:mm} mm"
+                     arm reaches; it is {by:mm} mm outside the workspace"
                 }
                 UnreachableReason::TooClose => {
                     "target is out of reach: the wrist centre is closer to the shoulder than \
-                     the folded arm allows, by {by:mm} mm"
+                     the folded arm allows; it is {by:mm} mm outside the workspace"
                 }
                 UnreachableReason::InsideShoulderOffset => {
                     "target is out of reach: the wrist centre is inside the circle swept by \
-                     the shoulder offset around the waist axis, by {by:mm} mm"
+                     the shoulder offset around the waist axis; it is {by:mm} mm outside the \
+                     workspace"
                 }
             },
             NoSuchConfiguration { .. } => {
@@ -641,26 +678,46 @@ impl KinematicsError {
                 "joint index {index} is out of range: joints are numbered 1 to 6"
             }
             BadJogFrame { .. } => "jog frame \"{given}\" not understood: use \"world\" or \"tool\"",
-            Singular { singularity, .. } => match singularity {
-                Singularity::Wrist => {
+            Singular {
+                singularity, jumps, ..
+            } => match (singularity, jumps.is_empty()) {
+                (Singularity::Wrist, false) => {
                     "the wrist singularity (joints 4 and 6 aligned, θ5 = 0) is in the way: \
-                     joint {joint} would have to turn without bound"
+                     keeping the configuration would turn {jumps:deg} at once"
                 }
-                Singularity::Elbow => {
-                    "the elbow singularity (arm stretched or folded) is in the way: joint \
-                     {joint} would have to turn without bound"
+                (Singularity::Elbow, false) => {
+                    "the elbow singularity (arm stretched or folded) is in the way: keeping \
+                     the configuration would turn {jumps:deg} at once"
                 }
-                Singularity::Shoulder => {
+                (Singularity::Shoulder, false) => {
                     "the shoulder singularity (wrist centre over the waist axis) is in the \
-                     way: joint {joint} would have to turn without bound"
+                     way: keeping the configuration would turn {jumps:deg} at once"
+                }
+                (Singularity::Wrist, true) => {
+                    "the motion meets the wrist singularity (joints 4 and 6 aligned, θ5 = 0), \
+                     where the configuration is undecided"
+                }
+                (Singularity::Elbow, true) => {
+                    "the motion meets the elbow singularity (arm stretched or folded), where \
+                     the configuration is undecided"
+                }
+                (Singularity::Shoulder, true) => {
+                    "the motion meets the shoulder singularity (wrist centre over the waist \
+                     axis), where the configuration is undecided"
                 }
             },
-            ConfigChange { .. } => {
+            ConfigChange { jumps, .. } if jumps.is_empty() => {
                 "the motion needs configuration \"{to}\" but the arm is in \"{from}\"; \
                  a Cartesian motion cannot change configuration"
             }
+            ConfigChange { .. } => {
+                "the motion needs configuration \"{to}\" but the arm is in \"{from}\"; \
+                 a Cartesian motion cannot change configuration, and keeping it would turn \
+                 {jumps:deg} at once"
+            }
             TooFast { .. } => {
-                "joint {joint} would move at {value:deg}/s, faster than its limit of {limit:deg}/s"
+                "joint {joint} would move at a peak of {value:deg}/s, over its limit of \
+                 {limit:deg}/s; the move must last at least {minDuration} s"
             }
             Collision { .. } => {
                 "self-collision: {a} and {b} would overlap (surface distance {distance:mm} mm)"
@@ -742,12 +799,17 @@ impl KinematicsError {
                 value,
                 min,
                 max,
-            } => vec![
-                ("joint", Int(*joint)),
-                ("value", Num(*value)),
-                ("min", Num(*min)),
-                ("max", Num(*max)),
-            ],
+                current,
+            } => {
+                let mut fields = vec![
+                    ("joint", Int(*joint)),
+                    ("value", Num(*value)),
+                    ("min", Num(*min)),
+                    ("max", Num(*max)),
+                ];
+                fields.extend(current.map(|c| ("current", Num(c))));
+                fields
+            }
             Unreachable { reason, by } => {
                 vec![("reason", text(reason.code())), ("by", Num(*by))]
             }
@@ -803,23 +865,36 @@ impl KinematicsError {
             Json { message } => vec![("detail", text(message))],
             BadJointIndex { index } => vec![("index", Int(*index))],
             BadJogFrame { given } => vec![("given", text(given))],
-            Singular { singularity, joint } => vec![
+            Singular {
+                singularity,
+                joint,
+                jumps,
+            } => vec![
                 ("singularity", text(singularity.code())),
                 ("joint", Int(*joint)),
+                ("jumps", Field::Jumps(jumps.clone())),
             ],
-            ConfigChange { from, to, joint } => vec![
+            ConfigChange {
+                from,
+                to,
+                joint,
+                jumps,
+            } => vec![
                 ("from", text(from)),
                 ("to", text(to)),
                 ("joint", Int(*joint)),
+                ("jumps", Field::Jumps(jumps.clone())),
             ],
             TooFast {
                 joint,
                 value,
                 limit,
+                min_duration,
             } => vec![
                 ("joint", Int(*joint)),
                 ("value", Num(*value)),
                 ("limit", Num(*limit)),
+                ("minDuration", Num(*min_duration)),
             ],
             Collision { a, b, distance } => vec![
                 ("a", text(a.name())),
@@ -866,6 +941,7 @@ impl std::error::Error for KinematicsError {}
 /// | `{name}` | [`Field::Int`] | decimal digits |
 /// | `{name}` | [`Field::Text`] | the text |
 /// | `{name}` | [`Field::List`] | the items joined with `", "` |
+/// | `{name}` or `{name:unit}` | [`Field::Jumps`] | each jump as `joint J by B`, `B` its `by` as a number with that unit, joined with `", "` |
 /// | `{name:deg}` | [`Field::Num`], rad | `x * 180 / π` (evaluated left to right in f64, as JS `x * 180 / Math.PI`) with 2 decimals, then `°` |
 /// | `{name:rad}` | [`Field::Num`], rad | `x` with 4 decimals |
 /// | `{name:mm}` | [`Field::Num`], m | `x * 1000` with 1 decimal |
@@ -874,7 +950,7 @@ impl std::error::Error for KinematicsError {}
 /// the exact binary value, a tie rounded away from zero, a `-` for any
 /// negative value (so `-0.001` gives `-0.00`), and `String(x)` for NaN,
 /// infinities and magnitudes of 1e21 or more. A unit on a field that is not
-/// a number is ignored. Anything else — a `{` that does not start a
+/// a number (or jumps) is ignored. Anything else — a `{` that does not start a
 /// placeholder, an unknown field name or unit — is copied as it stands, and
 /// scanning resumes just after that `{` (so `{{n}}` gives `{42}` for n = 42).
 pub fn render(template: &str, fields: &[(&str, Field)]) -> String {
@@ -955,6 +1031,14 @@ fn field_text(field: &Field, unit: Unit) -> Option<String> {
         (Field::Int(i), _) => i.to_string(),
         (Field::Text(s), _) => s.clone(),
         (Field::List(items), _) => items.join(", "),
+        (Field::Jumps(jumps), unit) => jumps
+            .iter()
+            .map(|j| {
+                let by = field_text(&Field::Num(j.by), unit).unwrap_or_default();
+                format!("joint {} by {by}", j.joint)
+            })
+            .collect::<Vec<_>>()
+            .join(", "),
     })
 }
 

@@ -401,7 +401,9 @@ impl Robot {
     pub fn ikine(&self, target: &Matrix4<f64>, qref: &[f64]) -> Result<Vec<IkSolution>> {
         let qref = Robot::joints(qref)?;
         is_rigid(target).map_err(NotRigid::into_error)?;
-        let solutions = self.ikine_unsorted(target, &qref)?;
+        let solutions = self
+            .ikine_unsorted(target, &qref)
+            .map_err(|e| self.reach_error(e, target))?;
         // Inside the limits before outside, then by squared distance, as one
         // exact integer key: the top bit says "outside", the rest are the
         // distance's bits (a double ≥ +0, +∞ for a huge qref, orders as its
@@ -448,6 +450,24 @@ impl Robot {
             Ok(best)
         } else {
             self.check_limits(&best.q).map(|_| best)
+        }
+    }
+
+    /// `e` as reported: an [`KinematicsError::Unreachable`] from the closed
+    /// form (whose `by` is only the distance in the arm's plane, past the
+    /// stretched or folded arm) gets the target's distance outside the
+    /// workspace, [`crate::Workspace::distance_outside_pose`], so that every
+    /// out-of-reach report gives that one distance. Builds the workspace
+    /// (about 3 ms): for a report, not for every sample of a path.
+    pub(crate) fn reach_error(&self, e: KinematicsError, target: &Matrix4<f64>) -> KinematicsError {
+        match e {
+            KinematicsError::Unreachable { reason, by } => KinematicsError::Unreachable {
+                reason,
+                by: self
+                    .workspace()
+                    .map_or(by, |ws| ws.distance_outside_pose(target).max(0.0)),
+            },
+            e => e,
         }
     }
 

@@ -16,7 +16,7 @@ use std::str::FromStr;
 use nalgebra::{Matrix4, Rotation3, Vector3};
 
 use crate::collision::{BodySizes, Contact};
-use crate::error::{check_range, to_array, KinematicsError, Result, Singularity};
+use crate::error::{check_range, to_array, Jump, KinematicsError, Result, Singularity};
 use crate::ik::{Configuration, IkSolution};
 use crate::jacobian::Singularities;
 use crate::robot::{Joints, Robot, NJOINTS};
@@ -195,7 +195,7 @@ impl Robot {
             (problem, _) => Jog {
                 q,
                 moved: false,
-                stopped_by: problem,
+                stopped_by: problem.map(|e| self.reach_error(e, &target)),
                 target,
             },
         })
@@ -227,7 +227,9 @@ impl Robot {
         target: &Matrix4<f64>,
     ) -> Result<Step> {
         let here = self.singularities_of(q)?;
-        Ok(self.step_from(q, config, &here, target)?.0)
+        let mut step = self.step_from(q, config, &here, target)?.0;
+        step.problem = step.problem.map(|e| self.reach_error(e, target));
+        Ok(step)
     }
 
     /// [`Robot::step_to`] with `here = singularities(q)` known, returning
@@ -329,13 +331,19 @@ impl Robot {
                 let near = here.near_shoulder() || there.near_shoulder();
                 (Singularity::Shoulder, 1, near)
             };
+            let jumps = jumps(q, &solution.q, &solutions[nearest].q);
             problem = Some(if near {
-                KinematicsError::Singular { singularity, joint }
+                KinematicsError::Singular {
+                    singularity,
+                    joint,
+                    jumps,
+                }
             } else {
                 KinematicsError::ConfigChange {
                     from: config.to_string(),
                     to: mixed(config, other, free).to_string(),
                     joint,
+                    jumps,
                 }
             });
         } else if let Some(j) = self.leaves_limits(q, &solution.q) {
@@ -345,6 +353,7 @@ impl Robot {
                 value: solution.q[j],
                 min,
                 max,
+                current: Some(q[j]),
             });
         }
         let step = Step {
@@ -365,6 +374,24 @@ impl Robot {
             beyond(to[j]) > beyond(from[j]) + 1e-12
         })
     }
+}
+
+/// How far (rad) beyond what the continuous motion turns it a joint must
+/// turn to count as jumping (1.1°): in a jog, beyond twice what the nearest
+/// solution turns it; between two samples of a `MoveL`, beyond twice what its
+/// speed covers.
+pub(crate) const JUMP_SLACK: f64 = 0.02;
+
+/// The joints that the configuration-keeping solution `kept` turns from `q`
+/// far more than the nearest solution `nearest` (the continuous motion)
+/// does: more than twice as far and by [`JUMP_SLACK`] more.
+fn jumps(q: &Joints, kept: &Joints, nearest: &Joints) -> Vec<Jump> {
+    (0..NJOINTS)
+        .filter_map(|j| {
+            let (by, along) = (kept[j] - q[j], (nearest[j] - q[j]).abs());
+            (by.abs() > 2.0 * along + JUMP_SLACK).then_some(Jump { joint: j + 1, by })
+        })
+        .collect()
 }
 
 /// `other`'s groups where they are not free, `config`'s where they are: the

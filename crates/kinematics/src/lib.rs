@@ -66,7 +66,7 @@ pub mod workspace;
 
 pub use collision::{Body, BodySizes, Contact};
 pub use error::{
-    check_finite, js_number, placeholders, render, to_fixed, Field, GeometryProblem,
+    check_finite, js_number, placeholders, render, to_fixed, Field, GeometryProblem, Jump,
     KinematicsError, ModelProblem, ProgramProblem, Result, Singularity, TimeProblem,
     TransformProblem, UnreachableReason,
 };

@@ -5,8 +5,9 @@
 use nalgebra::Vector6;
 
 use crate::collision::{BodySizes, Contact};
-use crate::error::{check_range, KinematicsError, Result, Singularity, TimeProblem};
+use crate::error::{check_range, Jump, KinematicsError, Result, Singularity, TimeProblem};
 use crate::ik::Configuration;
+use crate::jog::JUMP_SLACK;
 use crate::program::{Move, Program};
 use crate::robot::{Joints, Robot, NJOINTS};
 use crate::traj::{ctraj, jtraj, JointTrajectory, Time, MAX_JOINT_VALUE, MAX_SAMPLES, MIN_STEP};
@@ -239,6 +240,9 @@ impl Robot {
             let local = local_times(m.duration(), dt);
             let q_prev = *traj.q.last().expect("the start sample");
             let first = problems.len();
+            // The first sample faster than `qdmax` (program time, s) and each
+            // joint's fastest sample (rad/s, signed).
+            let (mut fast_at, mut peak): (_, Joints) = (None, [0.0; NJOINTS]);
             let mut found = MoveProblems {
                 out: &mut problems,
                 index,
@@ -271,6 +275,7 @@ impl Robot {
                             value,
                             min,
                             max,
+                            current: None,
                         },
                     );
                 }
@@ -290,16 +295,13 @@ impl Robot {
                     }
                 }
                 if let Some(limit) = &qdmax {
-                    if let Some(j) = (0..NJOINTS).find(|&j| qd[j].abs() > limit[j]) {
-                        let (joint, value, limit) = (j + 1, qd[j], limit[j]);
-                        found.add(
-                            t,
-                            KinematicsError::TooFast {
-                                joint,
-                                value,
-                                limit,
-                            },
-                        );
+                    if fast_at.is_none() && (0..NJOINTS).any(|j| qd[j].abs() > limit[j]) {
+                        fast_at = Some(t);
+                    }
+                    for j in 0..NJOINTS {
+                        if qd[j].abs() > peak[j].abs() {
+                            peak[j] = qd[j];
+                        }
                     }
                 }
                 traj.t.push(t);
@@ -307,6 +309,12 @@ impl Robot {
                 traj.qd.push(qd);
                 traj.qdd.push(part.qdd[k]);
                 moves.push(index as u32);
+            }
+            if let (Some(t), Some(limit)) = (fast_at, &qdmax) {
+                if let Move::MoveJ { to, .. } = m {
+                    peak = quintic_peak(&q_prev, &point(to), m.duration());
+                }
+                found.add(t, too_fast(&peak, limit, m.duration()));
             }
             // (`found` borrows `problems` until here.)
             // A target outside the limits, or in contact, is the point's
@@ -430,6 +438,7 @@ impl Robot {
                     from: config.to_string(),
                     to: end_config.to_string(),
                     joint,
+                    jumps: Vec::new(),
                 },
             );
         }
@@ -444,8 +453,12 @@ impl Robot {
             let (step, there) =
                 self.step_from(&prev, prev_config, &prev_singularities, &cart.poses[k])?;
             if let Some(problem) = step.problem {
-                // Out-of-limits samples are found with every move's.
-                if problem.kind() != "OutOfLimits" {
+                // Out-of-limits samples are found with every move's; the
+                // first sample out of reach gets the workspace distance.
+                let kind = problem.kind();
+                if kind == "Unreachable" && !found.has(kind) {
+                    found.add(start_time + local[k], self.reach_error(problem, &cart.poses[k]));
+                } else if kind != "OutOfLimits" {
                     found.add(start_time + local[k], problem);
                 }
             }
@@ -459,7 +472,11 @@ impl Robot {
                 };
                 found.add(
                     start_time + local[k],
-                    KinematicsError::Singular { singularity, joint },
+                    KinematicsError::Singular {
+                        singularity,
+                        joint,
+                        jumps: Vec::new(),
+                    },
                 );
             }
             if let (Some(s), Some(there)) = (step.solution, there) {
@@ -490,17 +507,21 @@ impl Robot {
             // A joint that jumps between samples, far beyond what its speed
             // at either sample covers: the line leaves (or crosses) a
             // singularity, where the joint would have to turn without bound.
-            let jump = (0..NJOINTS).find(|&j| {
-                let covered = 2.0 * h * qd[k - 1][j].abs().max(rate[j].abs());
-                (prev[j] - q[k - 1][j]).abs() > covered + JUMP_SLACK
-            });
-            if let Some(j) = jump {
+            let jumps: Vec<Jump> = (0..NJOINTS)
+                .filter_map(|j| {
+                    let covered = 2.0 * h * qd[k - 1][j].abs().max(rate[j].abs());
+                    let by = prev[j] - q[k - 1][j];
+                    (by.abs() > covered + JUMP_SLACK).then_some(Jump { joint: j + 1, by })
+                })
+                .collect();
+            if let Some(&Jump { joint, .. }) = jumps.first() {
                 let singularity = self.nearest_singularity(&q[k - 1], &prev)?;
                 found.add(
                     start_time + local[k],
                     KinematicsError::Singular {
                         singularity,
-                        joint: j + 1,
+                        joint,
+                        jumps,
                     },
                 );
             }
@@ -517,14 +538,38 @@ impl Robot {
     }
 }
 
+/// Each joint's peak speed (rad/s, signed) in a [`jtraj`] from `q0` to `q1`
+/// lasting `duration` s: the quintic's speed `Δ/T · 30τ²(1 − τ)²` is
+/// greatest at `τ = ½`, `15/8 · Δ/T`, whether or not a sample falls there.
+fn quintic_peak(q0: &Joints, q1: &Joints, duration: f64) -> Joints {
+    std::array::from_fn(|j| 1.875 * (q1[j] - q0[j]) / duration)
+}
+
+/// The [`KinematicsError::TooFast`] of a move lasting `duration` s whose
+/// joints peak at `peak` (rad/s, signed) against `limit` (rad/s): the joint
+/// that needs the longest move, and that move's duration. A move's joint
+/// speeds all scale as `1/T` with its duration `T` (a `MoveJ`'s quintic in
+/// `t/T`, a `MoveL`'s path parameter a trapezoid in `t/T` on a path that does
+/// not depend on `T`), so `T · peak/limit` is the shortest that keeps the
+/// joint within its limit: exact for a `MoveJ`, whose peak is the quintic's
+/// own; for a `MoveL` the peak is its fastest sample's, so the duration is
+/// the one at which that sample would be at the limit.
+fn too_fast(peak: &Joints, limit: &Joints, duration: f64) -> KinematicsError {
+    let ratio = |j: usize| peak[j].abs() / limit[j];
+    let j = (1..NJOINTS).fold(0, |best, j| if ratio(j) > ratio(best) { j } else { best });
+    KinematicsError::TooFast {
+        joint: j + 1,
+        value: peak[j],
+        limit: limit[j],
+        min_duration: duration * ratio(j),
+    }
+}
+
 /// The margin (m) beyond which the collision check does not measure pairs:
 /// a sample whose every pair is this far apart lets the next samples go
 /// unmeasured until the arm has moved as far.
 const MARGIN_CAP: f64 = 0.15;
 
-/// How far (rad) a joint may move between two samples of a `MoveL` beyond
-/// twice what its speed covers before the step counts as a jump (1.1°).
-const JUMP_SLACK: f64 = 0.02;
 
 impl Robot {
     /// The singularity nearest either of two joint vectors, relative to each

@@ -461,6 +461,7 @@ impl Robot {
                     value: q[joint],
                     min,
                     max,
+                    current: None,
                 })
             }
             None => Ok(q),

@@ -97,11 +97,16 @@ fn unreachable_says_by_how_much() {
     let e = robot.ikine(&t, &[0.0; 6]).unwrap_err();
     let E::Unreachable { reason, by } = e.clone() else { panic!("{e:?}") };
     assert_eq!(reason, UnreachableReason::TooFar);
-    // Wrist centre at distance sqrt(1.5² − 0.1491²) in the arm plane; the arm reaches a2 + |(a3, d4)|.
+    // The one distance: the wrist centre's outside the workspace (within the
+    // joint limits), not the one in the arm's plane past the stretched arm,
+    // sqrt(1.5² − 0.1491²) − (a2 + |(a3, d4)|).
+    let expected = robot.workspace().unwrap().distance_outside_pose(&t);
+    assert_eq!(by, expected);
     let reach = 0.4318 + (0.0203f64.powi(2) + 0.4331f64.powi(2)).sqrt();
-    let expected = (1.5f64.powi(2) - 0.1491f64.powi(2)).sqrt() - reach;
-    assert!((by - expected).abs() < 1e-12, "by {by}, expected {expected}");
-    assert!(msg(&e).contains("farther than the stretched arm reaches, by"), "{e}");
+    let plane = (1.5f64.powi(2) - 0.1491f64.powi(2)).sqrt() - reach;
+    assert!((by - plane).abs() > 1e-3, "by {by}, plane {plane}");
+    assert!(msg(&e).contains("farther than the stretched arm reaches; it is"), "{e}");
+    assert!(msg(&e).contains("mm outside the workspace"), "{e}");
     // Inside the shoulder-offset cylinder.
     let mut t = Matrix4::identity();
     t[(0, 3)] = 0.05;
@@ -279,6 +284,14 @@ fn every_error() -> Vec<E> {
             value: 1.0,
             min: -1.0,
             max: 0.5,
+            current: None,
+        },
+        E::OutOfLimits {
+            joint: 3,
+            value: 1.0,
+            min: -1.0,
+            max: 0.5,
+            current: Some(0.4),
         },
         E::NoSuchConfiguration {
             config: "lun".into(),

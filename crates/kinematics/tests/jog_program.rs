@@ -116,7 +116,7 @@ fn the_issues_world_x_jog() {
     let stop = robot.jog(&qb, &[0.01, 0.0, 0.0, 0.0, 0.0, 0.0], JogFrame::World).unwrap();
     assert!(matches!(
         stop.stopped_by,
-        Some(KinematicsError::Singular { singularity: puma_kinematics::Singularity::Elbow, joint: 3 })
+        Some(KinematicsError::Singular { singularity: puma_kinematics::Singularity::Elbow, joint: 3, .. })
     ), "{:?}", stop.stopped_by);
     assert_eq!(stop.q, qb);
     // qr and qs are the stretched arm: any step along x leaves the workspace.
@@ -344,7 +344,7 @@ fn a_straight_move_is_ctraj() {
     assert_eq!(plan.problems.len(), 1, "{:?}", plan.problems);
     let p = &plan.problems[0];
     assert_eq!((p.move_index, p.t), (Some(0), 0.056));
-    assert!(matches!(p.error, KinematicsError::Singular { singularity: puma_kinematics::Singularity::Wrist, joint: 4 }), "{p:?}");
+    assert!(matches!(p.error, KinematicsError::Singular { singularity: puma_kinematics::Singularity::Wrist, joint: 4, .. }), "{p:?}");
     // Velocities are J⁻¹ ẋ: after that first step they agree with
     // differences of the positions (sampled finely for the comparison),
     // away from the singular ends, where J⁻¹ is ill-conditioned.
@@ -461,7 +461,7 @@ fn check_finds_joints_too_fast() {
     let problems = robot.check_program(&program, &slow).unwrap();
     assert_eq!(problems.len(), 1, "{problems:?}");
     match problems[0].error {
-        KinematicsError::TooFast { joint, value, limit } => {
+        KinematicsError::TooFast { joint, value, limit, .. } => {
             assert_eq!(joint, 1);
             assert!(value.abs() > 1.0 && limit == 1.0);
         }
