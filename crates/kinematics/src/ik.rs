@@ -457,14 +457,15 @@ impl Robot {
     /// form (whose `by` is only the distance in the arm's plane, past the
     /// stretched or folded arm) gets the target's distance outside the
     /// workspace, [`crate::Workspace::distance_outside_pose`], so that every
-    /// out-of-reach report gives that one distance. Builds the workspace
-    /// (about 3 ms): for a report, not for every sample of a path.
+    /// out-of-reach report gives that one distance. Up to 0.14 ms (and the
+    /// workspace, about 3 ms, once per robot): for a report, not for every
+    /// sample of a path.
     pub(crate) fn reach_error(&self, e: KinematicsError, target: &Matrix4<f64>) -> KinematicsError {
         match e {
             KinematicsError::Unreachable { reason, by } => KinematicsError::Unreachable {
                 reason,
                 by: self
-                    .workspace()
+                    .cached_workspace()
                     .map_or(by, |ws| ws.distance_outside_pose(target).max(0.0)),
             },
             e => e,

@@ -184,6 +184,8 @@ pub struct Robot {
     /// Whether the links are Table 1's shape, so that FK takes the closed
     /// form (see `Robot::is_puma_shape`); fixed when the robot is built.
     pub(crate) puma_shape: bool,
+    /// The workspace, built the first time an error needs its distance.
+    pub(crate) workspace: crate::workspace::WorkspaceCache,
 }
 
 impl TryFrom<RobotModel> for Robot {
@@ -351,6 +353,7 @@ impl Robot {
                 required: 0.0,
             }),
             puma_shape: false,
+            workspace: Default::default(),
         };
         robot.puma = PumaGeometry::of(&robot);
         robot.puma_shape = robot.is_puma_shape();

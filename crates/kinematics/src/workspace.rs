@@ -185,7 +185,33 @@ pub struct Workspace {
     loops: Vec<Vec<[f64; 2]>>,
 }
 
+/// A robot's workspace, built once on first use: part of a `Robot` that
+/// its comparison and its debug output leave out (it follows from the rest).
+#[derive(Default, Clone)]
+pub(crate) struct WorkspaceCache(std::sync::OnceLock<Result<Workspace>>);
+
+impl PartialEq for WorkspaceCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for WorkspaceCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("WorkspaceCache")
+    }
+}
+
 impl Robot {
+    /// [`Robot::workspace`], built on the first call and kept.
+    pub(crate) fn cached_workspace(&self) -> Result<&Workspace> {
+        self.workspace
+            .0
+            .get_or_init(|| self.workspace())
+            .as_ref()
+            .map_err(Clone::clone)
+    }
+
     /// The workspace of this arm within its joint limits.
     ///
     /// # Errors
