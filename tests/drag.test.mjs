@@ -136,7 +136,7 @@ test('a drag the arm cannot follow stops with the reason over the view', async (
     await page.mouse.up();
     const reason = page.locator('#drag-reason');
     assert.equal(await reason.isVisible(), true);
-    assert.match(await reason.textContent(), /^Drag stopped: The target is out of reach: .* The target is outside the workspace by \d\.\d{4} m\.$/);
+    assert.match(await reason.textContent(), /^Drag stopped: The target is out of reach: [^.]*; it is \d\.\d{4} m outside the workspace\.$/);
     const q = await getQ(page);
     assert.ok(robot.withinLimits(q));
   });

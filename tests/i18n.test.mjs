@@ -36,7 +36,7 @@ test('in Chinese the errors and page strings are Chinese sentences, in the page�
   try {
     assert.equal(setLanguage('zh'), 'zh');
     const e = kinematicsError('Unreachable', { reason: 'TooFar', by: 1.14159 });
-    assert.equal(describeError(e, { angle: 'deg', length: 'mm' }), '目标不可达：腕心离肩部比手臂伸直时所能到达的更远，相差 1141.6 mm。');
+    assert.equal(describeError(e, { angle: 'deg', length: 'mm' }), '目标不可达：腕心离肩部比手臂伸直时所能到达的更远，在工作空间之外 1141.6 mm。');
     const lim = kinematicsError('OutOfLimits', { joint: 3, value: 1.2, min: -225 / 57.29577951308232, max: Math.PI / 4 });
     assert.equal(describeError(lim, DEG), 'J3 为 68.75°，超出其关节限位 −225.0° … 45.0°。');
     assert.equal(describeError(kinematicsError('InvalidProgram', { problem: 'NoMoves', path: '' }), DEG), '程序无效：它没有任何运动指令。');
@@ -55,8 +55,8 @@ test('in Chinese the errors and page strings are Chinese sentences, in the page�
 test('Unreachable says "by" in the page\u2019s length unit', () => {
   const e = kinematicsError('Unreachable', { reason: 'TooFar', by: 1.14159 }, 'target is out of reach: …, by 1141.6 mm');
   assert.equal(describeError(e, { angle: 'deg', length: 'm' }),
-    'The target is out of reach: the wrist centre is farther from the shoulder than the stretched arm reaches, by 1.1416 m.');
-  assert.match(describeError(e, { angle: 'deg', length: 'mm' }), /, by 1141\.6 mm\.$/);
+    'The target is out of reach: the wrist centre is farther from the shoulder than the stretched arm reaches; it is 1.1416 m outside the workspace.');
+  assert.match(describeError(e, { angle: 'deg', length: 'mm' }), /; it is 1141\.6 mm outside the workspace\.$/);
   assert.match(describeError(kinematicsError('Unreachable', { reason: 'TooClose', by: 0.01 }), DEG), /closer to the shoulder/);
   assert.match(describeError(kinematicsError('Unreachable', { reason: 'InsideShoulderOffset', by: 0.01 }), DEG),
     /inside the circle swept by the shoulder offset/);
@@ -112,7 +112,7 @@ test('without the fields, an unknown kind or an unknown code: the message, as a 
   assert.equal(describeError(undefined, DEG), `${t('error.unknown')}.`);
   // The page's prefs store works as well as a plain object.
   const store = { get: (k) => ({ angle: 'rad', length: 'mm' })[k] };
-  assert.match(describeError(kinematicsError('Unreachable', { reason: 'TooFar', by: 0.5 }), store), /by 500\.0 mm\.$/);
+  assert.match(describeError(kinematicsError('Unreachable', { reason: 'TooFar', by: 0.5 }), store), /500\.0 mm outside the workspace\.$/);
 });
 
 test('the real module\u2019s errors are all worded by the catalogue, none by its fallback', async () => {

@@ -224,7 +224,7 @@ test('a hold into the edge of the workspace stops there and says why', async () 
     assert.deepEqual(await getQ(page), q1, 'the hold stopped while the button is still down');
     await page.mouse.up();
     assert.notDeepEqual(q1, q0, 'it moved up to the edge first');
-    assert.match(await reason(page), /^Jog \+x stopped\. The target is out of reach: the wrist centre is farther from the shoulder than the stretched arm reaches, by \d\.\d{4} m\. The target is outside the workspace by \d\.\d{4} m\.$/);
+    assert.match(await reason(page), /^Jog \+x stopped\. The target is out of reach: the wrist centre is farther from the shoulder than the stretched arm reaches; it is \d\.\d{4} m outside the workspace\.$/);
     assert.match(await page.locator('#jog-x-plus').getAttribute('class'), /jog-blocked/);
     // The last step (speed × at most 50 ms) was too far: from q1 the module refuses one that long too.
     const step = robot.jog(Float64Array.from(q1), [LINEAR_SPEED * 0.05, 0, 0, 0, 0, 0], 'world');
@@ -244,7 +244,7 @@ test('a jog that would take J1 past its limit is refused: the reason names J1, q
     assert.deepEqual(await getQ(page), q0, 'q unchanged');
     assert.deepEqual(await readout(page), pose0);
     const text = await reason(page);
-    assert.match(text, /^Jog −y stopped\. J1 at 160\.\d\d° is outside its limits −160\.0° … 160\.0°\.$/);
+    assert.match(text, /^Jog −y stopped\. J1 would reach 160\.\d\d°, beyond its limit 160\.0°; it is at 159\.50°\.$/);
     assert.equal(await page.locator('#jog-reason').getAttribute('aria-live'), 'polite');
     assert.match(await page.locator('#jog-y-minus').getAttribute('class'), /jog-blocked/);
     // The next jog that can be made clears the reason and the mark.
@@ -262,7 +262,7 @@ test('a jog that would take J1 past its limit is refused: the reason names J1, q
     const far = robot.jog(Float64Array.from(await getQ(page)), [0.01, 0, 0, 0, 0, 0], 'world');
     assert.ok(far.outsideWorkspace > 0.004 && far.outsideWorkspace < 0.005, `${far.outsideWorkspace}`);
     const mm = (1000 * far.outsideWorkspace).toFixed(1);
-    assert.match(await reason(page), new RegExp(`^Jog \\+x stopped\\. The target is out of reach: .* by 4\\.7 mm\\. The target is outside the workspace by ${mm.replace('.', '\\.')} mm\\.$`));
+    assert.match(await reason(page), new RegExp(`^Jog \\+x stopped\\. The target is out of reach: [^.]*; it is ${mm.replace('.', '\\.')} mm outside the workspace\\.$`));
   });
 });
 
@@ -383,7 +383,7 @@ test('units: millimetres and radians in the increments, speeds, readout and reas
     assert.equal(shown(z1, 1), shown(z0 + 10, 1), `z in mm: ${z0} → ${z1}`);
 
     await page.click('#jog-y-minus');
-    assert.match(await reason(page), /^Jog −y stopped\. J1 at 2\.79\d\d rad is outside its limits −2\.793 rad … 2\.793 rad\.$/);
+    assert.match(await reason(page), /^Jog −y stopped\. J1 would reach 2\.79\d\d rad, beyond its limit 2\.793 rad; it is at 2\.7\d{3} rad\.$/);
     // A joint step of 1° shows in radians in the joint box.
     await pick(page, 'jog-inc-1');
     const before = (await getQ(page))[1];

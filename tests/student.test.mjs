@@ -415,19 +415,18 @@ test('IK errors are worded by the page in its units (describeError), not the mod
       }
       assert.equal(err?.kind, 'Unreachable');
       const inMetres = describeError(err, { angle: 'deg', length: 'm' });
-      // The page adds how far outside the workspace the target is (the module's workspaceDistance).
+      // One distance: the error's is how far outside the workspace the target is (the module's workspaceDistance).
       const outside = robot.workspaceDistance(T);
       assert.ok(outside > 0);
-      const note = (text) => ` The target is outside the workspace by ${text}.`;
-      assert.equal(await page.locator('#ik-message').textContent(), inMetres + note(`${outside.toFixed(4)} m`));
-      assert.equal(typeof err.by, 'number', 'the error carries its distance');
-      assert.match(inMetres, /by \d+\.\d{4} m\.$/, 'metres when the page is in metres');
+      assert.equal(err.by, outside, 'the error carries the workspace distance');
+      assert.equal(await page.locator('#ik-message').textContent(), inMetres);
+      assert.match(inMetres, /it is \d+\.\d{4} m outside the workspace\.$/, 'metres when the page is in metres');
 
       await setUnit(page, 'mm');
       await page.click('#ik-solve');
       const inMm = describeError(err, { angle: 'deg', length: 'mm' });
-      assert.equal(await page.locator('#ik-message').textContent(), inMm + note(`${(outside * 1000).toFixed(1)} mm`));
-      assert.match(inMm, /by \d+\.\d mm\.$/);
+      assert.equal(await page.locator('#ik-message').textContent(), inMm);
+      assert.match(inMm, new RegExp(`it is ${(outside * 1000).toFixed(1).replace('.', '\\.')} mm outside the workspace\\.$`));
       assert.deepEqual(await brokenText(page), []);
     });
   } finally {

@@ -54,7 +54,7 @@ test('the IK panel says how far outside the workspace a typed target is (mm, Eng
   const shown = `${(d * 1000).toFixed(1)} mm`;
   await withPage('/?length=mm&lang=en', async ({ page }) => {
     const text = await solveFar(page);
-    assert.match(text, /outside the workspace by/, text);
+    assert.match(text, /outside the workspace/, text);
     assert.ok(text.includes(shown), `${text} has ${shown}`);
   });
   await withPage('/?length=mm&lang=zh', async ({ page }) => {
@@ -69,6 +69,6 @@ test('the IK panel says how far outside the workspace a typed target is (mm, Eng
     }
     await page.click('#ik-solve');
     const text = await page.locator('#ik-message').textContent();
-    assert.match(text, /outside the workspace by 0\.\d+ m\b/, text);
+    assert.match(text, /0\.\d+ m outside the workspace\b/, text);
   });
 });

@@ -5,7 +5,7 @@
 // another branch), a link drag turns its joint through the state. A step
 // that cannot be made is not made, and the reason shows over the view.
 
-import { describeError, outsideWorkspace, t } from './i18n/index.js';
+import { describeError, describeStop, t } from './i18n/index.js';
 import { setText } from './format.js';
 
 /** A drag step larger than this is made as several jogs (m, rad): the jog's singularity test is for small steps. */
@@ -36,7 +36,7 @@ export function createDrag(view, reasonEl, { state, prefs, flush }) {
       } catch (e) {
         return describeError(e, prefs);
       }
-      if (!result.moved) return describeError(result.stoppedBy, prefs) + outsideWorkspace(result.outsideWorkspace, prefs);
+      if (!result.moved) return describeStop(result.stoppedBy, result.outsideWorkspace, prefs);
       const locked = state.lockedChange(result.q);
       if (locked) return t('exercise.lockedReason', { joint: locked });
       state.set(result.q, 'drag');

@@ -7,7 +7,7 @@
 import { tr2rpy, xyzRpy2tr } from './pkg/puma560.js';
 import { ANGLE, LENGTH, fmt, fmtInput, matrixText, parseNumber, parseNumberList, setText } from './format.js';
 import { describeClamps } from './presets.js';
-import { t, describeError, outsideWorkspace } from './i18n/index.js';
+import { t, describeError, describeStop, outsideWorkspace } from './i18n/index.js';
 
 const FIELD_NAMES = ['x', 'y', 'z', 'roll', 'pitch', 'yaw'];
 
@@ -218,7 +218,7 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
       solutions = state.robot.ikine(T, state.q);
     } catch (e) {
       const hint = e?.kind === 'NotATransform' ? ` ${t('ik.notTransformHint')}` : '';
-      fail(`${why}${describeError(e, prefs)}${hint}${outsideNote(T)}`);
+      fail(`${why}${describeStop(e, () => workspaceDistance(T), prefs)}${hint}`);
       return;
     }
     updateGhost();
@@ -230,16 +230,17 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
     render();
   }
 
-  /** " Outside the workspace by 12.3 mm." when the target's wrist centre is outside it, else "". */
-  function outsideNote(T) {
-    let d;
+  /** How far (m) the target's wrist centre is outside the workspace; 0 when that cannot be told. */
+  function workspaceDistance(T) {
     try {
-      d = state.robot.workspaceDistance(T);
+      return state.robot.workspaceDistance(T);
     } catch {
-      return '';
+      return 0;
     }
-    return outsideWorkspace(d, prefs);
   }
+
+  /** " Outside the workspace by 12.3 mm." when the target's wrist centre is outside it, else "". */
+  const outsideNote = (T) => outsideWorkspace(workspaceDistance(T), prefs);
 
   function fail(text) {
     solutions = [];

@@ -13,7 +13,7 @@
 
 import { ANGLE, LENGTH, fmtAngle, setText } from './format.js';
 import { JOINT_COLORS } from './palette.js';
-import { describeError, outsideWorkspace, t } from './i18n/index.js';
+import { describeError, describeStop, t } from './i18n/index.js';
 
 /** The increments, in mm for lengths and degrees for angles. */
 export const INCREMENTS = [0.1, 1, 10];
@@ -332,7 +332,7 @@ export function createJogPanel(root, { state, prefs, notices, flush, drawWith, s
       return false;
     }
     if (!result.moved) {
-      const reason = describeError(result.stoppedBy, prefs) + outsideWorkspace(result.outsideWorkspace, prefs);
+      const reason = describeStop(result.stoppedBy, result.outsideWorkspace, prefs);
       stopped(target, t('jog.stopped', { move: moveName(target), reason }));
       return false;
     }

@@ -5,7 +5,7 @@
 // 'm'|'mm'} and return the text; a function that throws, or returns '',
 // makes describeError fall back to the Error's message.
 
-import { angle, length, int, str, numbers } from './words.js';
+import { angle, length, int, str, numbers, secondsUp, nearLimit } from './words.js';
 
 const { nonFinite, num } = numbers({ infinite: 'infinite', minusInfinite: 'minus infinity', notANumber: 'not a number' });
 
@@ -101,6 +101,12 @@ const REACH = {
   InsideShoulderOffset: 'inside the circle swept by the shoulder offset around the waist axis',
 };
 
+/** Singular's and ConfigChange's jumps: "J4 would jump by 180.0° and J6 by −180.0°". */
+const jumps = (list, p) => {
+  const each = list.map((j, i) => `${i === 0 ? `J${int(j.joint)} would jump` : `J${int(j.joint)}`} by ${angle(j.by, p)}`);
+  return each.length > 1 ? `${each.slice(0, -1).join(', ')} and ${each.at(-1)}` : each[0];
+};
+
 const errors = {
   // the page's own errors (goal.js, host.js, programLink.js)
   BadGoal: (e) => (e.problem === 'BadTolerance'
@@ -115,11 +121,12 @@ const errors = {
     ? `${e.what} needs ${int(e.expected)} values, but has ${e.length}`
     : `${e.what} needs a multiple of ${int(e.multiple)} values, at most ${int(e.max)}, but has ${e.length}`),
   NotFinite: (e) => `${e.what}: value ${e.index} is ${nonFinite(e.value)}; every value must be a finite number`,
-  OutOfLimits: (e, p) =>
-    `J${e.joint} at ${angle(e.value, p, 2, 4)} is outside its limits ${angle(e.min, p)} … ${angle(e.max, p)}`,
+  OutOfLimits: (e, p) => (typeof e.current === 'number'
+    ? `J${e.joint} would reach ${angle(e.value, p, 2, 4)}, beyond its limit ${angle(nearLimit(e), p)}; it is at ${angle(e.current, p, 2, 4)}`
+    : `J${e.joint} at ${angle(e.value, p, 2, 4)} is outside its limits ${angle(e.min, p)} … ${angle(e.max, p)}`),
   Unreachable: (e, p) => {
     if (!Object.hasOwn(REACH, e.reason)) throw new Error(`no text for ${e.reason}`);
-    return `The target is out of reach: the wrist centre is ${REACH[e.reason]}, by ${length(e.by, p)}`;
+    return `The target is out of reach: the wrist centre is ${REACH[e.reason]}; it is ${length(e.by, p)} outside the workspace`;
   },
   NoSuchConfiguration: (e) => `No inverse-kinematics solution has configuration “${e.config}” for this target`,
   BadConfiguration: (e) =>
@@ -143,12 +150,16 @@ const errors = {
   WrongThis: (e) => `${e.what} must be a ${e.className}`,
   Freed: (e) => `${e.what} has been freed and cannot be used any more`,
   BadJogFrame: (e) => `Jog frame “${e.given}” not understood: use “world” or “tool”`,
-  Singular: (e) => {
+  Singular: (e, p) => {
     if (!Object.hasOwn(SINGULARITY, e.singularity)) throw new Error(`no text for ${e.singularity}`);
-    return `${SINGULARITY[e.singularity]} is in the way: J${int(e.joint)} would have to turn without bound`;
+    return e.jumps.length > 0
+      ? `${SINGULARITY[e.singularity]} is in the way: to keep the configuration, ${jumps(e.jumps, p)} at once`
+      : `The motion meets ${SINGULARITY[e.singularity]}, where the configuration is undecided`;
   },
-  ConfigChange: (e) => `This needs configuration “${e.to}”, but the arm is in “${e.from}”; a straight-line motion cannot change configuration`,
-  TooFast: (e, p) => `J${int(e.joint)} would move at ${angle(Math.abs(e.value), p)}/s, faster than its limit of ${angle(e.limit, p)}/s`,
+  ConfigChange: (e, p) => `This needs configuration “${e.to}”, but the arm is in “${e.from}”; a straight-line motion cannot change configuration`
+    + (e.jumps.length > 0 ? `, and to keep it, ${jumps(e.jumps, p)} at once` : ''),
+  TooFast: (e, p) => `J${int(e.joint)}: peak ${angle(Math.abs(e.value), p)}/s over the limit ${angle(e.limit, p)}/s; `
+    + (Number.isFinite(e.minDuration) ? `make this move at least ${secondsUp(e.minDuration)} s` : 'with that limit this joint may not move'),
   Collision: (e, p) => `${body(e.b)} would hit ${body(e.a)}: they would overlap by ${length(Math.max(0, -e.distance), p)}`,
   InvalidProgram: (e, p) => {
     if (!Object.hasOwn(PROGRAM, e.problem)) throw new Error(`no text for ${e.problem}`);

@@ -39,7 +39,7 @@ export const ERROR_FIELDS = {
   UnknownPart: { part: 'string' },
   Canvas: {},
   NotFinite: { what: 'string', index: 'integer', value: 'number' },
-  OutOfLimits: { joint: 'integer', value: 'number', min: 'number', max: 'number' },
+  OutOfLimits: { joint: 'integer', value: 'number', min: 'number', max: 'number' }, // and current (rad) where a motion stopped
   Unreachable: { reason: 'string', by: 'number' },
   NoSuchConfiguration: { config: 'string' },
   BadConfiguration: { given: 'string' },
@@ -59,9 +59,9 @@ export const ERROR_FIELDS = {
   WrongThis: { what: 'string', className: 'string' },
   Freed: { what: 'string', className: 'string' },
   BadJogFrame: { given: 'string' },
-  Singular: { singularity: 'string', joint: 'integer' },
-  ConfigChange: { from: 'string', to: 'string', joint: 'integer' },
-  TooFast: { joint: 'integer', value: 'number', limit: 'number' },
+  Singular: { singularity: 'string', joint: 'integer', jumps: 'jump[]' },
+  ConfigChange: { from: 'string', to: 'string', joint: 'integer', jumps: 'jump[]' },
+  TooFast: { joint: 'integer', value: 'number', limit: 'number', minDuration: 'number' },
   Collision: { a: 'string', b: 'string', distance: 'number' },
   InvalidProgram: { path: 'string', problem: 'string' },
   // the page's own (goal.js, host.js, programLink.js)
@@ -75,6 +75,7 @@ const CHECK = {
   number: (v) => typeof v === 'number',
   integer: (v) => Number.isInteger(v),
   'string[]': (v) => Array.isArray(v) && v.every((x) => typeof x === 'string'),
+  'jump[]': (v) => Array.isArray(v) && v.every((x) => Number.isInteger(x?.joint) && typeof x.by === 'number'),
 };
 
 /** The unit preferences as plain values, from the page's prefs store or a plain object. */
@@ -93,11 +94,25 @@ function sentence(text) {
 
 /**
  * " The target is outside the workspace by 12.3 mm." for a distance (m) past a
- * micrometre, else "": what the IK panel, a stopped jog and a stopped drag add.
+ * micrometre, else "": what the IK panel, a stopped jog and a stopped drag add
+ * to a reason that does not give it already (an Unreachable one does: its
+ * `by` is this same distance).
  */
 export function outsideWorkspace(distance, prefs) {
   if (!(distance > 1e-6)) return '';
   return ` ${t('workspace.outsideBy', { distance: length(distance, unitPrefs(prefs)) })}`;
+}
+
+/**
+ * Why a motion toward a target stopped (`err`), with how far (m, or a
+ * function giving it) the target is outside the workspace: an Unreachable
+ * reason gives that distance itself (its `by`), any other gets
+ * outsideWorkspace's sentence. So a message has one distance.
+ */
+export function describeStop(err, distance, prefs) {
+  const text = describeError(err, prefs);
+  if (err?.kind === 'Unreachable') return text;
+  return text + outsideWorkspace(typeof distance === 'function' ? distance() : distance, prefs);
 }
 
 /**

@@ -33,6 +33,19 @@ export function numbers({ infinite, minusInfinite, notANumber }) {
   return { nonFinite, num };
 }
 
+/**
+ * A duration (s) for "at least …": rounded up to the hundredth (after
+ * discarding a relative 1e-12 of rounding error), so that a move of the
+ * duration shown is never too short: 2.5000000000000004 → "2.5".
+ */
+export const secondsUp = (s) => {
+  if (typeof s !== 'number') throw new Error('missing number');
+  return String(Math.ceil(s * 100 * (1 - 1e-12)) / 100);
+};
+
+/** The limit a joint value (rad) is beyond: `max` above the range, else `min`. */
+export const nearLimit = (e) => (e.value > e.max ? e.max : e.min);
+
 /** A 1-based index; a missing one makes describeError fall back to the message. */
 export const int = (v) => {
   if (!Number.isInteger(v)) throw new Error('missing index');

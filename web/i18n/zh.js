@@ -7,7 +7,7 @@
 // preferences, as in en.js; field values that are names or paths from the
 // module (`what`, `field`, `path`, JSON details) are shown as they are.
 
-import { angle, length, int, str, numbers } from './words.js';
+import { angle, length, int, str, numbers, secondsUp, nearLimit } from './words.js';
 
 const { nonFinite, num } = numbers({ infinite: '无穷大', minusInfinite: '负无穷大', notANumber: '非数值' });
 
@@ -101,6 +101,9 @@ const REACH = {
   InsideShoulderOffset: '位于肩部偏置绕腰部轴线扫出的圆内',
 };
 
+/** Singular's and ConfigChange's jumps: "J4 将突然转动 180.0°，J6 将突然转动 −180.0°". */
+const jumps = (list, p) => list.map((j) => `J${int(j.joint)} 将突然转动 ${angle(j.by, p)}`).join('，');
+
 const errors = {
   // the page's own errors (goal.js, host.js, programLink.js)
   BadGoal: (e) => (e.problem === 'BadTolerance'
@@ -118,11 +121,12 @@ const errors = {
     ? `${e.what} 需要 ${int(e.expected)} 个值，但有 ${e.length} 个`
     : `${e.what} 需要 ${int(e.multiple)} 的整数倍个值，最多 ${int(e.max)} 个，但有 ${e.length} 个`),
   NotFinite: (e) => `${e.what}：第 ${e.index} 个值为${nonFinite(e.value)}；每个值都必须是有限数`,
-  OutOfLimits: (e, p) =>
-    `J${e.joint} 为 ${angle(e.value, p, 2, 4)}，超出其关节限位 ${angle(e.min, p)} … ${angle(e.max, p)}`,
+  OutOfLimits: (e, p) => (typeof e.current === 'number'
+    ? `J${e.joint} 将到达 ${angle(e.value, p, 2, 4)}，超出其限位 ${angle(nearLimit(e), p)}；它现在为 ${angle(e.current, p, 2, 4)}`
+    : `J${e.joint} 为 ${angle(e.value, p, 2, 4)}，超出其关节限位 ${angle(e.min, p)} … ${angle(e.max, p)}`),
   Unreachable: (e, p) => {
     if (!Object.hasOwn(REACH, e.reason)) throw new Error(`no text for ${e.reason}`);
-    return `目标不可达：腕心${REACH[e.reason]}，相差 ${length(e.by, p)}`;
+    return `目标不可达：腕心${REACH[e.reason]}，在工作空间之外 ${length(e.by, p)}`;
   },
   NoSuchConfiguration: (e) => `此目标没有构型为“${e.config}”的逆运动学解`,
   BadConfiguration: (e) =>
@@ -145,12 +149,16 @@ const errors = {
   WrongThis: (e) => `${e.what} 必须是 ${e.className}`,
   Freed: (e) => `${e.what} 已被释放，不能再使用`,
   BadJogFrame: (e) => `无法识别点动坐标系“${e.given}”：请用“world”（世界坐标系）或“tool”（工具坐标系）`,
-  Singular: (e) => {
+  Singular: (e, p) => {
     if (!Object.hasOwn(SINGULARITY, e.singularity)) throw new Error(`no text for ${e.singularity}`);
-    return `途经${SINGULARITY[e.singularity]}：J${int(e.joint)} 将不得不无限制地转动`;
+    return e.jumps.length > 0
+      ? `途经${SINGULARITY[e.singularity]}：若保持构型，${jumps(e.jumps, p)}`
+      : `运动经过${SINGULARITY[e.singularity]}，此处构型不确定`;
   },
-  ConfigChange: (e) => `此运动需要构型“${e.to}”，但手臂处于“${e.from}”；直线运动不能改变构型`,
-  TooFast: (e, p) => `J${int(e.joint)} 将以 ${angle(Math.abs(e.value), p)}/s 运动，超过其速度限值 ${angle(e.limit, p)}/s`,
+  ConfigChange: (e, p) => `此运动需要构型“${e.to}”，但手臂处于“${e.from}”；直线运动不能改变构型`
+    + (e.jumps.length > 0 ? `，若保持构型，${jumps(e.jumps, p)}` : ''),
+  TooFast: (e, p) => `J${int(e.joint)}：峰值速度 ${angle(Math.abs(e.value), p)}/s 超过限值 ${angle(e.limit, p)}/s；`
+    + (Number.isFinite(e.minDuration) ? `此运动至少需要 ${secondsUp(e.minDuration)} s` : '在此限值下该关节不能运动'),
   Collision: (e, p) => `自碰撞：${body(e.b)}将与${body(e.a)}相碰，重叠 ${length(Math.max(0, -e.distance), p)}`,
   InvalidProgram: (e, p) => {
     if (!Object.hasOwn(PROGRAM, e.problem)) throw new Error(`no text for ${e.problem}`);

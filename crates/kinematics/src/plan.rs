@@ -457,7 +457,10 @@ impl Robot {
                 // first sample out of reach gets the workspace distance.
                 let kind = problem.kind();
                 if kind == "Unreachable" && !found.has(kind) {
-                    found.add(start_time + local[k], self.reach_error(problem, &cart.poses[k]));
+                    found.add(
+                        start_time + local[k],
+                        self.reach_error(problem, &cart.poses[k]),
+                    );
                 } else if kind != "OutOfLimits" {
                     found.add(start_time + local[k], problem);
                 }
@@ -569,7 +572,6 @@ fn too_fast(peak: &Joints, limit: &Joints, duration: f64) -> KinematicsError {
 /// a sample whose every pair is this far apart lets the next samples go
 /// unmeasured until the arm has moved as far.
 const MARGIN_CAP: f64 = 0.15;
-
 
 impl Robot {
     /// The singularity nearest either of two joint vectors, relative to each

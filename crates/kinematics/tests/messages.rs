@@ -5,7 +5,7 @@
 mod common;
 use puma_kinematics::nalgebra::{Matrix4, Rotation3, Vector3};
 use puma_kinematics::{
-    to_fixed, Field, Jump, JogFrame, KinematicsError, Move, PlanOptions, Program, Robot,
+    to_fixed, Field, JogFrame, Jump, KinematicsError, Move, PlanOptions, Program, Robot,
     TaughtPoint,
 };
 
@@ -17,14 +17,23 @@ fn deg(q: [f64; 6]) -> [f64; 6] {
 
 /// A program of one move from A to B.
 fn one_move(a: [f64; 6], b: [f64; 6], mv: Move) -> Program {
-    let point = |name: &str, q| TaughtPoint { name: name.into(), q };
+    let point = |name: &str, q| TaughtPoint {
+        name: name.into(),
+        q,
+    };
     Program::new("puma560", vec![point("A", a), point("B", b)], "A", vec![mv])
 }
 
 fn too_fast(robot: &Robot, program: &Program, limit: f64) -> Option<KinematicsError> {
-    let options = PlanOptions { dt: 0.01, qdmax: Some([limit; 6]) };
+    let options = PlanOptions {
+        dt: 0.01,
+        qdmax: Some([limit; 6]),
+    };
     let problems = robot.check_program(program, &options).unwrap();
-    problems.into_iter().map(|p| p.error).find(|e| e.kind() == "TooFast")
+    problems
+        .into_iter()
+        .map(|p| p.error)
+        .find(|e| e.kind() == "TooFast")
 }
 
 both! {
@@ -49,6 +58,10 @@ fn too_fast_reports_the_peak_and_the_shortest_duration() {
     assert!((min_duration - shortest).abs() <= 1e-12 && (shortest - 2.5).abs() < 1e-12, "{min_duration}");
     assert!(e.fields().contains(&("minDuration", Field::Num(min_duration))));
     assert!(e.to_string().contains("peak of 37.50°/s, over its limit of 30.00°/s; the move must last at least 2.5"), "{e}");
+    // The first sample over the limit is much slower than the peak.
+    let plan = robot.plan_program(&one_move(a, b, Move::MoveJ { to: "B".into(), duration: 2.0 }), &PlanOptions::default()).unwrap();
+    let first = plan.trajectory.qd.iter().map(|qd| qd[0]).find(|v| v.abs() > limit).unwrap();
+    assert_eq!(to_fixed(first / DEG, 1), "30.2");
     // That duration passes; a hair shorter does not.
     for (duration, fast) in [(min_duration, false), (2.5, false), (2.49, true), (2.2, true)] {
         let p = one_move(a, b, Move::MoveJ { to: "B".into(), duration });

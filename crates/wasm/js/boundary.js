@@ -64,14 +64,16 @@ function formatNumber(x, format) {
 
 /**
  * Renders `{name}` / `{name:deg|rad|mm}` placeholders of `template` from
- * `fields` (an object); lists are joined with ", ". Same grammar as the Rust
- * `render` in puma-kinematics' error.rs.
+ * `fields` (an object); lists are joined with ", ", a list of jumps
+ * (`{joint, by}`) as "joint J by B" each, B with the unit. Same grammar as
+ * the Rust `render` in puma-kinematics' error.rs.
  */
 function render(template, fields) {
   return template.replace(/\{(\w+)(?::(\w+))?\}/g, (whole, name, format) => {
     if (!(name in fields)) return whole;
     const v = fields[name];
-    return Array.isArray(v) ? v.join(', ') : formatNumber(v, format);
+    if (!Array.isArray(v)) return formatNumber(v, format);
+    return v.map((x) => (x !== null && typeof x === 'object' ? `joint ${x.joint} by ${formatNumber(x.by, format)}` : x)).join(', ');
   });
 }
 

@@ -95,6 +95,18 @@ pub fn js_fields(e: &KinematicsError) -> Array {
                 .map(|s| JsValue::from_str(s))
                 .collect::<Array>()
                 .into(),
+            // `[{joint, by}, …]`: joint 1-based, by in rad.
+            Field::Jumps(jumps) => jumps
+                .iter()
+                .map(|j| -> JsValue {
+                    let o = Object::new();
+                    // Setting a plain property on a fresh object cannot fail.
+                    let _ = Reflect::set(&o, &"joint".into(), &JsValue::from_f64(j.joint as f64));
+                    let _ = Reflect::set(&o, &"by".into(), &JsValue::from_f64(j.by));
+                    o.into()
+                })
+                .collect::<Array>()
+                .into(),
         };
         (name, value)
     }))
