@@ -190,8 +190,9 @@ test('the jog panel says where a joint would go and where it is (English, Chines
       await page.click(button);
       await page.waitForFunction(() => document.querySelector('#jog-reason').textContent !== '');
       const text = await reason(page);
-      if (lang === 'en') assert.match(text, /stopped\. J3 would reach 45\.\d\d°, beyond its limit 45\.0°; it is at 44\.00°\.$/);
-      else assert.match(text, /J3 将到达 45\.\d\d°，超出其限位 45\.0°；它现在为 44\.00°。$/);
+      // (and, the limit being J3's, the target outside the workspace: its one distance)
+      if (lang === 'en') assert.match(text, /stopped\. J3 would reach 45\.\d\d°, beyond its limit 45\.0°; it is at 44\.00°\. The target is outside the workspace by \d\.\d{4} m\.$/);
+      else assert.match(text, /J3 将到达 45\.\d\d°，超出其限位 45\.0°；它现在为 44\.00°。 ?目标在工作空间之外 \d\.\d{4} m。$/);
     });
   }
 });
@@ -238,6 +239,7 @@ test('the program check words TooFast by its peak and the duration to give the m
       await page.locator('#program-speed').scrollIntoViewIfNeeded();
       await page.fill('#program-speed', '30');
       await page.locator('#program-speed').press('Enter');
+      await page.click('#program-check');
       const row = page.locator('#move-list .move-row').filter({ hasText: lang === 'en' ? 'peak' : '峰值' });
       await row.waitFor();
       const text = await row.locator('.problem-text').textContent();
@@ -251,6 +253,7 @@ test('the program check words TooFast by its peak and the duration to give the m
     await page.locator('#program-speed').scrollIntoViewIfNeeded();
     await page.fill('#program-speed', '30');
     await page.locator('#program-speed').press('Enter');
+    await page.click('#program-check');
     await page.waitForFunction(() => !/Checking/.test(document.querySelector('#program-status').textContent)
       && document.querySelector('#move-list .move-row')?.dataset.status);
     const statuses = await page.$$eval('#move-list .move-row', (rows) => rows.map((r) => r.dataset.status));
