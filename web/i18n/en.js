@@ -36,7 +36,7 @@ const PROBLEMS = {
   TooLong: (e) => `the motion lasts ${num(e.value)} s; it may last at most ${num(e.limit)} s`,
   BadStep: (e) => `the step must be at least ${num(e.limit)} s, not ${num(e.value)}`,
   BadDuration: (e) => `the duration must be a finite number of seconds, at least the step (${num(e.limit)} s), not ${num(e.value)}`,
-  BadSampleCount: (e) => `a sample count must be a whole number from 2 to 1000000, not ${num(e.value)}`,
+  BadSampleCount: (e) => `a sample count must be a whole number, not ${num(e.value)}`,
   // NotATransform
   TooFar: (e, p) => `its translation (element ${int(e.index)}) is ${length(e.value, p)}, farther than ${length(e.limit, p)}`,
   // UnsupportedGeometry
@@ -66,6 +66,7 @@ const PROGRAM = {
   BadDuration: (e) => `${str(e.path)} is ${num(e.value)} s; a duration must be positive and at most ${num(e.limit)} s`,
   TooMany: (e) => `${str(e.path)} has ${num(e.value)} entries, more than the ${num(e.limit)} allowed`,
   NoMoves: () => 'it has no moves',
+  NotUnicode: (e) => `${str(e.path)} is not valid Unicode text (it holds half of a UTF-16 surrogate pair)`,
   BadJoints: (e, p) => `${str(e.path)} is ${Number.isFinite(e.value) ? angle(e.value, p) : nonFinite(e.value)}; a joint angle must be finite and within ±${angle(e.limit, p)}`,
 };
 const TYPES = {
@@ -138,6 +139,7 @@ const errors = {
   WrongType: (e) => `${e.what} must be ${e.expected}, not ${e.got}`,
   Unreadable: (e) => `${e.what} could not be read`,
   TooLong: (e) => `${e.what} is longer than ${e.max} characters`,
+  NotUnicode: (e) => `${e.what} is not valid Unicode text (it holds half of a UTF-16 surrogate pair)`,
   UnknownPart: (e) => `The 3D view has no part called “${e.part}”`,
   Canvas: () => 'This browser gave no 2D drawing context for the 3D view',
   WrongThis: (e) => `${e.what} must be a ${e.className}`,

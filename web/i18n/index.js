@@ -56,6 +56,7 @@ export const ERROR_FIELDS = {
   WrongType: { what: 'string', expected: 'string', got: 'string' },
   Unreadable: { what: 'string' },
   TooLong: { what: 'string', max: 'integer' },
+  NotUnicode: { what: 'string' },
   WrongThis: { what: 'string', className: 'string' },
   Freed: { what: 'string', className: 'string' },
   BadJogFrame: { given: 'string' },

@@ -36,7 +36,7 @@ const PROBLEMS = {
   TooLong: (e) => `运动持续 ${num(e.value)} s；最多可持续 ${num(e.limit)} s`,
   BadStep: (e) => `步长至少应为 ${num(e.limit)} s，而不是 ${num(e.value)}`,
   BadDuration: (e) => `时长必须是有限的秒数，且不小于步长（${num(e.limit)} s），而不是 ${num(e.value)}`,
-  BadSampleCount: (e) => `采样点数必须是 2 到 1000000 之间的整数，而不是 ${num(e.value)}`,
+  BadSampleCount: (e) => `采样点数必须是整数，而不是 ${num(e.value)}`,
   // NotATransform
   TooFar: (e, p) => `其平移量（第 ${int(e.index)} 个元素）为 ${length(e.value, p)}，超过 ${length(e.limit, p)}`,
   // UnsupportedGeometry
@@ -69,6 +69,7 @@ const PROGRAM = {
   BadDuration: (e) => `${str(e.path)} 为 ${num(e.value)} s；时长必须为正且最多 ${num(e.limit)} s`,
   TooMany: (e) => `${str(e.path)} 有 ${num(e.value)} 项，超过允许的 ${num(e.limit)} 项`,
   NoMoves: () => '它没有任何运动指令',
+  NotUnicode: (e) => `${str(e.path)} 不是有效的 Unicode 文本（含有不成对的 UTF-16 代理项）`,
   BadJoints: (e, p) => `${str(e.path)} 为 ${Number.isFinite(e.value) ? angle(e.value, p) : nonFinite(e.value)}；关节角必须是有限数且在 ±${angle(e.limit, p)} 以内`,
 };
 
@@ -140,6 +141,7 @@ const errors = {
   WrongType: (e) => `${e.what} 必须是 ${e.expected}，而不是 ${e.got}`,
   Unreadable: (e) => `无法读取 ${e.what}`,
   TooLong: (e) => `${e.what} 超过 ${e.max} 个字符`,
+  NotUnicode: (e) => `${e.what} 不是有效的 Unicode 文本（含有不成对的 UTF-16 代理项）`,
   UnknownPart: (e) => `三维视图中没有名为“${e.part}”的部件`,
   Canvas: () => '此浏览器未能为三维视图提供二维绘图上下文',
   WrongThis: (e) => `${e.what} 必须是 ${e.className}`,

@@ -230,6 +230,10 @@ codes! {
         TooMany,
         /// `"NoMoves"`: the program has no moves.
         NoMoves,
+        /// `"NotUnicode"`: the text at `path` holds a lone UTF-16 surrogate
+        /// (half of a pair), which would read as U+FFFD and so as another
+        /// text; `detail` is it as read (with U+FFFD).
+        NotUnicode,
         /// `"BadJoints"`: the joint value at `path` is `value`, not finite
         /// (`detail` `"notFinite"`) or beyond ±`limit` rad (`"tooLarge"`).
         /// (A `q` that is not an array of six numbers is `WrongType`.)
@@ -697,6 +701,9 @@ impl KinematicsError {
                     "invalid program: {path} has {value} entries, more than the {limit} allowed"
                 }
                 ProgramProblem::NoMoves => "invalid program: it has no moves",
+                ProgramProblem::NotUnicode => {
+                    "invalid program: {path} (\"{detail}\") is not valid Unicode text: it holds a lone surrogate"
+                }
                 ProgramProblem::BadJoints => {
                     "invalid program: {path} is {value}; a joint angle must be a finite number of at most {limit} rad"
                 }

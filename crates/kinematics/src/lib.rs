@@ -85,7 +85,8 @@ pub use robot::{
 };
 pub use traj::{
     colon, ctraj, jtraj, time_vector, trapezoidal, CartesianJointPath, CartesianTrajectory,
-    JointTrajectory, SampleProblem, Time, MAX_DURATION, MAX_JOINT_VALUE, MAX_SAMPLES, MIN_DURATION,
+    JointTrajectory, SampleProblem, Time, MAX_CARTESIAN_JOINT_SAMPLES, MAX_CARTESIAN_SAMPLES,
+    MAX_DURATION, MAX_JOINT_VALUE, MAX_PROBLEMS, MAX_RESULT_BYTES, MAX_SAMPLES, MIN_DURATION,
     MIN_STEP,
 };
 pub use transform::{row_major, transform_from_row_major, MAX_TRANSLATION};

@@ -9,8 +9,36 @@ use crate::ik::Configuration;
 use crate::robot::{Joints, Robot, NJOINTS};
 use crate::transform::{is_rigid, Frame, NotRigid};
 
-/// The most samples a trajectory may have (one million).
-pub const MAX_SAMPLES: usize = 1_000_000;
+/// The most bytes of numbers a sampled result may hold: 8 MiB (8,388,608).
+///
+/// A result lives three times over while it is made and handed to a page (the core's vectors,
+/// their copy in JavaScript, and wasm memory, which grows for good and never shrinks), so this
+/// keeps a trajectory's or a program plan's peak near 25 MB and its copy to JavaScript to a few
+/// milliseconds: what a phone's tab bears. Each kind of result gets as many samples as fit:
+/// [`MAX_SAMPLES`], [`MAX_CARTESIAN_SAMPLES`], [`MAX_CARTESIAN_JOINT_SAMPLES`].
+pub const MAX_RESULT_BYTES: usize = 8 << 20;
+
+/// The samples of `bytes` bytes each that fit in [`MAX_RESULT_BYTES`].
+const fn fitting(bytes: usize) -> usize {
+    MAX_RESULT_BYTES / bytes
+}
+
+/// The most samples of a joint-space result (53,773): a [`JointTrajectory`]'s time, q, qd
+/// and qdd (19 f64) and a program plan's move index (an i32), 156 bytes a sample; also the
+/// most samples [`colon`] and [`time_vector`] give.
+pub const MAX_SAMPLES: usize = fitting(19 * 8 + 4);
+
+/// The most samples of a [`CartesianTrajectory`] (34,952): time, pose (16), path parameter,
+/// velocity (6) and acceleration (6), 30 f64 a sample.
+pub const MAX_CARTESIAN_SAMPLES: usize = fitting(30 * 8);
+
+/// The most samples of a Cartesian path in joint space, [`Robot::ctraj_joint`] (29,959): its
+/// joint trajectory (19 f64) and the pose of each sample the page is given with it (16).
+pub const MAX_CARTESIAN_JOINT_SAMPLES: usize = fitting(35 * 8);
+
+/// The most sample problems [`Robot::ctraj_joint`] lists (100): the first ones, in order;
+/// [`CartesianJointPath::more_problems`] counts the rest.
+pub const MAX_PROBLEMS: usize = 100;
 
 /// The shortest gap between two samples of a time vector, and the smallest
 /// step of [`colon`] and [`time_vector`], s (1 ns).
@@ -73,9 +101,8 @@ fn check_duration(duration: f64) -> Result<()> {
     }
 }
 
-/// Validates a time specification and returns the sample times and the
-/// scale (the duration the motion is stretched over).
-fn samples(time: Time<'_>) -> Result<(Vec<f64>, f64)> {
+/// Checks that `time` has from 2 to `max` samples.
+fn check_count(time: Time<'_>, max: usize) -> Result<()> {
     let count = match time {
         Time::Samples(n) => n,
         Time::Vector(t) => t.len(),
@@ -83,14 +110,21 @@ fn samples(time: Time<'_>) -> Result<(Vec<f64>, f64)> {
     if count < 2 {
         return Err(bad_time(TimeProblem::TooFewSamples, 0, count as f64, 2.0));
     }
-    if count > MAX_SAMPLES {
+    if count > max {
         return Err(bad_time(
             TimeProblem::TooManySamples,
             0,
             count as f64,
-            MAX_SAMPLES as f64,
+            max as f64,
         ));
     }
+    Ok(())
+}
+
+/// Validates a time specification of at most `max` samples and returns the
+/// sample times and the scale (the duration the motion is stretched over).
+fn samples(time: Time<'_>, max: usize) -> Result<(Vec<f64>, f64)> {
+    check_count(time, max)?;
     match time {
         Time::Samples(n) => Ok(((0..n).map(|i| i as f64 / (n - 1) as f64).collect(), 1.0)),
         Time::Vector(t) => {
@@ -226,7 +260,7 @@ pub fn jtraj(
     let q1 = traj_joints("end joint vector q1", q1)?;
     let qd0 = joints_or_zero("start velocity qd0", qd0)?;
     let qd1 = joints_or_zero("end velocity qd1", qd1)?;
-    let (t, tscal) = samples(time)?;
+    let (t, tscal) = samples(time, MAX_SAMPLES)?;
     // q(τ) = A τ⁵ + B τ⁴ + C τ³ + E τ + F, τ = t / tscal.
     let mut coef = [[0.0; 5]; NJOINTS];
     for j in 0..NJOINTS {
@@ -338,7 +372,7 @@ impl Trapezoid {
 pub fn trapezoidal(q0: &[f64], q1: &[f64], time: Time<'_>) -> Result<JointTrajectory> {
     let q0 = traj_joints("start joint vector q0", q0)?;
     let q1 = traj_joints("end joint vector q1", q1)?;
-    let (t, tf) = samples(time)?;
+    let (t, tf) = samples(time, MAX_SAMPLES)?;
     let profiles: [Trapezoid; NJOINTS] = std::array::from_fn(|j| Trapezoid::new(q0[j], q1[j], tf));
     Ok(sample_joints(t, |ti, j| profiles[j].at(ti)))
 }
@@ -364,13 +398,14 @@ pub struct CartesianTrajectory {
 ///
 /// # Errors
 /// [`KinematicsError::NotATransform`] for a non-rigid pose,
-/// [`KinematicsError::InvalidTime`] for the time.
+/// [`KinematicsError::InvalidTime`] for the time (at most
+/// [`MAX_CARTESIAN_SAMPLES`] samples).
 #[inline(never)] // as jtraj
 pub fn ctraj(t0: &Matrix4<f64>, t1: &Matrix4<f64>, time: Time<'_>) -> Result<CartesianTrajectory> {
     for m in [t0, t1] {
         is_rigid(m).map_err(NotRigid::into_error)?;
     }
-    let (t, tf) = samples(time)?;
+    let (t, tf) = samples(time, MAX_CARTESIAN_SAMPLES)?;
     let profile = Trapezoid::new(0.0, 1.0, tf);
     let (f0, f1) = (Frame::from_matrix(t0), Frame::from_matrix(t1));
     let quat = |f: &Frame| UnitQuaternion::from_matrix(&f.r);
@@ -436,9 +471,12 @@ pub struct CartesianJointPath {
     pub trajectory: JointTrajectory,
     /// The configuration kept along the whole path.
     pub config: Configuration,
-    /// Every sample that is unreachable or outside the joint limits. An
-    /// unreachable sample repeats the previous joint vector.
+    /// The first [`MAX_PROBLEMS`] samples that are unreachable or outside the
+    /// joint limits, in order. An unreachable sample repeats the previous
+    /// joint vector.
     pub problems: Vec<SampleProblem>,
+    /// How many more samples have a problem than `problems` lists.
+    pub more_problems: usize,
 }
 
 impl Robot {
@@ -448,9 +486,10 @@ impl Robot {
     /// configuration's solution nearest the previous sample.
     ///
     /// # Errors
-    /// As [`ctraj`]; [`Robot::ikine`]'s errors when the first pose cannot be
-    /// solved. Later samples that fail are listed in
-    /// [`CartesianJointPath::problems`] rather than failing the whole path.
+    /// As [`ctraj`], with at most [`MAX_CARTESIAN_JOINT_SAMPLES`] samples;
+    /// [`Robot::ikine`]'s errors when the first pose cannot be solved. Later
+    /// samples that fail are listed in [`CartesianJointPath::problems`]
+    /// rather than failing the whole path.
     pub fn ctraj_joint(
         &self,
         t0: &Matrix4<f64>,
@@ -459,13 +498,25 @@ impl Robot {
         qref: &[f64],
     ) -> Result<CartesianJointPath> {
         let qref = Robot::joints(qref)?;
+        check_count(time, MAX_CARTESIAN_JOINT_SAMPLES)?;
         let cart = ctraj(t0, t1, time)?;
         let first = self.ikine(&cart.poses[0], &qref)?;
         let config = first[0].config;
         let (mut prev, mut prev_config) = (first[0].q, config);
         let mut here = self.singularities_of(&prev)?;
         let mut q = Vec::with_capacity(cart.t.len());
-        let mut problems = Vec::new();
+        let (mut problems, mut more_problems) = (Vec::new(), 0);
+        let mut note = |index: usize, error: KinematicsError| {
+            if problems.len() < MAX_PROBLEMS {
+                problems.push(SampleProblem {
+                    index,
+                    t: cart.t[index],
+                    error,
+                });
+            } else {
+                more_problems += 1;
+            }
+        };
         for (index, pose) in cart.poses.iter().enumerate() {
             // The pendant's own step: the configuration-keeping solution
             // nearest the previous sample (a singularity crossed is not a
@@ -474,19 +525,14 @@ impl Robot {
             match (step.solution, there) {
                 (Some(s), Some(there)) => {
                     if let Err(error) = self.check_limits(&s.q) {
-                        problems.push(SampleProblem {
-                            index,
-                            t: cart.t[index],
-                            error,
-                        });
+                        note(index, error);
                     }
                     (prev, prev_config, here) = (s.q, s.config, there);
                 }
-                _ => problems.push(SampleProblem {
+                _ => note(
                     index,
-                    t: cart.t[index],
-                    error: step.problem.expect("an unreachable step says so"),
-                }),
+                    step.problem.expect("an unreachable step says so"),
+                ),
             }
             q.push(prev);
         }
@@ -500,6 +546,7 @@ impl Robot {
             },
             config,
             problems,
+            more_problems,
         })
     }
 }

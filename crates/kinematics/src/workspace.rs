@@ -68,9 +68,9 @@ use std::f64::consts::{PI, TAU};
 
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
-use crate::error::Result;
+use crate::error::{check_range, to_array, Result};
 use crate::robot::Robot;
-use crate::transform::Frame;
+use crate::transform::{Frame, MAX_TRANSLATION};
 
 /// Samples per arc when the boundary pieces are found.
 const ARC_SAMPLES: usize = 2048;
@@ -354,6 +354,22 @@ impl Workspace {
         let r: Matrix3<f64> = t.fixed_view::<3, 3>(0, 0).into_owned();
         let p = Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
         self.distance_outside_tool(&p, &r)
+    }
+
+    /// [`Workspace::distance_outside`] of the wrist centre `p` given as three
+    /// numbers (m, world), checked as a transform's translation is: beyond
+    /// ±[`MAX_TRANSLATION`] the squares of the distance overflow and the
+    /// result would mean nothing.
+    ///
+    /// # Errors
+    /// [`crate::KinematicsError::WrongLength`] unless `p` has three numbers,
+    /// [`crate::KinematicsError::NotFinite`], and
+    /// [`crate::KinematicsError::OutOfRange`] for a coordinate beyond
+    /// ±[`MAX_TRANSLATION`].
+    pub fn distance_outside_point(&self, p: &[f64]) -> Result<f64> {
+        let p: [f64; 3] = to_array("point p", p)?;
+        check_range("point p", &p, MAX_TRANSLATION)?;
+        Ok(self.distance_outside(&Vector3::from(p)))
     }
 
     /// Whether the wrist centre `p` (world) is inside (to 1e-9 m).

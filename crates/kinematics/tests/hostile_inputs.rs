@@ -232,23 +232,105 @@ fn random_time_vectors_give_finite_output_or_invalid_time() {
 
 both! {
 fn huge_sample_counts_are_refused_promptly() {
-    use puma_kinematics::{colon, jtraj, time_vector, trapezoidal, Time};
+    use puma_kinematics::{colon, jtraj, time_vector, trapezoidal, Time, MAX_SAMPLES};
     #[cfg(not(target_arch = "wasm32"))]
     let start = std::time::Instant::now();
     assert!(is_invalid_time(&colon(5e-324, 1.0)));
     assert!(is_invalid_time(&colon(1e-9, 1e5)), "1e14 samples");
     assert!(is_invalid_time(&time_vector(1.0, 1e-300)));
     assert!(is_invalid_time(&time_vector(1e6, 1e-3)), "1e9 samples");
+    // A million samples of 1 s (152 MB of trajectory) was once accepted.
+    assert!(is_invalid_time(&time_vector(1.0, 1e-6)), "10⁶ samples");
     let q = [0.0; 6];
-    for n in [usize::MAX, usize::MAX / 2, 1_000_001] {
+    for n in [usize::MAX, usize::MAX / 2, 1_000_000, MAX_SAMPLES + 1] {
         assert!(is_invalid_time(&jtraj(&q, &q, Time::Samples(n), None, None)), "{n}");
         assert!(is_invalid_time(&trapezoidal(&q, &q, Time::Samples(n))), "{n}");
     }
     // The largest allowed counts still work.
-    assert_eq!(colon(1e-6, 0.5).unwrap().len(), 500_001);
-    assert_eq!(jtraj(&q, &q, Time::Samples(1_000_000), None, None).unwrap().t.len(), 1_000_000);
+    let last = time_vector(1.0, 1.0 / (MAX_SAMPLES - 2) as f64).unwrap();
+    assert!(last.len() <= MAX_SAMPLES, "{}", last.len());
+    assert_eq!(jtraj(&q, &q, Time::Vector(&last), None, None).unwrap().t.len(), last.len());
+    assert_eq!(jtraj(&q, &q, Time::Samples(MAX_SAMPLES), None, None).unwrap().t.len(), MAX_SAMPLES);
     #[cfg(not(target_arch = "wasm32"))]
     assert!(start.elapsed().as_secs_f64() < 20.0, "took {:?}", start.elapsed());
+}
+}
+
+both! {
+fn every_sampled_result_fits_the_byte_budget() {
+    use puma_kinematics::{
+        ctraj, jtraj, Time, MAX_CARTESIAN_JOINT_SAMPLES,
+        MAX_CARTESIAN_SAMPLES, MAX_RESULT_BYTES, MAX_SAMPLES,
+    };
+    // Numbers a sample: a joint trajectory (t, q, qd, qdd) and a plan's move index; a
+    // Cartesian one (t, T, s, velocity, acceleration); a Cartesian path in joint space with
+    // the pose of each sample.
+    assert!(MAX_SAMPLES * (19 * 8 + 4) <= MAX_RESULT_BYTES);
+    assert!(MAX_CARTESIAN_SAMPLES * 30 * 8 <= MAX_RESULT_BYTES);
+    assert!(MAX_CARTESIAN_JOINT_SAMPLES * 35 * 8 <= MAX_RESULT_BYTES);
+    assert!(MAX_RESULT_BYTES <= 8 << 20);
+    let robot = Robot::puma560();
+    let q = robot.named("qn").unwrap();
+    let (a, b) = (robot.fkine(&q).unwrap(), robot.fkine(&robot.named("qA").unwrap()).unwrap());
+    let limit = |r: Result<(), E>| match r {
+        Err(E::InvalidTime { limit, .. }) => limit,
+        other => panic!("{other:?}"),
+    };
+    let n = MAX_SAMPLES + 1;
+    assert_eq!(limit(jtraj(&q, &q, Time::Samples(n), None, None).map(|_| ())), MAX_SAMPLES as f64);
+    let n = MAX_CARTESIAN_SAMPLES + 1;
+    assert_eq!(limit(ctraj(&a, &b, Time::Samples(n)).map(|_| ())), MAX_CARTESIAN_SAMPLES as f64);
+    let n = MAX_CARTESIAN_JOINT_SAMPLES + 1;
+    let r = robot.ctraj_joint(&a, &b, Time::Samples(n), &q).map(|_| ());
+    assert_eq!(limit(r), MAX_CARTESIAN_JOINT_SAMPLES as f64);
+    assert_eq!(ctraj(&a, &b, Time::Samples(MAX_CARTESIAN_SAMPLES)).unwrap().t.len(), MAX_CARTESIAN_SAMPLES);
+}
+}
+
+both! {
+fn a_path_out_of_reach_lists_its_first_problems_and_counts_the_rest() {
+    use puma_kinematics::{Time, MAX_CARTESIAN_JOINT_SAMPLES, MAX_PROBLEMS};
+    // The audit's call: from qn to a pose 5 m away, a sample count the arm cannot follow.
+    let robot = Robot::puma560();
+    let q = robot.named("qn").unwrap();
+    let a = robot.fkine(&q).unwrap();
+    let mut far = Matrix4::identity();
+    far[(0, 3)] = 3.0;
+    far[(1, 3)] = 3.0;
+    far[(2, 3)] = 3.0;
+    let n = MAX_CARTESIAN_JOINT_SAMPLES;
+    let path = robot.ctraj_joint(&a, &far, Time::Samples(n), &q).unwrap();
+    assert_eq!(path.problems.len(), MAX_PROBLEMS);
+    assert!(path.more_problems > n / 2, "{}", path.more_problems);
+    // The first ones, in order; the rest only counted.
+    assert!(path.problems.windows(2).all(|w| w[0].index < w[1].index));
+    let few = robot.ctraj_joint(&a, &far, Time::Samples(50), &q).unwrap();
+    assert_eq!(few.more_problems, 0);
+    assert_eq!(few.problems.last().unwrap().index, 49);
+}
+}
+
+both! {
+fn workspace_distances_of_points_beyond_the_length_limit_are_refused() {
+    use puma_kinematics::MAX_TRANSLATION;
+    let ws = Robot::puma560().workspace().unwrap();
+    // Once 0.1491 and −5.98e153 ("inside").
+    for p in [[1e155, 0.0, 0.0], [1e154, 1e154, 1e154], [0.0, 0.0, -1.000001e6], [f64::MAX, 0.0, 0.0]] {
+        match ws.distance_outside_point(&p) {
+            Err(E::OutOfRange { limit, .. }) => assert_eq!(limit, MAX_TRANSLATION),
+            other => panic!("{p:?}: {other:?}"),
+        }
+    }
+    assert!(matches!(ws.distance_outside_point(&[f64::NAN, 0.0, 0.0]), Err(E::NotFinite { .. })));
+    assert!(matches!(ws.distance_outside_point(&[0.0, 0.0]), Err(E::WrongLength { .. })));
+    // At the limit: outside by about the distance itself, less the reach.
+    for p in [[1e6, 0.0, 0.0], [-1e6, 1e6, 1e6]] {
+        let d = ws.distance_outside_point(&p).unwrap();
+        let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+        assert!(d > r - 2.0 && d < r + 2.0, "{p:?}: {d}");
+    }
+    let inside = ws.distance_outside_point(&[0.5, 0.2, 0.3]).unwrap();
+    assert_eq!(inside, ws.distance_outside(&puma_kinematics::nalgebra::Vector3::new(0.5, 0.2, 0.3)));
 }
 }
 

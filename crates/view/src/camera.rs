@@ -107,8 +107,17 @@ impl Camera {
     pub const MIN_DISTANCE: f64 = 0.25;
     /// Farthest allowed eye–target distance, metres.
     pub const MAX_DISTANCE: f64 = 25.0;
+    /// Largest |coordinate| of the target, metres (10⁷): ten times farther than any robot's
+    /// base may be (`puma_kinematics::MAX_TRANSLATION`), and near enough that every point of
+    /// the scene projects to finite pixels. [`Camera::pan`] and [`Camera::set_target`] clamp
+    /// to it.
+    pub const MAX_TARGET: f64 = 1e7;
     /// Largest |elevation|, radians (85°): keeps the view basis well defined.
     pub const MAX_ELEVATION: f64 = 85.0 * core::f64::consts::PI / 180.0;
+    /// The largest drag [`Camera::pan`] takes along each axis, CSS px (10⁹, far more than
+    /// moves the target to [`Camera::MAX_TARGET`]): a larger one is taken as this, so that the
+    /// move stays finite and the target ends clamped instead of unchanged.
+    pub const MAX_PAN_PX: f64 = 1e9;
     /// Near-plane depth, metres.
     pub const NEAR: f64 = 0.02;
     /// Orbit sensitivity, radians per CSS pixel dragged (0.5°/px).
@@ -191,7 +200,7 @@ impl Camera {
 
     /// Move the target in the view plane by a drag of `(dx_px, dy_px)` CSS pixels so that the
     /// point under the cursor at the target's depth follows the cursor (drag right → scene moves
-    /// right).
+    /// right). The target stays within ±[`Camera::MAX_TARGET`].
     pub fn pan(&mut self, dx_px: f64, dy_px: f64) {
         if !(dx_px.is_finite() && dy_px.is_finite()) {
             return;
@@ -199,7 +208,12 @@ impl Camera {
         let v = self.view();
         // metres per CSS px at the target depth
         let m_per_px = self.distance * v.dpr / v.focal_px;
-        self.target += (-v.right * dx_px + v.up * dy_px) * m_per_px;
+        // Each pixel count clamped first, so that the sum stays finite.
+        let (dx, dy) = (
+            clamp(dx_px, -Self::MAX_PAN_PX, Self::MAX_PAN_PX),
+            clamp(dy_px, -Self::MAX_PAN_PX, Self::MAX_PAN_PX),
+        );
+        self.set_target(self.target + (-v.right * dx + v.up * dy) * m_per_px);
     }
 
     /// Zoom by `factor`: `factor > 1` moves closer (distance ÷ factor), `factor < 1` moves
@@ -270,10 +284,11 @@ impl Camera {
         self.target
     }
 
-    /// Set the look-at point (world metres); non-finite input is ignored.
+    /// Set the look-at point (world metres), each coordinate clamped to
+    /// ±[`Camera::MAX_TARGET`]; non-finite input is ignored.
     pub fn set_target(&mut self, target: Vector3<f64>) {
         if target.iter().all(|c| c.is_finite()) {
-            self.target = target;
+            self.target = target.map(|c| clamp(c, -Self::MAX_TARGET, Self::MAX_TARGET));
         }
     }
 

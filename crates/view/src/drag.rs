@@ -22,6 +22,11 @@ pub const RING_SCALE: f64 = 0.7;
 pub const GRAB_PX: f64 = 7.0;
 /// How near (CSS px) to the tool origin a press grabs the tool (besides its drawn parts).
 pub const TOOL_GRAB_PX: f64 = 14.0;
+/// The farthest a pointer position may be from the canvas origin, CSS px (10⁶, a thousand
+/// screens): [`ViewState::drag_step`] ignores a drag from or to beyond it, whose products with
+/// the view's scales would overflow to infinity and NaN.
+pub const MAX_POINTER_PX: f64 = 1e6;
+
 /// Segments of a drawn ring.
 const RING_SEGMENTS: usize = 32;
 
@@ -189,7 +194,8 @@ impl ViewState {
     }
 
     /// What dragging `grab` from CSS px `from` to `to` asks for; `None` when the move says
-    /// nothing (no motion, an axis seen end-on, a point behind the eye).
+    /// nothing (no motion, an axis seen end-on, a point behind the eye, a point not finite or
+    /// beyond ±[`MAX_POINTER_PX`]).
     ///
     /// - [`Grab::Tool`]: the world vector that moves the tool origin with the pointer in the
     ///   plane through it facing the camera.
@@ -200,8 +206,11 @@ impl ViewState {
     ///   camera — a world rotation vector about the tool axis, or a joint angle.
     #[must_use]
     pub fn drag_step(&self, grab: Grab, from: (f64, f64), to: (f64, f64)) -> Option<DragStep> {
-        let finite = [from.0, from.1, to.0, to.1].iter().all(|v| v.is_finite());
-        if !finite || from == to || !self.pose().is_finite() {
+        // !(|v| <= MAX) is also true for NaN
+        let sane = [from.0, from.1, to.0, to.1]
+            .iter()
+            .all(|v| v.abs() <= MAX_POINTER_PX);
+        if !sane || from == to || !self.pose().is_finite() {
             return None;
         }
         let dpr = self.camera().dpr();

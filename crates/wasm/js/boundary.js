@@ -37,6 +37,14 @@ function trueView(value) {
   return new Float64Array(TA_BUFFER.call(value), TA_OFFSET.call(value), TA_LENGTH.call(value));
 }
 
+/**
+ * Whether `value` is a string of well-formed UTF-16: no lone surrogate, which
+ * Rust would read as U+FFFD. Never throws.
+ */
+export function wellFormed(value) {
+  return typeof value === 'string' && value.isWellFormed();
+}
+
 /** A short name for a value's type, for messages ("a string", "null"). */
 export function typeName(value) {
   const t = typeof value;
@@ -76,6 +84,17 @@ function render(template, fields) {
 }
 
 /**
+ * Every error kinError made: asking this runs none of a thrown value's code,
+ * where `e instanceof Error` runs a Proxy's getPrototypeOf (which may throw).
+ */
+const OURS = new WeakSet();
+
+/** Whether `e` is one of the module's own errors (never throws). */
+function ours(e) {
+  return OURS.has(e);
+}
+
+/**
  * The module's one error constructor: `kind` names the error, `pairs` is a
  * flat [name, value, name, value, …] list of its data fields (SI units),
  * which become properties of the Error; the message is `template` rendered
@@ -85,6 +104,7 @@ export function kinError(kind, template, pairs) {
   const fields = {};
   for (let i = 0; i + 1 < pairs.length; i += 2) fields[pairs[i]] = pairs[i + 1];
   const err = new Error(render(template, fields));
+  OURS.add(err);
   err.name = 'KinematicsError';
   err.kind = kind;
   for (const key of Object.keys(fields)) {
@@ -291,32 +311,61 @@ export function clampResult(q, applied) {
 /** The longest program text accepted, in UTF-16 units (1 Mi). */
 const MAX_PROGRAM_TEXT = 1 << 20;
 
+const tooLong = () => new RangeError(`longer than ${MAX_PROGRAM_TEXT} characters`);
+
 /**
- * A program as a fresh plain value: JSON text parsed, or any other value
- * copied through JSON (so that no getter, proxy or cycle of the caller's runs
- * while Rust reads it). Throws (a SyntaxError, TypeError or RangeError) when
- * it cannot; the adapter words that as InvalidProgram/NotJson.
+ * A program's JSON text: the text itself, or a value's `JSON.stringify` —
+ * with a replacer that counts at least one character a value (a string its
+ * length, a typed array one an element) and stops past MAX_PROGRAM_TEXT,
+ * before JSON.stringify lists the keys of a typed array or walks a long
+ * array (a Float64Array of 10⁷ elements once took 8 s to refuse). Throws
+ * (a SyntaxError, TypeError or RangeError) when it cannot; the adapter
+ * words that as InvalidProgram/NotJson.
  */
-export function programValue(value) {
+export function programText(value) {
   if (typeof value === 'string') {
-    if (value.length > MAX_PROGRAM_TEXT) throw new RangeError(`longer than ${MAX_PROGRAM_TEXT} characters`);
-    return JSON.parse(value);
+    if (value.length > MAX_PROGRAM_TEXT) throw tooLong();
+    return value;
   }
-  const text = JSON.stringify(value);
+  let left = MAX_PROGRAM_TEXT;
+  const text = JSON.stringify(value, (key, v) => {
+    left -= 1 + (typeof v === 'string' ? v.length : 0) + (typedTag(v) === undefined ? 0 : TA_LENGTH.call(v));
+    if (left < 0) throw tooLong();
+    return v;
+  });
   if (text === undefined) throw new TypeError(`a program must be an object or JSON text, not ${typeName(value)}`);
-  if (text.length > MAX_PROGRAM_TEXT) throw new RangeError(`longer than ${MAX_PROGRAM_TEXT} characters`);
-  return JSON.parse(text);
+  if (text.length > MAX_PROGRAM_TEXT) throw tooLong();
+  return text;
 }
 
-/** Plan options `{dt, qdmax}` copied to a plain object; anything unreadable is `Unreadable`. */
+/**
+ * A program as a fresh plain value: its programText parsed (so that no
+ * getter, proxy or cycle of the caller's runs while Rust reads it). Throws
+ * as programText, or a SyntaxError for text that is not JSON.
+ */
+export function programValue(value) {
+  return JSON.parse(programText(value));
+}
+
+/**
+ * Plan options `{dt, qdmax}` copied to a plain object, qdmax read by
+ * readNumbers (its length checked before anything is copied: `Array.from`
+ * of `{ length: 1e9 }` once ran the process out of memory); anything
+ * unreadable is `Unreadable`.
+ */
 export function optionsValue(value) {
+  let dt, qdmax;
   try {
     if (typeof value !== 'object') throw wrongType(typeName(value), 'an object {dt, qdmax}');
-    const dt = value.dt;
-    const qdmax = value.qdmax;
-    return { dt, qdmax: qdmax == null ? qdmax : Array.from(qdmax) };
+    dt = value.dt;
+    qdmax = value.qdmax;
   } catch (e) {
-    throw nameError(e instanceof Error && 'kind' in e ? e : unreadable(e), 'plan options');
+    throw nameError(ours(e) ? e : unreadable(e), 'plan options');
+  }
+  try {
+    return { dt, qdmax: qdmax == null ? qdmax : readNumbers(qdmax, 6, 1, 6) };
+  } catch (e) {
+    throw nameError(e, 'joint speed limits qdmax');
   }
 }
 
@@ -384,7 +433,7 @@ export function ghostArmsValue(list, max) {
       }
       ({ q, style, highlight } = item);
     } catch (cause) {
-      throw cause instanceof Error && 'kind' in cause ? cause : nameError(unreadable(cause), entry);
+      throw ours(cause) ? cause : nameError(unreadable(cause), entry);
     }
     let joints;
     try {

@@ -19,9 +19,21 @@ import init, * as bindings from './puma560_bindings.js';
 export * from './puma560_bindings.js';
 export default init;
 
+/**
+ * Whether `value` is an instance of `Class`; false, not a throw, for a Proxy
+ * whose getPrototypeOf throws.
+ */
+function isInstance(value, Class) {
+  try {
+    return value instanceof Class;
+  } catch {
+    return false;
+  }
+}
+
 /** Throws unless `value` is a live (not freed) instance of `Class`. */
 function checkLive(value, Class, className, what) {
-  if (!(value instanceof Class)) {
+  if (!isInstance(value, Class)) {
     throw bindings.__makeError('WrongThis', '{what} must be a {className} (made by {className}.…), not another object',
       ['what', what, 'className', className]);
   }
@@ -64,7 +76,7 @@ function guard(Class, className, robotArgs = {}) {
   // itself refuses a second call.
   if (Symbol.dispose) {
     proto[Symbol.dispose] = function dispose() {
-      if (this instanceof Class && this.__wbg_ptr) proto.free.call(this);
+      if (isInstance(this, Class) && this.__wbg_ptr) proto.free.call(this);
     };
   }
 }

@@ -36,7 +36,7 @@
 // shortest digits that read back as the same double, in Python and MATLAB
 // as in JS (Python's own `repr` prints the results the same way).
 
-import { Robot, __makeError } from './puma560_bindings.js';
+import { Robot, __makeError, __programText } from './puma560_bindings.js';
 
 /** The languages `programToScript` writes. */
 export const SCRIPT_LANGUAGES = Object.freeze(['python', 'matlab']);
@@ -81,20 +81,29 @@ function read(obj, key, what) {
   }
 }
 
+/** Whether `value` is a Robot: false, not a throw, for a Proxy whose getPrototypeOf throws. */
+function isRobot(value) {
+  try {
+    return value instanceof Robot;
+  } catch {
+    return false;
+  }
+}
+
 /**
  * The third argument: a Robot, or `{ robot, dt }` (both optional), or
  * nothing. Returns `{ robot, dt }`, each read once.
  */
 function readOptions(options) {
   if (options === undefined || options === null) return { robot: undefined, dt: undefined };
-  if (options instanceof Robot) return { robot: options, dt: undefined };
+  if (isRobot(options)) return { robot: options, dt: undefined };
   if (typeof options !== 'object') {
     throw __makeError('WrongType', '{what} must be {expected}, not {got}',
       ['what', 'programToScript options', 'expected', 'a Robot or an object { robot, dt }', 'got', typeName(options)]);
   }
   const robot = read(options, 'robot', 'options.robot');
   const dt = read(options, 'dt', 'options.dt');
-  if (robot !== undefined && !(robot instanceof Robot)) {
+  if (robot !== undefined && !isRobot(robot)) {
     throw __makeError('WrongThis', '{what} must be a {className} (made by {className}.…), not another object',
       ['what', 'options.robot of programToScript', 'className', 'Robot']);
   }
@@ -112,11 +121,9 @@ function readOptions(options) {
 function snapshot(program, robot, planOptions) {
   let text = program;
   if (typeof program !== 'string') {
-    try {
-      text = JSON.stringify(program);
-    } catch {
-      text = undefined;
-    }
+    // The text planProgram itself reads (boundary.js's programText, bounded): a plain
+    // JSON.stringify of a Float64Array of 6·10⁶ numbers took 4.4 s.
+    text = __programText(program);
     if (text === undefined) {
       // No JSON copy (a cycle, a throwing getter, undefined): planProgram says why.
       robot.planProgram(program, planOptions);

@@ -30,6 +30,9 @@ extern "C" {
     #[wasm_bindgen(catch, js_name = outputF64)]
     fn output_f64(value: &JsValue, n: u32) -> Result<Float64Array, JsValue>;
 
+    #[wasm_bindgen(js_name = wellFormed)]
+    fn well_formed_js(value: &JsValue) -> bool;
+
     #[wasm_bindgen(js_name = nameError)]
     fn name_error(err: &JsValue, what: &str) -> JsValue;
 
@@ -140,9 +143,11 @@ pub enum Len {
     Multiple(u32, u32),
 }
 
-/// The most numbers a list argument may hold (1,000,000 joint vectors):
-/// more would grow wasm memory for good (it never shrinks).
-pub const MAX_NUMBERS: u32 = 6_000_000;
+/// The most numbers a list argument may hold (1,048,576: 8 MiB, the core's
+/// [`MAX_RESULT_BYTES`](puma_kinematics::MAX_RESULT_BYTES)): more would grow
+/// wasm memory for good (it never shrinks). Its length is checked before
+/// anything is copied.
+pub const MAX_NUMBERS: u32 = (puma_kinematics::MAX_RESULT_BYTES / 8) as u32;
 
 /// Reads a list of numbers (a typed array or a plain array of numbers) of
 /// the given length. Finiteness is the core's to check.
@@ -196,9 +201,29 @@ pub fn string(what: &str, value: &JsValue) -> JsResult<String> {
             ));
         }
     }
-    value
+    let s = value
         .as_string()
-        .ok_or_else(|| wrong_type(what, value, "a string"))
+        .ok_or_else(|| wrong_type(what, value, "a string"))?;
+    if !well_formed(value) {
+        return Err(not_unicode(what));
+    }
+    Ok(s)
+}
+
+/// Whether the JS string `value` is well-formed UTF-16 (no lone surrogate,
+/// which Rust would read as U+FFFD, so that two different names would read
+/// as one). Anything but a string is not.
+pub fn well_formed(value: &JsValue) -> bool {
+    well_formed_js(value)
+}
+
+/// A `NotUnicode` error: the text `what` holds a lone UTF-16 surrogate.
+pub fn not_unicode(what: &str) -> JsValue {
+    error(
+        "NotUnicode",
+        "{what} is not valid Unicode text: it holds a lone surrogate (half of a UTF-16 pair)",
+        &[("what", what.into())],
+    )
 }
 
 /// [`string`] with `undefined`/`null` meaning "not given".

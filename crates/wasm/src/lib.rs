@@ -33,6 +33,15 @@ pub fn make_error(kind: JsValue, template: JsValue, pairs: JsValue) -> JsValue {
     convert::raw_error(&kind, &template, &pairs)
 }
 
+/// A program's JSON text as `planProgram` reads it (`js/boundary.js`'s
+/// bounded `programText`), or `undefined` when it has none (too long, a
+/// cycle, a throwing getter): for `js/script.js`, which writes its script
+/// from exactly the text `planProgram` checked.
+#[wasm_bindgen(js_name = __programText, skip_typescript)]
+pub fn program_text(value: JsValue) -> JsValue {
+    program::program_text(&value)
+}
+
 /// Installs the panic hook, so that a panic (a bug) is printed to the
 /// console with its message instead of an opaque "unreachable".
 /// Calling it again installs the same hook again; `set_once` would guard
@@ -75,8 +84,8 @@ export interface JointTrajectory { n: number; t: Float64Array; q: Float64Array; 
 export interface KinematicsError extends Error { kind: string; [field: string]: unknown; }
 /** A sample of a Cartesian path the arm cannot follow: `error` is the KinematicsError it raised. */
 export interface SampleProblem { index: number; t: number; kind: string; error: KinematicsError; }
-/** A Cartesian trajectory converted to joint space by inverse kinematics. */
-export interface CartesianJointPath { n: number; t: Float64Array; q: Float64Array; qd: Float64Array; qdd: Float64Array; T: Float64Array; config: string; problems: SampleProblem[]; }
+/** A Cartesian trajectory converted to joint space by inverse kinematics: `problems` lists the first 100 samples it cannot follow, `moreProblems` counts the rest. */
+export interface CartesianJointPath { n: number; t: Float64Array; q: Float64Array; qd: Float64Array; qdd: Float64Array; T: Float64Array; config: string; problems: SampleProblem[]; moreProblems: number; }
 /** Why a jog stopped, or one problem of a program: `kind` names it (as an error's), `joint` is 1-based or null, `message` is English; the error's data are further fields. For a program, `move` is the move's index (null for the program as a whole), `point` the point involved (or null) and `t` the program time (s) at which it happens. */
 export interface Problem { kind: string; joint: number | null; message: string; move: number | null; point: string | null; t: number; [field: string]: unknown; }
 /** Two bodies of the arm closer than the clearance (Robot.selfCollisions): names ("floor", "pedestal", "link1"…"link6") and the surface distance, m (negative when they overlap). */

@@ -83,9 +83,14 @@ fn number(value: &JsValue, path: &str) -> JsResult<f64> {
 }
 
 fn text(value: &JsValue, path: &str) -> JsResult<String> {
-    value
+    let s = value
         .as_string()
-        .ok_or_else(|| bad(path, "must be a string"))
+        .ok_or_else(|| bad(path, "must be a string"))?;
+    if !crate::convert::well_formed(value) {
+        // Rust would read a lone surrogate as U+FFFD: two names as one.
+        return Err(bad(path, "is not valid Unicode text (it holds a lone surrogate)"));
+    }
+    Ok(s)
 }
 
 fn list<'a>(value: &'a JsValue, path: &str) -> JsResult<&'a Array> {

@@ -26,6 +26,9 @@ extern "C" {
     #[wasm_bindgen(catch, js_name = programValue)]
     fn program_value(value: &JsValue) -> Result<JsValue, JsValue>;
 
+    #[wasm_bindgen(catch, js_name = programText)]
+    fn program_text_js(value: &JsValue) -> Result<JsValue, JsValue>;
+
     #[wasm_bindgen(catch, js_name = optionsValue)]
     fn options_value(value: &JsValue) -> Result<JsValue, JsValue>;
 
@@ -106,8 +109,19 @@ fn typed<T>(
         .ok_or_else(|| invalid(&join(path, key), ProgramProblem::WrongType, expected))
 }
 
+/// A string field, refused when it holds a lone surrogate: Rust would read
+/// it as U+FFFD, so that `"\uD800"` and `"\uFFFD"` would name one point.
 fn text(obj: &Object, key: &str, path: &str) -> Read<String> {
-    typed(obj, key, path, "string", JsValue::as_string)
+    let mut well_formed = true;
+    let s = typed(obj, key, path, "string", |v| {
+        well_formed = crate::convert::well_formed(v);
+        v.as_string()
+    })?;
+    if well_formed {
+        Ok(s)
+    } else {
+        Err(invalid(&join(path, key), ProgramProblem::NotUnicode, &s))
+    }
 }
 
 fn num(obj: &Object, key: &str, path: &str) -> Read<f64> {
@@ -180,6 +194,12 @@ fn one_move(value: &JsValue, path: &str) -> Read<Move> {
             ))
         }
     })
+}
+
+/// A program's JSON text as [`read_program`] reads it, or `undefined` when
+/// it has none.
+pub(crate) fn program_text(value: &JsValue) -> JsValue {
+    program_text_js(value).unwrap_or(JsValue::UNDEFINED)
 }
 
 /// Reads a program (JSON text or a JS value) into the core's form, checking

@@ -356,12 +356,7 @@ impl Robot {
         let values = numbers("point or pose", &p, Len::Multiple(1, 16))?;
         let ws = self.core_workspace()?;
         match values.len() {
-            3 => {
-                core::check_finite("point p", &values).js()?;
-                Ok(ws.distance_outside(&core::nalgebra::Vector3::new(
-                    values[0], values[1], values[2],
-                )))
-            }
+            3 => ws.distance_outside_point(&values).js(),
             16 => {
                 let t = core::transform_from_row_major(&values).js()?;
                 Ok(ws.distance_outside_pose(&t))
@@ -417,8 +412,9 @@ impl Robot {
 
     /// Cartesian trajectory from `T0` to `T1` (toolbox `ctraj`) converted to
     /// joint space, keeping the configuration of the first pose's solution
-    /// nearest `qref`. Samples that are unreachable or out of limits are
-    /// listed in `problems`.
+    /// nearest `qref`. The first 100 samples that are unreachable or out of
+    /// limits are listed in `problems`, and `moreProblems` counts the rest.
+    /// At most 29,959 samples (8 MiB of results).
     #[wasm_bindgen(unchecked_return_type = "CartesianJointPath")]
     pub fn ctraj(
         &self,
@@ -453,6 +449,7 @@ impl Robot {
             .set("T", flat(&poses))
             .set("config", path.config.to_string())
             .set("problems", problems)
+            .set("moreProblems", path.more_problems as f64)
             .build())
     }
 }

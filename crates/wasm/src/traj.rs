@@ -6,7 +6,6 @@ use wasm_bindgen::prelude::*;
 
 use crate::convert::{
     error, f64s, joints, number, numbers, optional_numbers, transform, IntoJs, JsResult, Len,
-    MAX_NUMBERS,
 };
 
 /// A time argument as JS gives it: a time vector or a sample count.
@@ -18,13 +17,18 @@ pub(crate) enum TimeArg {
 /// Reads `t`: an array of times (s) or a whole number of samples ≥ 2.
 pub(crate) fn time_arg(t: &JsValue) -> JsResult<TimeArg> {
     match t.as_f64() {
-        Some(n) if n.fract() == 0.0 && (0.0..=1e6).contains(&n) => Ok(TimeArg::Samples(n as usize)),
+        // Whole and at most 2⁵³ (exact); the core refuses too few or too many.
+        Some(n) if n.fract() == 0.0 && (0.0..=9_007_199_254_740_992.0).contains(&n) => {
+            Ok(TimeArg::Samples(n as usize))
+        }
         Some(n) => Err(error(
             "InvalidTime",
-            "invalid time: a sample count must be a whole number from 2 to 1000000, not {value}",
+            "invalid time: a sample count must be a whole number, not {value}",
             &[("problem", "BadSampleCount".into()), ("value", n.into())],
         )),
-        None => numbers("time vector t", t, Len::Multiple(1, MAX_NUMBERS)).map(TimeArg::Vector),
+        // No trajectory takes more samples than a joint trajectory does.
+        None => numbers("time vector t", t, Len::Multiple(1, core::MAX_SAMPLES as u32))
+            .map(TimeArg::Vector),
     }
 }
 

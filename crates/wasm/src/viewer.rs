@@ -59,16 +59,31 @@ impl Viewer {
             .dyn_into::<HtmlCanvasElement>()
             .map_err(|v| wrong_type("the canvas", &v, "a <canvas> element"))?;
         let dpr = dpr.as_f64().unwrap_or(1.0);
+        let no_context = || {
+            error(
+                "Canvas",
+                "this browser gave no 2D drawing context for the canvas",
+                &[],
+            )
+        };
+        // getContext throws for an object that only looks like a canvas (a
+        // Proxy of one passes instanceof): that is not a canvas either.
         let ctx = canvas
-            .get_context("2d")?
-            .ok_or_else(|| {
+            .get_context("2d")
+            .map_err(|_| {
                 error(
-                    "Canvas",
-                    "this browser gave no 2D drawing context for the canvas",
-                    &[],
+                    "WrongType",
+                    "{what} must be {expected}, not {got}",
+                    &[
+                        ("what", "the canvas".into()),
+                        ("expected", "a <canvas> element".into()),
+                        ("got", "an object that only looks like one".into()),
+                    ],
                 )
             })?
-            .dyn_into::<CanvasRenderingContext2d>()?;
+            .ok_or_else(no_context)?
+            .dyn_into::<CanvasRenderingContext2d>()
+            .map_err(|_| no_context())?;
         let (w, h) = (
             canvas.client_width().max(1) as f64,
             canvas.client_height().max(1) as f64,
