@@ -344,3 +344,150 @@ test('fuzz: every call ends in a clean Error with a kind or a finite answer, and
   robot.free();
   assertHealthy();
 });
+
+// --- Issue 16 §6: hostile input refused in milliseconds -----------------------------------
+
+/** Runs `fn`, which must throw an Error of `kind` within `ms` milliseconds; returns it. */
+function refusedWithin(ms, fn, kind, fields) {
+  const start = performance.now();
+  const err = throwsKind(fn, kind, fields);
+  const took = performance.now() - start;
+  assert.ok(took < ms, `refused in ${took.toFixed(0)} ms, more than ${ms}`);
+  return err;
+}
+
+/** A small valid program. */
+function smallProgram() {
+  return {
+    format: 'puma-pendant-program', version: 1, robot: 'puma560', start: 'A',
+    points: [{ name: 'A', q: [0, 0, 0, 0, 0, 0] }, { name: 'B', q: [0.5, 0, -0.5, 0, 0, 0] }],
+    moves: [{ type: 'MoveJ', to: 'B', duration: 1 }],
+  };
+}
+
+test('a huge length is refused before anything is copied, at every entry point', () => {
+  const r = Robot.puma560();
+  // Array.from({ length: 1e9 }) once ran the process out of memory after 22 s.
+  refusedWithin(200, () => r.checkProgram(smallProgram(), { qdmax: { length: 1e9 } }), 'WrongType',
+    { what: 'joint speed limits qdmax' });
+  refusedWithin(200, () => r.planProgram(smallProgram(), { qdmax: new Float64Array(1e7) }), 'WrongLength',
+    { what: 'joint speed limits qdmax', expected: 6, length: 1e7 });
+  const long = [];
+  long.length = 2 ** 32 - 1;
+  refusedWithin(200, () => r.checkProgram(smallProgram(), { qdmax: long }), 'WrongLength');
+  // A typed array as the program: JSON.stringify listed its 10⁷ keys (8 s) before anything was checked.
+  const check = refusedWithin(500, () => { throw r.checkProgram(new Float64Array(9_999_996)).problems[0]; },
+    'InvalidProgram', { problem: 'NotJson' });
+  assert.match(check.message, /longer than 1048576 characters/);
+  refusedWithin(500, () => r.planProgram({ ...smallProgram(), points: new Float64Array(6e6) }), 'InvalidProgram',
+    { problem: 'NotJson' });
+  const sparse = [];
+  sparse.length = 2 ** 32 - 1;
+  refusedWithin(500, () => r.planProgram({ ...smallProgram(), moves: sparse }), 'InvalidProgram', { problem: 'NotJson' });
+  refusedWithin(500, () => r.planProgram({ ...smallProgram(), robot: 'x'.repeat(2 ** 21) }), 'InvalidProgram',
+    { problem: 'NotJson' });
+  // Lists of numbers: the length is checked before the copy.
+  refusedWithin(200, () => r.fkineMany(new Float64Array(6 * 2 ** 20)), 'WrongLength', { max: 2 ** 20 });
+  refusedWithin(200, () => jtraj(QB, QB, new Float64Array(1e7)), 'WrongLength');
+  refusedWithin(200, () => r.tipPositions({ length: 1e9 }), 'WrongType');
+  // Still fine: the small program plans, with qdmax as a plain array or a Float64Array.
+  assert.equal(r.checkProgram(smallProgram(), { qdmax: [9, 9, 9, 9, 9, 9] }).ok, true);
+  assert.equal(r.checkProgram(smallProgram(), { qdmax: new Float64Array(6).fill(9) }).ok, true);
+  r.free();
+  assertHealthy();
+});
+
+test('programToScript refuses a huge typed array in milliseconds', async () => {
+  const { programToScript } = await import(new URL('web/pkg/script.js', root).href);
+  // 4.4 s once, through a plain JSON.stringify.
+  refusedWithin(500, () => programToScript(new Float64Array(6e6), 'python'), 'InvalidProgram', { problem: 'NotJson' });
+  assert.match(programToScript(smallProgram(), 'python'), /^# /);
+  assertHealthy();
+});
+
+test('every sampled result is bounded in bytes, and a path’s problems in number', () => {
+  const r = Robot.puma560();
+  const before = wasmBytes();
+  // 30 s and 2.2 GB once (875,917 problems, each holding an Error).
+  const T0 = r.fkine(r.named('qn'));
+  const far = api.xyzRpy2tr([3, 3, 3], [0, 0, 0]);
+  const huge = refusedWithin(200, () => r.ctraj(T0, far, 1e6), 'InvalidTime', { problem: 'TooManySamples', value: 1e6 });
+  const most = huge.limit;
+  assert.ok(most > 1000 && most * 35 * 8 <= 8 * 2 ** 20, `${most} samples of 35 numbers fit 8 MiB`);
+  const start = performance.now();
+  const path = r.ctraj(T0, far, most);
+  assert.ok(performance.now() - start < 5000, 'the largest path is made in seconds');
+  assert.equal(path.n, most);
+  assert.equal(path.problems.length, 100);
+  assert.ok(path.moreProblems > most / 2, `${path.moreProblems} more problems`);
+  assert.ok(path.problems.every((p) => p.error instanceof Error && p.error.kind === p.kind));
+  // Joint and Cartesian trajectories, time vectors: each refused past its own limit.
+  const joint = refusedWithin(200, () => jtraj(QB, QB, 1e6), 'InvalidTime', { problem: 'TooManySamples' });
+  assert.ok(joint.limit * (19 * 8 + 4) <= 8 * 2 ** 20);
+  assert.equal(jtraj(QB, QB, joint.limit).n, joint.limit);
+  const cart = refusedWithin(200, () => ctraj(T0, far, 1e6), 'InvalidTime', { problem: 'TooManySamples' });
+  assert.ok(cart.limit * 30 * 8 <= 8 * 2 ** 20);
+  refusedWithin(200, () => api.timeVector(1, 1e-6), 'InvalidTime', { problem: 'StepTooSmall' });
+  refusedWithin(200, () => colon(1e-6, 1), 'InvalidTime', { problem: 'StepTooSmall' });
+  refusedWithin(200, () => trapezoidal(QB, QB, 2 ** 40), 'InvalidTime', { problem: 'TooManySamples' });
+  throwsKind(() => jtraj(QB, QB, 2.5), 'InvalidTime', { problem: 'BadSampleCount' });
+  // A program of 10⁶ samples (3–5 s and 300–470 MB once) is refused before it is planned.
+  const long = { ...smallProgram(), moves: [{ type: 'MoveJ', to: 'B', duration: 3600 }, { type: 'Wait', duration: 3600 }] };
+  refusedWithin(200, () => r.planProgram(long), 'InvalidTime', { problem: 'StepTooSmall' });
+  assert.ok(wasmBytes() - before < 64 * 2 ** 20, `wasm memory grew by ${(wasmBytes() - before) / 2 ** 20} MiB`);
+  r.free();
+  assertHealthy();
+});
+
+test('a workspace point beyond the length limit is OutOfRange, as a transform’s translation is', () => {
+  const r = Robot.puma560();
+  // Once 0.1491, and −5.98e153 ("inside").
+  for (const p of [[1e155, 0, 0], [1e154, 1e154, 1e154], [0, -2e6, 0]]) {
+    throwsKind(() => r.workspaceDistance(p), 'OutOfRange', { what: 'point p', limit: 1e6 });
+  }
+  throwsKind(() => r.workspaceDistance([1, 0, 2e6, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]), 'NotATransform');
+  assert.ok(Math.abs(r.workspaceDistance([1e6, 0, 0]) - 1e6) < 2);
+  assert.ok(r.workspaceDistance([0.5, 0.2, 0.3]) < 0);
+  r.free();
+});
+
+test('a lone surrogate in a name or any other text is NotUnicode, not read as U+FFFD', () => {
+  const r = Robot.puma560();
+  // Both read as U+FFFD once: checkProgram passed and the Python script died with KeyError.
+  const program = { ...smallProgram(), points: [{ name: '\uD800', q: [0, 0, 0, 0, 0, 0] }], start: '\uFFFD', moves: [{ type: 'Wait', duration: 1 }] };
+  const [problem, ...rest] = r.checkProgram(program).problems;
+  assert.deepEqual(rest, []);
+  assert.equal(problem.kind, 'InvalidProgram');
+  assert.equal(problem.problem, 'NotUnicode');
+  assert.equal(problem.path, 'points[0].name');
+  throwsKind(() => r.planProgram(JSON.stringify(program)), 'InvalidProgram', { problem: 'NotUnicode' });
+  throwsKind(() => r.planProgram({ ...smallProgram(), moves: [{ type: 'MoveJ', to: 'B\uDC00', duration: 1 }] }),
+    'InvalidProgram', { problem: 'NotUnicode', path: 'moves[0].to' });
+  // A pair is one character, and fine.
+  assert.equal(r.checkProgram({ ...smallProgram(), points: [{ name: '\uD83D\uDE00', q: [0, 0, 0, 0, 0, 0] }], start: '\uD83D\uDE00', moves: [{ type: 'Wait', duration: 1 }] }).ok, true);
+  // Other texts: a jog frame, a pose name, a robot model.
+  throwsKind(() => r.jog(QB, [0, 0, 0, 0, 0, 0], 'world\uD800'), 'NotUnicode', { what: 'jog frame' });
+  throwsKind(() => r.named('q\uDFFF'), 'NotUnicode');
+  const model = JSON.parse(r.toJson());
+  model.name = 'x\uD800';
+  throwsKind(() => Robot.fromJson(JSON.stringify(model)), 'Json');
+  r.free();
+  assertHealthy();
+});
+
+test('a Proxy whose getPrototypeOf throws is a kinded error as this, as an argument or as options', async () => {
+  const { programToScript } = await import(new URL('web/pkg/script.js', root).href);
+  const r = Robot.puma560();
+  const hostile = new Proxy({}, { getPrototypeOf() { throw new Error('no prototype'); } });
+  throwsKind(() => Robot.prototype.fkine.call(hostile, QB), 'WrongThis');
+  throwsKind(() => Viewer.prototype.zoom.call(hostile, 2), 'WrongThis');
+  throwsKind(() => programToScript(smallProgram(), 'python', { robot: hostile }), 'WrongThis');
+  for (const call of [() => programToScript(smallProgram(), 'python', hostile), () => r.fkine(hostile), () => r.planProgram(smallProgram(), hostile), () => r.checkProgram(smallProgram(), hostile),
+    () => r.planProgram(hostile), () => r.jog(QB, hostile, 'world'), () => jtraj(QB, QB, hostile)]) {
+    let err;
+    try { call(); } catch (e) { err = e; }
+    if (err !== undefined) assert.ok(typeof err.kind === 'string', `${call}: ${err}`);
+  }
+  r.free();
+  assertHealthy();
+});

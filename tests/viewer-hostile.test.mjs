@@ -99,3 +99,96 @@ test('a Viewer survives throwing, detached and wrong-typed arguments, and a free
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('every Viewer method returns finite values or a kinded Error, whatever the numbers or the receiver', async () => {
+  const { page, context, errors } = await openPage(browser, '/');
+  await ready(page, errors);
+  const result = await page.evaluate(async () => {
+    const api = await import('./pkg/puma560.js');
+    const canvas = document.createElement('canvas');
+    canvas.style.width = '200px';
+    canvas.style.height = '150px';
+    document.body.append(canvas);
+    const robot = api.Robot.puma560();
+    const viewer = new api.Viewer(canvas, 1);
+    viewer.setPose(robot, robot.named('qn'));
+    viewer.draw();
+    const bad = [];
+    const finite = (value, what) => {
+      const walk = (v, path) => {
+        if (typeof v === 'number') {
+          if (!Number.isFinite(v)) bad.push(`${what}${path} = ${v}`);
+        } else if (v && typeof v === 'object') {
+          for (const [k, x] of Object.entries(v)) walk(x, `${path}.${k}`);
+        }
+      };
+      walk(value, '');
+    };
+    const huge = [1e308, -1e308, 1e300, 1e20, -1e20, 5e-324, Number.MAX_VALUE];
+    // Once d = [NaN, NaN, NaN].
+    for (const kind of ['axis', 'ring', 'tool', 'link']) {
+      for (const index of [0, 1, 2, 3]) {
+        for (const h of huge) {
+          finite(viewer.dragStep(kind, index, 200, 150, h, h), `dragStep ${kind} ${index} ${h}`);
+          finite(viewer.dragStep(kind, index, h, 0, 100, 75), `dragStep ${kind} ${index} from ${h}`);
+        }
+      }
+    }
+    for (const h of huge) finite(viewer.grabAt(h, h), `grabAt ${h}`);
+    // Once width Infinity.
+    viewer.zoom(1e308);
+    viewer.pan(1e308, 0);
+    viewer.draw();
+    const panned = viewer.armBounds();
+    finite(panned, 'armBounds after zoom(1e308) and pan(1e308, 0)');
+    for (const h of huge) {
+      viewer.pan(h, -h);
+      viewer.zoom(h);
+      viewer.zoom(1 / h);
+      viewer.orbit(h, h);
+      viewer.draw();
+      finite(viewer.armBounds(), `armBounds after ${h}`);
+      finite(viewer.dragStep('tool', 0, 100, 75, 120, 80), `dragStep after ${h}`);
+    }
+    viewer.resetView();
+    viewer.draw();
+    const reset = viewer.armBounds();
+    finite(reset, 'armBounds after resetView');
+    // Hostile receivers and arguments: kinded errors only.
+    const kinds = {};
+    const attempt = (name, f) => {
+      try {
+        f();
+        kinds[name] = 'ok';
+      } catch (e) {
+        kinds[name] = typeof e?.kind === 'string' ? e.kind : `no kind: ${e}`;
+      }
+    };
+    const hostile = new Proxy({}, { getPrototypeOf() { throw new Error('no prototype'); } });
+    attempt('zoom on a hostile this', () => api.Viewer.prototype.zoom.call(hostile, 2));
+    attempt('armBounds on a hostile this', () => api.Viewer.prototype.armBounds.call(hostile));
+    attempt('setPose with a hostile robot', () => viewer.setPose(hostile, robot.named('qn')));
+    attempt('setGhostArms with a hostile list', () => viewer.setGhostArms(robot, hostile));
+    attempt('setGhostArms with a hostile entry', () => viewer.setGhostArms(robot, [hostile]));
+    attempt('setTrail with a hostile list', () => viewer.setTrail(hostile));
+    attempt('new Viewer(a proxy of a canvas)', () => new api.Viewer(new Proxy(canvas, {}), 1));
+    attempt('new Viewer(a hostile proxy)', () => new api.Viewer(hostile, 1));
+    viewer.free();
+    robot.free();
+    return { bad, kinds, panned: panned !== undefined, reset };
+  });
+  assert.deepEqual(result.bad, []);
+  assert.deepEqual(result.kinds, {
+    'zoom on a hostile this': 'WrongThis',
+    'armBounds on a hostile this': 'WrongThis',
+    'setPose with a hostile robot': 'WrongThis',
+    'setGhostArms with a hostile list': 'WrongType',
+    'setGhostArms with a hostile entry': 'WrongType',
+    'setTrail with a hostile list': 'WrongType',
+    'new Viewer(a proxy of a canvas)': 'WrongType',
+    'new Viewer(a hostile proxy)': 'WrongType',
+  });
+  assert.ok(result.reset && result.reset.width > 10, 'the reset view frames the arm again');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -529,10 +529,7 @@ impl Robot {
                     }
                     (prev, prev_config, here) = (s.q, s.config, there);
                 }
-                _ => note(
-                    index,
-                    step.problem.expect("an unreachable step says so"),
-                ),
+                _ => note(index, step.problem.expect("an unreachable step says so")),
             }
             q.push(prev);
         }

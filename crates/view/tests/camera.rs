@@ -220,3 +220,28 @@ fn resize_scales_the_projection_with_dpr() {
     c.resize(f64::NAN, -3.0, 100.0);
     assert_eq!((c.css_width(), c.css_height(), c.dpr()), (1.0, 1.0, 8.0));
 }
+
+#[test]
+fn huge_pans_and_zooms_keep_the_camera_finite_and_clamped() {
+    // zoom(1e308), pan(1e308, 0) once gave the arm's bounds a width of Infinity.
+    let mut c = Camera::new(800.0, 600.0, 1.0);
+    for x in [1e308, -1e308, f64::MAX, 1e20, -1e12] {
+        c.zoom(x.abs());
+        c.pan(x, -x);
+        c.pan(x, x);
+        let t = c.target();
+        assert!(
+            t.iter()
+                .all(|v| v.is_finite() && v.abs() <= Camera::MAX_TARGET),
+            "{t:?}"
+        );
+        assert!(c.distance() >= Camera::MIN_DISTANCE && c.distance() <= Camera::MAX_DISTANCE);
+        let (px, py, _) = c.project(&t).expect("the target is in front");
+        assert!(px.is_finite() && py.is_finite());
+    }
+    c.set_target(Vector3::new(1e300, -1e300, 3.0));
+    assert_eq!(
+        c.target(),
+        Vector3::new(Camera::MAX_TARGET, -Camera::MAX_TARGET, 3.0)
+    );
+}

@@ -173,3 +173,46 @@ fn the_rings_are_drawn_with_the_tool_frame_and_can_be_hidden() {
     assert_eq!(count(&mut s), 0);
     assert_eq!(s.grab_at(-5.0, -5.0), None);
 }
+
+#[test]
+fn a_drag_to_or_from_a_huge_point_asks_for_nothing_and_every_step_is_finite() {
+    // dragStep('axis', 0, 200, 150, 1e308, 1e308) once gave d = [NaN, NaN, NaN].
+    let s = state(1.0);
+    let grabs = [
+        Grab::Tool,
+        Grab::Axis(0),
+        Grab::Axis(1),
+        Grab::Axis(2),
+        Grab::Ring(0),
+        Grab::Link(3),
+    ];
+    for g in grabs {
+        for h in [
+            1e308,
+            -1e308,
+            f64::MAX,
+            1.0e6 + 1.0,
+            f64::INFINITY,
+            f64::NAN,
+        ] {
+            assert_eq!(s.drag_step(g, (200.0, 150.0), (h, h)), None, "{g:?} to {h}");
+            assert_eq!(
+                s.drag_step(g, (h, 0.0), (200.0, 150.0)),
+                None,
+                "{g:?} from {h}"
+            );
+        }
+        // Up to the limit, a step is finite.
+        for h in [1e6, -1e6, 1e5, 123.0] {
+            let step = s.drag_step(g, (200.0, 150.0), (h, -h));
+            let finite = match step {
+                None => true,
+                Some(DragStep::Translate(d) | DragStep::Rotate(d)) => {
+                    d.iter().all(|x| x.is_finite())
+                }
+                Some(DragStep::Joint { angle, .. }) => angle.is_finite(),
+            };
+            assert!(finite, "{g:?} to {h}: {step:?}");
+        }
+    }
+}

@@ -88,7 +88,10 @@ fn text(value: &JsValue, path: &str) -> JsResult<String> {
         .ok_or_else(|| bad(path, "must be a string"))?;
     if !crate::convert::well_formed(value) {
         // Rust would read a lone surrogate as U+FFFD: two names as one.
-        return Err(bad(path, "is not valid Unicode text (it holds a lone surrogate)"));
+        return Err(bad(
+            path,
+            "is not valid Unicode text (it holds a lone surrogate)",
+        ));
     }
     Ok(s)
 }

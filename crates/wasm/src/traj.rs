@@ -27,8 +27,12 @@ pub(crate) fn time_arg(t: &JsValue) -> JsResult<TimeArg> {
             &[("problem", "BadSampleCount".into()), ("value", n.into())],
         )),
         // No trajectory takes more samples than a joint trajectory does.
-        None => numbers("time vector t", t, Len::Multiple(1, core::MAX_SAMPLES as u32))
-            .map(TimeArg::Vector),
+        None => numbers(
+            "time vector t",
+            t,
+            Len::Multiple(1, core::MAX_SAMPLES as u32),
+        )
+        .map(TimeArg::Vector),
     }
 }
 
