@@ -161,6 +161,8 @@ test('the real module\u2019s errors are all worded by the catalogue, none by its
     WrongType: () => r.fkine('0,0,0,0,0,0'),
     Unreadable: () => { const a = [0, 0, 0, 0, 0, 0]; Object.defineProperty(a, 2, { get() { throw 1; } }); r.fkine(a); },
     TooLong: () => api.Robot.fromJson(' '.repeat(2 ** 20 + 1)),
+    NotUnicode: () => r.jog([0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], 'world\uD800'),
+    'InvalidTime samples': () => r.ctraj(r.fkine(r.named('qn')), r.fkine(r.named('qA')), 1e6),
     WrongThis: () => api.Robot.prototype.fkine.call({}, [0, 0, 0, 0, 0, 0]),
     Freed: () => { const x = api.Robot.puma560(); x.free(); x.fkine([0, 0, 0, 0, 0, 0]); },
     BadJogFrame: () => r.jog([0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], 'base'),
@@ -215,6 +217,7 @@ test('the real module\u2019s errors are all worded by the catalogue, none by its
       TooMany: [{ ...program(), moves: new Array(10001).fill({ type: 'Wait', duration: 1 }) }],
       NoMoves: [{ ...program(), moves: [] }],
       BadJoints: [{ ...program(), points: [{ name: 'A', q: [0, 0, 0, 0, 0, 100] }] }],
+      NotUnicode: [{ ...program(), points: [{ name: 'A\uDC00', q: [0, 0, 0, 0, 0, 0] }] }],
     }).map(([name, [prog, options]]) => [`${name} (program)`, () => {
       const found = r.checkProgram(prog, options).problems;
       throw found.find((p) => p.kind === name || p.problem === name) ?? found[0];
