@@ -376,8 +376,12 @@ test('a huge length is refused before anything is copied, at every entry point',
   long.length = 2 ** 32 - 1;
   refusedWithin(200, () => r.checkProgram(smallProgram(), { qdmax: long }), 'WrongLength');
   // A typed array as the program: JSON.stringify listed its 10⁷ keys (8 s) before anything was checked.
-  const check = refusedWithin(500, () => { throw r.checkProgram(new Float64Array(9_999_996)).problems[0]; },
-    'InvalidProgram', { problem: 'NotJson' });
+  const start = performance.now();
+  const [check, ...others] = r.checkProgram(new Float64Array(9_999_996)).problems;
+  assert.ok(performance.now() - start < 500, `checkProgram took ${performance.now() - start} ms`);
+  assert.deepEqual(others, []);
+  assert.equal(check.kind, 'InvalidProgram');
+  assert.equal(check.problem, 'NotJson');
   assert.match(check.message, /longer than 1048576 characters/);
   refusedWithin(500, () => r.planProgram({ ...smallProgram(), points: new Float64Array(6e6) }), 'InvalidProgram',
     { problem: 'NotJson' });
@@ -387,7 +391,9 @@ test('a huge length is refused before anything is copied, at every entry point',
   refusedWithin(500, () => r.planProgram({ ...smallProgram(), robot: 'x'.repeat(2 ** 21) }), 'InvalidProgram',
     { problem: 'NotJson' });
   // Lists of numbers: the length is checked before the copy.
-  refusedWithin(200, () => r.fkineMany(new Float64Array(6 * 2 ** 20)), 'WrongLength', { max: 2 ** 20 });
+  refusedWithin(200, () => r.fkineMany(new Float64Array(6 * 2 ** 20)), 'WrongLength', { max: 6 * 2 ** 16 });
+  refusedWithin(200, () => r.tipPositions(new Float64Array(6e6)), 'WrongLength', { max: 1_048_572 });
+  assert.equal(r.fkineMany(new Float64Array(6 * 2 ** 16)).length, 16 * 2 ** 16);
   refusedWithin(200, () => jtraj(QB, QB, new Float64Array(1e7)), 'WrongLength');
   refusedWithin(200, () => r.tipPositions({ length: 1e9 }), 'WrongType');
   // Still fine: the small program plans, with qdmax as a plain array or a Float64Array.
@@ -401,7 +407,7 @@ test('programToScript refuses a huge typed array in milliseconds', async () => {
   const { programToScript } = await import(new URL('web/pkg/script.js', root).href);
   // 4.4 s once, through a plain JSON.stringify.
   refusedWithin(500, () => programToScript(new Float64Array(6e6), 'python'), 'InvalidProgram', { problem: 'NotJson' });
-  assert.match(programToScript(smallProgram(), 'python'), /^# /);
+  assert.match(programToScript(smallProgram(), 'python'), /^#!\/usr\/bin\/env python3\n# A PUMA560/);
   assertHealthy();
 });
 

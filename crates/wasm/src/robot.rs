@@ -220,13 +220,15 @@ impl Robot {
         Ok(flat(&rows))
     }
 
-    /// Tool poses for many joint vectors (`qs` flattened n×6) → n×16 numbers.
+    /// Tool poses for many joint vectors (`qs` flattened n×6, at most 65,536
+    /// vectors: 8 MiB of poses) → n×16 numbers.
     #[wasm_bindgen(js_name = fkineMany)]
     pub fn fkine_many(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] qs: JsValue,
     ) -> JsResult<Float64Array> {
-        let qs = many_joints(&qs)?;
+        // 16 numbers out a vector: the result within MAX_RESULT_BYTES (65,536 vectors).
+        let qs = many_joints(&qs, (core::MAX_RESULT_BYTES / (16 * 8)) as u32)?;
         let mut out = Vec::with_capacity(qs.len() * 16);
         for q in &qs {
             out.extend_from_slice(&core::row_major(&self.inner.fkine_joints(q)));
@@ -240,7 +242,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] qs: JsValue,
     ) -> JsResult<Float64Array> {
-        let qs = many_joints(&qs)?;
+        let qs = many_joints(&qs, MAX_NUMBERS / 6)?;
         let tips = self.inner.tip_positions(&qs).js()?;
         let rows: Vec<[f64; 3]> = tips.iter().map(|p| [p.x, p.y, p.z]).collect();
         Ok(flat(&rows))
@@ -454,9 +456,11 @@ impl Robot {
     }
 }
 
-/// Reads a flat n×6 list of joint vectors.
-fn many_joints(value: &JsValue) -> JsResult<Vec<Joints>> {
-    let flat = numbers("joint vectors qs", value, Len::Multiple(6, MAX_NUMBERS))?;
+/// Reads a flat n×6 list of joint vectors, at most [`MAX_NUMBERS`] numbers
+/// and at most `max_vectors` vectors.
+fn many_joints(value: &JsValue, max_vectors: u32) -> JsResult<Vec<Joints>> {
+    let max = (6 * max_vectors).min(MAX_NUMBERS / 6 * 6);
+    let flat = numbers("joint vectors qs", value, Len::Multiple(6, max))?;
     let mut qs = Vec::with_capacity(flat.len() / NJOINTS);
     for c in flat.chunks_exact(NJOINTS) {
         qs.push(core::Robot::joints(c).js()?);
