@@ -265,10 +265,10 @@ fn every_sampled_result_fits_the_byte_budget() {
     // Numbers a sample: a joint trajectory (t, q, qd, qdd) and a plan's move index; a
     // Cartesian one (t, T, s, velocity, acceleration); a Cartesian path in joint space with
     // the pose of each sample.
-    assert!(MAX_SAMPLES * (19 * 8 + 4) <= MAX_RESULT_BYTES);
-    assert!(MAX_CARTESIAN_SAMPLES * 30 * 8 <= MAX_RESULT_BYTES);
-    assert!(MAX_CARTESIAN_JOINT_SAMPLES * 35 * 8 <= MAX_RESULT_BYTES);
-    assert!(MAX_RESULT_BYTES <= 8 << 20);
+    const { assert!(MAX_SAMPLES * (19 * 8 + 4) <= MAX_RESULT_BYTES) };
+    const { assert!(MAX_CARTESIAN_SAMPLES * 30 * 8 <= MAX_RESULT_BYTES) };
+    const { assert!(MAX_CARTESIAN_JOINT_SAMPLES * 35 * 8 <= MAX_RESULT_BYTES) };
+    const { assert!(MAX_RESULT_BYTES <= 8 << 20) };
     let robot = Robot::puma560();
     let q = robot.named("qn").unwrap();
     let (a, b) = (robot.fkine(&q).unwrap(), robot.fkine(&robot.named("qA").unwrap()).unwrap());
