@@ -386,7 +386,10 @@ test('export, reload (restored from localStorage), clear, import the file: the s
     await page.click('#program-add-movel');
     await page.click('#program-add-wait');
     await page.getByRole('button', { name: 'Move move 3 up' }).click();
-    await page.locator('#move-list .move-row').nth(0).locator('.move-target').selectOption('P1');
+    // A target's options are built when it is focused (a click, a tap or Tab does that first).
+    const target1 = page.locator('#move-list .move-row').nth(0).locator('.move-target');
+    await target1.focus();
+    await target1.selectOption('P1');
     const made = await pageProgram(page);
     assert.deepEqual(made.moves.map((m) => m.type), ['MoveJ', 'Wait', 'MoveL']);
 

@@ -26,17 +26,105 @@ export function button(text, { className, label, title, disabled, onClick, datas
   });
 }
 
+/** The `data-focus` key of the control holding focus inside `root`, or undefined. */
+export function focusedKey(root) {
+  const active = document.activeElement;
+  return active && root.contains(active) ? active.dataset.focus : undefined;
+}
+
 /**
  * Replaces `root`'s children with `build()`'s, keeping focus on the
  * control with the same `data-focus` key when focus was inside `root`
  * (or on the `fallback` key's control when that one is gone).
  */
 export function rebuild(root, build, fallback = null) {
-  const active = document.activeElement;
-  const key = active && root.contains(active) ? active.dataset.focus : undefined;
+  const key = focusedKey(root);
   root.replaceChildren(...build());
   if (key === undefined) return;
   const find = (k) => (k == null ? null : [...root.querySelectorAll('[data-focus]')].find((n) => n.dataset.focus === k));
   const target = find(key) ?? find(fallback);
   if (target && !target.disabled) target.focus();
+}
+
+/** Rows per chunk of a windowed list: built together, or stood for by one gap. */
+export const CHUNK_ROWS = 50;
+/** How far outside the viewport a chunk is built ahead of the scroll. */
+const AHEAD_PX = 800;
+
+/**
+ * A long list whose rows are built only as they come near the viewport: in
+ * chunks of CHUNK_ROWS, each chunk not yet needed one empty `li.list-gap`
+ * (aria-hidden) of the rows' estimated height, which an IntersectionObserver
+ * replaces by the chunk's rows when it scrolls within AHEAD_PX of the view.
+ * So a list of any length costs the page a few chunks of rows, not all of
+ * them, and each chunk built is a short task.
+ *
+ * `rows(count, buildRow, keep)` returns the nodes for `root` (to give to
+ * `rebuild`): the first chunk, the chunks that were built and are near the
+ * view, and those of the rows in `keep` (indices: the one holding focus),
+ * are built at once; row i gets aria-posinset and aria-setsize.
+ */
+export function windowedList(root) {
+  let count = 0;
+  let buildRow = null;
+  let built = new Map(); // chunk → its rows
+  let rowHeight = 48; // px, measured from built chunks
+  const observer = new IntersectionObserver((entries) => {
+    for (const e of entries) if (e.isIntersecting) fill(e.target);
+  }, { rootMargin: `${AHEAD_PX}px 0px` });
+
+  const size = (c) => Math.min(count, (c + 1) * CHUNK_ROWS) - c * CHUNK_ROWS;
+
+  function make(c) {
+    const rows = [];
+    for (let i = c * CHUNK_ROWS; i < c * CHUNK_ROWS + size(c); i++) {
+      const row = buildRow(i);
+      row.setAttribute('aria-posinset', String(i + 1));
+      row.setAttribute('aria-setsize', String(count));
+      rows.push(row);
+    }
+    built.set(c, rows);
+    return rows;
+  }
+
+  function gap(c) {
+    const li = el('li', { className: 'list-gap', dataset: { chunk: c }, attrs: { 'aria-hidden': 'true' } });
+    li.style.height = `${size(c) * rowHeight}px`;
+    observer.observe(li);
+    return li;
+  }
+
+  function fill(li) {
+    observer.unobserve(li);
+    if (!li.isConnected || li.parentNode !== root) return;
+    const rows = make(Number(li.dataset.chunk));
+    li.replaceWith(...rows);
+    const span = rows.at(-1).getBoundingClientRect().bottom - rows[0].getBoundingClientRect().top;
+    if (span > 0) rowHeight = span / rows.length;
+  }
+
+  /** Whether a built chunk is within AHEAD_PX of the viewport. */
+  function near(rows) {
+    if (!rows[0].isConnected) return false;
+    const top = rows[0].getBoundingClientRect().top;
+    const bottom = rows.at(-1).getBoundingClientRect().bottom;
+    return top < innerHeight + AHEAD_PX && bottom > -AHEAD_PX;
+  }
+
+  return {
+    rows(n, build, keep = []) {
+      const wanted = new Set([0, ...keep.filter((i) => i >= 0).map((i) => Math.floor(i / CHUNK_ROWS))]);
+      for (const [c, rows] of built) if (near(rows)) wanted.add(c);
+      observer.disconnect();
+      count = n;
+      buildRow = build;
+      built = new Map();
+      const nodes = [];
+      for (let c = 0; c * CHUNK_ROWS < n; c++) {
+        if (wanted.has(c)) nodes.push(...make(c));
+        else nodes.push(gap(c));
+      }
+      return nodes;
+    },
+  };
 }

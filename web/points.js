@@ -8,7 +8,7 @@
 // The points live in the program store, shared with the program panel.
 
 import { ANGLE, fmt } from './format.js';
-import { el, button, rebuild } from './dom.js';
+import { el, button, rebuild, windowedList, focusedKey } from './dom.js';
 import { GOTO_DURATION } from './programRun.js';
 import { t, describeError } from './i18n/index.js';
 
@@ -51,6 +51,7 @@ export function createPointsPanel(root, { state, prefs, notices, store, goTo, gh
   const title = el('h2', { id: 'points-title' }, t('points.title'), el('span', { className: 'muted', textContent: t('points.subtitle') }));
   const list = el('ol', { className: 'point-list', id: 'point-list', attrs: { 'aria-label': t('points.listLabel') } });
   const empty = el('p', { className: 'note', id: 'points-empty', textContent: t('points.empty') });
+  const rows = windowedList(list); // many points' rows are built as they scroll into view
   const noticeArea = el('div', { className: 'notices', id: 'points-notices', attrs: { 'aria-live': 'polite', 'aria-label': t('points.notices') } });
   root.append(
     el('div', { className: 'panel-head' }, title, el('div', { className: 'panel-actions' }, teach, addPaper)),
@@ -178,10 +179,13 @@ export function createPointsPanel(root, { state, prefs, notices, store, goTo, gh
     const points = store.points;
     empty.hidden = points.length > 0;
     list.hidden = points.length === 0;
-    rebuild(list, () => points.map((p, i) => row(p, i, points.length)), `goto:${points[0]?.name}`);
+    const key = focusedKey(list);
+    const keep = key === undefined ? [] : [points.findIndex((p) => p.name === key.slice(key.indexOf(':') + 1))];
+    rebuild(list, () => rows.rows(points.length, (i) => row(points[i], i, points.length), keep), `goto:${points[0]?.name}`);
   }
 
-  store.subscribe(render);
+  // A move's edit changes no point row: only the points' own changes rebuild the list.
+  store.subscribe(({ reason }) => reason !== 'moves' && render());
   state.subscribe((_, { robotChanged }) => robotChanged && render());
   prefs.subscribe((key) => key === 'angle' && render());
   render();

@@ -9,7 +9,7 @@
 // import, export) are programFiles.js's.
 
 import { ANGLE, fmt, parseNumber, fmtInput } from './format.js';
-import { el, button, rebuild } from './dom.js';
+import { el, button, rebuild, windowedList, focusedKey } from './dom.js';
 import { MOVE_TYPES } from './programStore.js';
 import { createProgramRunner, ordered, severity } from './programRun.js';
 import { createProgramFiles } from './programFiles.js';
@@ -37,6 +37,7 @@ export function createProgramPanel(root, ctx) {
     el('label', { className: 'inline-field', htmlFor: 'program-start' }, el('span', { textContent: t('program.start') }), startSelect));
   const list = el('ol', { className: 'move-list', id: 'move-list', attrs: { 'aria-label': t('program.listLabel') } });
   const empty = el('p', { className: 'note', id: 'program-empty', textContent: t('program.empty') });
+  const rows = windowedList(list); // a long program's rows are built as they scroll into view
   const add = (type) => {
     const b = button(t(`program.add${type}`), { className: 'small', title: t(`program.add${type}Title`), onClick: () => addMove(type) });
     b.id = `program-add-${type.toLowerCase()}`;
@@ -116,8 +117,18 @@ export function createProgramPanel(root, ctx) {
       return;
     }
     checking = true;
-    return runner.check(speedLimit);
+    return startCheck();
   }
+
+  /** Checks now: at once for a short program, else in the worker (the status says "Checking…" until it is back). */
+  function startCheck() {
+    const out = runner.check(speedLimit);
+    if (runner.checking) render();
+    return out;
+  }
+
+  /** Whether a check is waiting to run or running: its result is not shown yet and Run waits for it. */
+  const busy = () => pending !== 0 || runner.checking;
 
   /** After an edit: checked again (coalesced) once Check was pressed, else the old result is dropped. */
   function edited() {
@@ -130,7 +141,7 @@ export function createProgramPanel(root, ctx) {
     if (!pending) {
       pending = setTimeout(() => {
         pending = 0;
-        runner.check(speedLimit);
+        startCheck();
       }, 0);
     }
     render(); // Run is disabled until the check has run
@@ -206,7 +217,26 @@ export function createProgramPanel(root, ctx) {
     return box;
   }
 
-  function moveRow(m, i, count, points, result) {
+  /**
+   * A move's target: a select that holds only the current point until it is
+   * focused or pressed (the user's click, tap or Tab), then every point. A
+   * list of n moves over p points is n options on the page, not n × p.
+   */
+  function targetSelect(m, n, points) {
+    const select = el('select', { className: 'move-target', dataset: { focus: `to:${m.id}` }, attrs: { 'aria-label': t('program.targetLabel', { move: n }) } },
+      option(m.to, m.to));
+    let full = false;
+    const fill = () => {
+      if (full) return;
+      full = true;
+      select.replaceChildren(...points.map((p) => option(p.name, p.name)));
+      select.value = m.to;
+    };
+    for (const type of ['focus', 'pointerdown', 'mousedown', 'keydown']) select.addEventListener(type, fill);
+    return select;
+  }
+
+  function moveRow(m, i, count, points, mine) {
     const n = i + 1;
     const type = el('select', { className: 'move-type', dataset: { focus: `type:${m.id}` }, attrs: { 'aria-label': t('program.typeLabel', { move: n }) } },
       ...MOVE_TYPES.map((ty) => option(ty, t(`program.type${ty}`))));
@@ -224,9 +254,7 @@ export function createProgramPanel(root, ctx) {
     if (m.type === 'Wait') {
       target = el('span', { className: 'move-target move-hold', textContent: t('program.hold') });
     } else {
-      target = el('select', { className: 'move-target', dataset: { focus: `to:${m.id}` }, attrs: { 'aria-label': t('program.targetLabel', { move: n }) } },
-        ...points.map((p) => option(p.name, p.name)));
-      target.value = m.to;
+      target = targetSelect(m, n, points);
       target.addEventListener('change', () => store.updateMove(i, { to: target.value }));
     }
 
@@ -251,8 +279,7 @@ export function createProgramPanel(root, ctx) {
 
     let state = 'unchecked';
     let statusEl = null;
-    if (result) {
-      const mine = result.problems.filter((p) => p.move === i);
+    if (mine) {
       state = mine.length === 0 ? 'ok' : mine.some((p) => severity(p) === 'bad') ? 'bad' : 'warn';
       statusEl = moveStatus(mine);
     }
@@ -268,7 +295,7 @@ export function createProgramPanel(root, ctx) {
 
   function statusText(result, moves) {
     if (moves.length === 0) return { kind: 'info', text: t('program.statusEmpty') };
-    if (pending) return { kind: 'info', text: t('program.statusChecking') };
+    if (busy()) return { kind: 'info', text: t('program.statusChecking') };
     if (!result) return { kind: 'info', text: t('program.statusUnchecked') };
     const bad = result.problems.filter((p) => severity(p) === 'bad');
     const warn = result.problems.filter((p) => severity(p) === 'warn');
@@ -282,7 +309,7 @@ export function createProgramPanel(root, ctx) {
   }
 
   function updateButtons() {
-    const runnable = runner.runnable() && !pending;
+    const runnable = runner.runnable() && !busy();
     playBtn.disabled = !runnable && !runner.playing;
     stepBtn.disabled = !runnable;
     stopBtn.disabled = !runner.loaded;
@@ -301,7 +328,7 @@ export function createProgramPanel(root, ctx) {
   function render() {
     const points = store.points;
     const moves = store.moves;
-    const result = pending ? null : runner.result;
+    const result = busy() ? null : runner.result;
 
     // The start point.
     const start = store.start;
@@ -312,7 +339,11 @@ export function createProgramPanel(root, ctx) {
 
     empty.hidden = moves.length > 0;
     list.hidden = moves.length === 0;
-    rebuild(list, () => moves.map((m, i) => moveRow(m, i, moves.length, points, result)));
+    // Each move's problems, grouped once (not one pass over every problem per move).
+    const byMove = result ? Map.groupBy(result.problems, (p) => p.move) : null;
+    const focused = Number(focusedKey(list)?.split(':')[1]);
+    const keep = [moves.findIndex((m) => m.id === focused)];
+    rebuild(list, () => rows.rows(moves.length, (i) => moveRow(moves[i], i, moves.length, points, byMove ? byMove.get(i) ?? [] : null), keep));
 
     const s = statusText(result, moves);
     status.textContent = s.text;

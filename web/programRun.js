@@ -6,17 +6,30 @@
 // the same transport) and the jump to where a problem happens. Every q and
 // every time comes from the wasm module.
 
-import { createTransport, lastAtOrBefore, thinTipPath } from './transport.js';
+import { createTransport, lastAtOrBefore } from './transport.js';
 import { createPlots } from './plots.js';
 import { ANGLE, fmt } from './format.js';
 import { describeClamps } from './presets.js';
 import { el } from './dom.js';
+import { checkAndPlan, sampleCount } from './programCheck.js';
 import { t, describeError } from './i18n/index.js';
 
 /** The sample step of a checked program, s (the module's default). */
 export const PLAN_DT = 0.01;
-/** Few enough samples for the plots and the scrubber: a longer program is sampled more coarsely. */
-const MAX_PLAN_SAMPLES = 100_000;
+/**
+ * Few enough samples for the plots and the scrubber: a longer program is
+ * sampled more coarsely. Drawing the plan's plots is on the page's thread:
+ * 100,000 samples took 3.3 s there (plots.js build + uPlot, profiled with a
+ * 100-point, 1000-move program), so 20,000.
+ */
+const MAX_PLAN_SAMPLES = 20_000;
+/**
+ * The most samples checked on the page's own thread; a longer program goes
+ * to the worker (programWorker.js). checkProgram + planProgram cost about
+ * 7 + 7 µs a sample in Node here (10,000 samples: 72 + 72 ms), so this is
+ * about 15 ms, and an edit of a short program shows its check at once.
+ */
+export const INLINE_SAMPLES = 1000;
 /** Duration of a "go to" move, s, and its sample step (the display rate). */
 export const GOTO_DURATION = 2;
 const GOTO_DT = 1 / 120;
@@ -101,32 +114,87 @@ export function createProgramRunner(els, { state, prefs, view, store, notices, o
     return { total, dt, qdmax: speedLimit === null ? null : Array(6).fill(speedLimit) };
   }
 
+  /** The worker that checks long programs (made on the first one), or null once it failed. */
+  let worker;
+  let lastId = 0; // the newest check; an older answer is dropped
+  const waiting = new Map(); // id → resolve, for the worker's answers
+  let checking = false; // a check is running in the worker
+
+  function checker() {
+    if (worker !== undefined) return worker;
+    try {
+      worker = new Worker(new URL('./programWorker.js', import.meta.url), { type: 'module' });
+    } catch {
+      worker = null;
+      return worker;
+    }
+    const failed = () => {
+      worker?.terminate();
+      worker = null;
+      for (const resolve of waiting.values()) resolve({ failed: true });
+      waiting.clear();
+    };
+    worker.addEventListener('error', failed);
+    worker.addEventListener('messageerror', failed);
+    worker.addEventListener('message', ({ data }) => {
+      const resolve = waiting.get(data.id);
+      waiting.delete(data.id);
+      if (data.failed) failed();
+      resolve?.(data);
+    });
+    return worker;
+  }
+
+  /** checkAndPlan in the worker; resolves to its result, or to {failed} when the worker cannot. */
+  function inWorker(w, program, opts) {
+    const id = lastId;
+    return new Promise((resolve) => {
+      waiting.set(id, resolve);
+      w.postMessage({ id, model: state.robot.toJson(), program, options: opts });
+    });
+  }
+
   /**
    * Checks the store's program (speed limit in rad/s, or null) and plans
    * it: the problems (robot.checkProgram) and, unless it is malformed, the
    * motion (robot.planProgram), loaded into the transport and the plots.
+   * A program of at most INLINE_SAMPLES samples is checked at once and its
+   * result returned; a longer one in the worker, so that the page keeps
+   * answering: then a Promise of the result (null when a newer check or an
+   * edit overtook it), and `checking` is true until it arrives.
    */
   function check(speedLimit) {
-    const robot = state.robot;
     const program = store.toProgram();
     const { total, dt, qdmax } = options(speedLimit);
-    let problems;
-    let plan = null;
-    try {
-      ({ problems } = robot.checkProgram(program, { dt, qdmax }));
-      if (!problems.some((p) => p.kind === 'InvalidProgram')) plan = robot.planProgram(program, { dt, qdmax });
-    } catch (e) {
+    const opts = { dt, qdmax };
+    const id = ++lastId;
+    const w = sampleCount(program.moves, dt) > INLINE_SAMPLES ? checker() : null;
+    if (!w) return apply(checkAndPlan(state.robot, program, opts), total);
+    checking = true;
+    return inWorker(w, program, opts).then((out) => {
+      if (id !== lastId) return null;
+      checking = false;
+      // A worker that could not start: the page checks in place (blocking, but right).
+      return apply(out.failed ? checkAndPlan(state.robot, program, opts) : out, total);
+    });
+  }
+
+  /** Takes a checkAndPlan result as the current check: the transport, the plots, the trail. */
+  function apply(out, total) {
+    let { problems, plan } = out;
+    if (out.error) {
       // Options the module refuses (too many samples): one problem for the whole program.
-      problems = [{ kind: e.kind ?? 'Error', move: null, point: null, t: 0, joint: null, message: describeError(e, prefs), error: e }];
+      const e = out.error;
+      problems = [{ kind: e.kind, move: null, point: null, t: 0, joint: null, message: describeError(e, prefs), error: e }];
       plan = null;
     }
     let motion = null;
     if (plan && plan.n > 1) {
       motion = { ...plan, tmax: plan.t[plan.n - 1] };
       const p = plots.get();
-      p.setTrajectory(plan, robot.tipPositions(plan.q), { ends: plan.ends });
+      p.setTrajectory(plan, out.tips, { ends: plan.ends });
       p.load();
-      view.setTrail(thinTipPath(robot, plan.q));
+      view.setTrail(out.trail);
     } else {
       plots.hide();
     }
@@ -138,6 +206,8 @@ export function createProgramRunner(els, { state, prefs, view, store, notices, o
 
   /** Forgets the last check (the program changed and is not being checked). */
   function forget() {
+    lastId++; // a check still running in the worker is for the old program
+    checking = false;
     if (!result) return;
     result = null;
     loadProgram();
@@ -219,6 +289,10 @@ export function createProgramRunner(els, { state, prefs, view, store, notices, o
     runnable,
     get result() {
       return result;
+    },
+    /** Whether a check is running in the worker (its result not there yet). */
+    get checking() {
+      return checking;
     },
     get playing() {
       return transport.playing;

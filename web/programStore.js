@@ -14,8 +14,8 @@ export const PROGRAM_VERSION = 1;
 /** The longest point name, in characters (the core's MAX_NAME). */
 export const MAX_NAME = 64;
 /** The most points and moves a program may have (the core's MAX_POINTS, MAX_MOVES). */
-export const MAX_POINTS = 1000;
-export const MAX_MOVES = 10_000;
+export const MAX_POINTS = 100;
+export const MAX_MOVES = 1000;
 /** Default durations of a new move, s. */
 export const DEFAULT_DURATION = { MoveJ: 2, MoveL: 2, Wait: 1 };
 export const MOVE_TYPES = ['MoveJ', 'MoveL', 'Wait'];

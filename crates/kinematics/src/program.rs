@@ -13,10 +13,13 @@ use crate::traj::MIN_DURATION;
 pub const PROGRAM_FORMAT: &str = "puma-pendant-program";
 /// The program format version this crate reads and writes.
 pub const PROGRAM_VERSION: u32 = 1;
-/// The most points a program may have.
-pub const MAX_POINTS: usize = 1000;
-/// The most moves a program may have.
-pub const MAX_MOVES: usize = 10_000;
+/// The most points a program may have. With [`MAX_MOVES`], what a phone can
+/// read, check and list without the page stalling: the page validates a
+/// program it is given (link, host, storage) on its own thread, and that
+/// grows with points × moves (README "Taught programs" has the figures).
+pub const MAX_POINTS: usize = 100;
+/// The most moves a program may have (see [`MAX_POINTS`]).
+pub const MAX_MOVES: usize = 1000;
 /// The longest point name, in characters.
 pub const MAX_NAME: usize = 64;
 /// The longest duration of one move, s (one hour).

@@ -1,0 +1,55 @@
+// Checking and planning a taught program with the wasm module: the one
+// definition that the page runs in place for a short program and that
+// programWorker.js runs off the page's thread for a long one (programRun.js
+// decides which, by the number of samples). Everything here is plain data in
+// and out, so that a worker's answer is the same value, copied.
+
+import { thinTipPath } from './transport.js';
+
+/**
+ * How many samples `moves` ({duration} s each) give at step `dt` (s): what
+ * a check costs, since every sample is checked (limits, reach, singularity,
+ * speed, collision). The core counts the same way before it plans.
+ */
+export function sampleCount(moves, dt) {
+  let n = 1;
+  for (const m of moves) n += Math.floor(m.duration / dt) + 1;
+  return n;
+}
+
+/** A thrown error as a plain value (kind, message and its data fields) that survives a worker's copy. */
+function plainError(e) {
+  const out = { kind: typeof e?.kind === 'string' ? e.kind : 'Error', message: String(e?.message ?? e) };
+  if (e && typeof e === 'object') {
+    for (const [k, v] of Object.entries(e)) {
+      if (v === null || ['string', 'number', 'boolean'].includes(typeof v)) out[k] = v;
+    }
+  }
+  return out;
+}
+
+/**
+ * `robot.checkProgram` and, unless the program is malformed,
+ * `robot.planProgram` of `program` with `options` ({dt, qdmax}), and the
+ * plan's tool positions for the plots and the view's trail: `{problems,
+ * plan, tips, trail}` (plan null for a malformed program; tips and trail
+ * null without a motion of two samples or more), or `{error}` (a plain value) when the module refuses
+ * the options (too many samples).
+ */
+export function checkAndPlan(robot, program, options) {
+  try {
+    const { problems } = robot.checkProgram(program, options);
+    let plan = null;
+    if (!problems.some((p) => p.kind === 'InvalidProgram')) plan = robot.planProgram(program, options);
+    if (!plan || plan.n < 2) return { problems, plan, tips: null, trail: null };
+    return { problems, plan, tips: robot.tipPositions(plan.q), trail: thinTipPath(robot, plan.q) };
+  } catch (e) {
+    return { error: plainError(e) };
+  }
+}
+
+/** The typed arrays of a `checkAndPlan` result, to transfer rather than copy. */
+export function buffersOf(out) {
+  const arrays = out.plan ? [out.plan.t, out.plan.q, out.plan.qd, out.plan.qdd, out.plan.move, out.plan.ends, out.tips, out.trail] : [];
+  return [...new Set(arrays.filter((a) => ArrayBuffer.isView(a)).map((a) => a.buffer))];
+}
