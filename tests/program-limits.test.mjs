@@ -44,19 +44,20 @@ test('the page\'s limits are the core\'s: one point or move more is TooMany, wor
 });
 
 /**
- * A program of MAX_POINTS points near qA and MAX_MOVES moves through them
- * (MoveJ, MoveL and Wait in turn, 2 s each): as many samples as the page
- * checks (its MAX_PLAN_SAMPLES) and every target a different point.
+ * A program of MAX_POINTS points around (0, −45, −30, 0, 45, 0)° and
+ * MAX_MOVES moves through them (two MoveJ, then a Wait, 2 s each) that
+ * checks clean, so that it runs: as many samples as the page plans (its
+ * MAX_PLAN_SAMPLES) and the targets every point in turn.
  */
 function programAtLimits() {
-  const qA = [0, Math.PI / 4, Math.PI, 0, Math.PI / 4, 0];
+  const qA = [0, -Math.PI / 4, -Math.PI / 6, 0, Math.PI / 4, 0];
   const points = Array.from({ length: MAX_POINTS }, (_, i) => ({
     name: `P${i + 1}`,
     q: qA.map((v, j) => Number((v + 0.2 * Math.sin(i * 0.7 + j)).toFixed(4))),
   }));
   const moves = Array.from({ length: MAX_MOVES }, (_, i) => (i % 3 === 2
     ? { type: 'Wait', duration: 2 }
-    : { type: i % 3 === 0 ? 'MoveJ' : 'MoveL', to: points[(i * 7 + 1) % MAX_POINTS].name, duration: 2 }));
+    : { type: 'MoveJ', to: points[(i * 7 + 1) % MAX_POINTS].name, duration: 2 }));
   return { format: 'puma-pendant-program', version: 1, robot: 'puma560', points, start: 'P1', moves };
 }
 

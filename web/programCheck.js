@@ -17,11 +17,16 @@ export function sampleCount(moves, dt) {
   return n;
 }
 
-/** A thrown error as a plain value (kind, message and its data fields) that survives a worker's copy. */
+/**
+ * A thrown error as a plain value that survives a worker's copy: its kind
+ * and every own property of a plain type (the data fields, and the message
+ * describeError falls back on), which a copied Error would lose.
+ */
 function plainError(e) {
-  const out = { kind: typeof e?.kind === 'string' ? e.kind : 'Error', message: String(e?.message ?? e) };
-  if (e && typeof e === 'object') {
-    for (const [k, v] of Object.entries(e)) {
+  const out = { kind: 'Error' };
+  if (e !== null && typeof e === 'object') {
+    for (const k of Object.getOwnPropertyNames(e)) {
+      const v = e[k];
       if (v === null || ['string', 'number', 'boolean'].includes(typeof v)) out[k] = v;
     }
   }

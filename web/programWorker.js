@@ -27,7 +27,7 @@ self.addEventListener('message', async ({ data }) => {
     }
   } catch (e) {
     model = null;
-    self.postMessage({ id, failed: String(e?.message ?? e) });
+    self.postMessage({ id, failed: String(e) });
     return;
   }
   const out = checkAndPlan(robot, data.program, data.options);
