@@ -144,17 +144,21 @@ export function startHost(ctx) {
       return {};
     },
     run() {
-      const result = ctx.program.check();
-      if (!ctx.program.runner.runnable()) {
-        // NotRunnable: `problem` is the first problem's kind ("Collision", …, or "NoProgram"), `move` its move.
-        const first = result?.problems?.find((p) => p.kind !== 'TooFast') ?? null;
-        const e = new Error(first ? describeError(first.error ?? first, ctx.prefs) : 'there is no program to run');
-        Object.assign(e, { kind: 'NotRunnable', problem: first ? first.kind : 'NoProgram' });
-        if (first && Number.isInteger(first.move)) e.move = first.move;
-        throw e;
-      }
-      ctx.program.runner.run();
-      return {};
+      const go = (result) => {
+        if (!ctx.program.runner.runnable()) {
+          // NotRunnable: `problem` is the first problem's kind ("Collision", …, or "NoProgram"), `move` its move.
+          const first = result?.problems?.find((p) => p.kind !== 'TooFast') ?? null;
+          const e = new Error(first ? describeError(first.error ?? first, ctx.prefs) : 'there is no program to run');
+          Object.assign(e, { kind: 'NotRunnable', problem: first ? first.kind : 'NoProgram' });
+          if (first && Number.isInteger(first.move)) e.move = first.move;
+          throw e;
+        }
+        ctx.program.runner.run();
+        return {};
+      };
+      // A long program is checked in a worker: the reply waits for it.
+      const checked = ctx.program.check();
+      return typeof checked?.then === 'function' ? checked.then(go) : go(checked);
     },
     stop() {
       ctx.program.runner.pause();
@@ -169,6 +173,14 @@ export function startHost(ctx) {
     // Not addressed to a pendant (another script of the host talking to its frames): not ours to answer.
     if (msg === null || typeof msg !== 'object' || !Object.hasOwn(msg, 'pendant')) return;
     const id = typeof msg.id === 'string' || Number.isFinite(msg.id) ? msg.id : undefined;
+    const fail = (err) => {
+      const error = errorValue(err, ctx.prefs);
+      if (id !== undefined) post({ type: 'reply', id, ok: false, error });
+      else post({ type: 'error', ...error });
+    };
+    const done = (result) => {
+      if (id !== undefined) post({ type: 'reply', id, ok: true, ...result });
+    };
     let result;
     try {
       if (msg.pendant !== PROTOCOL) throw bad(`this pendant speaks protocol ${PROTOCOL}, not ${String(msg.pendant)}`, 'BadVersion', 'pendant');
@@ -178,12 +190,12 @@ export function startHost(ctx) {
       checkShape(msg);
       result = handlers[msg.type](msg);
     } catch (err) {
-      const error = errorValue(err, ctx.prefs);
-      if (id !== undefined) post({ type: 'reply', id, ok: false, error });
-      else post({ type: 'error', ...error });
+      fail(err);
       return;
     }
-    if (id !== undefined) post({ type: 'reply', id, ok: true, ...result });
+    // A handler that waits (run on a long program) answers when it is done.
+    if (typeof result?.then === 'function') result.then(done, fail);
+    else done(result);
   }
 
   window.addEventListener('message', onMessage);
