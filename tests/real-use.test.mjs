@@ -21,8 +21,7 @@ test('a typed matrix that is not a rigid transform survives a degrees → radian
     await ready(page, errors);
     await page.click('label[for="ik-mode-matrix"]');
     const typed = '[2 0 0 0.3; 0 1 0 0.1; 0 0 1 0.2; 0 0 0 1]';
-    await page.locator('#ik-matrix').click();
-    await page.keyboard.type(typed);
+    await page.locator('#ik-matrix').fill(typed);
     await page.click('label[for="unit-rad"]');
     await page.click('label[for="unit-deg"]');
     // Left as typed (no roll, pitch, yaw exist for it), and Solve says why.
@@ -90,7 +89,8 @@ test('eight presses of J3+ stop at the pedestal and say so; a press back moves o
     await page.click('#jog-j3-plus');
     const q2 = await getQ(page);
     assert.ok(Math.abs(q2[2] - q[2]) < 1e-3, `${q2[2]} vs ${q[2]}`);
-    // Out of the contact is free.
+    // Out of the contact is free (1°: 10° would pass J3's lower limit).
+    await page.click('label[for="jog-inc-1"]');
     await page.click('#jog-j3-minus');
     assert.equal(await page.locator('#jog-reason').textContent(), '');
     assert.ok((await getQ(page))[2] < q[2]);
@@ -192,7 +192,7 @@ test('Run from elsewhere first makes a checked approach (move 0) and never jumps
     await page.click('#points-teach'); // P2 = qB
     await page.click('#program-add-movej');
     // The arm at (0, −45, −30, 0, 45, 0)°, the program starting at qA.
-    for (const [j, v] of [[2, -45], [3, -30], [5, 45]]) {
+    for (const [j, v] of [[1, 0], [2, -45], [3, -30], [4, 0], [5, 45], [6, 0]]) {
       await page.locator(`#joint-${j}-value`).fill(String(v));
       await page.locator(`#joint-${j}-value`).press('Enter');
     }
