@@ -6,7 +6,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { launchWithOracle, closeOracle, ready, pageRunner } from './support/pendant.mjs';
+import { launchWithOracle, closeOracle, ready, pageRunner, noticeTexts } from './support/pendant.mjs';
 
 let oracle = {};
 before(async () => {
@@ -170,15 +170,18 @@ const stopFrames = (page) =>
 
 /**
  * The largest step of any joint between two drawn frames, against what the
- * fastest joint speed `vmax` (rad/s) allows over that frame's interval plus
- * one sample step `dt` (the transport shows the last sample at or before
- * the time): {worst, allowed} of the frame with the largest ratio.
+ * fastest joint speed `vmax` (rad/s) allows over that frame's interval and
+ * the one before (this recorder's frame callback may run before or after
+ * the transport's in a frame, so one recorded step can hold two of its
+ * ticks) plus one sample step `dt` (the transport shows the last sample at
+ * or before the time): {worst, allowed} of the frame with the largest ratio.
  */
 function largestStep(frames, vmax, dt) {
   let worst = { ratio: 0, step: 0, allowed: 0 };
   for (let k = 1; k < frames.length; k++) {
     const step = Math.max(...frames[k].slice(1).map((v, j) => Math.abs(v - frames[k - 1][1 + j])));
-    const allowed = vmax * ((frames[k][0] - frames[k - 1][0]) / 1000 + dt) + 1e-9;
+    const span = (frames[k][0] - frames[Math.max(0, k - 2)][0]) / 1000;
+    const allowed = vmax * (span + dt) + 1e-9;
     if (step / allowed > worst.ratio) worst = { ratio: step / allowed, step, allowed };
   }
   return worst;
@@ -245,7 +248,10 @@ test('an approach that would pass through the pedestal is move 0’s problem and
       return;
     }
     assert.equal(await approach.getAttribute('data-status'), 'bad');
-    assert.equal(await page.locator('#program-run').isDisabled(), true);
+    // The program itself is fine, so Run is offered; pressed, it refuses and says why.
+    await page.click('#program-run');
+    assert.ok((await noticeTexts(page)).some((t) => t.startsWith('The arm cannot move there from where it is:')));
+    assert.deepEqual(await getQ(page), here, 'the arm did not move');
   });
 });
 

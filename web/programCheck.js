@@ -52,7 +52,9 @@ function checkFrom(robot, program, options, here) {
   if (!run) return { problems, approach: null };
   const approach = run.moves[0].duration;
   const mine = (p) => (p.move === null ? p : { ...p, move: p.move - 1, t: p.move === 0 ? p.t : p.t - approach });
-  return { problems: problems.map(mine), approach };
+  // The arm's own pose as the start (in contact, say) is the approach's to report, not the program's.
+  const theirs = (p) => !(p.move === null && p.point === run.start);
+  return { problems: problems.filter(theirs).map(mine), approach };
 }
 
 /**

@@ -222,7 +222,9 @@ export function createProgramRunner(els, { state, prefs, view, store, notices, o
   }
 
   /** Whether the last check found no errors and there is a motion to run. */
-  const runnable = () => Boolean(result?.motion) && !result.problems.some((p) => severity(p) === 'bad');
+  // (The approach's own problems, move -1, do not: they depend on where the arm is, and Run
+  // checks them again from there and refuses with the reason.)
+  const runnable = () => Boolean(result?.motion) && !result.problems.some((p) => p.move !== -1 && severity(p) === 'bad');
 
   /**
    * Before a run or a step from the program's start: checked again from
@@ -233,8 +235,14 @@ export function createProgramRunner(els, { state, prefs, view, store, notices, o
     if (!runnable()) return false;
     const atStart = transport.motion !== result.motion || transport.time === 0 || transport.time >= result.motion.tmax - 1e-12;
     if (atStart && !sameQ(state.q, result.from)) check(speedLimit);
+    if (!runnable()) return false;
+    const blocked = atStart && result.problems.find((p) => p.move === -1 && severity(p) === 'bad');
+    if (blocked) {
+      notices.warn(t('transport.refused', { reason: describeError(blocked, prefs) }));
+      return false;
+    }
     if (transport.motion !== result.motion) loadProgram();
-    return runnable();
+    return true;
   }
 
   function run() {
