@@ -69,7 +69,9 @@ impl Robot {
         };
         let reach = self.joint_reach(sizes);
         // The most any surface distance can change over the whole line, m.
-        let span: f64 = (0..NJOINTS).map(|j| reach[j] * (to[j] - from[j]).abs()).sum();
+        let span: f64 = (0..NJOINTS)
+            .map(|j| reach[j] * (to[j] - from[j]).abs())
+            .sum();
         if span == 0.0 {
             return Ok(reached);
         }

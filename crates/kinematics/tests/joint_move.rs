@@ -18,7 +18,11 @@ fn deepest(robot: &Robot, q: &[f64]) -> Option<f64> {
         clearance: 0.0,
         ..BodySizes::VIEW
     };
-    robot.self_collisions(q, &sizes).unwrap().first().map(|c| c.distance)
+    robot
+        .self_collisions(q, &sizes)
+        .unwrap()
+        .first()
+        .map(|c| c.distance)
 }
 
 fn lerp(a: &[f64; 6], b: &[f64; 6], s: f64) -> [f64; 6] {
@@ -39,7 +43,10 @@ fn span_bound(robot: &Robot, a: &[f64; 6], b: &[f64; 6]) -> f64 {
     let links = robot.links();
     (0..6usize)
         .map(|j| {
-            let out: f64 = links[j.saturating_sub(1)..].iter().map(|l| l.a.abs() + l.d.abs()).sum();
+            let out: f64 = links[j.saturating_sub(1)..]
+                .iter()
+                .map(|l| l.a.abs() + l.d.abs())
+                .sum();
             (out + 0.1) * (b[j] - a[j]).abs()
         })
         .sum()

@@ -412,7 +412,11 @@ impl Robot {
         let Some(run) = program.with_approach(&q, options.qdmax.as_ref()).js()? else {
             return Ok(JsValue::NULL);
         };
-        let names: Array = run.points.iter().map(|p| JsValue::from_str(&p.name)).collect();
+        let names: Array = run
+            .points
+            .iter()
+            .map(|p| JsValue::from_str(&p.name))
+            .collect();
         let qs: Vec<f64> = run.points.iter().flat_map(|p| p.q).collect();
         let types: Array = run
             .moves

@@ -100,7 +100,9 @@ fn print_sizes(out: &Path) -> Result<()> {
     );
     say!("    (compressed transfer sizes: `cargo xtask bench --only build,page`)");
     // What the web server must add (README "Putting it in a course page").
-    say!("    serve .wasm as application/wasm, and every file with `Access-Control-Allow-Origin: *`");
+    say!(
+        "    serve .wasm as application/wasm, and every file with `Access-Control-Allow-Origin: *`"
+    );
     say!("    if course pages on other sites import embed.js or pkg/puma560.js from it");
     Ok(())
 }
