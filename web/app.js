@@ -167,8 +167,8 @@ export function start(pkg, status) {
       getQ: () => state.q,
       /** The drawn arm's box in the canvas (CSS px) and the canvas size: how big the arm shows. */
       armBounds: () => view.armBounds(),
-      /** What a press at CSS px (x, y) of the canvas would grab (a plain value), or null. */
-      grabAt: (x, y) => view.grabAt(x, y),
+      /** What a press at CSS px (x, y) of the canvas would grab (`touch`: a finger's; a plain value), or null. */
+      grabAt: (x, y, touch = false) => view.grabAt(x, y, touch === true),
       /** The taught points and program as program JSON (a copy). */
       program: () => store.toProgram(),
       version: pkg.version(),

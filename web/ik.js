@@ -222,6 +222,7 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
       return;
     }
     updateGhost();
+    ghostsLive = true;
     const inside = solutions.filter((s) => s.withinLimits).length;
     setMessage(
       `${why}${t('ik.solved', { count: solutions.length, inside })}${inside === 0 ? outsideNote(T) : ''}`,
@@ -269,10 +270,16 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
 
   // Every solution but the arm's own as a ghost arm; hovering a row or a ghost highlights the
   // other, clicking a ghost applies it.
+  // The ghosts belong to the arm as it was solved for: they are drawn from a Solve until the
+  // arm is moved by anything but this panel (its Apply and a click on a ghost keep them: the
+  // arm is then at one of the solutions). A slider, a jog, a drag, a preset or a playback
+  // moving the arm clears them, and the message says so; the next Solve draws them again.
   let hoveredRow = -1;
   let ghostRows = []; // the solution index of each drawn ghost
+  let ghostsLive = false;
   function showGhosts() {
-    ghostRows = showGhost.checked ? solutions.map((_, i) => i).filter((i) => i !== currentRow) : [];
+    const drawn = showGhost.checked && ghostsLive;
+    ghostRows = drawn ? solutions.map((_, i) => i).filter((i) => i !== currentRow) : [];
     ghosts.set('ik', ghostRows.map((i) => ({
       q: Array.from(solutions[i].q),
       style: solutions[i].withinLimits ? 'solution' : 'outOfLimits',
@@ -394,8 +401,15 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
       if (solved) solve(t('ik.solvedAgain', { model: state.robot.name }));
       return;
     }
+    if (solutions.length === 0) return;
+    // Moved by anything but this panel: the ghosts are no longer the arm's.
+    if (source !== 'ik' && ghostsLive) {
+      ghostsLive = false;
+      showGhosts();
+      setMessage(`${message.textContent} ${t('ik.ghostsCleared')}`, message.dataset.kind);
+    }
     // Marks the "current" row when the arm moves.
-    if (solutions.length > 0 && source !== 'playback' && findCurrent() !== currentRow) markCurrent();
+    if (source !== 'playback' && findCurrent() !== currentRow) markCurrent();
   });
 
   captureCurrent();

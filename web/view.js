@@ -134,7 +134,8 @@ export function createView(canvas, state) {
     press = pointers.size === 0 && e.button === 0 ? { moved: 0 } : null;
     if (dragHandler && pointers.size === 0 && e.button === 0 && !e.shiftKey && !e.altKey) {
       const [x, y] = canvasPoint(e);
-      const grab = viewer.grabAt(x, y);
+      // a finger gets targets of at least 44 × 44 CSS px (the Viewer's touch hit test)
+      const grab = viewer.grabAt(x, y, e.pointerType === 'touch');
       if (grab) {
         grabbed = { grab, x, y };
         dragHandler.start(grab);
@@ -335,9 +336,9 @@ export function createView(canvas, state) {
     onGhostHover(fn) {
       ghostListeners.hover.add(fn);
     },
-    /** What a press at CSS pixel (x, y) of the canvas would grab: Viewer.grabAt's plain value, or null. */
-    grabAt(x, y) {
-      return viewer.grabAt(x, y);
+    /** What a press at CSS pixel (x, y) of the canvas would grab (`touch`: a finger's): Viewer.grabAt's plain value, or null. */
+    grabAt(x, y, touch = false) {
+      return viewer.grabAt(x, y, touch);
     },
     /** Re-frames the arm (like a double-click). */
     fit() {

@@ -231,6 +231,7 @@ const text = {
   'view.reset': 'Reset view',
   'view.resetTitle': 'Reset view (double-click the view)',
   'view.hint': 'drag the tool or a link: move the arm · empty space: orbit · right/shift-drag: pan · wheel: zoom',
+  'view.hintTouch': 'drag the tool or a link: move the arm · one finger on empty space: orbit · two-finger drag: pan · pinch: zoom',
   'drag.stopped': ({ reason }) => `Drag stopped: ${reason}`,
   'drag.jointLimit': ({ joint }) => `J${joint} is at its limit`,
   'view.options': 'View options',
@@ -487,6 +488,7 @@ const text = {
   'ik.applyLabel': ({ n, config, label }) => `Apply solution ${n}, ${config}: ${label}`,
   'ik.solved': ({ count, inside }) => `${count} solution${count === 1 ? '' : 's'}, ${inside} inside the joint limits (nearest the current pose first).`,
   'ik.solvedAgain': ({ model }) => `Solved again for “${model}”: `,
+  'ik.ghostsCleared': 'The arm has moved since: the ghost arms are hidden until you solve again.',
   'ik.applyClamped': ({ list }) => `That solution is outside the limits of this model: ${list}.`,
   'ik.notTransformHint': 'Rotation entries need about 7 significant digits; or type x, y, z and RPY instead.',
 

@@ -240,6 +240,7 @@ const text = {
   'view.reset': '重置视图',
   'view.resetTitle': '重置视图（或双击视图）',
   'view.hint': '拖动末端或连杆：移动机械臂 · 空白处：旋转视角 · 右键/Shift 拖动：平移 · 滚轮：缩放',
+  'view.hintTouch': '拖动末端或连杆：移动机械臂 · 单指拖动空白处：旋转视角 · 双指拖动：平移 · 双指捏合：缩放',
   'drag.stopped': ({ reason }) => `拖动已停止：${reason}`,
   'drag.jointLimit': ({ joint }) => `J${joint} 已到限位`,
   'view.options': '视图选项',
@@ -492,6 +493,7 @@ const text = {
   'ik.applyLabel': ({ n, config, label }) => `应用第 ${n} 个解，${config}：${label}`,
   'ik.solved': ({ count, inside }) => `${count} 个解，其中 ${inside} 个在关节限位内（离当前位姿最近的在前）。`,
   'ik.solvedAgain': ({ model }) => `已按“${MODEL_NAMES[model] ?? model}”重新求解：`,
+  'ik.ghostsCleared': '机械臂已移动：重影机械臂已隐藏，再次求解即可显示。',
   'ik.applyClamped': ({ list: l }) => `该解超出此模型的关节限位：${l}。`,
   'ik.notTransformHint': '旋转部分的元素需要约 7 位有效数字；也可以改为输入 x、y、z 和 RPY。',
 

@@ -11,7 +11,8 @@
 
 use nalgebra::{Matrix4, Vector3};
 
-use crate::arm::perpendiculars;
+use crate::arm::{collect_solids, perpendiculars, Look};
+use crate::color::Rgba;
 use crate::display::{DisplayList, Part, Primitive, ScreenPoint};
 use crate::scene::{translation, Builder};
 use crate::state::ViewState;
@@ -24,6 +25,22 @@ pub const GRAB_PX: f64 = 7.0;
 pub const TOOL_GRAB_PX: f64 = 14.0;
 /// Segments of a drawn ring.
 const RING_SEGMENTS: usize = 32;
+/// The least size (CSS px, across) of every grab target of a finger ([`Pointer::Touch`]): the
+/// tool's target is the square of this side centred on the tool point, a link's every point
+/// within half of it of the link's drawn outline.
+pub const TOUCH_TARGET_PX: f64 = 44.0;
+
+/// What presses: a mouse or pen grabs what is drawn under its tip (within [`GRAB_PX`] of a handle,
+/// [`TOOL_GRAB_PX`] of the tool point); a finger grabs targets of at least
+/// [`TOUCH_TARGET_PX`] across (see [`ViewState::grab_at_with`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Pointer {
+    /// A mouse or pen: fine targets.
+    #[default]
+    Mouse,
+    /// A finger: coarse targets.
+    Touch,
+}
 
 /// What a press on the view takes hold of.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -129,11 +146,34 @@ impl ViewState {
     /// What a press at CSS px `(x, y)` grabs, or `None` (empty space: the camera's). In order:
     /// an axis handle of the tool frame (its outer three quarters) or a ring, when the tool
     /// frame is shown; the tool (within [`TOOL_GRAB_PX`] of its origin, or its last two links);
-    /// a link or joint body of joints 1–6, the topmost drawn there.
+    /// a link or joint body of joints 1–6, the topmost drawn there. The mouse's
+    /// [`ViewState::grab_at_with`].
     #[must_use]
     pub fn grab_at(&self, x: f64, y: f64) -> Option<Grab> {
+        self.grab_at_with(x, y, Pointer::Mouse)
+    }
+
+    /// What a press of `pointer` at CSS px `(x, y)` grabs, or `None` (the camera's).
+    ///
+    /// [`Pointer::Mouse`]: as [`ViewState::grab_at`] says. [`Pointer::Touch`]: every target is
+    /// at least [`TOUCH_TARGET_PX`] across, and where targets that large overlap, in order:
+    /// 1. an axis handle or a ring within half of it, only when the rings are drawn at least
+    ///    1.5 × [`TOUCH_TARGET_PX`] in radius (a finger cannot tell them apart from the tool
+    ///    otherwise: a phone's default view draws them 20 px across) and outside the tool's
+    ///    square;
+    /// 2. the tool: the [`TOUCH_TARGET_PX`] square centred on the tool point (the wrist bodies
+    ///    drawn inside it are the tool's too: on a phone's default view the wrist is a 20 px
+    ///    blob, and moving the tool is what a finger there means);
+    /// 3. the link (joint 1–5 body; the flange is the tool's) whose drawn outline is nearest,
+    ///    within half of [`TOUCH_TARGET_PX`]; on its outline (two links drawn there), the
+    ///    topmost drawn.
+    #[must_use]
+    pub fn grab_at_with(&self, x: f64, y: f64, pointer: Pointer) -> Option<Grab> {
         if !(x.is_finite() && y.is_finite() && self.pose().is_finite()) {
             return None;
+        }
+        if pointer == Pointer::Touch {
+            return self.touch_grab_at(x, y);
         }
         let dpr = self.camera().dpr();
         let view = self.camera().view();
@@ -185,6 +225,95 @@ impl ViewState {
             Part::Link(6) | Part::Joint(6) => Some(Grab::Tool),
             Part::Link(k) | Part::Joint(k) if (1..=5).contains(&k) => Some(Grab::Link(k)),
             _ => None,
+        }
+    }
+
+    /// [`ViewState::grab_at_with`] for a finger; the point and the pose are finite.
+    fn touch_grab_at(&self, x: f64, y: f64) -> Option<Grab> {
+        let half = 0.5 * TOUCH_TARGET_PX;
+        let dpr = self.camera().dpr();
+        let view = self.camera().view();
+        let css = |p: &Vector3<f64>| view.project(p).map(|(px, py, d)| (px / dpr, py / dpr, d));
+        let tool = self.pose().world(6);
+        let o = translation(&tool);
+        let here = (x, y);
+        let Some((ox, oy, od)) = css(&o) else {
+            return None; // the tool behind the eye: nothing a finger can reach
+        };
+        let in_tool_square = (x - ox).abs() <= half && (y - oy).abs() <= half;
+        let opt = self.options();
+        if opt.show_tool_triad && !in_tool_square {
+            let len = opt.triad_length;
+            let ring_px = len * RING_SCALE * view.focal_px / od / dpr;
+            if ring_px >= 1.5 * TOUCH_TARGET_PX {
+                let mut best: Option<(f64, Grab)> = None;
+                let mut consider = |d: f64, g: Grab| {
+                    if d <= half && best.is_none_or(|(b, _)| d < b) {
+                        best = Some((d, g));
+                    }
+                };
+                for c in 0..3 {
+                    let a = axis(&tool, c);
+                    if let (Some(p0), Some(p1)) =
+                        (css(&(o + a * (0.25 * len))), css(&(o + a * len)))
+                    {
+                        let d = segment_distance(here, (p0.0, p0.1), (p1.0, p1.1));
+                        consider(d, Grab::Axis(c as u8));
+                    }
+                    if opt.show_drag_rings {
+                        let pts = ring_points(&o, &a, len * RING_SCALE);
+                        for k in 0..RING_SEGMENTS {
+                            if let (Some(p0), Some(p1)) =
+                                (css(&pts[k]), css(&pts[(k + 1) % RING_SEGMENTS]))
+                            {
+                                let d = segment_distance(here, (p0.0, p0.1), (p1.0, p1.1));
+                                consider(d, Grab::Ring(c as u8));
+                            }
+                        }
+                    }
+                }
+                if let Some((_, g)) = best {
+                    return Some(g);
+                }
+            }
+        }
+        if in_tool_square {
+            return Some(Grab::Tool);
+        }
+        // the links: the nearest drawn outline within reach of the finger
+        let look = Look {
+            link: Rgba::new(0, 0, 0, 255),
+            joint: Rgba::new(0, 0, 0, 255),
+            pedestal: None,
+            part: None,
+        };
+        let mut solids = Vec::with_capacity(16);
+        collect_solids(opt, self.pose(), &look, &mut solids);
+        let mut best: Option<(f64, Grab)> = None;
+        for s in &solids {
+            let grab = match s.part {
+                Part::Link(6) | Part::Joint(6) => Grab::Tool,
+                Part::Link(k) | Part::Joint(k) if (1..=5).contains(&k) => Grab::Link(k),
+                _ => continue,
+            };
+            let (Some(a), Some(b)) = (css(&s.a), css(&s.b)) else {
+                continue;
+            };
+            // the drawn half-width of the cylinder, at the depth of its nearer end
+            let r = s.radius * view.focal_px / a.2.min(b.2) / dpr;
+            let d = (segment_distance(here, (a.0, a.1), (b.0, b.1)) - r).max(0.0);
+            if d <= half && best.is_none_or(|(e, _)| d < e) {
+                best = Some((d, grab));
+            }
+        }
+        match best? {
+            // on the drawn arm: the body drawn there, as a mouse would have it
+            (d, g) if d == 0.0 => Some(match self.scene_part_at(x * dpr, y * dpr) {
+                Some(Part::Link(6) | Part::Joint(6)) => Grab::Tool,
+                Some(Part::Link(k) | Part::Joint(k)) if (1..=5).contains(&k) => Grab::Link(k),
+                _ => g,
+            }),
+            (_, g) => Some(g),
         }
     }
 

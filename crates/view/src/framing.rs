@@ -48,6 +48,29 @@ pub(crate) fn flange_length(options: &SceneOptions) -> f64 {
     0.5 * joint * JOINT_L_SCALE[3] + 1.1 * joint * JOINT_L_SCALE[5]
 }
 
+/// Appends world points (metres) whose hull holds the arm drawn at `pose` with `options`: a cube
+/// around each frame origin that holds the joint drawn there, and the tip of the flange past
+/// frame 6. What [`crate::ViewState`] keeps in frame besides the reach, for the arm and each
+/// ghost arm. `pose` must be finite.
+pub(crate) fn drawn_extent(pose: &ArmPose, options: &SceneOptions, out: &mut Vec<Vector3<f64>>) {
+    // every drawn joint (a cylinder about its frame origin) lies in a cube of this half-size
+    let pad = options
+        .joint_radius
+        .abs()
+        .max(options.link_radius.abs())
+        .max(0.5 * options.joint_length.abs());
+    for i in 0..7 {
+        let c = pose.origin(i);
+        for k in 0..8 {
+            let corner = |bit: usize| if k & bit == 0 { -pad } else { pad };
+            out.push(c + Vector3::new(corner(1), corner(2), corner(4)));
+        }
+    }
+    let tool = pose.world(6);
+    let approach = Vector3::new(tool[(0, 2)], tool[(1, 2)], tool[(2, 2)]);
+    out.push(pose.origin(6) + approach * flange_length(options));
+}
+
 impl Reach {
     /// The PUMA560 of the paper (Table 1) with the default [`SceneOptions`]: shoulder at the
     /// origin, radius 0.966 m (see [`Reach::of_pose`]), floor at −0.672 m. Used until a pose is

@@ -86,9 +86,15 @@ pub const MAX_GHOST_ARMS: usize = 9;
 /// Points around each end of a ghost cylinder whose projections' hull is its outline.
 const GHOST_RIM: usize = 8;
 
+/// While one ghost arm is highlighted (the solution under the pointer or its row), every other
+/// ghost's fill alpha is scaled by this, so the highlighted one stands out where the solutions
+/// overlap on screen (at pose B the eight collapse into two blobs from the default camera).
+pub const FADED_GHOST_ALPHA: f64 = 0.4;
+
 impl GhostArm {
-    /// Fill colour (alpha included) and facet outline of this ghost under `palette`.
-    fn finish(&self, palette: &crate::Palette, dpr: f64) -> (Rgba, Option<Stroke>) {
+    /// Fill colour (alpha included) and facet outline of this ghost under `palette`; `faded`
+    /// when another ghost is highlighted ([`FADED_GHOST_ALPHA`]).
+    fn finish(&self, palette: &crate::Palette, dpr: f64, faded: bool) -> (Rgba, Option<Stroke>) {
         let base = match self.style {
             GhostStyle::Goal => palette.ghost_goal,
             GhostStyle::Solution => palette.ghost_solution,
@@ -96,6 +102,9 @@ impl GhostArm {
         };
         let fill = if self.highlight {
             base.with_alpha(base.a.saturating_mul(2).max(palette.ghost_highlight_alpha))
+        } else if faded {
+            // at least 1: a faded ghost is still drawn (and still hit-tested)
+            base.with_alpha(((f64::from(base.a) * FADED_GHOST_ALPHA).round() as u8).max(1))
         } else {
             base
         };
@@ -104,6 +113,7 @@ impl GhostArm {
             width: width * dpr,
         };
         let stroke = match (self.style, self.highlight) {
+            (GhostStyle::OutOfLimits, false) if faded => Some(outline(45, 1.0)),
             (GhostStyle::OutOfLimits, false) => Some(outline(110, 1.0)),
             (_, true) => Some(outline(200, 1.0)),
             _ => None,
@@ -114,18 +124,22 @@ impl GhostArm {
 
 impl Builder<'_> {
     /// Draw `SceneOptions::ghost_arms` (at most [`MAX_GHOST_ARMS`]; arms with non-finite frames
-    /// are skipped) as translucent cylinders tagged [`Part::GhostArm`] with their index.
+    /// are skipped) as translucent cylinders tagged [`Part::GhostArm`] with their index. A
+    /// highlighted ghost is drawn in front of everything else in the scene (the arm and the
+    /// other ghosts), and while one is, the others are faded ([`FADED_GHOST_ALPHA`]).
     pub(crate) fn ghost_arms(&mut self) {
         let opt = self.opt;
         let mut solids = core::mem::take(&mut self.solids);
         let rim: [(f64, f64); GHOST_RIM] = core::array::from_fn(|k| {
             (k as f64 * core::f64::consts::TAU / GHOST_RIM as f64).sin_cos()
         });
-        for (i, ghost) in opt.ghost_arms.iter().take(MAX_GHOST_ARMS).enumerate() {
+        let arms = &opt.ghost_arms[..opt.ghost_arms.len().min(MAX_GHOST_ARMS)];
+        let faded = arms.iter().any(|g| g.highlight && g.pose.is_finite());
+        for (i, ghost) in arms.iter().enumerate() {
             if !ghost.pose.is_finite() {
                 continue;
             }
-            let (fill, stroke) = ghost.finish(&opt.palette, self.view.dpr);
+            let (fill, stroke) = ghost.finish(&opt.palette, self.view.dpr, faded);
             let look = Look {
                 link: fill,
                 joint: fill,
@@ -135,7 +149,7 @@ impl Builder<'_> {
             solids.clear();
             collect_solids(opt, &ghost.pose, &look, &mut solids);
             for s in &solids {
-                self.ghost_cylinder(s, stroke, &rim);
+                self.ghost_cylinder(s, stroke, &rim, ghost.highlight);
             }
         }
         self.solids = solids;
@@ -147,8 +161,15 @@ impl Builder<'_> {
     /// hull of the projected rims of its two end discs), shaded by the Lambert term of its side
     /// facing the eye, under the sort key of the nearest point of its bounding sphere. One
     /// polygon a solid keeps eight ghosts cheap and their alpha even (no facet seams).
-    /// Skipped when any of it is behind the near plane.
-    fn ghost_cylinder(&mut self, s: &Solid, stroke: Option<Stroke>, rim: &[(f64, f64); GHOST_RIM]) {
+    /// `in_front`: sorted after everything else in the scene (a highlighted ghost), keeping
+    /// the order of its own solids. Skipped when any of it is behind the near plane.
+    fn ghost_cylinder(
+        &mut self,
+        s: &Solid,
+        stroke: Option<Stroke>,
+        rim: &[(f64, f64); GHOST_RIM],
+        in_front: bool,
+    ) {
         let Some((len, w, u, v)) = s.axes() else {
             return;
         };
@@ -170,7 +191,11 @@ impl Builder<'_> {
         let side: Vector3<f64> = to_eye - w * to_eye.dot(&w);
         let color = self.shade(s.color, &side);
         let bound = (0.25 * len * len + s.radius * s.radius).sqrt();
-        let key = self.view.to_view(&mid).z - bound;
+        let mut key = self.view.to_view(&mid).z - bound;
+        if in_front {
+            // nearer than anything in front of the eye: after every other item of the scene
+            key -= IN_FRONT;
+        }
         self.list.push(
             Layer::Scene,
             s.part,
@@ -183,6 +208,10 @@ impl Builder<'_> {
         );
     }
 }
+
+/// How much nearer (metres of view depth) a highlighted ghost's solids are sorted than they
+/// are: more than any depth a drawn scene spans, so they come after every other scene item.
+const IN_FRONT: f64 = 1e6;
 
 /// The convex hull of `pts` (Andrew's monotone chain), counter-clockwise in a y-up frame.
 pub(crate) fn convex_hull(mut pts: Vec<ScreenPoint>) -> Vec<ScreenPoint> {

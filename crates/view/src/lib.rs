@@ -58,9 +58,9 @@ pub use color::{Palette, Rgba};
 pub use display::{
     DisplayList, Item, Layer, Part, Primitive, Rect, ScreenPoint, Stroke, TriadKind,
 };
-pub use drag::{DragStep, Grab, GRAB_PX, RING_SCALE, TOOL_GRAB_PX};
+pub use drag::{DragStep, Grab, Pointer, GRAB_PX, RING_SCALE, TOOL_GRAB_PX, TOUCH_TARGET_PX};
 pub use framing::{Reach, FRAME_MARGIN, SIDE_REACH};
-pub use ghosts::{GhostArm, GhostArmError, GhostStyle, MAX_GHOST_ARMS};
+pub use ghosts::{GhostArm, GhostArmError, GhostStyle, FADED_GHOST_ALPHA, MAX_GHOST_ARMS};
 pub use options::SceneOptions;
 pub use scene::{lambert, ArmPose, Scene};
 pub use shell::{WorkspaceShell, MERIDIANS, RING_STEP_DEG};

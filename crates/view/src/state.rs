@@ -83,8 +83,9 @@ impl ViewState {
         self.auto_frame
     }
 
-    /// Re-frame: the default orientation and [`Camera::frame`] of the current reach, and keep
-    /// re-framing on resize until the user moves the camera. Same as [`ViewState::reset_view`].
+    /// Re-frame: the default orientation and [`Camera::frame`] of the current reach, widened
+    /// for the arm and the ghost arms where they stick out of it, and keep re-framing on
+    /// resize, pose, ghost and model changes until the user moves the camera. Same as [`ViewState::reset_view`].
     pub fn fit(&mut self) {
         self.camera.reset_orientation();
         self.reach_view = None;
@@ -93,11 +94,11 @@ impl ViewState {
         self.dirty = true;
     }
 
-    /// Frame the reach ([`Camera::frame`]) and the arm as it is now: where the reach is
-    /// squeezed sideways ([`crate::SIDE_REACH`], a square or portrait canvas) an arm stretched
-    /// out past it widens the view just enough to stay whole, and the view closes in again as
-    /// it comes back. Each frame origin counts with a cube around it that holds the drawn
-    /// joint, and the flange past frame 6.
+    /// Frame the reach ([`Camera::frame`]), the arm as it is now and its ghost arms: where the
+    /// reach is squeezed sideways ([`crate::SIDE_REACH`], a square or portrait canvas) or cut
+    /// at the shoulder's height, an arm or a ghost arm (an IK solution reaching down behind
+    /// the pedestal) sticking out of it widens the view just enough to stay whole, and the view
+    /// closes in again as it comes back or the ghosts go.
     fn frame_now(&mut self) {
         // the reach's own framing, once per reach and viewport: a slider drag or a playback
         // calls this for every pose, and nearly every pose fits it
@@ -111,27 +112,13 @@ impl ViewState {
             c
         });
         self.camera = reach_view.clone();
-        if !self.pose.is_finite() {
-            return;
-        }
-        // every drawn joint (a cylinder about its frame origin) lies in a cube of this half-size
-        let o = &self.options;
-        let pad = o
-            .joint_radius
-            .abs()
-            .max(o.link_radius.abs())
-            .max(0.5 * o.joint_length.abs());
-        let mut arm = Vec::with_capacity(57);
-        for i in 0..7 {
-            let c = self.pose.origin(i);
-            for k in 0..8 {
-                let corner = |bit: usize| if k & bit == 0 { -pad } else { pad };
-                arm.push(c + Vector3::new(corner(1), corner(2), corner(4)));
+        let mut arm = Vec::with_capacity(57 * (1 + self.options.ghost_arms.len()));
+        let ghosts = self.options.ghost_arms.iter().take(MAX_GHOST_ARMS);
+        for pose in core::iter::once(&self.pose).chain(ghosts.map(|g| &g.pose)) {
+            if pose.is_finite() {
+                crate::framing::drawn_extent(pose, &self.options, &mut arm);
             }
         }
-        let tool = self.pose.world(6);
-        let approach = Vector3::new(tool[(0, 2)], tool[(1, 2)], tool[(2, 2)]);
-        arm.push(self.pose.origin(6) + approach * crate::framing::flange_length(o));
         // only an arm that sticks out of the reach's framing moves the camera
         let (w, h) = self.camera.device_size();
         let inside = |p: &Vector3<f64>| {
@@ -256,7 +243,8 @@ impl ViewState {
     }
 
     /// Replace the ghost arms. Refused, leaving the current ones, when there are more than
-    /// [`MAX_GHOST_ARMS`] or one has a non-finite frame.
+    /// [`MAX_GHOST_ARMS`] or one has a non-finite frame. An auto-framed view keeps them in
+    /// frame as it keeps the arm (see [`ViewState::fit`]).
     pub fn set_ghost_arms(&mut self, arms: Vec<GhostArm>) -> Result<(), GhostArmError> {
         if arms.len() > MAX_GHOST_ARMS {
             return Err(GhostArmError::TooMany {
@@ -268,17 +256,29 @@ impl ViewState {
             return Err(GhostArmError::NotFinite { index });
         }
         if arms != self.options.ghost_arms {
+            let moved = arms.len() != self.options.ghost_arms.len()
+                || arms
+                    .iter()
+                    .zip(&self.options.ghost_arms)
+                    .any(|(a, b)| a.pose != b.pose);
             self.options.ghost_arms = arms;
             self.dirty = true;
+            // a new highlight changes no extent: the camera stays put while a row is hovered
+            if moved && self.auto_frame {
+                self.frame_now();
+            }
         }
         Ok(())
     }
 
-    /// Remove every ghost arm.
+    /// Remove every ghost arm (an auto-framed view closes in on the arm again).
     pub fn clear_ghost_arms(&mut self) {
         if !self.options.ghost_arms.is_empty() {
             self.options.ghost_arms.clear();
             self.dirty = true;
+            if self.auto_frame {
+                self.frame_now();
+            }
         }
     }
 

@@ -311,3 +311,122 @@ fn labels_only_frames_0_and_6_unless_asked_for_all() {
         "the labels toggle still hides every label"
     );
 }
+
+/// The eight IK solutions of pose B (the arm stretched along +y), from the kinematics crate.
+fn solutions_at_b() -> Vec<[f64; 6]> {
+    let robot = puma_kinematics::Robot::puma560();
+    let t = robot.fkine(&q_b()).unwrap();
+    robot
+        .ikine(&t, &q_b())
+        .unwrap()
+        .iter()
+        .map(|s| s.q)
+        .collect()
+}
+
+#[test]
+fn the_hovered_ghost_is_drawn_in_front_of_everything_and_the_others_fade() {
+    let qs = solutions_at_b();
+    assert_eq!(qs.len(), 8);
+    let arms = |hovered: Option<usize>| {
+        qs.iter()
+            .enumerate()
+            .map(|(i, q)| ghost(*q, GhostStyle::Solution, hovered == Some(i)))
+            .collect::<Vec<_>>()
+    };
+    let mut s = state();
+    s.set_ghost_arms(arms(None)).unwrap();
+    let plain = s.build();
+    for hovered in 0..8u8 {
+        s.set_ghost_arms(arms(Some(usize::from(hovered)))).unwrap();
+        let list = s.build();
+        let scene: Vec<_> = list
+            .items
+            .iter()
+            .filter(|it| it.layer == Layer::Scene)
+            .collect();
+        let first = scene
+            .iter()
+            .position(|it| it.part == Part::GhostArm(hovered))
+            .expect("drawn");
+        // every polygon of the hovered ghost comes after every other scene item (the arm,
+        // the other ghosts): it is drawn on top
+        assert!(
+            scene[first..]
+                .iter()
+                .all(|it| it.part == Part::GhostArm(hovered)),
+            "ghost {hovered} last"
+        );
+        // the others are faded to FADED_GHOST_ALPHA of their alpha; unhovered, they are not
+        for other in (0..8u8).filter(|&i| i != hovered) {
+            let before = fills(&plain, Part::GhostArm(other));
+            let after = fills(&list, Part::GhostArm(other));
+            assert_eq!(before.len(), after.len());
+            for (b, a) in before.iter().zip(&after) {
+                let want = (f64::from(b.a) * puma_view::FADED_GHOST_ALPHA).round() as u8;
+                assert_eq!(a.a, want, "ghost {other} faded");
+                assert!(a.a < b.a);
+            }
+        }
+        let lit = fills(&list, Part::GhostArm(hovered));
+        assert!(lit.iter().all(|c| c.a >= 150), "the hovered one is strong");
+        // a click there picks the hovered ghost, the topmost
+        let centre = list
+            .parts(|p| p == Part::GhostArm(hovered))
+            .find_map(|it| match &it.primitive {
+                Primitive::Polygon { points, .. } => {
+                    let n = points.len() as f64;
+                    let (x, y) = points
+                        .iter()
+                        .fold((0.0, 0.0), |a, p| (a.0 + p.x, a.1 + p.y));
+                    Some((x / n, y / n))
+                }
+                _ => None,
+            })
+            .unwrap();
+        assert_eq!(
+            list.ghost_arm_at(centre.0, centre.1),
+            Some(usize::from(hovered))
+        );
+    }
+}
+
+#[test]
+fn an_auto_framed_view_keeps_every_ghost_arm_whole_and_closes_in_when_they_go() {
+    for (w, h) in [(800.0, 600.0), (372.0, 352.0), (344.0, 466.0)] {
+        let mut s = ViewState::new(w, h, 2.0);
+        s.set_pose(puma_pose(q_b()));
+        let alone = s.camera().clone();
+        let qs = solutions_at_b();
+        s.set_ghost_arms(
+            qs.iter()
+                .map(|q| ghost(*q, GhostStyle::Solution, false))
+                .collect(),
+        )
+        .unwrap();
+        let list = s.build();
+        let (dw, dh) = (w * 2.0, h * 2.0);
+        for i in 0..8u8 {
+            for it in list.parts(|p| p == Part::GhostArm(i)) {
+                for p in common::points(&it.primitive) {
+                    assert!(
+                        (-0.5..=dw + 0.5).contains(&p.x) && (-0.5..=dh + 0.5).contains(&p.y),
+                        "{w}×{h}: ghost {i} at {p:?} inside the canvas"
+                    );
+                }
+            }
+        }
+        // a new highlight does not move the camera; clearing the ghosts frames the arm again
+        let framed = s.camera().clone();
+        s.set_ghost_arms(
+            qs.iter()
+                .enumerate()
+                .map(|(i, q)| ghost(*q, GhostStyle::Solution, i == 3))
+                .collect(),
+        )
+        .unwrap();
+        assert_eq!(s.camera(), &framed);
+        s.clear_ghost_arms();
+        assert_eq!(s.camera(), &alone, "{w}×{h}");
+    }
+}

@@ -5,7 +5,7 @@ use js_sys::Float64Array;
 use puma_kinematics::nalgebra::Vector3;
 use puma_kinematics::{Body, BodySizes, Singularities};
 use puma_view::{
-    canvas, ArmPose, ArmStatus, DragStep, GhostArm, GhostArmError, GhostStyle, Grab,
+    canvas, ArmPose, ArmStatus, DragStep, GhostArm, GhostArmError, GhostStyle, Grab, Pointer,
     SingularityDistance, SingularityStatus, ViewState, WorkspaceShell, MAX_GHOST_ARMS,
 };
 use wasm_bindgen::prelude::*;
@@ -228,17 +228,25 @@ impl Viewer {
     /// What a press at CSS pixel (`x`, `y`) takes hold of: `{ kind: "axis" |
     /// "ring", axis: 0 | 1 | 2 }` (a handle or rotation ring of the tool
     /// frame), `{ kind: "tool" }`, `{ kind: "link", joint: 1…6 }` (a body
-    /// joint `joint` moves), or null (empty space: the camera's).
+    /// joint `joint` moves), or null (empty space: the camera's). `touch`
+    /// (`true` for a finger; anything else is a mouse or pen): every target is
+    /// at least 44 × 44 CSS px (`TOUCH_TARGET_PX` of puma-view's drag module).
     #[wasm_bindgen(js_name = grabAt, unchecked_return_type = "Grab | null")]
     pub fn grab_at(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] x: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] y: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "boolean | undefined")] touch: JsValue,
     ) -> JsValue {
         let (Some(x), Some(y)) = (x.as_f64(), y.as_f64()) else {
             return JsValue::NULL;
         };
-        match self.state.grab_at(x, y) {
+        let pointer = if touch.as_bool() == Some(true) {
+            Pointer::Touch
+        } else {
+            Pointer::Mouse
+        };
+        match self.state.grab_at_with(x, y, pointer) {
             None => JsValue::NULL,
             Some(Grab::Axis(a)) => Obj::new().set("kind", "axis").set("axis", a).build(),
             Some(Grab::Ring(a)) => Obj::new().set("kind", "ring").set("axis", a).build(),
