@@ -35,7 +35,10 @@ fn phone(q: [f64; 6]) -> ViewState {
 fn areas(s: &ViewState, pointer: Pointer) -> BTreeMap<String, usize> {
     let mut out = BTreeMap::new();
     let b = s.arm_bounds().expect("the arm is drawn");
-    let (x0, y0) = ((b.x - TOUCH_TARGET_PX).max(0.0), (b.y - TOUCH_TARGET_PX).max(0.0));
+    let (x0, y0) = (
+        (b.x - TOUCH_TARGET_PX).max(0.0),
+        (b.y - TOUCH_TARGET_PX).max(0.0),
+    );
     let x1 = (b.x + b.width + TOUCH_TARGET_PX).min(PHONE.0);
     let y1 = (b.y + b.height + TOUCH_TARGET_PX).min(PHONE.1);
     for y in (y0 as usize..y1 as usize).step_by(STEP) {
