@@ -306,15 +306,16 @@ impl ViewState {
                 best = Some((d, grab));
             }
         }
-        match best? {
-            // on the drawn arm: the body drawn there, as a mouse would have it
-            (d, g) if d == 0.0 => Some(match self.scene_part_at(x * dpr, y * dpr) {
-                Some(Part::Link(6) | Part::Joint(6)) => Grab::Tool,
-                Some(Part::Link(k) | Part::Joint(k)) if (1..=5).contains(&k) => Grab::Link(k),
-                _ => g,
-            }),
-            (_, g) => Some(g),
+        let (d, g) = best?;
+        if d > 0.0 {
+            return Some(g);
         }
+        // on the drawn arm: the body drawn there, as a mouse would have it
+        Some(match self.scene_part_at(x * dpr, y * dpr) {
+            Some(Part::Link(6) | Part::Joint(6)) => Grab::Tool,
+            Some(Part::Link(k) | Part::Joint(k)) if (1..=5).contains(&k) => Grab::Link(k),
+            _ => g,
+        })
     }
 
     /// What dragging `grab` from CSS px `from` to `to` asks for; `None` when the move says

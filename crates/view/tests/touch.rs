@@ -13,14 +13,7 @@ use puma_view::{Grab, Pointer, ViewState, TOUCH_TARGET_PX};
 /// the 1 px border, by 42 % of the height (style.css, the stacked layout), at DPR 3.
 const PHONE: (f64, f64, f64) = (372.0, 352.0, 3.0);
 /// qn: away from every singularity (the kinematics' `QN`).
-const QN: [f64; 6] = [
-    0.0,
-    -0.785_398_163_397_448_3,
-    -0.523_598_775_598_298_8,
-    0.0,
-    0.785_398_163_397_448_3,
-    0.0,
-];
+const QN: [f64; 6] = puma_kinematics::presets::QN;
 /// Grid step of the area count, CSS px (each sample stands for STEP² px²).
 const STEP: usize = 2;
 
