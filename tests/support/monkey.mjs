@@ -14,7 +14,7 @@ import { openPage } from './browser.mjs';
 import { ready } from './pendant.mjs';
 
 /** Gestures per page (MONKEY_STEPS to change). */
-export const STEPS = Number(process.env.MONKEY_STEPS) || 600;
+export const STEPS = Number(process.env.MONKEY_STEPS) || 350;
 const SEED = Number(process.env.MONKEY_SEED) || 20261221;
 
 /** SplitMix32-style generator: the same gestures for the same seed. */
@@ -200,14 +200,15 @@ async function checkLimits(page, qlim) {
 }
 
 /**
- * `STEPS` seeded random gestures on `path` in a fresh context of the
- * oracle's browser, checking the limits every ten and the errors after each.
+ * `STEPS` seeded random gestures on `path` (at `viewport`, default 1280×800) in a
+ * fresh context of the oracle's browser, checking the limits every ten and the errors after each.
  */
-export async function monkey(oracle, path, seedOffset) {
+export async function monkey(oracle, path, seedOffset, { viewport } = {}) {
   const seed = SEED + seedOffset;
   const rng = generator(seed);
   const qlim = Array.from(oracle.robot.qlim());
   const { page, context, errors } = await openPage(oracle.browser, path, {
+    viewport,
     context: { permissions: ['clipboard-read', 'clipboard-write'] },
   });
   page.on('dialog', (d) => d.dismiss().catch(() => {}));

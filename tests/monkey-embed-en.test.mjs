@@ -1,6 +1,7 @@
-// The monkey test on the embed: STEPS random real gestures a page (see
-// support/monkey.mjs), in English and Chinese — no uncaught error, no console
-// error, the joints inside their limits throughout.
+// The monkey test on the embed in English: STEPS random real gestures (see
+// support/monkey.mjs) — no uncaught error, no console error, the joints
+// inside their limits throughout. One page a file, so each file stays well
+// inside the browser step's per-file timeout.
 
 import { test, before, after } from 'node:test';
 
@@ -14,5 +15,3 @@ before(async () => {
 after(() => closeOracle(oracle));
 
 test(`monkey: ${STEPS} random gestures on the embed in English`, () => monkey(oracle, '/?embed=1&lang=en', 2));
-test(`monkey: ${STEPS} random gestures on the embed in Chinese with every panel`, () =>
-  monkey(oracle, '/?embed=1&lang=zh&panels=view,joints,readout,jog,ik,program,plots,exercise', 3));

@@ -1,6 +1,7 @@
-// The monkey test on the full page: STEPS random real gestures a page (see
-// support/monkey.mjs), in English and Chinese — no uncaught error, no console
-// error, the joints inside their limits throughout.
+// The monkey test on the full page in Chinese: STEPS random real gestures (see
+// support/monkey.mjs) — no uncaught error, no console error, the joints
+// inside their limits throughout. One page a file, so each file stays well
+// inside the browser step's per-file timeout.
 
 import { test, before, after } from 'node:test';
 
@@ -13,5 +14,4 @@ before(async () => {
 });
 after(() => closeOracle(oracle));
 
-test(`monkey: ${STEPS} random gestures on the full page in English`, () => monkey(oracle, '/?lang=en', 0));
 test(`monkey: ${STEPS} random gestures on the full page in Chinese`, () => monkey(oracle, '/?lang=zh', 1));

@@ -1,0 +1,17 @@
+// The monkey test on the embed in Chinese with every panel: STEPS random real gestures (see
+// support/monkey.mjs) — no uncaught error, no console error, the joints
+// inside their limits throughout. One page a file, so each file stays well
+// inside the browser step's per-file timeout.
+
+import { test, before, after } from 'node:test';
+
+import { launchWithOracle, closeOracle } from './support/pendant.mjs';
+import { monkey, STEPS } from './support/monkey.mjs';
+
+let oracle = {};
+before(async () => {
+  oracle = await launchWithOracle();
+});
+after(() => closeOracle(oracle));
+
+test(`monkey: ${STEPS} random gestures on the embed in Chinese with every panel`, () => monkey(oracle, '/?embed=1&lang=zh&panels=view,joints,readout,jog,ik,program,plots,exercise', 3));
