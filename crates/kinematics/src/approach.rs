@@ -41,6 +41,7 @@ fn free_name(program: &Program) -> String {
 /// [`APPROACH_SPEED`]. So `T = max_j 15/8·|Δq_j| / v_j`, rounded up to the
 /// next 10 ms (a duration a student can type back), at least
 /// [`MIN_APPROACH_DURATION`] and at most [`MAX_MOVE_DURATION`].
+#[allow(clippy::manual_clamp)] // deliberately not f64::clamp (see below)
 pub fn approach_duration(from: &Joints, to: &Joints, qdmax: Option<&Joints>) -> f64 {
     let speed = |j: usize| qdmax.map_or(APPROACH_SPEED, |v| v[j].abs());
     let t = (0..NJOINTS)
