@@ -31,8 +31,8 @@ async function solveHere(page) {
 /** Moves the mouse over the view on a grid until it is over a ghost; the point, or null. */
 async function findGhost(page) {
   const box = await page.locator('#view').boundingBox();
-  for (let gy = 0.15; gy < 0.95; gy += 0.03) {
-    for (let gx = 0.1; gx < 0.95; gx += 0.03) {
+  for (let gy = 0.15; gy < 0.95; gy += 0.06) {
+    for (let gx = 0.1; gx < 0.95; gx += 0.05) {
       const x = box.x + gx * box.width;
       const y = box.y + gy * box.height;
       await page.mouse.move(x, y);

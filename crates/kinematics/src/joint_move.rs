@@ -17,8 +17,8 @@
 //! first sample in contact is bisected back to the tolerance.
 
 use crate::collision::{BodySizes, PAIRS};
-use crate::error::{KinematicsError, Result};
-use crate::robot::{Joints, Robot, NJOINTS};
+use crate::error::{check_range, KinematicsError, Result};
+use crate::robot::{Joints, Robot, MAX_JOINT_ANGLE, NJOINTS};
 
 /// How close to the contact a stopped move ends, m: the most any point of
 /// the arm could still move before the bodies touch (0.1 mm).
@@ -58,10 +58,15 @@ impl Robot {
     /// between two vectors inside the limits is inside them.
     ///
     /// # Errors
-    /// [`Robot::joints`]'s errors for either vector.
+    /// [`Robot::joints`]'s errors for either vector, and
+    /// [`KinematicsError::OutOfRange`] for a joint value beyond
+    /// ±[`MAX_JOINT_ANGLE`] (two turns).
     pub fn move_joints(&self, from: &[f64], to: &[f64], sizes: &BodySizes) -> Result<JointMove> {
         let from = Robot::joints(from)?;
         let to = Robot::joints(to)?;
+        // Bounded so the walk is: at most Σ reach·|Δq| / MIN_ADVANCE samples (a few 10⁵).
+        check_range("joint vector from", &from, MAX_JOINT_ANGLE)?;
+        check_range("joint vector to", &to, MAX_JOINT_ANGLE)?;
         let reached = JointMove {
             q: to,
             reached: true,

@@ -127,6 +127,8 @@ fn bad_vectors_are_errors() {
     let q = [0.0; 6];
     assert!(matches!(robot.move_joints(&q[..5], &q, &BodySizes::VIEW), Err(KinematicsError::WrongLength { .. })));
     assert!(matches!(robot.move_joints(&q, &[f64::NAN; 6], &BodySizes::VIEW), Err(KinematicsError::NotFinite { .. })));
+    // A million radians would be a walk of 10⁹ samples: beyond two turns is refused.
+    assert!(matches!(robot.move_joints(&q, &[1e6; 6], &BodySizes::VIEW), Err(KinematicsError::OutOfRange { .. })));
     let same = robot.move_joints(&q, &q, &BodySizes::VIEW).unwrap();
     assert!(same.reached && same.q == q);
 }
