@@ -65,21 +65,29 @@ for (const unit of ['rad', 'deg']) {
       for (let j = 1; j <= 6; j++) {
         const lo = qlim[2 * j - 2];
         const hi = qlim[2 * j - 1];
+        // A joint goes to its limit exactly, or stops at contact and says so (issue 16 §2:
+        // at qA, J2 and J3 bring the forearm to the floor before their limits).
+        const at = async (limit, what) => {
+          const v = (await getQ(page))[j - 1];
+          if (v === limit) return true;
+          assert.equal(await page.locator('#joints-stop').isVisible(), true, `${what}: at ${v}, neither the limit ${limit} nor stopped at contact`);
+          return false;
+        };
         await dragPastEnd(page, j, true);
-        assert.equal((await getQ(page))[j - 1], hi, `J${j} dragged to its upper limit`);
+        await at(hi, `J${j} dragged to its upper limit`);
         await dragPastEnd(page, j, false);
-        assert.equal((await getQ(page))[j - 1], lo, `J${j} dragged to its lower limit`);
+        await at(lo, `J${j} dragged to its lower limit`);
         const slider = page.locator(`#joint-${j}-slider`);
         await slider.focus();
         await page.keyboard.press('End');
-        assert.equal((await getQ(page))[j - 1], hi, `J${j} End`);
-        const u = unit === 'deg' ? DEG : 1;
-        assert.equal((await jointBoxes(page))[j - 1], shownInput(hi * u, unit === 'deg' ? 2 : 4));
-        // The native track tint follows: the thumb is at the right end.
-        assert.equal(await slider.evaluate((s) => s.value === s.max), true);
+        if (await at(hi, `J${j} End`)) {
+          const u = unit === 'deg' ? DEG : 1;
+          assert.equal((await jointBoxes(page))[j - 1], shownInput(hi * u, unit === 'deg' ? 2 : 4));
+          // The native track tint follows: the thumb is at the right end.
+          assert.equal(await slider.evaluate((s) => s.value === s.max), true);
+        }
         await page.keyboard.press('Home');
-        assert.equal((await getQ(page))[j - 1], lo, `J${j} Home`);
-        assert.equal(await slider.evaluate((s) => s.value === s.min), true);
+        if (await at(lo, `J${j} Home`)) assert.equal(await slider.evaluate((s) => s.value === s.min), true);
       }
       // J1, J4, J6 were the ones that could not reach their upper limit in radians.
       assert.deepEqual(await brokenText(page), []);
