@@ -223,7 +223,7 @@ for (const [unit, length] of [['deg', 'm'], ['rad', 'm'], ['rad', 'mm'], ['deg',
   });
 }
 
-test('the loop shows B (the last sample) before it starts again from A', async () => {
+test('the loop shows B (the last sample), goes back to A by an approach and starts again from A', async () => {
   await withPage('/', async ({ page }) => {
     await page.click('#traj-paper');
     await page.evaluate(() => {
@@ -251,9 +251,12 @@ test('the loop shows B (the last sample) before it starts again from A', async (
     const qB = Array.from(robot.named('qB'));
     robot.free();
     atB.q.forEach((v, i) => assert.ok(Math.abs(v - qB[i]) < 1e-12, `q${i + 1} at B: ${v}`));
-    // After B the loop restarts at the start, not at one step in.
-    const after = shownStates[shownStates.indexOf(atB) + 1];
-    assert.match(after.text, /^t = 0\.0\d\d s .* sample 1 of 36/);
+    // After B the arm goes back to A by an approach (issue 16 §3: no jump), and the loop
+    // restarts at the start, not at one step in.
+    const rest = shownStates.slice(shownStates.indexOf(atB) + 1);
+    assert.match(rest[0].text, /^Approaching the start/);
+    const again = rest.find((e) => /^t = /.test(e.text));
+    assert.match(again.text, /^t = 0\.0\d\d s .* sample 1 of 36/);
     assert.match(await page.locator('#traj-play').textContent(), /Pause/);
   });
 });
