@@ -81,7 +81,9 @@ test('the lower limits: the joint panel warns of the forearm at the pedestal, th
     assert.equal(a.role, 'status');
     const redAtStart = await redPixels(page);
 
-    await typeJoints(page, lowerLimitsDeg());
+    // Through the URL (typed one by one, the joints now stop at the floor on the way there).
+    await page.goto(new URL(`/?q=${lowerLimitsDeg().join(',')}`, page.url()).href);
+    await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0);
     const l = await line(page);
     assert.equal(l.hidden, false);
     assert.equal(l.kind, 'near');
@@ -94,15 +96,20 @@ test('the lower limits: the joint panel warns of the forearm at the pedestal, th
     await page.click('label[for="unit-mm"]');
     assert.match((await line(page)).text, /forearm \(link 3\) is 19 mm from the pedestal/);
 
-    // inside the limits, the wrist bent down into the pedestal: a collision
-    await typeJoints(page, [-150, 30, 25, 0, -70, 0]);
+    // inside the limits, the wrist bent down into the pedestal: a collision (put there by a
+    // link: a typed joint now stops at the contact instead)
+    const goPose = async (q) => {
+      await page.goto(new URL(`/?length=mm&q=${q.join(',')}`, page.url()).href);
+      await page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0);
+    };
+    await goPose([-150, 30, 25, 0, -70, 0]);
     const c = await line(page);
     assert.equal(c.kind, 'contact');
     assert.equal(c.text, 'Collision: wrist (link 5) hits the pedestal (30 mm deep).');
     await shot(page, 'wrist-in-pedestal');
 
     // the forearm and wrist through the floor: several pairs, counted past three
-    await typeJoints(page, [0, 45, -60, 0, 0, 0]);
+    await goPose([0, 45, -60, 0, 0, 0]);
     const f = await line(page);
     assert.equal(f.kind, 'contact');
     assert.match(f.text, /^Collision: wrist \(link 4\) hits the floor \(\d+ mm deep\); .*; 1 more\.$/);
@@ -115,8 +122,7 @@ test('the lower limits: the joint panel warns of the forearm at the pedestal, th
 });
 
 test('in Chinese the bodies are worded from the Chinese catalogue', async () => {
-  await withPage('/?lang=zh', async ({ page }) => {
-    await typeJoints(page, lowerLimitsDeg());
+  await withPage(`/?lang=zh&q=${lowerLimitsDeg().join(',')}`, async ({ page }) => {
     const l = await line(page);
     assert.equal(l.hidden, false);
     assert.match(l.text, /^接近碰撞：前臂（连杆 3）距底座仅 0\.019 m/);
