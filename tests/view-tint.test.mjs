@@ -36,18 +36,6 @@ function lowerLimitsDeg() {
   }
 }
 
-/** Types `deg[i]` into joint box i + 1 and presses Enter, as a student does. */
-async function typeJoints(page, deg) {
-  for (let i = 0; i < 6; i++) {
-    const box = page.locator(`#joint-${i + 1}-value`);
-    await box.click();
-    await page.keyboard.press('Control+A');
-    await page.keyboard.type(String(Math.round(deg[i] * 100) / 100));
-    await page.keyboard.press('Enter');
-  }
-  await frames(page); // the view draws the last pose in the next frame
-}
-
 /** The collision line: shown?, its text and kind. */
 const line = (page) => page.$eval('#joints-collision', (el) => ({
   hidden: el.hidden || getComputedStyle(el).display === 'none',
