@@ -12,7 +12,7 @@ import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 
 import { launchBrowser } from './support/browser.mjs';
-import { loadWasm, DEG, pageRunner, SCREENSHOTS, frames } from './support/pendant.mjs';
+import { loadWasm, DEG, pageRunner, SCREENSHOTS } from './support/pendant.mjs';
 
 let browser;
 let P;
