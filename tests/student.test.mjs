@@ -70,6 +70,9 @@ for (const unit of ['rad', 'deg']) {
         const at = async (limit, what) => {
           const v = (await getQ(page))[j - 1];
           if (v === limit) return true;
+          // J1 turns the arm about the pedestal's axis and J6 body 6 about its own: neither
+          // changes any distance between bodies, so those two must reach every limit.
+          assert.ok(j !== 1 && j !== 6, `${what}: J${j} at ${v}, not at ${limit}`);
           assert.equal(await page.locator('#joints-stop').isVisible(), true, `${what}: at ${v}, neither the limit ${limit} nor stopped at contact`);
           return false;
         };
