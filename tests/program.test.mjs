@@ -378,7 +378,7 @@ test('points: rename (unique, 1–64 characters, shown as text), reorder, delete
 });
 
 test('export, reload (restored from localStorage), clear, import the file: the same program; a wrong file changes nothing', async () => {
-  await withPage('/', async ({ page }) => {
+  await withPage('/', async ({ page, context }) => {
     await page.click('#points-add-paper');
     await typeJoint(page, 2, -60);
     await page.click('#points-teach');
@@ -399,10 +399,21 @@ test('export, reload (restored from localStorage), clear, import the file: the s
     assert.deepEqual(JSON.parse(exported), made);
     assert.deepEqual(robot.checkProgram(exported).problems.filter((p) => p.kind === 'InvalidProgram'), [], 'the module reads the file');
 
-    // Reload: the points and program come back from localStorage.
-    await page.waitForFunction((key) => localStorage.getItem(key) !== null, STORAGE_KEY);
+    // Reload: the points and program come back from localStorage. First the
+    // whole program must be saved, and seen by a second tab of the same
+    // browser: Chromium hands a page's storage writes to the browser process
+    // asynchronously, and a reload sent the moment the page's own view of
+    // the entry changed can overtake them (seen once in CI, under load).
+    const saved = JSON.stringify(made);
+    await page.waitForFunction(([key, text]) => localStorage.getItem(key) === text, [STORAGE_KEY, saved]);
+    const other = await context.newPage();
+    await other.goto(new URL('favicon.svg', page.url()).href);
+    await other.waitForFunction(([key, text]) => localStorage.getItem(key) === text, [STORAGE_KEY, saved]);
+    await other.close();
     await page.reload();
     await ready(page);
+    // (A link the tab wrote itself and a saved program agree; either way the store fills before a student can act.)
+    await page.waitForFunction(() => document.querySelectorAll('#point-list .point-row').length === 3);
     assert.deepEqual(await pageProgram(page), made);
     assert.deepEqual(await pointNames(page), ['qA', 'qB', 'P1']);
     assert.match(await status(page), /Not checked/);
