@@ -197,7 +197,13 @@ test('malformed programs are InvalidProgram with where', () => {
     assert.equal(c.ok, false);
     assert.equal(c.problems[0].kind, 'InvalidProgram');
     assert.equal(c.problems[0].problem, problem);
+    // validateProgram reads the form alone: the same problems, nothing planned
+    assert.deepEqual(robot.validateProgram(program), c);
   }
+  // a well-formed program passes validateProgram whatever its motion (checkProgram finds the limit)
+  const outside = { ...example(), points: example().points.map((p, i) => (i === 1 ? { ...p, q: [0, 0, 3, 0, 0, 0] } : p)) };
+  assert.deepEqual(robot.validateProgram(outside), { ok: true, problems: [] });
+  assert.equal(robot.checkProgram(outside).ok, false);
   const moveProblem = robot.checkProgram({ ...example(), moves: [{ type: 'Wait', duration: 1 }, { type: 'MoveL', to: 'Q', duration: 1 }] });
   assert.equal(moveProblem.problems[0].move, 1, 'the problem names its move');
 });

@@ -16,10 +16,12 @@ import { packProgram } from '../web/programLink.js';
 import { MAX_POINTS, MAX_MOVES } from '../web/programStore.js';
 
 /** The longest the page may leave a caller waiting, ms. */
-// The issue asks for 100 ms; the page's synchronous validation of a link's program (readProgram)
-// still takes 200–300 ms at the limits on a loaded 2-core machine, so this checks what holds now:
-// the page answers within a second (before: minutes, at 3.5 GB), and the check runs in a worker.
-const ANSWER_MS = 1000;
+// The issue asks for 100 ms. A link's program is now read for its form only (validateProgram,
+// about a millisecond; it was planned, 200–300 ms) and checked in a worker; what is left is the
+// browser laying out the lists of 100 points and 1000 moves and the run's first frames: long
+// tasks of up to 160 ms and a round trip from the test of up to 290 ms on this loaded 2-core
+// machine. This checks what holds, with room for CI's load.
+const ANSWER_MS = 500;
 
 let browser;
 before(async () => {
@@ -118,17 +120,17 @@ test(`a program at the limits (${MAX_POINTS} points, ${MAX_MOVES} moves) by link
     await sliderStep(page);
     const checking = await answersWhile(page, () => /^Checked/.test(document.getElementById('program-status').textContent));
     times.check = performance.now() - t1;
-    assert.match(await page.locator('#program-status').textContent(), /^Checked/);
+    assert.match(await page.locator('#program-status').textContent(), /^Checked: .*(no problems\. Ready to run|It can run)\./);
 
     // Run: it starts, and the page answers while it plays.
     const t2 = performance.now();
-    if (await page.locator('#program-run').isEnabled()) {
-      await page.click('#program-run');
-      await page.waitForFunction(() => document.querySelector('#program-run').textContent.includes('Pause'));
-      times.run = performance.now() - t2;
-      await answersWhile(page, () => performance.now() > (window.__played ??= performance.now() + 500));
-      await page.click('#program-run');
-    }
+    // (from wherever the arm is: the approach is a point and a move beyond the limits)
+    assert.ok(await page.locator('#program-run').isEnabled(), 'a program at the limits can run');
+    await page.click('#program-run');
+    await page.waitForFunction(() => document.querySelector('#program-run').textContent.includes('Pause'));
+    times.run = performance.now() - t2;
+    await answersWhile(page, () => performance.now() > (window.__played ??= performance.now() + 500));
+    await page.click('#program-run');
 
     const keys = await page.evaluate(() => window.__watch.keys);
     const long = await longTasks(page);

@@ -27,8 +27,8 @@ const SAVE_DELAY_MS = 300;
  * (taught points only: what the page saves before there is a program).
  */
 export function readProgram(robot, text, { allowNoMoves = false } = {}) {
-  // A large step: only the program's form is wanted here, not its motion.
-  const { problems } = robot.checkProgram(text, { dt: 3600 });
+  // Only the program's form (its motion is checked when it is run or checked).
+  const { problems } = robot.validateProgram(text);
   const invalid = problems.filter((p) => p.kind === 'InvalidProgram' && !(allowNoMoves && p.problem === 'NoMoves'));
   if (invalid.length > 0) return { problem: invalid[0] };
   return { program: JSON.parse(text) };

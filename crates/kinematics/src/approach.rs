@@ -36,6 +36,25 @@ fn free_name(program: &Program) -> String {
     name
 }
 
+/// Whether `program` has the shape [`Program::with_approach`] gives: its first point is its
+/// start, named `"here"` or `"here N"`, and move 0 is a `MoveJ` to another point. Such a
+/// program may have one point and one move more than [`crate::MAX_POINTS`] and
+/// [`crate::MAX_MOVES`]: a program at the limits must still run from wherever the arm is.
+pub(crate) fn has_approach(program: &Program) -> bool {
+    let named_here = |name: &str| {
+        name == "here"
+            || name
+                .strip_prefix("here ")
+                .is_some_and(|k| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()))
+    };
+    match (program.points.first(), program.moves.first()) {
+        (Some(first), Some(Move::MoveJ { to, .. })) => {
+            first.name == program.start && named_here(&first.name) && *to != first.name
+        }
+        _ => false,
+    }
+}
+
 /// The duration of a `MoveJ` from `from` to `to` (rad) whose fastest joint
 /// peaks at its speed: `qdmax[j]` (rad/s) when given, else
 /// [`APPROACH_SPEED`]. So `T = max_j 15/8·|Δq_j| / v_j`, rounded up to the

@@ -358,20 +358,9 @@ impl Robot {
         program: &Program,
         options: &PlanOptions,
     ) -> Result<Vec<PlanProblem>> {
-        let invalid = program.problems();
+        let invalid = program.placed_problems();
         if !invalid.is_empty() {
-            return Ok(invalid
-                .into_iter()
-                .map(|error| PlanProblem {
-                    move_index: match &error {
-                        KinematicsError::InvalidProgram { path, .. } => move_of(path),
-                        _ => None,
-                    },
-                    point: None,
-                    t: 0.0,
-                    error,
-                })
-                .collect());
+            return Ok(invalid);
         }
         let mut problems = self.plan_program(program, options)?.problems;
         for p in &program.points {
@@ -592,6 +581,26 @@ impl Robot {
 }
 
 /// The move index in a path such as `"moves[3].to"`.
+impl Program {
+    /// [`Program::problems`] (its form only: no motion is planned), each placed in the move its
+    /// path names, as [`Robot::check_program`] reports them: what a reader of a file or a link
+    /// asks before it takes a program in.
+    pub fn placed_problems(&self) -> Vec<PlanProblem> {
+        self.problems()
+            .into_iter()
+            .map(|error| PlanProblem {
+                move_index: match &error {
+                    KinematicsError::InvalidProgram { path, .. } => move_of(path),
+                    _ => None,
+                },
+                point: None,
+                t: 0.0,
+                error,
+            })
+            .collect()
+    }
+}
+
 fn move_of(path: &str) -> Option<usize> {
     let rest = path.strip_prefix("moves[")?;
     rest[..rest.find(']')?].parse().ok()

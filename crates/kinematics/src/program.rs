@@ -177,7 +177,9 @@ impl Program {
 
     /// Everything that makes the program ill-formed, each an
     /// [`KinematicsError::InvalidProgram`] with its path: the format and
-    /// version, the number of points and moves, point names (1 to
+    /// version, the number of points and moves (at most [`MAX_POINTS`] and
+    /// [`MAX_MOVES`], one more of each for the approach
+    /// [`Program::with_approach`] adds), point names (1 to
     /// [`MAX_NAME`] characters, unique) and joint values (finite, at most
     /// [`MAX_JOINT_ANGLE`] in magnitude), `start`
     /// and each move's `to` naming a point, and each duration positive (at
@@ -204,7 +206,9 @@ impl Program {
                 f64::from(PROGRAM_VERSION),
             ));
         }
-        if self.points.len() > MAX_POINTS {
+        // the approach Program::with_approach adds does not count against the limits
+        let room = usize::from(crate::approach::has_approach(self));
+        if self.points.len() > MAX_POINTS + room {
             let n = self.points.len() as f64;
             out.push(invalid(
                 "points".into(),
@@ -215,7 +219,7 @@ impl Program {
             ));
             return out;
         }
-        if self.moves.len() > MAX_MOVES {
+        if self.moves.len() > MAX_MOVES + room {
             let n = self.moves.len() as f64;
             out.push(invalid("moves".into(), P::TooMany, "", n, MAX_MOVES as f64));
             return out;

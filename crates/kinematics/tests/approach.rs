@@ -134,3 +134,35 @@ fn an_approach_through_the_pedestal_is_move_0s_collision() {
     assert_eq!(seen, 3, "approaches through a body");
 }
 }
+
+both! {
+fn a_program_at_the_limits_still_runs_from_elsewhere_and_only_the_approach_is_extra() {
+    use puma_kinematics::{ProgramProblem, MAX_MOVES, MAX_POINTS};
+    let points: Vec<TaughtPoint> = (0..MAX_POINTS)
+        .map(|i| TaughtPoint { name: format!("P{}", i + 1), q: [0.01 * i as f64; 6] })
+        .collect();
+    let moves: Vec<Move> = (0..MAX_MOVES)
+        .map(|i| Move::MoveJ { to: format!("P{}", (i * 7 + 1) % MAX_POINTS + 1), duration: 1.0 })
+        .collect();
+    let program = Program::new("puma560", points, "P1", moves);
+    assert!(program.validate().is_ok());
+    let run = program.with_approach(&[0.3; 6], None).unwrap().unwrap();
+    assert_eq!((run.points.len(), run.moves.len()), (MAX_POINTS + 1, MAX_MOVES + 1));
+    assert!(run.validate().is_ok(), "{:?}", run.validate());
+    // one more point or move of a student's own is still too many
+    let too_many = |p: &Program| matches!(
+        p.validate(),
+        Err(KinematicsError::InvalidProgram { problem: ProgramProblem::TooMany, .. })
+    );
+    let mut more = program.clone();
+    more.points.push(TaughtPoint { name: "extra".into(), q: [0.0; 6] });
+    assert!(too_many(&more));
+    // a "here" start that is not an approach's shape (its move 0 a Wait) gets no room
+    let mut wait_first = run.clone();
+    wait_first.moves[0] = Move::Wait { duration: 1.0 };
+    assert!(too_many(&wait_first));
+    let mut beyond = run.clone();
+    beyond.points.push(TaughtPoint { name: "extra".into(), q: [0.0; 6] });
+    assert!(too_many(&beyond));
+}
+}

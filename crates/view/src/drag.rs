@@ -34,6 +34,12 @@ const RING_SEGMENTS: usize = 32;
 /// tool's target is the square of this side centred on the tool point, a link's every point
 /// within half of it of the link's drawn outline.
 pub const TOUCH_TARGET_PX: f64 = 44.0;
+/// The grid step (CSS px) over which a link's own touch region is measured.
+const AREA_STEP_PX: f64 = 4.0;
+/// A link is a finger's target when its own region, measured without the drawn order's
+/// tie-breaks, is this many times a [`TOUCH_TARGET_PX`] square (so that with them it is still
+/// one; `tests/touch.rs` measures the real regions).
+const AREA_MARGIN: f64 = 1.25;
 
 /// What presses: a mouse or pen grabs what is drawn under its tip (within [`GRAB_PX`] of a handle,
 /// [`TOOL_GRAB_PX`] of the tool point); a finger grabs targets of at least
@@ -171,7 +177,10 @@ impl ViewState {
     ///    blob, and moving the tool is what a finger there means);
     /// 3. the link (joint 1–5 body; the flange is the tool's) whose drawn outline is nearest,
     ///    within half of [`TOUCH_TARGET_PX`]; on its outline (two links drawn there), the
-    ///    topmost drawn.
+    ///    topmost drawn. A link whose own region there is smaller than a [`TOUCH_TARGET_PX`]
+    ///    square is no target for a finger (its neighbours take its place): on a phone's
+    ///    default view that is links 4 and 5, whose bodies are drawn inside the tool's square
+    ///    (their joints are still the sliders' and the joint jog's).
     #[must_use]
     pub fn grab_at_with(&self, x: f64, y: f64, pointer: Pointer) -> Option<Grab> {
         if !(x.is_finite() && y.is_finite() && self.pose().is_finite()) {
@@ -294,19 +303,82 @@ impl ViewState {
         };
         let mut solids = Vec::with_capacity(16);
         collect_solids(opt, self.pose(), &look, &mut solids);
+        // Each solid drawn: its link's grab, its ends in CSS px and its drawn half-width (at
+        // the depth of its nearer end).
+        let drawn: Vec<_> = solids
+            .iter()
+            .filter_map(|s| {
+                let grab = match s.part {
+                    Part::Link(6) | Part::Joint(6) => Grab::Tool,
+                    Part::Link(k) | Part::Joint(k) if (1..=5).contains(&k) => Grab::Link(k),
+                    _ => return None,
+                };
+                let (a, b) = (css(&s.a)?, css(&s.b)?);
+                let r = s.radius * view.focal_px / a.2.min(b.2) / dpr;
+                Some((grab, (a.0, a.1), (b.0, b.1), r))
+            })
+            .collect();
+        // A link whose own region (where its outline is the nearest, outside the tool's
+        // square) is smaller than a finger's target is no target of its own: a press there is
+        // its neighbour's. On a phone's default view that is the wrist's links, drawn as a
+        // 20 px blob inside the tool's square.
+        let owner = |p: (f64, f64)| -> Option<Grab> {
+            if (p.0 - ox).abs() <= half && (p.1 - oy).abs() <= half {
+                return Some(Grab::Tool);
+            }
+            let mut best: Option<(f64, Grab)> = None;
+            for &(g, a, b, r) in &drawn {
+                let d = (segment_distance(p, a, b) - r).max(0.0);
+                if d <= half && best.is_none_or(|(e, _)| d < e) {
+                    best = Some((d, g));
+                }
+            }
+            best.map(|(_, g)| g)
+        };
+        let mut offered = [true; 6];
+        for (k, ok) in offered.iter_mut().enumerate().skip(1) {
+            let grab = Grab::Link(k as u8);
+            let mut b = (
+                f64::INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::NEG_INFINITY,
+            );
+            for &(_, p, q, r) in drawn.iter().filter(|d| d.0 == grab) {
+                let m = r + half;
+                b = (
+                    b.0.min(p.0.min(q.0) - m),
+                    b.1.min(p.1.min(q.1) - m),
+                    b.2.max(p.0.max(q.0) + m),
+                    b.3.max(p.1.max(q.1) + m),
+                );
+            }
+            // counted until it is enough (a link drawn long is done in a few rows)
+            let enough = AREA_MARGIN * TOUCH_TARGET_PX * TOUCH_TARGET_PX;
+            let mut area = 0.0;
+            let mut y = b.1 + 0.5 * AREA_STEP_PX;
+            'rows: while y < b.3 {
+                let mut x = b.0 + 0.5 * AREA_STEP_PX;
+                while x < b.2 {
+                    if owner((x, y)) == Some(grab) {
+                        area += AREA_STEP_PX * AREA_STEP_PX;
+                        if area >= enough {
+                            break 'rows;
+                        }
+                    }
+                    x += AREA_STEP_PX;
+                }
+                y += AREA_STEP_PX;
+            }
+            *ok = area >= enough;
+        }
+        let offered = |g: Grab| match g {
+            Grab::Link(k) => offered[k as usize],
+            _ => true,
+        };
         let mut best: Option<(f64, Grab)> = None;
-        for s in &solids {
-            let grab = match s.part {
-                Part::Link(6) | Part::Joint(6) => Grab::Tool,
-                Part::Link(k) | Part::Joint(k) if (1..=5).contains(&k) => Grab::Link(k),
-                _ => continue,
-            };
-            let (Some(a), Some(b)) = (css(&s.a), css(&s.b)) else {
-                continue;
-            };
-            // the drawn half-width of the cylinder, at the depth of its nearer end
-            let r = s.radius * view.focal_px / a.2.min(b.2) / dpr;
-            let d = (segment_distance(here, (a.0, a.1), (b.0, b.1)) - r).max(0.0);
+        for &(grab, a, b, r) in drawn.iter().filter(|d| offered(d.0)) {
+            let d = (segment_distance(here, a, b) - r).max(0.0);
             if d <= half && best.is_none_or(|(e, _)| d < e) {
                 best = Some((d, grab));
             }
@@ -318,7 +390,11 @@ impl ViewState {
         // on the drawn arm: the body drawn there, as a mouse would have it
         Some(match self.scene_part_at(x * dpr, y * dpr) {
             Some(Part::Link(6) | Part::Joint(6)) => Grab::Tool,
-            Some(Part::Link(k) | Part::Joint(k)) if (1..=5).contains(&k) => Grab::Link(k),
+            Some(Part::Link(k) | Part::Joint(k))
+                if (1..=5).contains(&k) && offered(Grab::Link(k)) =>
+            {
+                Grab::Link(k)
+            }
             _ => g,
         })
     }

@@ -1,6 +1,7 @@
 //! Grab targets for a finger (issue 16 §4): on a 390 × 844 CSS px phone the mouse's hit test
 //! left the tool no area at all at qA, qB and qn (its 14 px disc is covered by the axis handles
-//! and rings, drawn 20 px across there); a touch press gets targets of at least 44 × 44 CSS px.
+//! and rings, drawn 20 px across there); a touch press gets targets of at least 44 × 44 CSS px,
+//! and a link too small for one (the wrist's, inside the tool's square) is no target of its own.
 
 mod common;
 
@@ -52,7 +53,7 @@ fn tool_point(s: &ViewState) -> (f64, f64) {
 }
 
 #[test]
-fn on_a_phone_a_finger_grabs_the_tool_and_links_1_to_3_with_44_px_targets() {
+fn on_a_phone_every_target_a_finger_is_offered_is_44_px_the_tool_and_links_1_to_3_among_them() {
     let min = (TOUCH_TARGET_PX * TOUCH_TARGET_PX) as usize;
     for (name, q) in [("qA", q_a()), ("qB", q_b()), ("qn", QN)] {
         let s = phone(q);
@@ -64,10 +65,15 @@ fn on_a_phone_a_finger_grabs_the_tool_and_links_1_to_3_with_44_px_targets() {
             let a = touch.get(target).copied().unwrap_or(0);
             assert!(a >= min, "{name}: {target} {a} px² < 44 × 44 ({touch:?})");
         }
-        // the wrist's bodies still have a target of their own beside the tool's
-        for target in ["Link(4)", "Link(5)"] {
-            assert!(touch.contains_key(target), "{name}: {target} ({touch:?})");
+        // every target a finger is offered is one it can hit: the wrist's links, drawn inside
+        // the tool's square here, are the tool's
+        for (target, &a) in &touch {
+            assert!(a >= min, "{name}: {target} {a} px² < 44 × 44 ({touch:?})");
         }
+        assert!(
+            !touch.contains_key("Link(4)") && !touch.contains_key("Link(5)"),
+            "{name}: {touch:?}"
+        );
         // the whole 44 × 44 square around the tool point is the tool's
         let (ox, oy) = tool_point(&s);
         let h = 0.5 * TOUCH_TARGET_PX;

@@ -145,13 +145,16 @@ fn num(obj: &Object, key: &str, path: &str) -> Read<f64> {
     typed(obj, key, path, "number", JsValue::as_f64)
 }
 
+/// The array `obj[key]` of at most `limit` items, else `TooMany` (reported with `limit`); one
+/// more is read (the approach `withApproach` adds: the core's [`Program::problems`] decides
+/// whether that one may be there) before anything is copied.
 fn list(obj: &Object, key: &str, limit: usize) -> Read<Array> {
     let value = required(obj, key, "")?;
     if !Array::is_array(&value) {
         return Err(invalid(key, ProgramProblem::WrongType, "array"));
     }
     let items: Array = value.unchecked_into();
-    if items.length() as usize > limit {
+    if items.length() as usize > limit + 1 {
         return Err(KinematicsError::InvalidProgram {
             path: key.to_owned(),
             problem: ProgramProblem::TooMany,
@@ -473,6 +476,29 @@ impl Robot {
             &plan.ends,
             &problems_out(&plan.problems),
         ))
+    }
+
+    /// Reads a program's form only, planning no motion: `{ok, problems}` as
+    /// `checkProgram` gives them, every problem an `InvalidProgram` (its
+    /// `path` and `problem` code). What the page asks of a file, a link or
+    /// a saved program before it takes it in: a program at the limits (100
+    /// points, 1000 moves) reads in about a millisecond, where planning it
+    /// takes hundreds.
+    #[wasm_bindgen(js_name = validateProgram, unchecked_return_type = "ProgramCheck")]
+    pub fn validate_program(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Program | string")] program: JsValue,
+    ) -> JsResult<JsValue> {
+        let problems = match read_program(&program) {
+            Ok(program) => program.placed_problems(),
+            Err(error) => vec![PlanProblem {
+                move_index: None,
+                point: None,
+                t: 0.0,
+                error,
+            }],
+        };
+        Ok(program_check(&problems_out(&problems)))
     }
 
     /// Checks a program before it runs: `{ok, problems}`, each problem
