@@ -16,12 +16,14 @@ const { nonFinite, num } = numbers({ infinite: 'infinite', minusInfinite: 'minus
  */
 const PROBLEMS = {
   // InvalidModel
-  WrongLinkCount: (e) => `a robot needs exactly ${num(e.limit)} links, this model has ${num(e.value)}`,
+  WrongLinkCount: (e) => `a robot has 1 to ${num(e.limit)} links, this model has ${num(e.value)}`,
+  NotSixRevolute: (e) => `${str(e.field)}: this arm type needs exactly ${num(e.limit)} revolute, unflipped joints (the model has ${num(e.value)} links)`,
+  WrongPoseLength: (e) => `the named pose ${str(e.field)} has ${num(e.value)} values; it needs one per joint, ${num(e.limit)}`,
   NotFinite: (e) => (e.field ? `${str(e.field)} is ${nonFinite(e.value)}; it must be a finite number`
     : `element ${int(e.index)} is ${nonFinite(e.value)}; every element must be a finite number`),
   TooLarge: (e) => `${str(e.field)} is ${num(e.value)}, but its magnitude may be at most ${num(e.limit)}`,
   ReversedLimits: (e, p) => `the joint limits ${str(e.field)} must have min below max, but are ${angle(e.value, p)} … ${angle(e.limit, p)}`,
-  LimitSpanTooLarge: (e, p) => `the joint limits ${str(e.field)} span ${angle(e.value, p)}, more than two full turns`,
+  LimitSpanTooLarge: (e, p) => `the joint limits ${str(e.field)} span ${angle(e.value, p)}, more than three full turns (${angle(e.limit, p)})`,
   BadLastRow: (e) => `the last row of a transform must be 0, 0, 0, 1 (${e.field ?? `element ${int(e.index)}`} is ${num(e.value)})`,
   NotOrthonormal: () => 'its rotation part is not orthonormal',
   Reflection: () => 'its rotation part is a mirror image (determinant −1)',
@@ -133,6 +135,7 @@ const errors = {
     `Configuration “${e.given}” not understood: use l/r (shoulder left/right), u/d (elbow up/down) `
     + 'and n/f (wrist no flip/flipped), e.g. “lun”',
   UnknownPose: (e) => `There is no pose named “${e.pose}”; the known poses are ${e.known.join(', ')}`,
+  UnknownModel: (e) => `There is no bundled arm named “${e.model}”; the bundled arms are ${e.known.join(', ')}`,
   BadJointIndex: (e) => `There is no joint ${e.index}: the joints are numbered 1 to 6`,
   Json: (e) => `The robot model’s JSON could not be read: ${e.detail}`,
   InvalidModel: (e, p) => `The robot model is not valid: ${problem(e, p)}`,

@@ -44,6 +44,7 @@ export const ERROR_FIELDS = {
   NoSuchConfiguration: { config: 'string' },
   BadConfiguration: { given: 'string' },
   UnknownPose: { pose: 'string', known: 'string[]' },
+  UnknownModel: { model: 'string', known: 'string[]' },
   BadJointIndex: { index: 'integer' },
   Json: { detail: 'string' },
   InvalidModel: { problem: 'string' },

@@ -16,12 +16,14 @@ const list = (items) => items.join('、');
 
 const PROBLEMS = {
   // InvalidModel
-  WrongLinkCount: (e) => `机器人必须正好有 ${num(e.limit)} 个连杆，此模型有 ${num(e.value)} 个`,
+  WrongLinkCount: (e) => `机器人应有 1 到 ${num(e.limit)} 个连杆，此模型有 ${num(e.value)} 个`,
+  NotSixRevolute: (e) => `${str(e.field)}：此类机械臂必须正好有 ${num(e.limit)} 个不反向的转动关节（此模型有 ${num(e.value)} 个连杆）`,
+  WrongPoseLength: (e) => `命名位姿 ${str(e.field)} 有 ${num(e.value)} 个值；每个关节一个，应为 ${num(e.limit)} 个`,
   NotFinite: (e) => (e.field ? `${str(e.field)} 为${nonFinite(e.value)}；它必须是有限数`
     : `第 ${int(e.index)} 个元素为${nonFinite(e.value)}；每个元素都必须是有限数`),
   TooLarge: (e) => `${str(e.field)} 为 ${num(e.value)}，但其绝对值最多为 ${num(e.limit)}`,
   ReversedLimits: (e, p) => `关节限位 ${str(e.field)} 的最小值必须小于最大值，但实际为 ${angle(e.value, p)} … ${angle(e.limit, p)}`,
-  LimitSpanTooLarge: (e, p) => `关节限位 ${str(e.field)} 的范围为 ${angle(e.value, p)}，超过两整圈`,
+  LimitSpanTooLarge: (e, p) => `关节限位 ${str(e.field)} 的范围为 ${angle(e.value, p)}，超过三整圈（${angle(e.limit, p)}）`,
   BadLastRow: (e) => `变换矩阵的最后一行必须是 0, 0, 0, 1（${e.field ?? `第 ${int(e.index)} 个元素`} 为 ${num(e.value)}）`,
   NotOrthonormal: () => '其旋转部分不是正交矩阵',
   Reflection: () => '其旋转部分是镜像（行列式为 −1）',
@@ -134,6 +136,7 @@ const errors = {
   BadConfiguration: (e) =>
     `无法识别构型“${e.given}”：请用 l/r（左肩/右肩）、u/d（肘上/肘下）和 n/f（腕部不翻转/翻转），例如“lun”`,
   UnknownPose: (e) => `没有名为“${e.pose}”的位姿；已有的位姿为 ${list(e.known)}`,
+  UnknownModel: (e) => `没有名为“${e.model}”的内置机械臂；内置的机械臂为 ${list(e.known)}`,
   BadJointIndex: (e) => `没有关节 ${e.index}：关节编号为 1 到 6`,
   Json: (e) => `无法读取机器人模型的 JSON：${e.detail}`,
   InvalidModel: (e, p) => `机器人模型无效：${problem(e, p)}`,

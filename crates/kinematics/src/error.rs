@@ -67,8 +67,17 @@ codes! {
     /// per code.
     ModelProblem {
         /// `"WrongLinkCount"`: `field` is `"links"`, `value` the number of
-        /// links given, `limit` the number required (6).
+        /// links given, `limit` the most allowed (12); a model has at least one.
         WrongLinkCount,
+        /// `"NotSixRevolute"`: a [`crate::Robot`] (the arms with the closed-form
+        /// IK and the pendant's full toolset) takes six revolute, unflipped
+        /// links; `field` is `"links"` (`value` the number given, `limit` 6)
+        /// or the first link's `kind` or `flip` that is not. Any other chain is
+        /// a [`crate::Chain`].
+        NotSixRevolute,
+        /// `"WrongPoseLength"`: `field` is a named pose's `q`, `value` its
+        /// length, `limit` the model's number of links.
+        WrongPoseLength,
         /// `"NotFinite"`: `value` is NaN or ±∞; `limit` the largest magnitude
         /// the field may have (m or rad).
         NotFinite,
@@ -78,8 +87,8 @@ codes! {
         /// `"ReversedLimits"`: `field` is a joint's `qlim`, `value` its lower
         /// and `limit` its upper limit (rad), and not `value < limit`.
         ReversedLimits,
-        /// `"LimitSpanTooLarge"`: `field` is a joint's `qlim`, `value` the
-        /// span `max − min` (rad), more than `limit` (two turns, 4π).
+        /// `"LimitSpanTooLarge"`: `field` is a revolute joint's `qlim`, `value`
+        /// the span `max − min` (rad), more than `limit` (three turns, 6π).
         LimitSpanTooLarge,
         /// `"BadLastRow"`: `field` is an element of the last row of the base
         /// or tool transform, `value` the element, which differs from 0 (or 1
@@ -376,6 +385,13 @@ pub enum KinematicsError {
         /// The names that exist.
         known: Vec<String>,
     },
+    /// A bundled model does not exist.
+    UnknownModel {
+        /// The name asked for.
+        name: String,
+        /// The bundled models' names.
+        known: Vec<String>,
+    },
     /// JSON text could not be read as a robot model.
     Json {
         /// The parser's message.
@@ -504,6 +520,7 @@ impl KinematicsError {
             InvalidTime { .. } => "InvalidTime",
             NotATransform { .. } => "NotATransform",
             UnknownPose { .. } => "UnknownPose",
+            UnknownModel { .. } => "UnknownModel",
             Json { .. } => "Json",
             BadJointIndex { .. } => "BadJointIndex",
             BadJogFrame { .. } => "BadJogFrame",
@@ -562,8 +579,16 @@ impl KinematicsError {
             }
             InvalidModel { problem, .. } => match problem {
                 ModelProblem::WrongLinkCount => {
-                    "invalid robot model: a robot needs exactly {limit} links, this model \
-                     has {value}"
+                    "invalid robot model: a robot has 1 to {limit} links, this model has \
+                     {value}"
+                }
+                ModelProblem::NotSixRevolute => {
+                    "invalid robot model: {field}: this arm type needs exactly {limit} \
+                     revolute, unflipped links (the model has {value})"
+                }
+                ModelProblem::WrongPoseLength => {
+                    "invalid robot model: the named pose {field} has {value} values, one \
+                     per joint of the model's {limit}"
                 }
                 ModelProblem::NotFinite => {
                     "invalid robot model: {field} is {value}; it must be a finite number"
@@ -578,7 +603,7 @@ impl KinematicsError {
                 }
                 ModelProblem::LimitSpanTooLarge => {
                     "invalid robot model: the joint limits {field} span {value:deg}, more \
-                     than the two full turns ({limit:deg}) allowed"
+                     than the three full turns ({limit:deg}) allowed"
                 }
                 ModelProblem::BadLastRow => {
                     "invalid robot model: {field} is {value}, but the last row of a \
@@ -677,6 +702,7 @@ impl KinematicsError {
                 }
             },
             UnknownPose { .. } => "no pose named \"{pose}\"; known poses: {known}",
+            UnknownModel { .. } => "no bundled model named \"{model}\"; known models: {known}",
             Json { .. } => "robot model JSON could not be read: {detail}",
             BadJointIndex { .. } => {
                 "joint index {index} is out of range: joints are numbered 1 to 6"
@@ -868,6 +894,9 @@ impl KinematicsError {
             ],
             UnknownPose { name, known } => {
                 vec![("pose", text(name)), ("known", List(known.clone()))]
+            }
+            UnknownModel { name, known } => {
+                vec![("model", text(name)), ("known", List(known.clone()))]
             }
             Json { message } => vec![("detail", text(message))],
             BadJointIndex { index } => vec![("index", Int(*index))],

@@ -279,7 +279,7 @@ impl PumaGeometry {
                         links[i].offset,
                     )
                 }));
-                let last = links[NJOINTS - 1];
+                let last = &links[NJOINTS - 1];
                 (quads, trans(last.a, 0.0, 0.0).compose(&rot_x(last.alpha)))
             }
         };

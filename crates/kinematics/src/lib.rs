@@ -49,6 +49,7 @@
 //! ```
 
 mod approach;
+mod chain;
 pub mod collision;
 mod error;
 pub mod fk;
@@ -57,6 +58,9 @@ pub mod jacobian;
 pub mod jog;
 mod joint_move;
 mod math;
+#[cfg(feature = "json")]
+mod models;
+mod numeric_ik;
 pub mod orientation;
 pub mod plan;
 pub mod presets;
@@ -67,6 +71,7 @@ mod transform;
 pub mod workspace;
 
 pub use approach::{approach_duration, APPROACH_SPEED, MIN_APPROACH_DURATION};
+pub use chain::{Chain, MAX_DOF};
 pub use collision::{Body, BodySizes, Contact};
 pub use error::{
     check_finite, js_number, placeholders, render, to_fixed, Field, GeometryProblem, Jump,
@@ -77,6 +82,9 @@ pub use ik::{Configuration, Elbow, IkSolution, Shoulder, Wrist};
 pub use jacobian::Singularities;
 pub use jog::{Jog, JogFrame, Step, MAX_JOG_STEP};
 pub use joint_move::{JointMove, CONTACT_TOLERANCE};
+#[cfg(feature = "json")]
+pub use models::bundled_models;
+pub use numeric_ik::{NumericIk, IK_TOLERANCE};
 pub use orientation::{eul2tr, noa, pose_distance, rpy2tr, tr2eul, tr2rpy, xyz_rpy2tr, RpyOrder};
 pub use plan::{PlanOptions, PlanProblem, ProgramPlan};
 pub use program::{
@@ -84,8 +92,8 @@ pub use program::{
     PROGRAM_VERSION,
 };
 pub use robot::{
-    DhConvention, Joints, Link, NamedPose, Robot, RobotModel, MAX_JOINT_ANGLE, MAX_LENGTH,
-    MAX_LINK_ANGLE, NJOINTS,
+    DhConvention, JointKind, Joints, Link, NamedPose, Robot, RobotModel, MAX_JOINT_ANGLE,
+    MAX_JOINT_SPAN, MAX_LENGTH, MAX_LINKS, MAX_LINK_ANGLE, NJOINTS,
 };
 pub use traj::{
     colon, ctraj, jtraj, time_vector, trapezoidal, CartesianJointPath, CartesianTrajectory,

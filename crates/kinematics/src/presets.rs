@@ -54,7 +54,7 @@ fn named_poses() -> Vec<NamedPose> {
     let pose = |name: &str, description: &str, q: Joints| NamedPose {
         name: name.into(),
         description: description.into(),
-        q,
+        q: q.to_vec(),
     };
     vec![
         pose(
@@ -84,9 +84,8 @@ fn table1(name: &str, limits_deg: [[f64; 2]; 6]) -> Robot {
         name: name.into(),
         convention: DhConvention::Modified,
         links,
-        base: RobotModel::IDENTITY_ROWS,
-        tool: RobotModel::IDENTITY_ROWS,
         named: named_poses(),
+        ..RobotModel::default()
     };
     // Neither `expect` (the error's `Debug`) nor `{e}` (its `Display`):
     // either would link Rust's float formatting (~20 KB) into the wasm
@@ -94,6 +93,23 @@ fn table1(name: &str, limits_deg: [[f64; 2]; 6]) -> Robot {
     match Robot::new(model) {
         Ok(robot) => robot,
         Err(_) => panic!("Table 1 is a valid model"),
+    }
+}
+
+impl Default for RobotModel {
+    /// No links, modified DH, identity base and tool, no named poses.
+    fn default() -> Self {
+        Self {
+            name: String::new(),
+            convention: DhConvention::default(),
+            links: Vec::new(),
+            base: Self::IDENTITY_ROWS,
+            tool: Self::IDENTITY_ROWS,
+            named: Vec::new(),
+            source: String::new(),
+            notes: String::new(),
+            qlim_assumed: false,
+        }
     }
 }
 

@@ -10,8 +10,11 @@ use crate::error::{
 use crate::ik::PumaGeometry;
 use crate::transform::{is_rigid, Frame};
 
-/// Number of joints of every robot this crate models.
+/// Number of joints of a [`Robot`] (the six-revolute arms with the closed-form IK).
 pub const NJOINTS: usize = 6;
+
+/// The most links a model (a [`crate::Chain`]) may have.
+pub const MAX_LINKS: usize = 12;
 
 /// The largest magnitude (m) of a link length `a`, a link offset `d` and a
 /// base or tool translation: far beyond any arm, and small enough that every
@@ -23,8 +26,12 @@ pub const MAX_LENGTH: f64 = 100.0;
 pub const MAX_LINK_ANGLE: f64 = std::f64::consts::TAU;
 
 /// The largest magnitude (rad) of a joint limit and of a named pose's joint
-/// value, and the largest span `max − min` of a joint's limits: two turns, 4π.
+/// value: two turns, 4π (the span of a joint's limits is bounded by [`MAX_JOINT_SPAN`]).
 pub const MAX_JOINT_ANGLE: f64 = 2.0 * std::f64::consts::TAU;
+
+/// The widest span `max − min` (rad) of a revolute joint's limits: three turns, 6π (the
+/// IRB140's sixth joint turns ±400°).
+pub const MAX_JOINT_SPAN: f64 = 3.0 * std::f64::consts::TAU;
 
 /// A joint vector: one angle per joint, rad, joint 1 first.
 pub type Joints = [f64; NJOINTS];
@@ -43,35 +50,174 @@ pub enum DhConvention {
     Standard,
 }
 
-/// One revolute link.
+/// What a joint does: turn about its axis or slide along it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum JointKind {
+    /// The joint turns: `theta = s·q + offset` (rad), `d` fixed.
+    #[default]
+    Revolute,
+    /// The joint slides: `d = s·q + offset` (m), `theta` fixed.
+    Prismatic,
+}
+
+/// One link: its DH parameters, its joint's kind and limits.
 ///
-/// Lengths in metres, angles in radians. The joint angle that enters the
-/// transform is `theta = q + offset`, where `q` is the joint coordinate the
-/// user sees (sliders, limits, trajectories).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// Lengths in metres, angles in radians. The joint variable `q` (what the
+/// user sees: sliders, limits, trajectories) enters the transform as
+/// `s·q + offset`, `s = −1` for a flipped joint, else 1: as `theta` for a
+/// revolute joint, as `d` for a prismatic one (the toolbox's convention).
+/// The JSON form has, for a revolute link, `alpha, a, d, offset, qlim`; for a
+/// prismatic one, `"kind": "prismatic"` and `alpha, a, theta, offset, qlim`
+/// (a `d` there is an error, as a `theta` is on a revolute link); `name` and
+/// `"flip": true` are optional.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "LinkForm", into = "LinkForm")]
 pub struct Link {
+    /// Revolute (the default) or prismatic.
+    pub kind: JointKind,
+    /// The joint's name (e.g. `"shoulder_pan"`), if the model gives one.
+    pub name: Option<String>,
     /// Link twist, rad (`alpha_{i-1}` in modified DH, `alpha_i` in standard DH).
     pub alpha: f64,
     /// Link length, m (`a_{i-1}` in modified DH, `a_i` in standard DH).
     pub a: f64,
-    /// Link offset along the joint axis, m.
+    /// Link offset along the joint axis, m: a revolute joint's (a prismatic
+    /// joint's is its variable; this is 0 then).
     pub d: f64,
-    /// Joint-angle offset, rad: `theta = q + offset`.
-    #[serde(default)]
+    /// Joint angle, rad: a prismatic joint's (a revolute joint's is its
+    /// variable; this is 0 then).
+    pub theta: f64,
+    /// The joint variable's offset (rad, or m for a prismatic joint).
     pub offset: f64,
-    /// Joint limits `[min, max]` of `q`, rad.
+    /// Joint limits `[min, max]` of `q` (rad, or m for a prismatic joint).
     pub qlim: [f64; 2],
+    /// The joint turns or slides the other way (`s = −1`), as the toolbox's
+    /// `flip` (the Jaco's and Mico's first joint).
+    pub flip: bool,
 }
 
 impl Link {
-    /// A link with zero offset.
+    /// A revolute link with zero offset, unflipped and unnamed.
     pub const fn new(alpha: f64, a: f64, d: f64, qlim: [f64; 2]) -> Self {
         Self {
+            kind: JointKind::Revolute,
+            name: None,
             alpha,
             a,
             d,
+            theta: 0.0,
             offset: 0.0,
             qlim,
+            flip: false,
+        }
+    }
+
+    /// A prismatic link (`d = q + offset`) with zero offset, unflipped and unnamed.
+    pub const fn prismatic(alpha: f64, a: f64, theta: f64, qlim: [f64; 2]) -> Self {
+        Self {
+            kind: JointKind::Prismatic,
+            name: None,
+            alpha,
+            a,
+            d: 0.0,
+            theta,
+            offset: 0.0,
+            qlim,
+            flip: false,
+        }
+    }
+
+    /// The joint variable's sign `s`: −1 for a flipped joint, else 1.
+    pub fn sign(&self) -> f64 {
+        if self.flip {
+            -1.0
+        } else {
+            1.0
+        }
+    }
+
+    /// `(theta, d)` of the link at joint value `q` (rad, or m).
+    pub fn theta_d(&self, q: f64) -> (f64, f64) {
+        let v = self.sign() * q + self.offset;
+        match self.kind {
+            JointKind::Revolute => (v, self.d),
+            JointKind::Prismatic => (self.theta, v),
+        }
+    }
+}
+
+/// A link's JSON form: the fields a kind does not have are absent.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LinkForm {
+    #[serde(default, skip_serializing_if = "is_revolute")]
+    kind: JointKind,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    name: Option<String>,
+    alpha: f64,
+    a: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    d: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    theta: Option<f64>,
+    #[serde(default)]
+    offset: f64,
+    qlim: [f64; 2],
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    flip: bool,
+}
+
+fn is_revolute(kind: &JointKind) -> bool {
+    *kind == JointKind::Revolute
+}
+
+impl TryFrom<LinkForm> for Link {
+    type Error = String;
+    fn try_from(f: LinkForm) -> std::result::Result<Self, String> {
+        let (d, theta) = match (f.kind, f.d, f.theta) {
+            (JointKind::Revolute, _, Some(_)) => {
+                return Err(
+                    "a revolute link has no `theta`: its theta is the joint variable".into(),
+                )
+            }
+            (JointKind::Prismatic, Some(_), _) => {
+                return Err("a prismatic link has no `d`: its d is the joint variable".into())
+            }
+            (JointKind::Revolute, Some(d), None) => (d, 0.0),
+            (JointKind::Prismatic, None, Some(theta)) => (0.0, theta),
+            (JointKind::Revolute, None, None) => return Err("a revolute link needs `d` (m)".into()),
+            (JointKind::Prismatic, None, None) => {
+                return Err("a prismatic link needs `theta` (rad)".into())
+            }
+        };
+        Ok(Link {
+            kind: f.kind,
+            name: f.name,
+            alpha: f.alpha,
+            a: f.a,
+            d,
+            theta,
+            offset: f.offset,
+            qlim: f.qlim,
+            flip: f.flip,
+        })
+    }
+}
+
+impl From<Link> for LinkForm {
+    fn from(l: Link) -> Self {
+        let revolute = l.kind == JointKind::Revolute;
+        LinkForm {
+            kind: l.kind,
+            name: l.name,
+            alpha: l.alpha,
+            a: l.a,
+            d: revolute.then_some(l.d),
+            theta: (!revolute).then_some(l.theta),
+            offset: l.offset,
+            qlim: l.qlim,
+            flip: l.flip,
         }
     }
 }
@@ -114,8 +260,8 @@ pub struct NamedPose {
     /// What the pose is, in a sentence.
     #[serde(default)]
     pub description: String,
-    /// The joint vector, rad.
-    pub q: Joints,
+    /// The joint vector (rad, or m for a prismatic joint), one value per link.
+    pub q: Vec<f64>,
 }
 
 /// The serialised form of a [`Robot`]: plain data, no validation.
@@ -130,7 +276,7 @@ pub struct RobotModel {
     /// The DH convention of `links`.
     #[serde(default)]
     pub convention: DhConvention,
-    /// Exactly six revolute links, joint 1 first.
+    /// 1 to [`MAX_LINKS`] links, joint 1 first ([`Robot`] takes six revolute ones).
     pub links: Vec<Link>,
     /// Pose of frame 0 in the world, 4×4 rows.
     #[serde(default = "identity_rows")]
@@ -141,6 +287,15 @@ pub struct RobotModel {
     /// Named poses.
     #[serde(default)]
     pub named: Vec<NamedPose>,
+    /// Where the model comes from (e.g. the toolbox class it was written from); informational.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub source: String,
+    /// Notes on the model (e.g. which limits were assumed); informational.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub notes: String,
+    /// Whether some joint limits were assumed (the source gives none); informational.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub qlim_assumed: bool,
 }
 
 fn identity_rows() -> [[f64; 4]; 4] {
@@ -253,6 +408,87 @@ fn check_frame(what: &str, rows: &[[f64; 4]; 4]) -> Result<()> {
     })
 }
 
+/// The bound on a joint value (and on a limit) of a link's kind: [`MAX_JOINT_ANGLE`] rad for a
+/// revolute joint, [`MAX_LENGTH`] m for a prismatic one.
+pub(crate) fn joint_bound(kind: JointKind) -> f64 {
+    match kind {
+        JointKind::Revolute => MAX_JOINT_ANGLE,
+        JointKind::Prismatic => MAX_LENGTH,
+    }
+}
+
+/// Checks a model's parts for any chain: 1 to [`MAX_LINKS`] links, every parameter finite and
+/// bounded, limits ordered and at most two turns (or [`MAX_LENGTH`]) wide, base and tool rigid,
+/// named poses of the model's length and bounded. The one validation [`Robot::new`] and
+/// [`crate::Chain::new`] share.
+pub(crate) fn check_model_parts(
+    links: &[Link],
+    base: &[[f64; 4]; 4],
+    tool: &[[f64; 4]; 4],
+    named: &[NamedPose],
+) -> Result<()> {
+    if links.is_empty() || links.len() > MAX_LINKS {
+        return Err(invalid(
+            "links".into(),
+            ModelProblem::WrongLinkCount,
+            links.len() as f64,
+            MAX_LINKS as f64,
+        ));
+    }
+    for (i, link) in links.iter().enumerate() {
+        let bound = joint_bound(link.kind);
+        let offset_bound = match link.kind {
+            JointKind::Revolute => MAX_LINK_ANGLE,
+            JointKind::Prismatic => MAX_LENGTH,
+        };
+        let fields = [
+            ("alpha", link.alpha, MAX_LINK_ANGLE),
+            ("a", link.a, MAX_LENGTH),
+            ("d", link.d, MAX_LENGTH),
+            ("theta", link.theta, MAX_LINK_ANGLE),
+            ("offset", link.offset, offset_bound),
+            ("qlim[0]", link.qlim[0], bound),
+            ("qlim[1]", link.qlim[1], bound),
+        ];
+        for (name, value, limit) in fields {
+            check_bounded(|| format!("links[{i}].{name}"), value, limit)?;
+        }
+        let [lo, hi] = link.qlim;
+        let field = || format!("links[{i}].qlim");
+        if lo >= hi {
+            return Err(invalid(field(), ModelProblem::ReversedLimits, lo, hi));
+        }
+        if link.kind == JointKind::Revolute && hi - lo > MAX_JOINT_SPAN {
+            return Err(invalid(
+                field(),
+                ModelProblem::LimitSpanTooLarge,
+                hi - lo,
+                MAX_JOINT_SPAN,
+            ));
+        }
+    }
+    check_frame("base", base)?;
+    check_frame("tool", tool)?;
+    for (k, pose) in named.iter().enumerate() {
+        if pose.q.len() != links.len() {
+            return Err(invalid(
+                format!("named[{k}].q"),
+                ModelProblem::WrongPoseLength,
+                pose.q.len() as f64,
+                links.len() as f64,
+            ));
+        }
+        for (j, &v) in pose.q.iter().enumerate() {
+            check_bounded(
+                || format!("named[{k}].q[{j}]"),
+                v,
+                joint_bound(links[j].kind),
+            )?;
+        }
+    }
+    Ok(())
+}
+
 impl Robot {
     /// Validates `model` and builds the robot.
     ///
@@ -278,51 +514,34 @@ impl Robot {
             base,
             tool,
             named,
+            ..
         } = model;
-        let links: [Link; NJOINTS] = links.try_into().map_err(|l: Vec<Link>| {
-            invalid(
+        check_model_parts(&links, &base, &tool, &named)?;
+        if links.len() != NJOINTS {
+            return Err(invalid(
                 "links".into(),
-                ModelProblem::WrongLinkCount,
-                l.len() as f64,
+                ModelProblem::NotSixRevolute,
+                links.len() as f64,
                 NJOINTS as f64,
-            )
-        })?;
-        for (i, link) in links.iter().enumerate() {
-            let fields = [
-                ("alpha", link.alpha, MAX_LINK_ANGLE),
-                ("a", link.a, MAX_LENGTH),
-                ("d", link.d, MAX_LENGTH),
-                ("offset", link.offset, MAX_LINK_ANGLE),
-                ("qlim[0]", link.qlim[0], MAX_JOINT_ANGLE),
-                ("qlim[1]", link.qlim[1], MAX_JOINT_ANGLE),
-            ];
-            for (name, value, limit) in fields {
-                check_bounded(|| format!("links[{i}].{name}"), value, limit)?;
-            }
-            let [lo, hi] = link.qlim;
-            let field = || format!("links[{i}].qlim");
-            if lo >= hi {
-                return Err(invalid(field(), ModelProblem::ReversedLimits, lo, hi));
-            }
-            if hi - lo > MAX_JOINT_ANGLE {
-                return Err(invalid(
-                    field(),
-                    ModelProblem::LimitSpanTooLarge,
-                    hi - lo,
-                    MAX_JOINT_ANGLE,
-                ));
-            }
+            ));
         }
-        check_frame("base", &base)?;
-        check_frame("tool", &tool)?;
+        if let Some((i, link)) = links
+            .iter()
+            .enumerate()
+            .find(|(_, l)| l.kind != JointKind::Revolute || l.flip)
+        {
+            let field = if link.flip { "flip" } else { "kind" };
+            return Err(invalid(
+                format!("links[{i}].{field}"),
+                ModelProblem::NotSixRevolute,
+                links.len() as f64,
+                NJOINTS as f64,
+            ));
+        }
+        let links: [Link; NJOINTS] = links.try_into().expect("six links");
         let base = matrix_of(&base);
         let tool = matrix_of(&tool);
-        for (k, pose) in named.iter().enumerate() {
-            for (j, &v) in pose.q.iter().enumerate() {
-                check_bounded(|| format!("named[{k}].q[{j}]"), v, MAX_JOINT_ANGLE)?;
-            }
-        }
-        let twist_kind = links.map(|l| TwistKind::of(l.alpha));
+        let twist_kind = std::array::from_fn(|i| TwistKind::of(links[i].alpha));
         // Exact cosines and sines for the right-angle twists, as the link
         // update's axis swaps use them (cos 90° is 0, not 6e-17).
         let twist_trig: [(f64, f64); NJOINTS] = std::array::from_fn(|i| match twist_kind[i] {
@@ -388,6 +607,7 @@ impl Robot {
             base: rows_of(&self.base),
             tool: rows_of(&self.tool),
             named: self.named.clone(),
+            ..RobotModel::default()
         }
     }
 
@@ -418,7 +638,7 @@ impl Robot {
 
     /// Joint limits `[min, max]` per joint, rad.
     pub fn qlim(&self) -> [[f64; 2]; NJOINTS] {
-        self.links.map(|l| l.qlim)
+        std::array::from_fn(|i| self.links[i].qlim)
     }
 
     /// The named poses.
@@ -434,7 +654,7 @@ impl Robot {
         self.named
             .iter()
             .find(|p| p.name == name)
-            .map(|p| p.q)
+            .map(|p| to_array("named pose", &p.q).expect("validated: six finite values"))
             .ok_or_else(|| KinematicsError::UnknownPose {
                 name: name.to_owned(),
                 known: self.named.iter().map(|p| p.name.clone()).collect(),

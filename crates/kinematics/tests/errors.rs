@@ -141,7 +141,7 @@ both! {
 fn bad_model_json() {
     let cases = [
         ("not json", "robot model JSON could not be read"),
-        ("{\"name\": \"x\", \"links\": []}", "exactly 6 links"),
+        ("{\"name\": \"x\", \"links\": []}", "1 to 12 links, this model has 0"),
         ("{\"name\": \"x\", \"links\": [], \"colour\": 1}", "unknown field"),
     ];
     for (text, expected) in cases {
@@ -304,6 +304,10 @@ fn every_error() -> Vec<E> {
             name: "qX".into(),
             known: vec!["qA".into()],
         },
+        E::UnknownModel {
+            name: "ur6".into(),
+            known: vec!["ur5".into()],
+        },
         E::Json {
             message: "EOF".into(),
         },
@@ -360,7 +364,7 @@ fn every_template_names_only_fields_it_has() {
     let all = every_error();
     let mut kinds: Vec<&str> = all.iter().map(|e| e.kind()).collect();
     kinds.dedup();
-    assert_eq!(kinds.len(), 16, "one of each variant: {kinds:?}");
+    assert_eq!(kinds.len(), 17, "one of each variant: {kinds:?}");
     for e in &all {
         let fields = e.fields();
         let names: Vec<&str> = fields.iter().map(|(n, _)| *n).collect();

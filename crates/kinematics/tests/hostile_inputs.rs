@@ -414,7 +414,13 @@ fn extreme_models_are_refused_with_the_field() {
     assert_eq!(field_of(&model_error(|m| m.named[1].q[2] = 1e300)), ("named[1].q[2]".into(), P::TooLarge));
     assert_eq!(field_of(&model_error(|m| m.named[0].q[5] = f64::NAN)), ("named[0].q[5]".into(), P::NotFinite));
     assert_eq!(field_of(&model_error(|m| m.links[0].d = f64::INFINITY)), ("links[0].d".into(), P::NotFinite));
-    assert_eq!(field_of(&model_error(|m| m.links.pop().map(|_| ()).unwrap())), ("links".into(), P::WrongLinkCount));
+    assert_eq!(field_of(&model_error(|m| m.links.pop().map(|_| ()).unwrap())), ("named[0].q".into(), P::WrongPoseLength));
+    assert_eq!(field_of(&model_error(|m| { m.links.pop(); m.named.clear(); })), ("links".into(), P::NotSixRevolute));
+    assert_eq!(field_of(&model_error(|m| m.links.clear())), ("links".into(), P::WrongLinkCount));
+    assert_eq!(field_of(&model_error(|m| m.links = vec![m.links[0].clone(); 13])), ("links".into(), P::WrongLinkCount));
+    assert_eq!(field_of(&model_error(|m| m.links[2].kind = puma_kinematics::JointKind::Prismatic)), ("links[2].kind".into(), P::NotSixRevolute));
+    assert_eq!(field_of(&model_error(|m| m.links[0].flip = true)), ("links[0].flip".into(), P::NotSixRevolute));
+    assert_eq!(field_of(&model_error(|m| m.named[1].q.pop().map(|_| ()).unwrap())), ("named[1].q".into(), P::WrongPoseLength));
     let e = model_error(|m| m.tool[0][0] = 2.0);
     assert!(matches!(e, E::InvalidModel { problem: P::NotOrthonormal, .. }), "{e:?}");
     let e = model_error(|m| {
@@ -490,11 +496,8 @@ fn random_model(rng: &mut Rng) -> puma_kinematics::RobotModel {
                 d = 0.0;
             }
             Link {
-                alpha,
-                a,
-                d,
                 offset: rng.uniform(-TAU, TAU),
-                qlim: [lo, hi],
+                ..Link::new(alpha, a, d, [lo, hi])
             }
         })
         .collect();
@@ -526,6 +529,7 @@ fn random_model(rng: &mut Rng) -> puma_kinematics::RobotModel {
         base,
         tool,
         named: vec![],
+        ..RobotModel::default()
     }
 }
 

@@ -278,6 +278,7 @@ fn other_puma_tables_work() {
         base: RobotModel::IDENTITY_ROWS,
         tool: [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.1], [0.0, 0.0, 0.0, 1.0]],
         named: vec![],
+        ..RobotModel::default()
     };
     let mut modified = Robot::puma560().model();
     modified.links[1].d = 0.2;

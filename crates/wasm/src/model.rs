@@ -134,15 +134,16 @@ fn matrix(value: &JsValue, path: &str) -> JsResult<[[f64; 4]; 4]> {
 fn link(value: &JsValue, path: &str) -> JsResult<Link> {
     let obj = object(value, path, &["alpha", "a", "d", "offset", "qlim"])?;
     let num = |key: &str| number(&required(obj, key, path)?, &join(path, key));
+    // read in the fields' order, so the first error is the first bad field
+    let (alpha, a, d) = (num("alpha")?, num("a")?, num("d")?);
+    let offset = match field(obj, "offset") {
+        Some(v) => number(&v, &join(path, "offset"))?,
+        None => 0.0,
+    };
+    let qlim = numbers(&required(obj, "qlim", path)?, &join(path, "qlim"))?;
     Ok(Link {
-        alpha: num("alpha")?,
-        a: num("a")?,
-        d: num("d")?,
-        offset: match field(obj, "offset") {
-            Some(v) => number(&v, &join(path, "offset"))?,
-            None => 0.0,
-        },
-        qlim: numbers(&required(obj, "qlim", path)?, &join(path, "qlim"))?,
+        offset,
+        ..Link::new(alpha, a, d, qlim)
     })
 }
 
@@ -154,7 +155,7 @@ fn named_pose(value: &JsValue, path: &str) -> JsResult<NamedPose> {
             Some(v) => text(&v, &join(path, "description"))?,
             None => String::new(),
         },
-        q: numbers::<NJOINTS>(&required(obj, "q", path)?, &join(path, "q"))?,
+        q: numbers::<NJOINTS>(&required(obj, "q", path)?, &join(path, "q"))?.to_vec(),
     })
 }
 
@@ -208,6 +209,7 @@ pub fn from_json(text_: &str) -> JsResult<RobotModel> {
         base: transform("base")?,
         tool: transform("tool")?,
         named,
+        ..RobotModel::default()
     })
 }
 

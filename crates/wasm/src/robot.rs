@@ -139,7 +139,7 @@ impl Robot {
             Obj::new()
                 .set("name", p.name.as_str())
                 .set("description", p.description.as_str())
-                .set("q", joints_out(&p.q))
+                .set("q", f64s(&p.q))
                 .build()
         }))
     }

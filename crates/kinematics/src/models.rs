@@ -1,0 +1,56 @@
+//! The bundled arms: the Robotics Toolbox for Python's 24 DH models (`roboticstoolbox.models.DH`),
+//! a JSON file each in `models/` (written from the toolbox by `tests/fixtures/dh_zoo.py`, the
+//! toolbox's version in each file's `source`): the robot is data.
+
+use crate::chain::Chain;
+use crate::error::{KinematicsError, Result};
+
+/// `(name, JSON text)` of every bundled model, in the toolbox's grouping: the PUMA first, then
+/// the industrial arms, the collaborative ones, the small and the planar ones.
+const BUNDLED: [(&str, &str); 24] = [
+    ("puma560", include_str!("../models/puma560.json")),
+    ("stanford", include_str!("../models/stanford.json")),
+    ("ur3", include_str!("../models/ur3.json")),
+    ("ur5", include_str!("../models/ur5.json")),
+    ("ur10", include_str!("../models/ur10.json")),
+    ("irb140", include_str!("../models/irb140.json")),
+    ("kr5", include_str!("../models/kr5.json")),
+    ("panda", include_str!("../models/panda.json")),
+    ("lwr4", include_str!("../models/lwr4.json")),
+    ("sawyer", include_str!("../models/sawyer.json")),
+    ("baxter", include_str!("../models/baxter.json")),
+    ("jaco", include_str!("../models/jaco.json")),
+    ("mico", include_str!("../models/mico.json")),
+    ("cobra600", include_str!("../models/cobra600.json")),
+    ("al5d", include_str!("../models/al5d.json")),
+    ("orion5", include_str!("../models/orion5.json")),
+    ("p8", include_str!("../models/p8.json")),
+    ("planar2", include_str!("../models/planar2.json")),
+    ("planar3", include_str!("../models/planar3.json")),
+    ("twolink", include_str!("../models/twolink.json")),
+    ("hyper", include_str!("../models/hyper.json")),
+    ("hyper3d", include_str!("../models/hyper3d.json")),
+    ("coil", include_str!("../models/coil.json")),
+    ("ball", include_str!("../models/ball.json")),
+];
+
+/// The names of the bundled models (lower case: `"puma560"`, `"ur5"`, …), in [`BUNDLED`]'s order.
+pub fn bundled_models() -> impl Iterator<Item = &'static str> {
+    BUNDLED.iter().map(|(name, _)| *name)
+}
+
+impl Chain {
+    /// The bundled model called `name` (one of [`bundled_models`]).
+    ///
+    /// # Errors
+    /// [`KinematicsError::UnknownModel`] listing the known names.
+    pub fn bundled(name: &str) -> Result<Chain> {
+        let (_, text) = BUNDLED.iter().find(|(n, _)| *n == name).ok_or_else(|| {
+            KinematicsError::UnknownModel {
+                name: name.to_owned(),
+                known: bundled_models().map(str::to_owned).collect(),
+            }
+        })?;
+        Chain::from_json(text)
+    }
+}

@@ -1,0 +1,288 @@
+//! Numeric inverse kinematics for any [`Chain`]: Levenberg–Marquardt on the pose error, inside
+//! the joint limits, seeded from the caller's `qref` and then from seeds spread over the limits,
+//! returning every distinct solution found (the IK panel's ghost arms), nearest `qref` first.
+//!
+//! The pose error is the toolbox's (`ikine_LM`'s): the translation difference and the
+//! rotation `R_target · Rᵀ` as an angle-axis vector, both in the world frame. A step solves
+//! the damped normal equations in task space, `Δq = Jᵀ (J Jᵀ + λ I₆)⁻¹ e` (a 6 × 6 Cholesky
+//! for any number of joints: the same step as `(JᵀJ + λI)⁻¹ Jᵀ e`), is projected into the
+//! joint limits (a revolute joint first tries a whole turn back into its range), and is taken
+//! only when it lowers the error (λ shrinks threefold then, and grows fourfold on a refused
+//! step), so near a solution it is Gauss–Newton and converges quadratically. A chain of fewer
+//! than six joints converges to the pose it can reach (exactly, for a target its own `fkine`
+//! made); one of more takes the solution its projected steps lead to, inside the limits.
+
+use nalgebra::{Matrix4, Matrix6, Vector3, Vector6};
+
+use crate::chain::Chain;
+use crate::error::{check_finite, Result};
+use crate::robot::{DhConvention, JointKind};
+use crate::transform::transform_from_row_major;
+
+/// How close `fkine(solution)` is to the target for a solution to count: every element of the
+/// 4 × 4 pose (m for the translation) within this.
+pub const IK_TOLERANCE: f64 = 1e-9;
+
+/// Options of [`Chain::ikine_numeric`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NumericIk {
+    /// Seeds tried after `qref` (spread over the joint limits, the same every call).
+    pub restarts: usize,
+    /// The most LM iterations from one seed (refused steps included).
+    pub max_iterations: usize,
+    /// Stop as soon as this many distinct solutions are found (`usize::MAX`: try every seed).
+    pub max_solutions: usize,
+}
+
+impl Default for NumericIk {
+    /// 100 restarts (as the toolbox's `ikine_LM`), 100 iterations each, every seed tried.
+    fn default() -> Self {
+        Self {
+            restarts: 100,
+            max_iterations: 100,
+            max_solutions: usize::MAX,
+        }
+    }
+}
+
+/// Stop iterating once the pose error's norm is below this (m and rad).
+const CONVERGED: f64 = 1e-14;
+/// Two solutions are the same when no joint differs by more than this (rad or m).
+const SAME: f64 = 1e-6;
+const LAMBDA_START: f64 = 1e-2;
+const LAMBDA_MIN: f64 = 1e-15;
+const LAMBDA_MAX: f64 = 1e8;
+
+/// The pose error `[p_target − p; angle-axis(R_target Rᵀ)]` (the toolbox's `angle_axis`).
+fn pose_error(t: &Matrix4<f64>, target: &Matrix4<f64>) -> Vector6<f64> {
+    let mut e = Vector6::zeros();
+    for r in 0..3 {
+        e[r] = target[(r, 3)] - t[(r, 3)];
+    }
+    // R = R_target · Rᵀ
+    let r = |i: usize, j: usize| (0..3).map(|k| target[(i, k)] * t[(j, k)]).sum::<f64>();
+    let li = Vector3::new(r(2, 1) - r(1, 2), r(0, 2) - r(2, 0), r(1, 0) - r(0, 1));
+    let tr = r(0, 0) + r(1, 1) + r(2, 2);
+    let ln = li.norm();
+    let w = if ln > 1e-10 || (ln > 0.0 && tr > 0.0) {
+        li * (ln.atan2(tr - 1.0) / ln)
+    } else if tr > 0.0 {
+        Vector3::zeros()
+    } else {
+        // a half turn: the axis from the diagonal (the toolbox's choice)
+        Vector3::new(r(0, 0) + 1.0, r(1, 1) + 1.0, r(2, 2) + 1.0) * std::f64::consts::FRAC_PI_2
+    };
+    e[3] = w.x;
+    e[4] = w.y;
+    e[5] = w.z;
+    e
+}
+
+/// The largest element difference of two poses.
+fn pose_gap(a: &Matrix4<f64>, b: &Matrix4<f64>) -> f64 {
+    (a - b).abs().max()
+}
+
+/// The `k`-th point (from 1) of the Halton sequence in base `base`, in (0, 1).
+fn halton(mut k: usize, base: usize) -> f64 {
+    let (mut f, mut x) = (1.0, 0.0);
+    while k > 0 {
+        f /= base as f64;
+        x += f * (k % base) as f64;
+        k /= base;
+    }
+    x
+}
+
+const PRIMES: [usize; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
+
+impl Chain {
+    /// The tool pose at `q` and the 6 × dof world Jacobian there (row-major, into `j`), in one
+    /// pass over the links.
+    fn pose_and_jacobian(&self, q: &[f64], j: &mut [f64]) -> Matrix4<f64> {
+        let n = self.dof();
+        let mut axes = [(Vector3::zeros(), Vector3::zeros()); crate::chain::MAX_DOF];
+        let mut frame = *self.base();
+        for (i, (link, &qi)) in self.links().iter().zip(q).enumerate() {
+            let (theta, d) = link.theta_d(qi);
+            let a = crate::chain::dh_matrix(self.convention(), link.alpha, link.a, theta, d);
+            if self.convention() == DhConvention::Modified {
+                frame *= a;
+            }
+            axes[i] = (
+                Vector3::new(frame[(0, 2)], frame[(1, 2)], frame[(2, 2)]),
+                Vector3::new(frame[(0, 3)], frame[(1, 3)], frame[(2, 3)]),
+            );
+            if self.convention() == DhConvention::Standard {
+                frame *= a;
+            }
+        }
+        let t = frame * self.tool();
+        let pe = Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
+        for (i, link) in self.links().iter().enumerate() {
+            let (z, o) = axes[i];
+            let s = link.sign();
+            let (v, w) = match link.kind {
+                JointKind::Revolute => (z.cross(&(pe - o)) * s, z * s),
+                JointKind::Prismatic => (z * s, Vector3::zeros()),
+            };
+            for r in 0..3 {
+                j[r * n + i] = v[r];
+                j[(r + 3) * n + i] = w[r];
+            }
+        }
+        t
+    }
+
+    /// `q` moved into the limits: a revolute joint outside its range first by a whole turn (if
+    /// that lands inside), then every joint clamped.
+    fn project_into_limits(&self, q: &mut [f64]) {
+        use std::f64::consts::TAU;
+        for (v, link) in q.iter_mut().zip(self.links()) {
+            let [lo, hi] = link.qlim;
+            if link.kind == JointKind::Revolute && !(lo..=hi).contains(v) {
+                let turns = ((lo - *v) / TAU).ceil();
+                let w = *v + turns * TAU;
+                if (lo..=hi).contains(&w) {
+                    *v = w;
+                }
+            }
+            #[allow(clippy::manual_clamp)] // no float formatting in the module (see error.rs)
+            {
+                *v = v.max(lo).min(hi);
+            }
+        }
+    }
+
+    /// One Levenberg–Marquardt descent from `seed` (inside the limits): the joint vector it ends
+    /// at, if `fkine` of it is within [`IK_TOLERANCE`] of `target` element by element.
+    pub(crate) fn lm_from(
+        &self,
+        target: &Matrix4<f64>,
+        seed: &[f64],
+        max_iterations: usize,
+    ) -> Option<Vec<f64>> {
+        let n = self.dof();
+        let mut q = seed.to_vec();
+        self.project_into_limits(&mut q);
+        let mut jac = [0.0; 6 * crate::chain::MAX_DOF];
+        let j = &mut jac[..6 * n];
+        let mut t = self.pose_and_jacobian(&q, j);
+        let mut e = pose_error(&t, target);
+        let mut cost = e.norm_squared();
+        let mut lambda = LAMBDA_START;
+        let mut trial = vec![0.0; n];
+        let mut jtrial = [0.0; 6 * crate::chain::MAX_DOF];
+        for _ in 0..max_iterations {
+            if cost.sqrt() < CONVERGED {
+                break;
+            }
+            // (J Jᵀ + λ I) y = e, Δq = Jᵀ y
+            let mut a =
+                Matrix6::from_fn(|r, c| (0..n).map(|k| j[r * n + k] * j[c * n + k]).sum::<f64>());
+            for d in 0..6 {
+                a[(d, d)] += lambda;
+            }
+            let Some(chol) = a.cholesky() else {
+                lambda = (lambda * 4.0).min(LAMBDA_MAX);
+                continue;
+            };
+            let y = chol.solve(&e);
+            for (k, v) in trial.iter_mut().enumerate() {
+                *v = q[k] + (0..6).map(|r| j[r * n + k] * y[r]).sum::<f64>();
+            }
+            self.project_into_limits(&mut trial);
+            let jt = &mut jtrial[..6 * n];
+            let t2 = self.pose_and_jacobian(&trial, jt);
+            let e2 = pose_error(&t2, target);
+            let cost2 = e2.norm_squared();
+            if cost2 < cost {
+                q.copy_from_slice(&trial);
+                j.copy_from_slice(jt);
+                t = t2;
+                e = e2;
+                cost = cost2;
+                lambda = (lambda / 3.0).max(LAMBDA_MIN);
+            } else {
+                lambda *= 4.0;
+                if lambda > LAMBDA_MAX {
+                    break; // no step lowers the error: a local minimum or a limit
+                }
+            }
+        }
+        (pose_gap(&t, target) <= IK_TOLERANCE).then_some(q)
+    }
+
+    /// The `k`-th spread seed (from 1): a Halton point inside the joint limits (a revolute
+    /// joint wider than a turn is seeded within one turn of the middle of its range).
+    fn seed(&self, k: usize) -> Vec<f64> {
+        use std::f64::consts::{PI, TAU};
+        self.links()
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                let [mut lo, mut hi] = l.qlim;
+                if l.kind == JointKind::Revolute && hi - lo > TAU {
+                    let mid = 0.5 * (lo + hi);
+                    (lo, hi) = (mid - PI, mid + PI);
+                }
+                lo + (hi - lo) * halton(k, PRIMES[i % PRIMES.len()])
+            })
+            .collect()
+    }
+
+    /// Every distinct solution the numeric IK finds for the world pose `target` (4 × 4), inside
+    /// the limits and with `fkine` within [`IK_TOLERANCE`] of it element by element, nearest
+    /// `qref` first (by the sum of squared joint differences). Seeded from `qref` (clamped into
+    /// the limits), then from `options.restarts` seeds spread over the limits. Empty when none
+    /// is found (the target out of reach, or beyond what the seeds lead to).
+    ///
+    /// # Errors
+    /// [`Chain::check_q`]'s for `qref`; [`crate::KinematicsError::NotFinite`] for a target
+    /// that is not finite.
+    pub fn ikine_numeric(
+        &self,
+        target: &Matrix4<f64>,
+        qref: &[f64],
+        options: &NumericIk,
+    ) -> Result<Vec<Vec<f64>>> {
+        self.check_q(qref)?;
+        check_finite("target pose T", target.as_slice())?;
+        let mut found: Vec<Vec<f64>> = Vec::new();
+        for k in 0..=options.restarts {
+            if found.len() >= options.max_solutions {
+                break;
+            }
+            let seed = if k == 0 { qref.to_vec() } else { self.seed(k) };
+            if let Some(q) = self.lm_from(target, &seed, options.max_iterations) {
+                let same = |p: &Vec<f64>| p.iter().zip(&q).all(|(a, b)| (a - b).abs() <= SAME);
+                if !found.iter().any(same) {
+                    found.push(q);
+                }
+            }
+        }
+        let dist = |q: &Vec<f64>| {
+            q.iter()
+                .zip(qref)
+                .map(|(a, b)| (a - b).powi(2))
+                .sum::<f64>()
+        };
+        found.sort_by(|a, b| dist(a).total_cmp(&dist(b)));
+        Ok(found)
+    }
+
+    /// [`Chain::ikine_numeric`] of a target given as 16 row-major numbers.
+    ///
+    /// # Errors
+    /// As [`Chain::ikine_numeric`], and [`transform_from_row_major`]'s (not 16 finite numbers,
+    /// not a rigid transform).
+    pub fn ikine_numeric_row_major(
+        &self,
+        target: &[f64],
+        qref: &[f64],
+        options: &NumericIk,
+    ) -> Result<Vec<Vec<f64>>> {
+        let t = transform_from_row_major(target)?;
+        self.ikine_numeric(&t, qref, options)
+    }
+}
