@@ -50,6 +50,10 @@ const CONVERGED: f64 = 1e-14;
 /// Two solutions are the same when no joint differs by more than this (rad or m).
 const SAME: f64 = 1e-6;
 const LAMBDA_START: f64 = 1e-2;
+/// A step that keeps more than this share of the squared error, [`STALL_STEPS`] times in a row
+/// while the error is still above 1e-6, ends the descent from a seed.
+const STALL: f64 = 0.9;
+const STALL_STEPS: usize = 8;
 const LAMBDA_MIN: f64 = 1e-15;
 const LAMBDA_MAX: f64 = 1e8;
 
@@ -171,8 +175,8 @@ impl Chain {
         let mut e = pose_error(&t, target);
         let mut cost = e.norm_squared();
         let mut lambda = LAMBDA_START;
+        let mut stalled = 0;
         let mut trial = vec![0.0; n];
-        let mut jtrial = [0.0; 6 * crate::chain::MAX_DOF];
         for _ in 0..max_iterations {
             if cost.sqrt() < CONVERGED {
                 break;
@@ -192,14 +196,19 @@ impl Chain {
                 *v = q[k] + (0..6).map(|r| j[r * n + k] * y[r]).sum::<f64>();
             }
             self.project_into_limits(&mut trial);
-            let jt = &mut jtrial[..6 * n];
-            let t2 = self.pose_and_jacobian(&trial, jt);
+            // the pose first: a refused step costs no Jacobian
+            let t2 = self.fkine_unchecked(&trial);
             let e2 = pose_error(&t2, target);
             let cost2 = e2.norm_squared();
             if cost2 < cost {
+                // a descent that has stalled far from the target is a local minimum (often
+                // against a limit): give up on this seed, the next one is likelier
+                stalled = if cost2 > STALL * cost && cost2 > 1e-12 { stalled + 1 } else { 0 };
+                if stalled >= STALL_STEPS {
+                    break;
+                }
                 q.copy_from_slice(&trial);
-                j.copy_from_slice(jt);
-                t = t2;
+                t = self.pose_and_jacobian(&q, j);
                 e = e2;
                 cost = cost2;
                 lambda = (lambda / 3.0).max(LAMBDA_MIN);
