@@ -203,7 +203,11 @@ impl Chain {
             if cost2 < cost {
                 // a descent that has stalled far from the target is a local minimum (often
                 // against a limit): give up on this seed, the next one is likelier
-                stalled = if cost2 > STALL * cost && cost2 > 1e-12 { stalled + 1 } else { 0 };
+                stalled = if cost2 > STALL * cost && cost2 > 1e-12 {
+                    stalled + 1
+                } else {
+                    0
+                };
                 if stalled >= STALL_STEPS {
                     break;
                 }
