@@ -18,6 +18,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { throwsKind } from './support/errors.mjs';
+import { findToolbox, findPython } from './support/toolbox.mjs';
 
 const root = new URL('../', import.meta.url);
 const api = await import(new URL('web/pkg/puma560.js', root).href);
@@ -146,27 +147,6 @@ const CASES = [
 
 // ---------------------------------------------------------------------------
 // Python
-
-/** `{ python }` that can import roboticstoolbox, or `{ reason }` why there is none. */
-function findToolbox() {
-  const given = process.env.PUMA_PYTHON;
-  const python = given || 'python3';
-  const r = spawnSync(python, ['-c', 'import roboticstoolbox; print(roboticstoolbox.__version__)'],
-    { encoding: 'utf8', timeout: 120_000 });
-  if (r.status === 0) return { python, version: r.stdout.trim() };
-  const why = r.error ? r.error.message : (r.stderr.trim().split('\n').pop() || `exit status ${r.status}`);
-  if (given) throw new Error(`PUMA_PYTHON=${given} cannot import roboticstoolbox: ${why}`);
-  return { reason: `python3 cannot import roboticstoolbox (${why}); set PUMA_PYTHON to an interpreter that can` };
-}
-
-/** Any Python 3 (for parsing the scripts), or null. */
-function findPython() {
-  for (const python of [process.env.PUMA_PYTHON, 'python3'].filter(Boolean)) {
-    const r = spawnSync(python, ['-c', 'import ast'], { encoding: 'utf8', timeout: 60_000 });
-    if (r.status === 0) return python;
-  }
-  return null;
-}
 
 const TOOLBOX = findToolbox();
 const PYTHON = findPython();

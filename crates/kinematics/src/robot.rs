@@ -538,7 +538,10 @@ impl Robot {
                 NJOINTS as f64,
             ));
         }
-        let links: [Link; NJOINTS] = links.try_into().expect("six links");
+        // (no `expect`: the Vec's Debug would link float formatting into the wasm module)
+        let Ok(links): std::result::Result<[Link; NJOINTS], _> = links.try_into() else {
+            unreachable!("six links, checked above")
+        };
         let base = matrix_of(&base);
         let tool = matrix_of(&tool);
         let twist_kind = std::array::from_fn(|i| TwistKind::of(links[i].alpha));
@@ -654,7 +657,12 @@ impl Robot {
         self.named
             .iter()
             .find(|p| p.name == name)
-            .map(|p| to_array("named pose", &p.q).expect("validated: six finite values"))
+            .map(|p| {
+                // six values, validated (no `expect`: see `Robot::new`)
+                let mut q = [0.0; NJOINTS];
+                q.copy_from_slice(&p.q);
+                q
+            })
             .ok_or_else(|| KinematicsError::UnknownPose {
                 name: name.to_owned(),
                 known: self.named.iter().map(|p| p.name.clone()).collect(),

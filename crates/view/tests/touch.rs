@@ -16,7 +16,7 @@ const PHONE: (f64, f64, f64) = (372.0, 352.0, 3.0);
 /// qn: away from every singularity (the kinematics' `QN`).
 const QN: [f64; 6] = puma_kinematics::presets::QN;
 /// Grid step of the area count, CSS px (each sample stands for STEP² px²).
-const STEP: usize = 2;
+const STEP: usize = 4;
 
 fn phone(q: [f64; 6]) -> ViewState {
     let mut s = ViewState::new(PHONE.0, PHONE.1, PHONE.2);

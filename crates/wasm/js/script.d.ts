@@ -1,4 +1,4 @@
-/* programToScript (see script.js): a separate module, so that pages that
+/* programToScript and modelToScript (see script.js): a separate module, so that pages that
  * never export a script do not load it. */
 import type { Program, Robot } from './puma560_bindings.js';
 
@@ -33,3 +33,12 @@ export function programToScript(
   language: ScriptLanguage,
   options?: Robot | ProgramScriptOptions,
 ): string;
+
+/**
+ * A robot model of any serial arm (the model JSON `robot.toJson()` writes and the bundled
+ * models use, as text or as a value) as the Robotics Toolbox's code: `"python"`
+ * (`rtb.DHRobot([rtb.RevoluteDH(…), rtb.PrismaticMDH(…), …])` with its base, tool and named
+ * configurations) or `"matlab"` (RTB 10, `SerialLink([Link(…)])`). Throws `BadLanguage` for
+ * another language and `readModel`'s `Json` / `InvalidModel` errors (the field named).
+ */
+export function modelToScript(model: object | string, language: ScriptLanguage): string;

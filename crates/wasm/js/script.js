@@ -36,7 +36,7 @@
 // shortest digits that read back as the same double, in Python and MATLAB
 // as in JS (Python's own `repr` prints the results the same way).
 
-import { Robot, __makeError, __programText } from './puma560_bindings.js';
+import { Robot, readModel, __makeError, __programText } from './puma560_bindings.js';
 
 /** The languages `programToScript` writes. */
 export const SCRIPT_LANGUAGES = Object.freeze(['python', 'matlab']);
@@ -245,6 +245,60 @@ function robotTitle(robot, model) {
 const deg = (rad) => (rad * 180 / Math.PI).toFixed(1);
 
 // ---------------------------------------------------------------------------
+// The robot: its links as the toolbox's constructors (shared by both scripts)
+
+/** The range of a link's limits for a comment: degrees, or metres for a prismatic joint. */
+function rangeNote(l) {
+  const [lo, hi] = l.qlim;
+  return l.kind === 'prismatic' ? `${lo.toFixed(4)}..${hi.toFixed(4)} m` : `${deg(lo)}..${deg(hi)} deg`;
+}
+
+/** The links as `rtb.RevoluteDH(…)` / `rtb.PrismaticMDH(…)` lines of a Python list. */
+function pythonLinks(model) {
+  const n = (x) => num(x, 'python');
+  const mdh = model.convention !== 'standard';
+  return model.links.map((l, i) => {
+    const prismatic = l.kind === 'prismatic';
+    const cls = `${prismatic ? 'Prismatic' : 'Revolute'}${mdh ? 'MDH' : 'DH'}`;
+    const fixed = prismatic ? `theta=${n(l.theta)}` : `d=${n(l.d)}`;
+    const [lo, hi] = l.qlim;
+    return `        rtb.${cls}(a=${n(l.a)}, alpha=${n(l.alpha)}, ${fixed}, `
+      + `offset=${n(l.offset ?? 0)}, qlim=[${n(lo)}, ${n(hi)}]${l.flip ? ', flip=True' : ''}),  `
+      + `# joint ${i + 1}: ${rangeNote(l)}`;
+  });
+}
+
+/** The links as `L(i) = Link('revolute', …)` lines (RTB 10). */
+function matlabLinks(model) {
+  const n = (x) => num(x, 'matlab');
+  const mdh = model.convention !== 'standard';
+  return model.links.map((l, i) => {
+    const prismatic = l.kind === 'prismatic';
+    const fixed = prismatic ? `'theta', ${n(l.theta)}` : `'d', ${n(l.d)}`;
+    const [lo, hi] = l.qlim;
+    return `L(${i + 1}) = Link('${prismatic ? 'prismatic' : 'revolute'}', ${fixed}, 'a', ${n(l.a)}, 'alpha', ${n(l.alpha)}, `
+      + `'offset', ${n(l.offset ?? 0)}, 'qlim', [${n(lo)} ${n(hi)}]${l.flip ? ", 'flip', true" : ''}${mdh ? ", 'modified'" : ''});  `
+      + `% joint ${i + 1}: ${rangeNote(l)}`;
+  });
+}
+
+/** The comment lines that say what a link's constructor means, in `language`. */
+function linkMeaning(model, language) {
+  const mdh = model.convention !== 'standard';
+  const comment = language === 'python' ? '#' : '%';
+  const lines = language === 'python'
+    ? [mdh
+      ? 'RevoluteMDH(a=a_{i-1}, alpha=alpha_{i-1}, d=d_i): A_i = Tx(a_{i-1}) Rx(alpha_{i-1}) Tz(d_i) Rz(q_i + offset_i).'
+      : 'RevoluteDH(a=a_i, alpha=alpha_i, d=d_i): A_i = Rz(q_i + offset_i) Tz(d_i) Tx(a_i) Rx(alpha_i).']
+    : [mdh
+      ? "Link(..., 'modified'): A_i = Tx(a_{i-1}) Rx(alpha_{i-1}) Tz(d_i) Rz(q_i + offset_i)."
+      : 'Link(...): A_i = Rz(q_i + offset_i) Tz(d_i) Tx(a_i) Rx(alpha_i).'];
+  if (model.links.some((l) => l.kind === 'prismatic')) lines.push('A prismatic link has theta fixed and d = q_i + offset_i.');
+  if (model.links.some((l) => l.flip)) lines.push('A flipped joint turns (or slides) the other way: q_i enters as -q_i.');
+  return lines.map((t) => `${comment} ${t}`);
+}
+
+// ---------------------------------------------------------------------------
 // The program
 
 function describeMove(m, i, str, language) {
@@ -445,12 +499,7 @@ function pythonScript(data, model, title, wrist, dt) {
   const str = pythonString;
   const matrix = (m) => `np.array([${m.map(vec).join(', ')}])`;
   const moves = data.moves;
-  const mdh = model.convention !== 'standard';
-  const links = model.links.map((l, i) => {
-    const [lo, hi] = l.qlim;
-    return `        rtb.${mdh ? 'RevoluteMDH' : 'RevoluteDH'}(a=${n(l.a)}, alpha=${n(l.alpha)}, d=${n(l.d)}, `
-      + `offset=${n(l.offset ?? 0)}, qlim=[${n(lo)}, ${n(hi)}]),  # joint ${i + 1}: ${deg(lo)}..${deg(hi)} deg`;
-  });
+  const links = pythonLinks(model);
   const calls = moves.flatMap((m, i) => [
     `# ${describeMove(m, i, str, 'python')}`,
     m.type === 'Wait' ? `wait(${n(m.duration)})`
@@ -474,9 +523,7 @@ function pythonScript(data, model, title, wrist, dt) {
     '',
     `# The robot, ${str(model.name)}: ${title[0]}`,
     ...title.slice(1).map((t) => `# ${t}`),
-    mdh
-      ? '# RevoluteMDH(a=a_{i-1}, alpha=alpha_{i-1}, d=d_i): A_i = Tx(a_{i-1}) Rx(alpha_{i-1}) Tz(d_i) Rz(q_i + offset_i).'
-      : '# RevoluteDH(a=a_i, alpha=alpha_i, d=d_i): A_i = Rz(q_i + offset_i) Tz(d_i) Tx(a_i) Rx(alpha_i).',
+    ...linkMeaning(model, 'python'),
     '# Lengths in m, angles and limits in rad.',
     'robot = rtb.DHRobot(',
     '    [',
@@ -743,13 +790,7 @@ function matlabScript(data, model, title, wrist, dt) {
   const str = matlabString;
   const matrix = (m) => `[${m.map((row) => row.map(n).join(' ')).join('; ')}]`;
   const moves = data.moves;
-  const mdh = model.convention !== 'standard';
-  const links = model.links.map((l, i) => {
-    const [lo, hi] = l.qlim;
-    return `L(${i + 1}) = Link('revolute', 'd', ${n(l.d)}, 'a', ${n(l.a)}, 'alpha', ${n(l.alpha)}, `
-      + `'offset', ${n(l.offset ?? 0)}, 'qlim', [${n(lo)} ${n(hi)}]${mdh ? ", 'modified'" : ''});  `
-      + `% joint ${i + 1}: ${deg(lo)}..${deg(hi)} deg`;
-  });
+  const links = matlabLinks(model);
   const calls = moves.flatMap((m, i) => {
     const d = n(m.duration);
     const to = m.type === 'Wait' ? '' : `point(points, ${str(m.to)})`;
@@ -769,9 +810,7 @@ function matlabScript(data, model, title, wrist, dt) {
     '',
     `% The robot, ${str(model.name)}: ${title[0]}`,
     ...title.slice(1).map((t) => `% ${t}`),
-    mdh
-      ? "% Link(..., 'modified'): A_i = Tx(a_{i-1}) Rx(alpha_{i-1}) Tz(d_i) Rz(q_i + offset_i)."
-      : '% Link(...): A_i = Rz(q_i + offset_i) Tz(d_i) Tx(a_i) Rx(alpha_i).',
+    ...linkMeaning(model, 'matlab'),
     '% Lengths in m, angles and limits in rad.',
     'clear L',
     ...links,
@@ -840,4 +879,86 @@ export function programToScript(program, language, options) {
   } finally {
     if (theirs === undefined) robot.free();
   }
+}
+
+/**
+ * A robot model (JSON text, or a value of the model's form) of any serial arm as the
+ * Robotics Toolbox's code, `language` "python" (`rtb.DHRobot([rtb.RevoluteDH(…),
+ * rtb.PrismaticMDH(…), …])`, its base, tool and named configurations) or "matlab" (RTB 10:
+ * `SerialLink([Link(…)])`). The model is read and checked by the module (`readModel`) first.
+ *
+ * Throws `BadLanguage` for another language, and readModel's `Json` / `InvalidModel` (the field
+ * named) for a model it refuses.
+ */
+export function modelToScript(model, language) {
+  if (typeof language !== 'string' || !SCRIPT_LANGUAGES.includes(language)) {
+    throw __makeError('BadLanguage', 'there is no script language "{given}"; the known languages are {known}',
+      ['given', given(language), 'known', [...SCRIPT_LANGUAGES]]);
+  }
+  let text = model;
+  if (typeof model !== 'string') {
+    try {
+      text = JSON.stringify(model);
+    } catch (cause) {
+      const err = __makeError('Unreadable', '{what} could not be read', ['what', 'robot model']);
+      err.cause = cause;
+      throw err;
+    }
+  }
+  const m = JSON.parse(readModel(text ?? null));
+  return language === 'python' ? pythonModel(m) : matlabModel(m);
+}
+
+function pythonModel(m) {
+  const n = (x) => num(x, 'python');
+  const vec = (v) => `[${Array.from(v, n).join(', ')}]`;
+  const str = pythonString;
+  const matrix = (rows) => `np.array([${rows.map(vec).join(', ')}])`;
+  return [
+    '#!/usr/bin/env python3',
+    `# A robot model for the Robotics Toolbox for Python (${m.links.length} joints, ${m.convention} DH),`,
+    "# written by the pendant's modelToScript.",
+    '# Needs: pip install roboticstoolbox-python (numpy and spatialmath come with it).',
+    '',
+    'import numpy as np',
+    'import roboticstoolbox as rtb',
+    'from spatialmath import SE3',
+    '',
+    ...linkMeaning(m, 'python'),
+    '# Lengths in m, angles and limits in rad (a prismatic joint\'s in m).',
+    'robot = rtb.DHRobot(',
+    '    [',
+    ...pythonLinks(m),
+    '    ],',
+    `    name=${str(m.name)},`,
+    ')',
+    `robot.base = SE3(${matrix(m.base)}, check=False)`,
+    `robot.tool = SE3(${matrix(m.tool)}, check=False)`,
+    ...m.named.map((p) => `robot.addconfiguration(${str(p.name)}, np.array(${vec(p.q)}))`),
+    '',
+  ].join('\n');
+}
+
+function matlabModel(m) {
+  const n = (x) => num(x, 'matlab');
+  const vec = (v) => `[${Array.from(v, n).join(' ')}]`;
+  const str = matlabString;
+  const matrix = (rows) => `[${rows.map((row) => row.map(n).join(' ')).join('; ')}]`;
+  return [
+    `% A robot model for the Robotics Toolbox for MATLAB (RTB 10; ${m.links.length} joints, ${m.convention} DH),`,
+    "% written by the pendant's modelToScript.",
+    '',
+    ...linkMeaning(m, 'matlab'),
+    "% Lengths in m, angles and limits in rad (a prismatic joint's in m).",
+    'clear L',
+    ...matlabLinks(m),
+    `robot = SerialLink(L, 'name', ${str(m.name)});`,
+    `robot.base = SE3(${matrix(m.base)});`,
+    `robot.tool = SE3(${matrix(m.tool)});`,
+    '',
+    '% The named configurations: joint values (rad, or m).',
+    "named = struct('name', {}, 'q', {});",
+    ...m.named.map((p) => `named(end+1) = struct('name', ${str(p.name)}, 'q', ${vec(p.q)});`),
+    '',
+  ].join('\n');
 }

@@ -64,7 +64,9 @@ export type Numbers = Float64Array | number[];
 /** A named pose. */
 export interface NamedPose { name: string; description: string; q: Float64Array; }
 /** One row of the DH table (modified or standard, see Robot.convention). */
-export interface DhRow { alpha: number; a: number; d: number; offset: number; qlim: [number, number]; }
+export interface DhRow { kind?: "prismatic"; name?: string; alpha: number; a: number; d?: number; theta?: number; offset: number; qlim: [number, number]; flip?: true; }
+/** One joint of Robot.joints(): its name, kind, limits and their unit. */
+export interface JointInfo { name: string; kind: "revolute" | "prismatic"; qlim: [number, number]; unit: "rad" | "m"; }
 /** A joint that clamping moved onto a limit (joint is 1-based). */
 export interface ClampedJoint { joint: number; bound: "min" | "max"; limit: number; }
 /** Result of Robot.clamp. */

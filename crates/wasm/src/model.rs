@@ -12,10 +12,10 @@
 //! and the refusal of unknown fields.
 
 use js_sys::{Array, Object, Reflect, JSON};
-use puma_kinematics::{DhConvention, Link, NamedPose, RobotModel, NJOINTS};
+use puma_kinematics::{DhConvention, JointKind, Link, NamedPose, RobotModel};
 use wasm_bindgen::{JsCast, JsValue};
 
-use crate::convert::{array, error, JsResult, Obj};
+use crate::convert::{array, error, IntoJs, JsResult, Obj};
 
 /// A `Json` error naming the field path (`links[2].d`) and what is wrong.
 fn bad(path: &str, problem: &str) -> JsValue {
@@ -132,19 +132,77 @@ fn matrix(value: &JsValue, path: &str) -> JsResult<[[f64; 4]; 4]> {
 }
 
 fn link(value: &JsValue, path: &str) -> JsResult<Link> {
-    let obj = object(value, path, &["alpha", "a", "d", "offset", "qlim"])?;
+    let obj = object(
+        value,
+        path,
+        &[
+            "kind", "name", "alpha", "a", "d", "theta", "offset", "qlim", "flip",
+        ],
+    )?;
     let num = |key: &str| number(&required(obj, key, path)?, &join(path, key));
+    let kind = match field(obj, "kind") {
+        None => JointKind::Revolute,
+        Some(v) => match text(&v, &join(path, "kind"))?.as_str() {
+            "revolute" => JointKind::Revolute,
+            "prismatic" => JointKind::Prismatic,
+            _ => {
+                return Err(bad(
+                    &join(path, "kind"),
+                    "must be \"revolute\" or \"prismatic\"",
+                ))
+            }
+        },
+    };
+    let name = match field(obj, "name") {
+        Some(v) => Some(text(&v, &join(path, "name"))?),
+        None => None,
+    };
+    // the core's LinkForm rules: the joint variable's own field is absent
+    let (absent, present) = match kind {
+        JointKind::Revolute => ("theta", "d"),
+        JointKind::Prismatic => ("d", "theta"),
+    };
+    if field(obj, absent).is_some() {
+        return Err(bad(
+            &join(path, absent),
+            if kind == JointKind::Revolute {
+                "is not a field of a revolute link: its theta is the joint variable"
+            } else {
+                "is not a field of a prismatic link: its d is the joint variable"
+            },
+        ));
+    }
     // read in the fields' order, so the first error is the first bad field
-    let (alpha, a, d) = (num("alpha")?, num("a")?, num("d")?);
+    let (alpha, a, fixed) = (num("alpha")?, num("a")?, num(present)?);
     let offset = match field(obj, "offset") {
         Some(v) => number(&v, &join(path, "offset"))?,
         None => 0.0,
     };
     let qlim = numbers(&required(obj, "qlim", path)?, &join(path, "qlim"))?;
+    let flip = match field(obj, "flip") {
+        Some(v) => v
+            .as_bool()
+            .ok_or_else(|| bad(&join(path, "flip"), "must be true or false"))?,
+        None => false,
+    };
+    let link = match kind {
+        JointKind::Revolute => Link::new(alpha, a, fixed, qlim),
+        JointKind::Prismatic => Link::prismatic(alpha, a, fixed, qlim),
+    };
     Ok(Link {
+        name,
         offset,
-        ..Link::new(alpha, a, d, qlim)
+        flip,
+        ..link
     })
+}
+
+/// A list of numbers of any length.
+fn number_list(value: &JsValue, path: &str) -> JsResult<Vec<f64>> {
+    let items = list(value, path)?;
+    (0..items.length())
+        .map(|i| number(&items.get(i), &index(path, i as usize)))
+        .collect()
 }
 
 fn named_pose(value: &JsValue, path: &str) -> JsResult<NamedPose> {
@@ -155,7 +213,7 @@ fn named_pose(value: &JsValue, path: &str) -> JsResult<NamedPose> {
             Some(v) => text(&v, &join(path, "description"))?,
             None => String::new(),
         },
-        q: numbers::<NJOINTS>(&required(obj, "q", path)?, &join(path, "q"))?.to_vec(),
+        q: number_list(&required(obj, "q", path)?, &join(path, "q"))?,
     })
 }
 
@@ -175,8 +233,22 @@ pub fn from_json(text_: &str) -> JsResult<RobotModel> {
     let obj = object(
         &value,
         "the model",
-        &["name", "convention", "links", "base", "tool", "named"],
+        &[
+            "name",
+            "convention",
+            "links",
+            "base",
+            "tool",
+            "named",
+            "source",
+            "notes",
+            "qlim_assumed",
+        ],
     )?;
+    let optional_text = |key: &str| match field(obj, key) {
+        Some(v) => text(&v, key),
+        None => Ok(String::new()),
+    };
     let convention = match field(obj, "convention") {
         None => DhConvention::Modified,
         Some(v) => match text(&v, "convention")?.as_str() {
@@ -209,7 +281,14 @@ pub fn from_json(text_: &str) -> JsResult<RobotModel> {
         base: transform("base")?,
         tool: transform("tool")?,
         named,
-        ..RobotModel::default()
+        source: optional_text("source")?,
+        notes: optional_text("notes")?,
+        qlim_assumed: match field(obj, "qlim_assumed") {
+            Some(v) => v
+                .as_bool()
+                .ok_or_else(|| bad("qlim_assumed", "must be true or false"))?,
+            None => false,
+        },
     })
 }
 
@@ -217,16 +296,29 @@ fn rows(m: &[[f64; 4]; 4]) -> Array {
     array(m.iter().map(|r| array(r.iter().map(|&x| x.into())).into()))
 }
 
-/// One link as `{alpha, a, d, offset, qlim: [min, max]}` (rad, m): a row of
-/// `Robot.dhTable()` and of the model's JSON.
+/// One link as the model's JSON has it: `{alpha, a, d, offset, qlim: [min, max]}` (rad, m) for
+/// a revolute link, `{kind: "prismatic", alpha, a, theta, offset, qlim}` for a prismatic one,
+/// with `name` and `flip: true` when set: a row of `Robot.dhTable()`.
 pub fn link_obj(l: &Link) -> JsValue {
-    Obj::new()
-        .set("alpha", l.alpha)
-        .set("a", l.a)
-        .set("d", l.d)
+    let mut o = Obj::new();
+    if l.kind == JointKind::Prismatic {
+        o = o.set("kind", "prismatic");
+    }
+    if let Some(name) = &l.name {
+        o = o.set("name", name.as_str());
+    }
+    o = o.set("alpha", l.alpha).set("a", l.a);
+    o = match l.kind {
+        JointKind::Revolute => o.set("d", l.d),
+        JointKind::Prismatic => o.set("theta", l.theta),
+    };
+    o = o
         .set("offset", l.offset)
-        .set("qlim", array([l.qlim[0].into(), l.qlim[1].into()]))
-        .build()
+        .set("qlim", array([l.qlim[0].into(), l.qlim[1].into()]));
+    if l.flip {
+        o = o.set("flip", true);
+    }
+    o.build()
 }
 
 /// The model as pretty-printed JSON (2-space indent), the form `from_json` reads.
@@ -249,8 +341,38 @@ pub fn to_json(model: &RobotModel) -> JsResult<String> {
         .set("links", links)
         .set("base", rows(&model.base))
         .set("tool", rows(&model.tool))
-        .set("named", named)
-        .build();
+        .set("named", named);
+    let value = if model.source.is_empty() {
+        value
+    } else {
+        value.set("source", model.source.as_str())
+    };
+    let value = if model.notes.is_empty() {
+        value
+    } else {
+        value.set("notes", model.notes.as_str())
+    };
+    let value = if model.qlim_assumed {
+        value.set("qlim_assumed", true)
+    } else {
+        value
+    }
+    .build();
     let text = JSON::stringify_with_replacer_and_space(&value, &JsValue::NULL, &JsValue::from(2))?;
     Ok(text.into())
+}
+
+/// Reads and validates a robot model of any serial arm (1 to 12 revolute or prismatic links,
+/// standard or modified DH): the JSON text `Robot.toJson` writes and the bundled models use.
+/// Returns the model as pretty-printed JSON with its defaults filled in. Throws `Json` (the
+/// field named) for text that is not a model and `InvalidModel` (the field named) for a model
+/// whose numbers a chain cannot have. A `Robot` still takes six revolute links; this reads what
+/// `modelToScript` writes as toolbox code.
+#[wasm_bindgen::prelude::wasm_bindgen(js_name = readModel)]
+pub fn read_model(
+    #[wasm_bindgen(unchecked_param_type = "string")] text: JsValue,
+) -> JsResult<String> {
+    let text = crate::convert::string("robot model JSON", &text)?;
+    let chain = puma_kinematics::Chain::new(from_json(&text)?).js()?;
+    to_json(&chain.model())
 }

@@ -112,6 +112,35 @@ impl Robot {
         }
     }
 
+    /// The number of joints.
+    #[wasm_bindgen(getter)]
+    pub fn dof(&self) -> usize {
+        self.inner.links().len()
+    }
+
+    /// Each joint, joint 1 first: `{name, kind, qlim, unit}`, `name` the model's or `"J1"`…,
+    /// `kind` `"revolute"` or `"prismatic"`, `qlim` `[min, max]` in `unit` (`"rad"` or `"m"`).
+    #[wasm_bindgen(unchecked_return_type = "JointInfo[]")]
+    pub fn joints(&self) -> Array {
+        array(self.inner.links().iter().enumerate().map(|(i, l)| {
+            let (kind, unit) = match l.kind {
+                core::JointKind::Revolute => ("revolute", "rad"),
+                core::JointKind::Prismatic => ("prismatic", "m"),
+            };
+            let name = l.name.clone().unwrap_or_else(|| {
+                let mut n = String::from("J");
+                n.push_str(&(i + 1).to_string());
+                n
+            });
+            Obj::new()
+                .set("name", name)
+                .set("kind", kind)
+                .set("qlim", array([l.qlim[0].into(), l.qlim[1].into()]))
+                .set("unit", unit)
+                .build()
+        }))
+    }
+
     /// Joint limits: min1, max1, …, min6, max6 (rad).
     pub fn qlim(&self) -> Float64Array {
         flat(&self.inner.qlim())
