@@ -400,7 +400,12 @@ fn every_bad_input_throws_a_readable_error() {
     );
     assert_js_error(
         Robot::from_json("{\"name\":\"x\",\"links\":[]}".into()),
-        "exactly 6 links",
+        "a robot has 1 to 12 links, this model has 0",
+    );
+    let five = r#"{"name":"x","links":[{"alpha":0,"a":0,"d":0,"qlim":[-1,1]},{"alpha":0,"a":0,"d":0,"qlim":[-1,1]},{"alpha":0,"a":0,"d":0,"qlim":[-1,1]},{"alpha":0,"a":0,"d":0,"qlim":[-1,1]},{"alpha":0,"a":0,"d":0,"qlim":[-1,1]}]}"#;
+    assert_js_error(
+        Robot::from_json(five.into()),
+        "this arm type needs exactly 6 revolute, unflipped links",
     );
     let q = arr(&[0.0; 6]);
     assert_js_error(
