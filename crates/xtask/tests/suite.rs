@@ -20,9 +20,11 @@ fn the_node_step_has_the_files_that_never_launch_chromium() {
     for name in [
         "i18n.test.mjs",
         "js-api.test.mjs",
+        "model-script.test.mjs",
         "program-api.test.mjs",
         "program-script.test.mjs",
         "quickstart.test.mjs",
+        "types.test.mjs",
         "url.test.mjs",
         "workspace-api.test.mjs",
     ] {
