@@ -1,4 +1,4 @@
-//! Any serial arm from a DH table: a runtime number of joints (1 to [`MAX_LINKS`]), each
+//! Any serial arm from a DH table: a runtime number of joints (1 to [`crate::MAX_LINKS`]), each
 //! revolute or prismatic, in standard or modified DH, with a base and a tool — the toolbox's
 //! `DHRobot` / `SerialLink`. Forward kinematics (equations (1)–(3) for any chain), each
 //! `A_i` and `⁰T_i`, the geometric Jacobian in the world frame, manipulability and joint
@@ -10,11 +10,9 @@
 use nalgebra::{Matrix4, Vector3};
 
 use crate::error::{KinematicsError, Result};
-use crate::robot::{
-    check_model_parts, DhConvention, JointKind, Link, NamedPose, RobotModel, MAX_LINKS,
-};
+use crate::robot::{check_model_parts, DhConvention, JointKind, Link, NamedPose, RobotModel};
 
-/// A serial arm of 1 to [`MAX_LINKS`] joints. Always valid: every parameter finite and
+/// A serial arm of 1 to [`crate::MAX_LINKS`] joints. Always valid: every parameter finite and
 /// bounded, limits ordered, base and tool rigid (as [`crate::Robot::new`] checks them), so
 /// every result for a finite joint vector is finite.
 #[derive(Debug, Clone, PartialEq)]
@@ -94,7 +92,7 @@ impl Chain {
     ///
     /// # Errors
     /// [`KinematicsError::InvalidModel`] naming the field: no links or more than
-    /// [`MAX_LINKS`] (`WrongLinkCount`), a parameter not finite or beyond its bound, limits not
+    /// [`crate::MAX_LINKS`] (`WrongLinkCount`), a parameter not finite or beyond its bound, limits not
     /// `min < max` (or a revolute joint's wider than two turns), a base or tool that is not
     /// rigid, a named pose of the wrong length or beyond its bound.
     pub fn new(model: RobotModel) -> Result<Self> {
@@ -382,6 +380,3 @@ impl Chain {
             .collect())
     }
 }
-
-/// The most links a chain may have (re-exported for callers of [`Chain`]).
-pub const MAX_DOF: usize = MAX_LINKS;

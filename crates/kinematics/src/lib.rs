@@ -71,7 +71,7 @@ mod transform;
 pub mod workspace;
 
 pub use approach::{approach_duration, APPROACH_SPEED, MIN_APPROACH_DURATION};
-pub use chain::{Chain, MAX_DOF};
+pub use chain::Chain;
 pub use collision::{Body, BodySizes, Contact};
 pub use error::{
     check_finite, js_number, placeholders, render, to_fixed, Field, GeometryProblem, Jump,

@@ -34,7 +34,7 @@ const BUNDLED: [(&str, &str); 24] = [
     ("ball", include_str!("../models/ball.json")),
 ];
 
-/// The names of the bundled models (lower case: `"puma560"`, `"ur5"`, …), in [`BUNDLED`]'s order.
+/// The names of the bundled models (lower case: `"puma560"`, `"ur5"`, …), the PUMA first.
 pub fn bundled_models() -> impl Iterator<Item = &'static str> {
     BUNDLED.iter().map(|(name, _)| *name)
 }

@@ -16,7 +16,7 @@ use nalgebra::{Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::chain::Chain;
 use crate::error::{check_finite, Result};
-use crate::robot::{DhConvention, JointKind};
+use crate::robot::{DhConvention, JointKind, MAX_LINKS};
 use crate::transform::transform_from_row_major;
 
 /// How close `fkine(solution)` is to the target for a solution to count: every element of the
@@ -105,7 +105,7 @@ impl Chain {
     /// pass over the links.
     fn pose_and_jacobian(&self, q: &[f64], j: &mut [f64]) -> Matrix4<f64> {
         let n = self.dof();
-        let mut axes = [(Vector3::zeros(), Vector3::zeros()); crate::chain::MAX_DOF];
+        let mut axes = [(Vector3::zeros(), Vector3::zeros()); MAX_LINKS];
         let mut frame = *self.base();
         for (i, (link, &qi)) in self.links().iter().zip(q).enumerate() {
             let (theta, d) = link.theta_d(qi);
@@ -169,7 +169,7 @@ impl Chain {
         let n = self.dof();
         let mut q = seed.to_vec();
         self.project_into_limits(&mut q);
-        let mut jac = [0.0; 6 * crate::chain::MAX_DOF];
+        let mut jac = [0.0; 6 * MAX_LINKS];
         let j = &mut jac[..6 * n];
         let mut t = self.pose_and_jacobian(&q, j);
         let mut e = pose_error(&t, target);

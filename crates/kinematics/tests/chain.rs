@@ -23,10 +23,6 @@ fn random_q(chain: &Chain, rng: &mut Rng) -> Vec<f64> {
         .collect()
 }
 
-fn flat(m: &Matrix4<f64>) -> Vec<f64> {
-    (0..16).map(|i| m[(i / 4, i % 4)]).collect()
-}
-
 both! {
 fn the_papers_puma_as_a_chain_gives_the_toolboxs_numbers() {
     let chain = puma_chain();
@@ -254,7 +250,6 @@ fn bad_input_is_a_typed_error_never_a_panic() {
         chain.clamp(&[9.0, 0.0, 0.0, 0.0, 0.0, 0.0]).unwrap()[0],
         chain.qlim()[0][1]
     );
-    let _ = flat(&far);
 }
 
 #[test]
