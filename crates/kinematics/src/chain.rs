@@ -278,36 +278,45 @@ impl Chain {
     pub fn jacob0(&self, q: &[f64]) -> Result<Vec<f64>> {
         self.check_q(q)?;
         let mut j = vec![0.0; 6 * self.dof()];
-        self.jacob0_into(q, &self.fkine_unchecked(q), &mut j);
+        self.pose_and_jacobian(q, &mut j);
         Ok(j)
     }
 
-    /// Writes the 6 × dof world Jacobian at a checked `q` into `out` (row-major), the tool's
-    /// pose `t` at `q` given.
-    pub(crate) fn jacob0_into(&self, q: &[f64], t: &Matrix4<f64>, out: &mut [f64]) {
+    /// The tool pose at `q` and the 6 × dof world Jacobian there (row-major, into `j`), in one
+    /// pass over the links.
+    pub(crate) fn pose_and_jacobian(&self, q: &[f64], j: &mut [f64]) -> Matrix4<f64> {
         let n = self.dof();
+        let mut axes = [(Vector3::zeros(), Vector3::zeros()); crate::robot::MAX_LINKS];
+        let mut frame = *self.base();
+        for (i, (link, &qi)) in self.links().iter().zip(q).enumerate() {
+            let (theta, d) = link.theta_d(qi);
+            let a = dh_matrix(self.convention(), link.alpha, link.a, theta, d);
+            if self.convention() == DhConvention::Modified {
+                frame *= a;
+            }
+            axes[i] = (
+                Vector3::new(frame[(0, 2)], frame[(1, 2)], frame[(2, 2)]),
+                Vector3::new(frame[(0, 3)], frame[(1, 3)], frame[(2, 3)]),
+            );
+            if self.convention() == DhConvention::Standard {
+                frame *= a;
+            }
+        }
+        let t = frame * self.tool();
         let pe = Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
-        let mut frame = self.base;
-        for (j, (link, &qj)) in self.links.iter().zip(q).enumerate() {
-            let a = self.link_matrix(link, qj);
-            // The joint's axis is z of frame j−1 (standard DH) or of frame j (modified DH).
-            let axis_frame = match self.convention {
-                DhConvention::Standard => frame,
-                DhConvention::Modified => frame * a,
-            };
-            frame *= a;
-            let z = Vector3::new(axis_frame[(0, 2)], axis_frame[(1, 2)], axis_frame[(2, 2)]);
-            let o = Vector3::new(axis_frame[(0, 3)], axis_frame[(1, 3)], axis_frame[(2, 3)]);
+        for (i, link) in self.links().iter().enumerate() {
+            let (z, o) = axes[i];
             let s = link.sign();
             let (v, w) = match link.kind {
                 JointKind::Revolute => (z.cross(&(pe - o)) * s, z * s),
                 JointKind::Prismatic => (z * s, Vector3::zeros()),
             };
             for r in 0..3 {
-                out[r * n + j] = v[r];
-                out[(r + 3) * n + j] = w[r];
+                j[r * n + i] = v[r];
+                j[(r + 3) * n + i] = w[r];
             }
         }
+        t
     }
 
     /// Yoshikawa's manipulability `√det(J Jᵀ)` of the 6 × dof world Jacobian at `q` (the

@@ -16,7 +16,7 @@ use nalgebra::{Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::chain::Chain;
 use crate::error::{check_finite, Result};
-use crate::robot::{DhConvention, JointKind, MAX_LINKS};
+use crate::robot::{JointKind, MAX_LINKS};
 use crate::transform::transform_from_row_major;
 
 /// How close `fkine(solution)` is to the target for a solution to count: every element of the
@@ -101,43 +101,6 @@ fn halton(mut k: usize, base: usize) -> f64 {
 const PRIMES: [usize; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
 
 impl Chain {
-    /// The tool pose at `q` and the 6 × dof world Jacobian there (row-major, into `j`), in one
-    /// pass over the links.
-    fn pose_and_jacobian(&self, q: &[f64], j: &mut [f64]) -> Matrix4<f64> {
-        let n = self.dof();
-        let mut axes = [(Vector3::zeros(), Vector3::zeros()); MAX_LINKS];
-        let mut frame = *self.base();
-        for (i, (link, &qi)) in self.links().iter().zip(q).enumerate() {
-            let (theta, d) = link.theta_d(qi);
-            let a = crate::chain::dh_matrix(self.convention(), link.alpha, link.a, theta, d);
-            if self.convention() == DhConvention::Modified {
-                frame *= a;
-            }
-            axes[i] = (
-                Vector3::new(frame[(0, 2)], frame[(1, 2)], frame[(2, 2)]),
-                Vector3::new(frame[(0, 3)], frame[(1, 3)], frame[(2, 3)]),
-            );
-            if self.convention() == DhConvention::Standard {
-                frame *= a;
-            }
-        }
-        let t = frame * self.tool();
-        let pe = Vector3::new(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
-        for (i, link) in self.links().iter().enumerate() {
-            let (z, o) = axes[i];
-            let s = link.sign();
-            let (v, w) = match link.kind {
-                JointKind::Revolute => (z.cross(&(pe - o)) * s, z * s),
-                JointKind::Prismatic => (z * s, Vector3::zeros()),
-            };
-            for r in 0..3 {
-                j[r * n + i] = v[r];
-                j[(r + 3) * n + i] = w[r];
-            }
-        }
-        t
-    }
-
     /// `q` moved into the limits: a revolute joint outside its range first by a whole turn (if
     /// that lands inside), then every joint clamped.
     fn project_into_limits(&self, q: &mut [f64]) {

@@ -489,16 +489,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Program | string")] program: JsValue,
     ) -> JsResult<JsValue> {
-        let problems = match read_program(&program) {
-            Ok(program) => program.placed_problems(),
-            Err(error) => vec![PlanProblem {
-                move_index: None,
-                point: None,
-                t: 0.0,
-                error,
-            }],
-        };
-        Ok(program_check(&problems_out(&problems)))
+        check_with(&program, |p| Ok(p.placed_problems()))
     }
 
     /// Checks a program before it runs: `{ok, problems}`, each problem
@@ -515,18 +506,26 @@ impl Robot {
         #[wasm_bindgen(unchecked_optional_param_type = "PlanOptions")] options: JsValue,
     ) -> JsResult<JsValue> {
         let options = read_options(&options)?;
-        let problems = match read_program(&program) {
-            Ok(program) => self.core().check_program(&program, &options).js()?,
-            // A shape error: the one problem, placed as the core places its own.
-            Err(error) => vec![PlanProblem {
-                move_index: None,
-                point: None,
-                t: 0.0,
-                error,
-            }],
-        };
-        Ok(program_check(&problems_out(&problems)))
+        check_with(&program, |p| self.core().check_program(p, &options).js())
     }
+}
+
+/// `{ok, problems}` of `program` (JSON text or a value): `check`'s problems for a well-formed
+/// one, else the reader's shape error as the one problem, placed as the core places its own.
+fn check_with(
+    program: &JsValue,
+    check: impl FnOnce(&Program) -> JsResult<Vec<PlanProblem>>,
+) -> JsResult<JsValue> {
+    let problems = match read_program(program) {
+        Ok(program) => check(&program)?,
+        Err(error) => vec![PlanProblem {
+            move_index: None,
+            point: None,
+            t: 0.0,
+            error,
+        }],
+    };
+    Ok(program_check(&problems_out(&problems)))
 }
 
 /// The duration (s) of an approach `MoveJ` from `from` to `to` (rad, six
