@@ -176,7 +176,7 @@ fn every_seed_finds_the_closed_forms_solutions_nearest_qref_first() {
     }
     println!("the numeric IK found {matched} of the closed form's {closed_total} solutions inside the limits");
     assert!(
-        matched as f64 >= 0.8 * closed_total as f64,
+        matched as f64 >= 0.95 * closed_total as f64,
         "{matched} of {closed_total}"
     );
 }
