@@ -7,6 +7,8 @@
 //! counterparts. The comparison with rs-opw-kinematics on the same poses is
 //! `cargo run --release -p puma-peer-bench`.
 
+mod common;
+
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use puma_kinematics::{jtraj, BodySizes, JogFrame, Joints, PlanOptions, Program, Robot, Time};
 use std::hint::black_box;
@@ -17,15 +19,7 @@ const POSES: usize = 4000;
 /// `n` joint vectors uniformly inside the limits, from SplitMix64 with a
 /// fixed seed (as tests/common), so every run and machine times the same set.
 fn random_joints(robot: &Robot, n: usize) -> Vec<Joints> {
-    let mut state: u64 = 0x5EED_0560;
-    let mut uniform = |lo: f64, hi: f64| {
-        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
-    };
+    let mut uniform = common::uniform(0x5EED_0560);
     let lim = robot.qlim();
     (0..n)
         .map(|_| std::array::from_fn(|i| uniform(lim[i][0], lim[i][1])))

@@ -8,6 +8,8 @@
 //! distinct solutions (the IK panel's ghosts), on 100 targets. The toolbox's `ikine_LM` takes 4–14 ms a solve on this
 //! machine (tests/fixtures/ikine-lm-baseline.json).
 
+mod common;
+
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use puma_kinematics::nalgebra::Matrix4;
 use puma_kinematics::{Chain, NumericIk};
@@ -17,15 +19,7 @@ const TARGETS: usize = 1000;
 
 /// `n` joint vectors uniformly inside `chain`'s limits (SplitMix64, fixed seed).
 fn random_q(chain: &Chain, n: usize, seed: u64) -> Vec<Vec<f64>> {
-    let mut state = seed;
-    let mut uniform = |lo: f64, hi: f64| {
-        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
-    };
+    let mut uniform = common::uniform(seed);
     (0..n)
         .map(|_| {
             chain
