@@ -76,7 +76,7 @@ fn per_pose(c: &mut Criterion) {
             }
         })
     });
-    let sizes = BodySizes::default();
+    let sizes = BodySizes::puma560();
     g.bench_function("self_collisions", |b| {
         b.iter(|| {
             for q in &qs {

@@ -9,7 +9,7 @@
 
 use crate::error::{check_range, Result};
 use crate::program::{Move, Program, TaughtPoint, MAX_MOVE_DURATION};
-use crate::robot::{Joints, Robot, NJOINTS};
+use crate::joints::{joints_of, Joints};
 use crate::traj::MAX_JOINT_VALUE;
 
 /// The approach's peak joint speed without a speed limit, rad/s (about
@@ -63,7 +63,7 @@ pub(crate) fn has_approach(program: &Program) -> bool {
 #[allow(clippy::manual_clamp)] // deliberately not f64::clamp (see below)
 pub fn approach_duration(from: &Joints, to: &Joints, qdmax: Option<&Joints>) -> f64 {
     let speed = |j: usize| qdmax.map_or(APPROACH_SPEED, |v| v[j].abs());
-    let t = (0..NJOINTS)
+    let t = (0..from.len().min(to.len()))
         .map(|j| QUINTIC_PEAK * (to[j] - from[j]).abs() / speed(j))
         .fold(0.0, f64::max);
     // A joint with no speed at all (0 rad/s) gets the longest move.
@@ -84,15 +84,15 @@ impl Program {
     ///
     /// # Errors
     /// [`crate::KinematicsError::InvalidProgram`] for a program that is not valid
-    /// ([`Program::validate`]); [`Robot::joints`]'s errors for `from`;
+    /// ([`Program::validate`]); `WrongLength` unless `from` has the start point's length, `NotFinite`;
     /// `NotFinite`/`OutOfRange` for `qdmax`.
     pub fn with_approach(&self, from: &[f64], qdmax: Option<&Joints>) -> Result<Option<Program>> {
         self.validate()?;
-        let from = Robot::joints(from)?;
+        let start = self.point(&self.start).expect("validated").q;
+        let from = joints_of("joint vector q", from, start.len())?;
         if let Some(v) = qdmax {
             check_range("joint speed limits qdmax", v, MAX_JOINT_VALUE)?;
         }
-        let start = self.point(&self.start).expect("validated").q;
         if from == start {
             return Ok(None);
         }

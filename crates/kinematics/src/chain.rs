@@ -223,7 +223,10 @@ impl Chain {
         let link = self
             .links
             .get(i)
-            .ok_or(KinematicsError::BadJointIndex { index: i + 1 })?;
+            .ok_or(KinematicsError::BadJointIndex {
+                index: i + 1,
+                dof: self.dof(),
+            })?;
         crate::error::check_finite("joint value", &[qi])?;
         Ok(self.link_matrix(link, qi))
     }
@@ -286,7 +289,7 @@ impl Chain {
     /// pass over the links.
     pub(crate) fn pose_and_jacobian(&self, q: &[f64], j: &mut [f64]) -> Matrix4<f64> {
         let n = self.dof();
-        let mut axes = [(Vector3::zeros(), Vector3::zeros()); crate::robot::MAX_LINKS];
+        let mut axes = [(Vector3::zeros(), Vector3::zeros()); crate::MAX_LINKS];
         let mut frame = *self.base();
         for (i, (link, &qi)) in self.links().iter().zip(q).enumerate() {
             let (theta, d) = link.theta_d(qi);
@@ -328,17 +331,9 @@ impl Chain {
     /// [`Chain::check_q`]'s.
     pub fn manipulability(&self, q: &[f64]) -> Result<f64> {
         let j = self.jacob0(q)?;
-        let n = self.dof();
-        Ok(match n {
-            6 => nalgebra::Matrix6::from_row_slice(&j).determinant().abs(),
-            n if n < 6 => 0.0,
-            n => nalgebra::Matrix6::from_fn(|r, c| {
-                (0..n).map(|k| j[r * n + k] * j[c * n + k]).sum::<f64>()
-            })
-            .determinant()
-            .max(0.0)
-            .sqrt(),
-        })
+        Ok(crate::jacobian::yoshikawa(
+            &nalgebra::Matrix6xX::from_row_slice(&j),
+        ))
     }
 
     /// Whether every joint of `q` is within its limits (inclusive).

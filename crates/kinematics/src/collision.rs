@@ -2,7 +2,7 @@
 //! matching the shapes the 3D view draws, and the distances between the pairs
 //! that can meet.
 //!
-//! Body `k` (1…6) is what joint `k` moves: its hub (a short cylinder along
+//! Body `k` (1…n) is what joint `k` moves: its hub (a short cylinder along
 //! `z_k` at the origin of frame `k`) and the link from that origin to frame
 //! `k+1`'s, through the corner where the modified-DH offset `a_k` ends. The
 //! pedestal is a column from the floor to just below frame 0; the floor a
@@ -11,7 +11,8 @@
 
 use nalgebra::Vector3;
 
-use crate::robot::{Joints, Robot, NJOINTS};
+use crate::joints::{Joints, PerJoint, MAX_LINKS};
+use crate::robot::{DhConvention, Robot, NJOINTS};
 use crate::transform::Frame;
 
 /// One body of the arm and its surroundings.
@@ -21,66 +22,112 @@ pub enum Body {
     Floor,
     /// The pedestal column under frame 0.
     Pedestal,
-    /// The body joint `k` (1…6) moves.
+    /// The body joint `k` (1…n) moves.
     Link(u8),
 }
 
 impl Body {
-    /// `"floor"`, `"pedestal"`, `"link1"` … `"link6"`.
+    /// `"floor"`, `"pedestal"`, `"link1"` … `"link12"`.
     pub fn name(self) -> &'static str {
-        const LINKS: [&str; 6] = ["link1", "link2", "link3", "link4", "link5", "link6"];
+        const LINKS: [&str; MAX_LINKS] = [
+            "link1", "link2", "link3", "link4", "link5", "link6", "link7", "link8", "link9",
+            "link10", "link11", "link12",
+        ];
         match self {
             Body::Floor => "floor",
             Body::Pedestal => "pedestal",
-            Body::Link(k) => LINKS[usize::from(k.clamp(1, 6)) - 1],
+            Body::Link(k) => LINKS[usize::from(k.clamp(1, MAX_LINKS as u8)) - 1],
         }
     }
 }
 
-/// The sizes of the bodies, m: the 3D view's defaults (`puma-view`'s
-/// `SceneOptions`), so that what collides is what the student sees.
+/// The sizes of the bodies, m: what the 3D view draws, so that what collides is what the
+/// student sees. One value per joint for the links and hubs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BodySizes {
     /// Floor height in the world frame (the view's `floor_z`).
     pub floor_z: f64,
     /// Pedestal radius.
     pub pedestal_radius: f64,
-    /// Link radius of each body 1…6 (the link from its frame to the next).
-    pub link_radius: [f64; NJOINTS],
-    /// Hub radius of each joint 1…6.
-    pub hub_radius: [f64; NJOINTS],
-    /// Hub length of each joint 1…6, along its axis.
-    pub hub_length: [f64; NJOINTS],
+    /// Link radius of each body 1…n (the link from its frame to the next).
+    pub link_radius: PerJoint<f64>,
+    /// Hub radius of each joint 1…n.
+    pub hub_radius: PerJoint<f64>,
+    /// Hub length of each joint 1…n, along its axis.
+    pub hub_length: PerJoint<f64>,
     /// Pairs closer than this are reported (a margin before contact).
     pub clearance: f64,
 }
 
+/// The PUMA560's bodies as shares of the upper arm's link radius (5 cm), hub radius
+/// (6.5 cm) and hub length (12 cm), joint 1 first: the wrist links thinner.
+const PUMA_LINK: [f64; NJOINTS] = [1.0, 1.0, 0.8, 0.7, 0.7, 0.6];
+const PUMA_HUB_R: [f64; NJOINTS] = [1.0, 1.0, 0.9, 0.72, 0.68, 0.62];
+const PUMA_HUB_L: [f64; NJOINTS] = [1.0, 1.0, 0.9, 0.8, 0.75, 0.3];
+
 impl BodySizes {
-    /// The PUMA560 as the view draws it (see [`BodySizes::default`]).
-    pub const VIEW: BodySizes = {
-        const LINK: [f64; 6] = [1.0, 1.0, 0.8, 0.7, 0.7, 0.6];
-        const HUB_R: [f64; 6] = [1.0, 1.0, 0.9, 0.72, 0.68, 0.62];
-        const HUB_L: [f64; 6] = [1.0, 1.0, 0.9, 0.8, 0.75, 0.3];
-        const fn scaled(s: [f64; 6], k: f64) -> [f64; 6] {
-            [k * s[0], k * s[1], k * s[2], k * s[3], k * s[4], k * s[5]]
-        }
+    /// The PUMA560 as the view draws it: upper arm radius 5 cm, wrist links thinner, joints
+    /// 1 and 2 hubs 6.5 cm by 12 cm, pedestal 9 cm, floor 0.672 m below frame 0, clearance
+    /// 3 cm.
+    pub fn puma560() -> Self {
+        let scaled = |s: &[f64; NJOINTS], k: f64| PerJoint::from_fn(NJOINTS, |i| k * s[i]);
         BodySizes {
             floor_z: -0.672,
             pedestal_radius: 0.09,
-            link_radius: scaled(LINK, 0.05),
-            hub_radius: scaled(HUB_R, 0.065),
-            hub_length: scaled(HUB_L, 0.12),
+            link_radius: scaled(&PUMA_LINK, 0.05),
+            hub_radius: scaled(&PUMA_HUB_R, 0.065),
+            hub_length: scaled(&PUMA_HUB_L, 0.12),
             clearance: 0.03,
         }
-    };
-}
+    }
 
-impl Default for BodySizes {
-    /// The PUMA560 as the view draws it: upper arm radius 5 cm, wrist links
-    /// thinner, joints 1 and 2 hubs 6.5 cm by 12 cm, pedestal 9 cm, floor
-    /// 0.672 m below frame 0, clearance 3 cm ([`BodySizes::VIEW`]).
-    fn default() -> Self {
-        Self::VIEW
+    /// The bodies of `robot`: the PUMA560's ([`BodySizes::puma560`]) for an arm of the PUMA
+    /// family, else derived from its DH segments. An arm's size `L` is the sum of its link
+    /// lengths and offsets (`|a| + |d|`, and a prismatic joint's upper limit); each link is
+    /// `L/20` in radius (2–5 cm), tapering to 60 % at the last joint, its hub 1.3 × that
+    /// radius and 2.4 × it long; the pedestal 1.8 × the first radius; the floor one first
+    /// radius below the lowest point frame 0's column can reach down to, at least 5 cm
+    /// below frame 0 (the arm stands on it, as the PUMA on its pedestal).
+    pub fn for_robot(robot: &Robot) -> Self {
+        if robot.ik_solver() == crate::IkSolver::ClosedForm {
+            return Self::puma560();
+        }
+        let links = robot.links();
+        let n = links.len();
+        let size: f64 = links
+            .iter()
+            .map(|l| {
+                l.a.abs()
+                    + l.d.abs()
+                    + match l.kind {
+                        crate::JointKind::Prismatic => l.qlim[1].abs().max(l.qlim[0].abs()),
+                        crate::JointKind::Revolute => 0.0,
+                    }
+            })
+            .sum();
+        #[allow(clippy::manual_clamp)] // no float formatting in the module (see error.rs)
+        let r0 = (size / 20.0).max(0.02).min(0.05);
+        let taper = |i: usize| {
+            if n == 1 {
+                1.0
+            } else {
+                1.0 - 0.4 * i as f64 / (n - 1) as f64
+            }
+        };
+        let link_radius = PerJoint::from_fn(n, |i| r0 * taper(i));
+        // Frame 0 sits at the base; the floor under it, below the first link's own offset when
+        // that points down (standard DH: d1 along z0).
+        let below = match robot.convention() {
+            DhConvention::Standard | DhConvention::Modified => links[0].d.min(0.0),
+        };
+        BodySizes {
+            floor_z: robot.base()[(2, 3)] + below - (1.2 * r0).max(0.05),
+            pedestal_radius: 1.8 * r0,
+            hub_radius: link_radius.map(|r| 1.3 * r),
+            hub_length: link_radius.map(|r| 2.4 * r),
+            link_radius,
+            clearance: 0.6 * r0,
+        }
     }
 }
 
@@ -122,32 +169,32 @@ impl Capsule {
 }
 
 /// How many pairs of bodies can meet.
-pub(crate) const NPAIRS: usize = 16;
-
-/// The pairs that can meet: not neighbours (which share a joint), not within
-/// the wrist (bodies 4–6 share the wrist centre), and the pedestal not with
-/// the two bodies on top of it.
-pub(crate) const PAIRS: [(Body, Body); NPAIRS] = {
-    use Body::{Floor, Link, Pedestal};
-    [
-        (Pedestal, Link(3)),
-        (Pedestal, Link(4)),
-        (Pedestal, Link(5)),
-        (Pedestal, Link(6)),
-        (Floor, Link(2)),
-        (Floor, Link(3)),
-        (Floor, Link(4)),
-        (Floor, Link(5)),
-        (Floor, Link(6)),
-        (Link(1), Link(3)),
-        (Link(1), Link(4)),
-        (Link(1), Link(5)),
-        (Link(1), Link(6)),
-        (Link(2), Link(4)),
-        (Link(2), Link(5)),
-        (Link(2), Link(6)),
-    ]
-};
+/// The pairs of bodies that can meet, for an arm of `links`: not neighbours (which share a
+/// joint), not two bodies that meet at a point because every body between them has no length
+/// (the PUMA's wrist: bodies 4–6 share the wrist centre), the floor not with body 1 and the
+/// pedestal not with bodies 1 and 2, which stand on them. For the PUMA these are its 16 pairs.
+pub(crate) fn pairs_of(links: &[crate::Link]) -> Vec<(Body, Body)> {
+    let n = links.len();
+    // Body k (0-based) goes from frame k+1 to frame k+2: through link k+2's a and d (in
+    // either convention), one of which slides if that joint is prismatic.
+    let length = |k: usize| -> f64 {
+        links.get(k + 1).map_or(0.0, |l| {
+            l.a.abs() + l.d.abs() + f64::from(u8::from(l.kind == crate::JointKind::Prismatic))
+        })
+    };
+    let link = |k: usize| Body::Link(k as u8 + 1);
+    let mut pairs = Vec::new();
+    pairs.extend((2..n).map(|k| (Body::Pedestal, link(k))));
+    pairs.extend((1..n).map(|k| (Body::Floor, link(k))));
+    for a in 0..n {
+        for b in a + 2..n {
+            if (a + 1..b).any(|k| length(k) > 1e-9) {
+                pairs.push((link(a), link(b)));
+            }
+        }
+    }
+    pairs
+}
 
 /// `x` clamped into [0, 1] (by max/min: `f64::clamp`'s panic message would
 /// link float formatting into the wasm module).
@@ -210,9 +257,9 @@ fn segment_distance(
 /// the pedestal (vertical, from the floor to just below frame 0) and the
 /// floor's height.
 struct Capsules {
-    /// Each body's parts, the first `parts[k]` of them present.
-    bodies: [[Capsule; 3]; NJOINTS],
-    parts: [usize; NJOINTS],
+    /// Each body's parts, the first `parts[k]` of them present, for the first `n` bodies.
+    bodies: [[Capsule; 3]; MAX_LINKS],
+    parts: [usize; MAX_LINKS],
     pedestal: Capsule,
     floor_z: f64,
 }
@@ -287,14 +334,14 @@ impl Robot {
     /// # Errors
     /// As [`Robot::fkine`].
     pub fn self_collisions(&self, q: &[f64], sizes: &BodySizes) -> crate::Result<Vec<Contact>> {
-        let q = Robot::joints(q)?;
+        let q = self.joints(q)?;
         Ok(self.contacts(&q, sizes))
     }
 
     pub(crate) fn contacts(&self, q: &Joints, sizes: &BodySizes) -> Vec<Contact> {
         let capsules = self.capsules(q, sizes);
         let mut out = Vec::new();
-        for (a, b) in PAIRS {
+        for &(a, b) in &self.pairs {
             let distance = capsules.distance(a, b, sizes.clearance);
             if distance < sizes.clearance {
                 out.push(Contact { a, b, distance });
@@ -305,23 +352,28 @@ impl Robot {
     }
 
     /// Every pair's surface distance at `q` (m, negative when they overlap),
-    /// in [`PAIRS`]' order; a pair `cutoff` or more apart may be given as any
+    /// in [`Robot::collision_pairs`]' order; a pair `cutoff` or more apart may be given as any
     /// value at least `cutoff` (the broad phase does not measure it).
-    pub(crate) fn pair_distances(
-        &self,
-        q: &Joints,
-        sizes: &BodySizes,
-        cutoff: f64,
-    ) -> [f64; NPAIRS] {
+    pub(crate) fn pair_distances(&self, q: &Joints, sizes: &BodySizes, cutoff: f64) -> Vec<f64> {
         let capsules = self.capsules(q, sizes);
-        PAIRS.map(|(a, b)| capsules.distance(a, b, cutoff))
+        self.pairs
+            .iter()
+            .map(|&(a, b)| capsules.distance(a, b, cutoff))
+            .collect()
+    }
+
+    /// The pairs of bodies the collision check measures (see [`Body`]): not neighbours, not
+    /// two bodies that meet at a point (the PUMA's wrist), not the floor or pedestal with the
+    /// bodies that stand on them.
+    pub fn collision_pairs(&self) -> &[(Body, Body)] {
+        &self.pairs
     }
 
     /// The deepest overlap (distance < 0) of `q`, if any.
     pub(crate) fn overlap(&self, q: &Joints, sizes: &BodySizes) -> Option<Contact> {
         let capsules = self.capsules(q, sizes);
         let mut worst: Option<Contact> = None;
-        for (a, b) in PAIRS {
+        for &(a, b) in &self.pairs {
             let cutoff = worst.map_or(0.0, |w| w.distance);
             let distance = capsules.distance(a, b, cutoff);
             if distance < cutoff {
@@ -343,7 +395,7 @@ impl Robot {
         let capsules = self.capsules(q, sizes);
         let mut worst: Option<Contact> = None;
         let mut margin = cap;
-        for (a, b) in PAIRS {
+        for &(a, b) in &self.pairs {
             let distance = capsules.distance(a, b, cap);
             if distance < margin {
                 margin = distance;
@@ -363,14 +415,25 @@ impl Robot {
     /// `Σ reach[j]·|Δq_j|` between two joint vectors.
     pub(crate) fn joint_reach(&self, sizes: &BodySizes) -> Joints {
         let links = self.links();
-        let extent = (0..NJOINTS)
+        let extent = (0..links.len())
             .map(|k| {
                 (0.5 * sizes.hub_length[k].abs() + sizes.hub_radius[k]).max(sizes.link_radius[k])
             })
             .fold(0.0, f64::max);
-        std::array::from_fn(|j| {
+        // A prismatic joint's offset reaches as far as its longer limit.
+        let span = |l: &crate::Link| {
+            l.a.abs()
+                + l.d.abs()
+                + match l.kind {
+                    crate::JointKind::Prismatic => {
+                        l.offset.abs() + l.qlim[0].abs().max(l.qlim[1].abs())
+                    }
+                    crate::JointKind::Revolute => 0.0,
+                }
+        };
+        Joints::from_fn(links.len(), |j| {
             let from = j.saturating_sub(1);
-            let lengths: f64 = links[from..].iter().map(|l| l.a.abs() + l.d.abs()).sum();
+            let lengths: f64 = links[from..].iter().map(span).sum();
             lengths + extent
         })
     }
@@ -384,13 +447,13 @@ impl Robot {
     pub(crate) fn collides(
         &self,
         from: &Joints,
-        to: &[Frame; NJOINTS],
+        to: &PerJoint<Frame>,
         sizes: &BodySizes,
     ) -> Option<Contact> {
         let there = self.capsules_of(to, sizes);
         let mut here = None;
         let mut worst: Option<Contact> = None;
-        for (a, b) in PAIRS {
+        for &(a, b) in &self.pairs {
             let cutoff = worst.map_or(0.0, |w| w.distance);
             let distance = there.distance(a, b, cutoff);
             if distance >= cutoff {
@@ -409,39 +472,52 @@ impl Robot {
 
     /// The capsules of `q` in the world (base applied).
     fn capsules(&self, q: &Joints, sizes: &BodySizes) -> Capsules {
-        self.capsules_of(&self.chain(q), sizes)
+        self.capsules_of(&self.link_frames_of(q), sizes)
     }
 
-    /// The capsules of the joints whose frames `0T1 … 0T6` are `chain`.
+    /// The capsules of the joints whose frames `0T1 … 0Tn` are `chain`.
     #[inline(always)]
-    fn capsules_of(&self, chain: &[Frame; NJOINTS], sizes: &BodySizes) -> Capsules {
+    fn capsules_of(&self, chain: &PerJoint<Frame>, sizes: &BodySizes) -> Capsules {
+        let corner_axis = match self.convention() {
+            DhConvention::Modified => 0,
+            DhConvention::Standard => 2,
+        };
         match &self.base_frame {
-            Some(base) => capsules_in_world(&chain.map(|f| base.compose(&f)), &base.p, sizes),
-            None => capsules_in_world(chain, &Vector3::zeros(), sizes),
+            Some(base) => capsules_in_world(
+                &chain.map(|f| base.compose(&f)),
+                &base.p,
+                sizes,
+                corner_axis,
+            ),
+            None => capsules_in_world(chain, &Vector3::zeros(), sizes, corner_axis),
         }
     }
 }
 
 /// The capsules of the bodies whose world frames are `frames` (`base · 0Tk`,
-/// k = 1…6), frame 0's origin at `origin`.
+/// k = 1…n), frame 0's origin at `origin`. A link runs from frame k's origin along its axis
+/// `corner_axis` (x in modified DH, where `a` comes first; z in standard DH, where `d` does)
+/// to the corner, then on to frame k+1's origin.
 #[inline(always)]
 fn capsules_in_world(
-    frames: &[Frame; NJOINTS],
+    frames: &PerJoint<Frame>,
     origin: &Vector3<f64>,
     sizes: &BodySizes,
+    corner_axis: usize,
 ) -> Capsules {
     let none = Capsule::new(Vector3::zeros(), Vector3::zeros(), 0.0, 0.0);
-    let mut bodies = [[none; 3]; NJOINTS];
-    let mut parts = [1; NJOINTS];
-    for k in 0..NJOINTS {
+    let n = frames.len();
+    let mut bodies = [[none; 3]; MAX_LINKS];
+    let mut parts = [1; MAX_LINKS];
+    for k in 0..n {
         let f = &frames[k];
         let z: Vector3<f64> = f.r.column(2).into_owned();
         let length = sizes.hub_length[k];
         let half = 0.5 * length;
         bodies[k][0] = Capsule::new(f.p - z * half, f.p + z * half, sizes.hub_radius[k], length);
-        if k + 2 <= NJOINTS {
+        if k + 2 <= n {
             let (p, next) = (f.p, frames[k + 1].p);
-            let x: Vector3<f64> = f.r.column(0).into_owned();
+            let x: Vector3<f64> = f.r.column(corner_axis).into_owned();
             let (to_next, along) = ((next - p).norm_squared(), (next - p).dot(&x));
             let corner = p + x * along;
             let r = sizes.link_radius[k];

@@ -385,6 +385,12 @@ pub enum KinematicsError {
         /// The names that exist.
         known: Vec<String>,
     },
+    /// The numeric inverse kinematics found no joint values inside the limits that reach the
+    /// target (it may be out of reach, or beyond what its seeds lead to).
+    NotSolved {
+        /// How many starting points it tried (`qref` and the restarts).
+        seeds: usize,
+    },
     /// A bundled model does not exist.
     UnknownModel {
         /// The name asked for.
@@ -401,6 +407,8 @@ pub enum KinematicsError {
     BadJointIndex {
         /// The index given (1-based).
         index: usize,
+        /// The arm's number of joints.
+        dof: usize,
     },
     /// A jog frame was not understood.
     BadJogFrame {
@@ -521,6 +529,7 @@ impl KinematicsError {
             NotATransform { .. } => "NotATransform",
             UnknownPose { .. } => "UnknownPose",
             UnknownModel { .. } => "UnknownModel",
+            NotSolved { .. } => "NotSolved",
             Json { .. } => "Json",
             BadJointIndex { .. } => "BadJointIndex",
             BadJogFrame { .. } => "BadJogFrame",
@@ -703,9 +712,13 @@ impl KinematicsError {
             },
             UnknownPose { .. } => "no pose named \"{pose}\"; known poses: {known}",
             UnknownModel { .. } => "no bundled model named \"{model}\"; known models: {known}",
+            NotSolved { .. } => {
+                "no joint values inside the limits reach this target: the numeric inverse \
+                 kinematics tried {seeds} starting points"
+            }
             Json { .. } => "robot model JSON could not be read: {detail}",
             BadJointIndex { .. } => {
-                "joint index {index} is out of range: joints are numbered 1 to 6"
+                "joint index {index} is out of range: joints are numbered 1 to {dof}"
             }
             BadJogFrame { .. } => "jog frame \"{given}\" not understood: use \"world\" or \"tool\"",
             Singular {
@@ -898,8 +911,9 @@ impl KinematicsError {
             UnknownModel { name, known } => {
                 vec![("model", text(name)), ("known", List(known.clone()))]
             }
+            NotSolved { seeds } => vec![("seeds", Int(*seeds))],
             Json { message } => vec![("detail", text(message))],
-            BadJointIndex { index } => vec![("index", Int(*index))],
+            BadJointIndex { index, dof } => vec![("index", Int(*index)), ("dof", Int(*dof))],
             BadJogFrame { given } => vec![("given", text(given))],
             Singular {
                 singularity,

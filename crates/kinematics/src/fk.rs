@@ -4,7 +4,8 @@ use nalgebra::{ArrayStorage, Matrix3, Matrix4, Vector3};
 
 use crate::error::{KinematicsError, Result};
 use crate::math::{sin_cos, sin_cos6};
-use crate::robot::{DhConvention, Joints, Robot, TwistKind, NJOINTS};
+use crate::joints::{Joints, PerJoint};
+use crate::robot::{DhConvention, Robot, TwistKind, NJOINTS};
 
 /// The twists of Table 1 (Craig's PUMA 560 frames), alpha_0 … alpha_5.
 const PUMA_TWISTS: [TwistKind; NJOINTS] = [
@@ -47,13 +48,13 @@ fn twist(kind: TwistKind, y: &[f64; 3], z: &[f64; 3], ca: f64, sa: f64) -> ([f64
 }
 
 impl Robot {
-    /// Appends link `i` (0-based) to `frame`: `frame · A_i`, with `(st, ct)`
-    /// the sine and cosine of its `theta = q_i + offset_i`.
+    /// Appends link `i` (0-based) to `frame`: `frame · A_i`, with `(st, ct, d)`
+    /// the sine and cosine of its `theta` and its `d` (see [`crate::Link::theta_d`]).
     ///
     /// Written out on the columns of the rotation (x, y, z axes) rather than
     /// as 4×4 products: a link costs about 36 flops.
     #[inline(always)]
-    fn push_link(&self, frame: &Frame, i: usize, (st, ct): (f64, f64)) -> Frame {
+    fn push_link(&self, frame: &Frame, i: usize, (st, ct, d): (f64, f64, f64)) -> Frame {
         let link = &self.links()[i];
         let (ca, sa) = self.twist_trig[i];
         let r = &frame.r.data.0; // columns
@@ -63,14 +64,14 @@ impl Robot {
                 // Trans_x(a) · Rot_x(alpha): translate along x, mix y and z,
                 // then Trans_z(d) · Rot_z(theta): along the new z, mix x and y.
                 let (y, z) = twist(self.twist_kind[i], r1, r2, ca, sa);
-                let d = comb(r0, link.a, &z, link.d);
+                let d = comb(r0, link.a, &z, d);
                 (comb(r0, ct, &y, st), comb(&y, ct, r0, -st), z, d)
             }
             DhConvention::Standard => {
                 // Rot_z(theta) · Trans_z(d) · Trans_x(a) · Rot_x(alpha)
                 let x = comb(r0, ct, r1, st);
                 let y = comb(r1, ct, r0, -st);
-                let d = comb(r2, link.d, &x, link.a);
+                let d = comb(r2, d, &x, link.a);
                 let (y2, z2) = twist(self.twist_kind[i], &y, r2, ca, sa);
                 (x, y2, z2, d)
             }
@@ -84,9 +85,9 @@ impl Robot {
 
     /// The link transform `A_i` itself as a frame, written out as the
     /// paper's equation (1) (or its standard-DH counterpart), from the sine
-    /// and cosine of its `theta`.
+    /// and cosine of its `theta` and its `d`.
     #[inline(always)]
-    fn link_frame(&self, i: usize, (st, ct): (f64, f64)) -> Frame {
+    fn link_frame(&self, i: usize, (st, ct, d): (f64, f64, f64)) -> Frame {
         let link = &self.links()[i];
         let (ca, sa) = self.twist_trig[i];
         let (x, y, z, p) = match self.convention() {
@@ -95,14 +96,14 @@ impl Robot {
                 [ct, st * ca, st * sa],
                 [-st, ct * ca, ct * sa],
                 [0.0, -sa, ca],
-                [link.a, -link.d * sa, link.d * ca],
+                [link.a, -d * sa, d * ca],
             ),
             // [[ct, −st·ca, st·sa, a·ct], [st, ct·ca, −ct·sa, a·st], [0, sa, ca, d]]
             DhConvention::Standard => (
                 [ct, st, 0.0],
                 [-st * ca, ct * ca, sa],
                 [st * sa, -ct * sa, ca],
-                [link.a * ct, link.a * st, link.d],
+                [link.a * ct, link.a * st, d],
             ),
         };
         Frame {
@@ -111,15 +112,15 @@ impl Robot {
         }
     }
 
-    /// Frames 0T1 … 0T6 relative to frame 0 (no base, no tool).
+    /// Frames 0T1 … 0Tn relative to frame 0 (no base, no tool).
     #[inline]
-    pub(crate) fn chain(&self, q: &Joints) -> [Frame; NJOINTS] {
-        let (s, c) = self.joint_sin_cos(q);
-        let mut frames = [Frame::IDENTITY; NJOINTS];
-        let mut f = self.link_frame(0, (s[0], c[0]));
+    pub(crate) fn link_frames_of(&self, q: &Joints) -> PerJoint<Frame> {
+        let v = self.joint_values(q);
+        let mut frames = PerJoint::filled(v.len(), Frame::IDENTITY);
+        let mut f = self.link_frame(0, v[0]);
         frames[0] = f;
-        for i in 1..NJOINTS {
-            f = self.push_link(&f, i, (s[i], c[i]));
+        for i in 1..v.len() {
+            f = self.push_link(&f, i, v[i]);
             frames[i] = f;
         }
         frames
@@ -131,7 +132,9 @@ impl Robot {
     /// Computed once, in [`Robot::new`] (the `puma_shape` field).
     pub(crate) fn is_puma_shape(&self) -> bool {
         let l = self.links();
-        self.convention() == DhConvention::Modified
+        self.dof() == NJOINTS
+            && self.plain_revolute
+            && self.convention() == DhConvention::Modified
             && self.twist_kind == PUMA_TWISTS
             && l[0].a == 0.0
             && l[1].a == 0.0
@@ -140,11 +143,28 @@ impl Robot {
             && l[4].d == 0.0
     }
 
-    /// `(sines, cosines)` of every joint's `theta = q + offset`, side by side.
+    /// `(sines, cosines)` of the six joints' `theta = q + offset`, side by side, for an arm of
+    /// Table 1's shape (six plain revolute joints).
     #[inline(always)]
     fn joint_sin_cos(&self, q: &Joints) -> ([f64; NJOINTS], [f64; NJOINTS]) {
         let l = self.links();
         sin_cos6(&std::array::from_fn(|i| q[i] + l[i].offset))
+    }
+
+    /// `(sin theta, cos theta, d)` of every link at `q` ([`crate::Link::theta_d`]); the six
+    /// sines and cosines of a plain six-revolute arm side by side.
+    #[inline(always)]
+    fn joint_values(&self, q: &Joints) -> PerJoint<(f64, f64, f64)> {
+        let l = self.links();
+        if self.plain_revolute && l.len() == NJOINTS {
+            let (s, c) = self.joint_sin_cos(q);
+            return PerJoint::from_fn(NJOINTS, |i| (s[i], c[i], l[i].d));
+        }
+        PerJoint::from_fn(l.len(), |i| {
+            let (theta, d) = l[i].theta_d(q[i]);
+            let (s, c) = sin_cos(theta);
+            (s, c, d)
+        })
     }
 
     /// 0T6 of an arm of Table 1's shape in closed form (Craig's PUMA 560,
@@ -204,14 +224,14 @@ impl Robot {
                 None => f,
             };
         }
-        let (s, c) = self.joint_sin_cos(q);
-        let a1 = self.link_frame(0, (s[0], c[0]));
+        let v = self.joint_values(q);
+        let a1 = self.link_frame(0, v[0]);
         let mut f = match &self.base_frame {
             Some(base) => base.compose(&a1),
             None => a1,
         };
-        for i in 1..NJOINTS {
-            f = self.push_link(&f, i, (s[i], c[i]));
+        for i in 1..v.len() {
+            f = self.push_link(&f, i, v[i]);
         }
         match &self.tool_frame {
             Some(tool) => f.compose(tool),
@@ -228,7 +248,7 @@ impl Robot {
     /// [`KinematicsError::NotFinite`] for NaN or ∞. Limits are not checked:
     /// use [`Robot::check_limits`] for that.
     pub fn fkine(&self, q: &[f64]) -> Result<Matrix4<f64>> {
-        let q = Robot::joints(q)?;
+        let q = self.joints(q)?;
         Ok(self.tool_frame_of(&q).to_matrix())
     }
 
@@ -238,47 +258,52 @@ impl Robot {
         self.tool_frame_of(q).to_matrix()
     }
 
-    /// Every link frame `base · 0Ti`, i = 1…6 (paper equation 2; toolbox
+    /// Every link frame `base · 0Ti`, i = 1…n (paper equation 2; toolbox
     /// `fkine_all` without the base frame itself). The tool transform is not
-    /// applied: element 5 is the flange frame 6. The page draws the arm from
+    /// applied: the last element is the flange frame n. The page draws the arm from
     /// these.
     ///
     /// # Errors
     /// As [`Robot::fkine`].
-    pub fn fkine_all(&self, q: &[f64]) -> Result<[Matrix4<f64>; NJOINTS]> {
-        let q = Robot::joints(q)?;
-        let frames = self.chain(&q);
+    pub fn fkine_all(&self, q: &[f64]) -> Result<Vec<Matrix4<f64>>> {
+        let q = self.joints(q)?;
+        let frames = self.link_frames_of(&q);
         Ok(match &self.base_frame {
-            Some(base) => frames.map(|f| base.compose(&f).to_matrix()),
-            None => frames.map(Frame::to_matrix),
+            Some(base) => frames.iter().map(|f| base.compose(f).to_matrix()).collect(),
+            None => frames.iter().map(|f| f.to_matrix()).collect(),
         })
     }
 
-    /// The link frames `0Ti`, i = 1…6, relative to frame 0: as
+    /// The link frames `0Ti`, i = 1…n, relative to frame 0: as
     /// [`Robot::fkine_all`] without the base transform (the 3D view applies
     /// the base itself).
     ///
     /// # Errors
     /// As [`Robot::fkine`].
-    pub fn link_frames(&self, q: &[f64]) -> Result<[Matrix4<f64>; NJOINTS]> {
-        let q = Robot::joints(q)?;
-        Ok(self.chain(&q).map(Frame::to_matrix))
+    pub fn link_frames(&self, q: &[f64]) -> Result<Vec<Matrix4<f64>>> {
+        let q = self.joints(q)?;
+        Ok(self.link_frames_of(&q).iter().map(|f| f.to_matrix()).collect())
     }
 
     /// The single link transform `A_i(q_i)` of joint `i` (1-based), paper
     /// equation (1) in modified DH: `Trans_x(a_{i-1}) Rot_x(alpha_{i-1})
-    /// Trans_z(d_i) Rot_z(q_i + offset_i)`.
+    /// Trans_z(d_i) Rot_z(theta_i)`, with `(theta_i, d_i)` from `q_i` as
+    /// [`crate::Link::theta_d`] gives them.
     ///
     /// # Errors
-    /// [`KinematicsError::BadJointIndex`] unless `1 ≤ i ≤ 6`,
+    /// [`KinematicsError::BadJointIndex`] unless `1 ≤ i ≤ dof`,
     /// [`KinematicsError::NotFinite`] for a NaN or infinite `q_i`.
     pub fn link_transform(&self, i: usize, q_i: f64) -> Result<Matrix4<f64>> {
-        if !(1..=NJOINTS).contains(&i) {
-            return Err(KinematicsError::BadJointIndex { index: i });
+        if !(1..=self.dof()).contains(&i) {
+            return Err(KinematicsError::BadJointIndex {
+                index: i,
+                dof: self.dof(),
+            });
         }
         crate::error::check_finite("joint angle", &[q_i])?;
-        let theta = q_i + self.links()[i - 1].offset;
-        Ok(self.link_frame(i - 1, sin_cos(theta)).to_matrix())
+        let (theta, d) = self.links()[i - 1].theta_d(q_i);
+        let (s, c) = sin_cos(theta);
+        Ok(self.link_frame(i - 1, (s, c, d)).to_matrix())
     }
 
     /// Tool positions (m) for many joint vectors, e.g. a trajectory's tip path.
@@ -287,10 +312,7 @@ impl Robot {
     /// As [`Robot::fkine`], for the first bad joint vector.
     pub fn tip_positions(&self, qs: &[Joints]) -> Result<Vec<Vector3<f64>>> {
         qs.iter()
-            .map(|q| {
-                crate::error::check_finite("joint vector q", q)?;
-                Ok(self.tool_frame_of(q).p)
-            })
+            .map(|q| Ok(self.tool_frame_of(&self.joints(q)?).p))
             .collect()
     }
 }

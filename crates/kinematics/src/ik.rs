@@ -26,7 +26,8 @@ use nalgebra::{Matrix3, Matrix4, Vector3};
 
 use crate::error::{GeometryProblem, KinematicsError, Result, UnreachableReason};
 use crate::math::{atan2, atan2_n, floor};
-use crate::robot::{DhConvention, Joints, Robot, NJOINTS};
+use crate::joints::Joints;
+use crate::robot::{DhConvention, Robot, NJOINTS};
 use crate::transform::{is_rigid, Frame, NotRigid};
 
 /// Shoulder configuration (toolbox letters `l`/`r`).
@@ -154,16 +155,18 @@ impl FromStr for Configuration {
 /// One inverse-kinematics solution.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct IkSolution {
-    /// Joint vector, rad. Each joint is shifted by a multiple of 2π into its
-    /// limits where that is possible (nearest the reference when two shifts
-    /// fit, as for joint 6's ±266°).
+    /// Joint vector (rad, or m for a prismatic joint). Each revolute joint is shifted by a
+    /// multiple of 2π into its limits where that is possible (nearest the reference when two
+    /// shifts fit, as for joint 6's ±266°).
     pub q: Joints,
-    /// The arm configuration this solution has.
-    pub config: Configuration,
-    /// Whether every joint is within its limits.
+    /// The arm configuration this solution has: a closed-form solution's; `None` for a
+    /// numeric one (the geometry defines no configurations).
+    pub config: Option<Configuration>,
+    /// Whether every joint is within its limits (always, for a numeric solution).
     pub within_limits: bool,
     /// Whether the pose is at the wrist singularity (`θ5 ≈ 0`): only
-    /// `θ4 + θ6` is determined there and `q4` was kept at the reference.
+    /// `θ4 + θ6` is determined there and `q4` was kept at the reference. Never, for a
+    /// numeric solution.
     pub wrist_singular: bool,
 }
 
@@ -370,8 +373,10 @@ impl PumaGeometry {
         })
     }
 
-    fn user_joints(&self, theta: &Joints) -> Joints {
-        std::array::from_fn(|i| self.sign[i] * theta[i] - self.offset[i])
+    fn user_joints(&self, theta: &[f64; NJOINTS]) -> Joints {
+        Joints::from(std::array::from_fn::<f64, NJOINTS, _>(|i| {
+            self.sign[i] * theta[i] - self.offset[i]
+        }))
     }
 
     /// Joint `i`'s (0-based) canonical angle for the user's `q`.
@@ -386,21 +391,28 @@ impl PumaGeometry {
 }
 
 impl Robot {
-    /// Every closed-form solution for the tool pose `target` (4×4, world
-    /// frame): up to eight, one per [`Configuration`], sorted with the
-    /// solutions inside the joint limits first and, within each group, nearest
-    /// `qref` first (Euclidean distance in joint space). `qref` also fixes `q4`
-    /// at the wrist singularity (modulo 2π when beyond ±π, so that any finite
-    /// reference gives exact solutions) and picks between two legal 2π shifts.
+    /// Every solution for the tool pose `target` (4×4, world frame), by the robot's
+    /// [`crate::IkSolver`].
+    ///
+    /// The PUMA family's closed form gives all eight, one per [`Configuration`], sorted with
+    /// the solutions inside the joint limits first and, within each group, nearest `qref`
+    /// first (Euclidean distance in joint space). `qref` also fixes `q4` at the wrist
+    /// singularity (modulo 2π when beyond ±π, so that any finite reference gives exact
+    /// solutions) and picks between two legal 2π shifts. Any other arm gets every distinct
+    /// solution the numeric IK finds inside the limits, nearest `qref` first (seeded from
+    /// `qref`, then from spread restarts; see [`crate::NumericIk`]).
     ///
     /// # Errors
     /// [`KinematicsError::NotATransform`] if `target` is not rigid,
     /// [`KinematicsError::Unreachable`] with the distance (m) to the
-    /// workspace, [`KinematicsError::UnsupportedGeometry`] for an arm that is
-    /// not of the PUMA family, and the errors of [`Robot::joints`] for `qref`.
+    /// workspace (closed form), [`KinematicsError::NotSolved`] when the numeric IK finds no
+    /// solution, and the errors of [`Robot::joints`] for `qref`.
     pub fn ikine(&self, target: &Matrix4<f64>, qref: &[f64]) -> Result<Vec<IkSolution>> {
-        let qref = Robot::joints(qref)?;
+        let qref = self.joints(qref)?;
         is_rigid(target).map_err(NotRigid::into_error)?;
+        if self.puma.is_err() {
+            return self.ikine_numeric(target, &qref);
+        }
         let solutions = self
             .ikine_unsorted(target, &qref)
             .map_err(|e| self.reach_error(e, target))?;
@@ -417,6 +429,29 @@ impl Robot {
         Ok(order.iter().map(|&i| solutions[i]).collect())
     }
 
+    /// Every solution the numeric IK finds ([`crate::Chain::ikine_numeric`] with the robot's
+    /// [`NumericIk`] options), nearest `qref` first, all inside the limits.
+    ///
+    /// # Errors
+    /// [`KinematicsError::NotSolved`] when none is found.
+    fn ikine_numeric(&self, target: &Matrix4<f64>, qref: &Joints) -> Result<Vec<IkSolution>> {
+        let found = self.chain().ikine_numeric(target, qref, &self.numeric)?;
+        if found.is_empty() {
+            return Err(KinematicsError::NotSolved {
+                seeds: self.numeric.restarts + 1,
+            });
+        }
+        Ok(found
+            .iter()
+            .map(|q| IkSolution {
+                q: Joints::from_slice(q).unwrap_or(*qref),
+                config: None,
+                within_limits: true,
+                wrist_singular: false,
+            })
+            .collect())
+    }
+
     /// The solution with configuration `config` (toolbox `ikine6s`/`ikine_a`).
     ///
     /// # Errors
@@ -431,7 +466,7 @@ impl Robot {
         let solutions = self.ikine(target, qref)?;
         let solution = solutions
             .iter()
-            .find(|s| s.config == config)
+            .find(|s| s.config == Some(config))
             .ok_or_else(|| KinematicsError::NoSuchConfiguration {
                 config: config.to_string(),
             })?;
@@ -625,8 +660,8 @@ impl Robot {
         let angles = atan2_n(&ys, &xs);
 
         let mut out = [IkSolution {
-            q: [0.0; NJOINTS],
-            config: Configuration::default(),
+            q: Joints::filled(NJOINTS, 0.0),
+            config: None,
             within_limits: false,
             wrist_singular: false,
         }; 8];
@@ -690,11 +725,11 @@ impl Robot {
                 out[n] = IkSolution {
                     within_limits: self.within_limits(&q),
                     q,
-                    config: Configuration {
+                    config: Some(Configuration {
                         shoulder,
                         elbow,
                         wrist,
-                    },
+                    }),
                     wrist_singular: singular,
                 };
                 n += 1;
@@ -708,7 +743,7 @@ impl Robot {
     /// among the shifts that fit; a joint no shift brings inside is reduced
     /// to the representation nearest its range.
     fn shift_into_limits(&self, q: Joints, qref: &Joints) -> Joints {
-        std::array::from_fn(|i| {
+        Joints::from_fn(q.len(), |i| {
             let [lo, hi] = self.links()[i].qlim;
             let above_lo = q[i] - lo;
             if hi - lo < TAU && above_lo >= 0.0 && q[i] <= hi {

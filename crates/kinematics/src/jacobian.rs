@@ -1,9 +1,10 @@
 //! The manipulator Jacobian, manipulability and nearness to singularities.
 
-use nalgebra::{Matrix6, Vector3};
+use nalgebra::{Matrix6xX, Vector3};
 
 use crate::error::Result;
-use crate::robot::{DhConvention, Joints, Robot, NJOINTS};
+use crate::joints::{Joints, PerJoint};
+use crate::robot::{DhConvention, JointKind, Robot};
 use crate::transform::Frame;
 
 /// Distance from each of the PUMA's three singularities, for the page's
@@ -45,56 +46,76 @@ impl Singularities {
 }
 
 impl Robot {
-    /// The 6×6 Jacobian in the world (base) frame, toolbox `jacob0`: rows
-    /// `vx vy vz ωx ωy ωz` (m/s and rad/s per rad/s of joint rate), one column
-    /// per joint, for the tool point.
+    /// The 6 × n Jacobian in the world (base) frame, toolbox `jacob0`: rows
+    /// `vx vy vz ωx ωy ωz` (m/s and rad/s per rad/s, or per m/s of a prismatic joint), one
+    /// column per joint, for the tool point.
     ///
     /// # Errors
     /// As [`Robot::fkine`].
-    pub fn jacob0(&self, q: &[f64]) -> Result<Matrix6<f64>> {
-        let q = Robot::joints(q)?;
+    pub fn jacob0(&self, q: &[f64]) -> Result<Matrix6xX<f64>> {
+        let q = self.joints(q)?;
         let base = self.base_frame.unwrap_or(Frame::IDENTITY);
-        let chain = self.chain(&q);
-        let mut flange = base.compose(&chain[NJOINTS - 1]);
+        let chain = self.link_frames_of(&q);
+        let n = chain.len();
+        let mut flange = base.compose(&chain[n - 1]);
         if let Some(tool) = &self.tool_frame {
             flange = flange.compose(tool);
         }
         let tip = flange.p;
-        let mut j = Matrix6::zeros();
-        for i in 0..NJOINTS {
+        let mut j = Matrix6xX::zeros(n);
+        for (i, link) in self.links().iter().enumerate() {
             // The axis of joint i: z of frame i (modified) or of frame i−1 (standard).
             let frame = match self.convention() {
                 DhConvention::Modified => base.compose(&chain[i]),
                 DhConvention::Standard if i == 0 => base,
                 DhConvention::Standard => base.compose(&chain[i - 1]),
             };
-            let z: Vector3<f64> = frame.r.column(2).into_owned();
-            let v = z.cross(&(tip - frame.p));
+            let z: Vector3<f64> = frame.r.column(2).into_owned() * link.sign();
+            let (v, w) = match link.kind {
+                JointKind::Revolute => (z.cross(&(tip - frame.p)), z),
+                JointKind::Prismatic => (z, Vector3::zeros()),
+            };
             j.fixed_view_mut::<3, 1>(0, i).copy_from(&v);
-            j.fixed_view_mut::<3, 1>(3, i).copy_from(&z);
+            j.fixed_view_mut::<3, 1>(3, i).copy_from(&w);
         }
         Ok(j)
     }
 
-    /// Yoshikawa's manipulability `sqrt(det(J Jᵀ))` (toolbox `manipulability`),
-    /// computed as `|det J|`, which equals it for this square Jacobian and
-    /// keeps its last digits near a singularity, where `det(J Jᵀ)`'s rounding
-    /// would show as ~1e-9 instead of 0.
+    /// Yoshikawa's manipulability `sqrt(det(J Jᵀ))` (toolbox `manipulability`) of the world
+    /// Jacobian: for six joints computed as `|det J|`, which equals it for the square
+    /// Jacobian and keeps its last digits near a singularity, where `det(J Jᵀ)`'s rounding
+    /// would show as ~1e-9 instead of 0; 0 for fewer than six joints (`J Jᵀ` is singular).
     ///
     /// # Errors
     /// As [`Robot::fkine`].
     pub fn manipulability(&self, q: &[f64]) -> Result<f64> {
-        let j = self.jacob0(q)?;
-        Ok(j.determinant().abs())
+        Ok(yoshikawa(&self.jacob0(q)?))
     }
 
-    /// How near `q` is to the wrist, elbow and shoulder singularities.
+    /// The world Jacobian's smallest singular value at `q` (m/s per rad/s): 0 at a
+    /// singularity, for any arm the distance from one; for fewer than six joints the
+    /// smallest of its `n` singular values (the directions it can move in).
     ///
     /// # Errors
-    /// As [`Robot::fkine`], and [`crate::KinematicsError::UnsupportedGeometry`]
-    /// for an arm that is not of the PUMA family.
-    pub fn singularities(&self, q: &[f64]) -> Result<Singularities> {
-        self.singularities_of(&Robot::joints(q)?)
+    /// As [`Robot::fkine`].
+    pub fn min_singular_value(&self, q: &[f64]) -> Result<f64> {
+        let j = self.jacob0(q)?;
+        let sv = j.singular_values_unordered();
+        Ok(sv.iter().copied().fold(f64::INFINITY, f64::min))
+    }
+
+    /// How near `q` is to the wrist, elbow and shoulder singularities: `None` for an arm
+    /// that is not of the PUMA family, whose geometry names none (use
+    /// [`Robot::manipulability`] and [`Robot::min_singular_value`] there).
+    ///
+    /// # Errors
+    /// As [`Robot::fkine`].
+    pub fn singularities(&self, q: &[f64]) -> Result<Option<Singularities>> {
+        let q = self.joints(q)?;
+        if self.puma.is_err() {
+            return Ok(None);
+        }
+        self.singularities_of(&q).map(Some)
     }
 
     /// [`Robot::singularities`] of a validated joint vector.
@@ -108,13 +129,13 @@ impl Robot {
     pub(crate) fn singularities_and_chain(
         &self,
         q: &Joints,
-    ) -> Result<(Singularities, [Frame; NJOINTS])> {
+    ) -> Result<(Singularities, PerJoint<Frame>)> {
         let g = self.ik_geometry()?;
         let wrist = off_pi(g.canonical(4, q[4]));
         // Elbow: a3 c3 − d4 s3 = R cos(θ3 + φ), stretched or folded where sin(θ3 + φ) = 0.
         let elbow = off_pi(g.canonical(2, q[2]) + g.elbow_phase());
         // Shoulder: the wrist centre's reach X along x1 (the two solutions meet at X = 0).
-        let chain = self.chain(q);
+        let chain = self.link_frames_of(q);
         let wrist_centre = chain[3].p;
         let x1: Vector3<f64> = chain[0].r.column(0).into_owned();
         let shoulder = wrist_centre.dot(&x1).abs();
@@ -124,6 +145,15 @@ impl Robot {
             shoulder,
         };
         Ok((singularities, chain))
+    }
+}
+
+/// Yoshikawa's manipulability of a 6 × n Jacobian (see [`Robot::manipulability`]).
+pub(crate) fn yoshikawa(j: &Matrix6xX<f64>) -> f64 {
+    match j.ncols() {
+        6 => j.fixed_columns::<6>(0).into_owned().determinant().abs(),
+        n if n < 6 => 0.0,
+        _ => (j * j.transpose()).determinant().max(0.0).sqrt(),
     }
 }
 

@@ -15,11 +15,12 @@ use std::str::FromStr;
 
 use nalgebra::{Matrix4, Rotation3, Vector3};
 
-use crate::collision::{BodySizes, Contact};
+use crate::collision::Contact;
 use crate::error::{check_range, to_array, Jump, KinematicsError, Result, Singularity};
 use crate::ik::{Configuration, IkSolution};
 use crate::jacobian::Singularities;
-use crate::robot::{Joints, Robot, NJOINTS};
+use crate::joints::{Joints, PerJoint};
+use crate::robot::Robot;
 use crate::transform::Frame;
 
 /// The largest magnitude of a jog step's elements: 10 m, or 10 rad.
@@ -68,7 +69,7 @@ pub struct Jog {
     /// [`KinematicsError::ConfigChange`] (the nearest solution is in another
     /// configuration although no singularity is near: a step too large to be
     /// a jog) or, when none of those, [`KinematicsError::Collision`] (two of
-    /// the bodies the 3D view draws, [`BodySizes::VIEW`], would overlap, or
+    /// the bodies the 3D view draws, [`Robot::body_sizes`], would overlap, or
     /// overlap deeper than they already do; the clearance margin does not
     /// stop a jog, only contact, and a step out of a contact is made).
     /// `None` when it moved.
@@ -123,13 +124,18 @@ impl Robot {
     /// singularity, where two configurations meet, the one the inverse
     /// kinematics labels first.
     ///
+    /// `None` for an arm that is not of the PUMA family: its geometry defines no
+    /// configurations.
+    ///
     /// # Errors
-    /// As [`Robot::fkine`]; [`KinematicsError::UnsupportedGeometry`] for an
-    /// arm that is not of the PUMA family.
-    pub fn configuration(&self, q: &[f64]) -> Result<Configuration> {
-        let q = Robot::joints(q)?;
+    /// As [`Robot::fkine`].
+    pub fn configuration(&self, q: &[f64]) -> Result<Option<Configuration>> {
+        let q = self.joints(q)?;
+        if self.puma.is_err() {
+            return Ok(None);
+        }
         let t = self.fkine_joints(&q);
-        self.configuration_at(&q, &t)
+        self.configuration_at(&q, &t).map(Some)
     }
 
     /// [`Robot::configuration`] with `t = fkine(q)` already known.
@@ -139,7 +145,7 @@ impl Robot {
             .iter()
             .min_by(|a, b| squared_distance(&a.q, q).total_cmp(&squared_distance(&b.q, q)))
             .expect("eight solutions");
-        Ok(nearest.config)
+        Ok(nearest.config.unwrap_or_default())
     }
 
     /// Jogs the tool by `delta = [dx, dy, dz, rx, ry, rz]` (m; a rotation
@@ -163,10 +169,13 @@ impl Robot {
     /// [`KinematicsError::UnsupportedGeometry`] for an arm that is not of the
     /// PUMA family. Everything that only stops the jog is in the result.
     pub fn jog(&self, q: &[f64], delta: &[f64], frame: JogFrame) -> Result<Jog> {
-        let q = Robot::joints(q)?;
+        let q = self.joints(q)?;
         let delta: [f64; 6] = to_array("jog step delta", delta)?;
         check_range("jog step delta", &delta, MAX_JOG_STEP)?;
         let t = self.tool_frame_of(&q);
+        if self.puma.is_err() {
+            return Ok(self.jog_numeric(&q, &stepped(&t, &delta, frame).to_matrix()));
+        }
         let config = self.configuration_at(&q, &t.to_matrix())?;
         let target = stepped(&t, &delta, frame).to_matrix();
         let here = self.singularities_of(&q)?;
@@ -174,7 +183,7 @@ impl Robot {
         // Collisions last, on the frames the step computed: only a step that
         // can otherwise be made is measured.
         let collision = match (&step.problem, &step.solution, &there) {
-            (None, Some(_), Some((_, chain))) => self.collides(&q, chain, &BodySizes::VIEW),
+            (None, Some(_), Some((_, chain))) => self.collides(&q, chain, self.body_sizes()),
             _ => None,
         };
         if let Some(Contact { a, b, distance }) = collision {
@@ -201,6 +210,40 @@ impl Robot {
         })
     }
 
+    /// A jog step of an arm without the closed form: the numeric IK from `q` alone (a small
+    /// step's solution is the continuous motion's), inside the limits, checked for contact.
+    /// Stopped by [`KinematicsError::NotSolved`] when it does not converge there (the pose
+    /// out of reach, beyond a limit, or across a singularity the arm cannot pass).
+    fn jog_numeric(&self, q: &Joints, target: &Matrix4<f64>) -> Jog {
+        let from_here = crate::NumericIk {
+            restarts: 0,
+            ..self.numeric
+        };
+        let stopped = |e| Jog {
+            q: *q,
+            moved: false,
+            stopped_by: Some(e),
+            target: *target,
+        };
+        let found = match self.chain().ikine_numeric(target, q, &from_here) {
+            Ok(found) => found,
+            Err(e) => return stopped(e),
+        };
+        let Some(next) = found.first().and_then(|v| Joints::from_slice(v)) else {
+            return stopped(KinematicsError::NotSolved { seeds: 1 });
+        };
+        let frames = self.link_frames_of(&next);
+        if let Some(Contact { a, b, distance }) = self.collides(q, &frames, self.body_sizes()) {
+            return stopped(KinematicsError::Collision { a, b, distance });
+        }
+        Jog {
+            q: next,
+            moved: true,
+            stopped_by: None,
+            target: *target,
+        }
+    }
+
     /// One step from `q` (in configuration `config`) to the tool pose
     /// `target` (4×4, world frame, rigid): the solution in `config` nearest
     /// `q`, with what stands in the way of moving there. Where `q` is on a
@@ -218,14 +261,10 @@ impl Robot {
     /// (or, already outside, move further out).
     ///
     /// # Errors
-    /// [`KinematicsError::UnsupportedGeometry`] for an arm that is not of the
-    /// PUMA family; `target` is not checked for rigidity.
-    pub fn step_to(
-        &self,
-        q: &Joints,
-        config: Configuration,
-        target: &Matrix4<f64>,
-    ) -> Result<Step> {
+    /// [`Robot::joints`]'s for `q`; [`KinematicsError::UnsupportedGeometry`] for an arm that
+    /// is not of the PUMA family; `target` is not checked for rigidity.
+    pub fn step_to(&self, q: &[f64], config: Configuration, target: &Matrix4<f64>) -> Result<Step> {
+        let q = &self.joints(q)?;
         let here = self.singularities_of(q)?;
         let mut step = self.step_from(q, config, &here, target)?.0;
         step.problem = step.problem.map(|e| self.reach_error(e, target));
@@ -255,7 +294,7 @@ impl Robot {
         config: Configuration,
         here: &Singularities,
         target: &Matrix4<f64>,
-    ) -> Result<(Step, Option<(Singularities, [Frame; NJOINTS])>)> {
+    ) -> Result<(Step, Option<(Singularities, PerJoint<Frame>)>)> {
         let solutions = match self.ikine_unsorted(target, q) {
             Ok(s) => s,
             Err(e @ KinematicsError::Unreachable { .. }) => {
@@ -279,15 +318,17 @@ impl Robot {
                 && (free[2] || c.wrist == config.wrist)
         };
         let dist = solutions.map(|s| squared_distance(&s.q, q));
-        let best = |pred: &dyn Fn(&IkSolution) -> bool| {
+        // Every closed-form solution has its configuration.
+        let configs = solutions.map(|s| s.config.unwrap_or_default());
+        let best = |pred: &dyn Fn(usize) -> bool| {
             (0..8)
-                .filter(|&i| pred(&solutions[i]))
+                .filter(|&i| pred(i))
                 .min_by(|&a, &b| dist[a].total_cmp(&dist[b]))
                 .expect("every configuration has a solution")
         };
-        let kept = best(&|s| keeps(&s.config));
+        let kept = best(&|i| keeps(&configs[i]));
         let nearest = best(&|_| true);
-        let other = solutions[nearest].config;
+        let other = configs[nearest];
         let mut crossing = dist[nearest] < dist[kept] && !keeps(&other);
         let mut solution = solutions[kept];
         let (mut there, mut chain) = self.singularities_and_chain(&solution.q)?;
@@ -367,7 +408,7 @@ impl Robot {
     /// The first joint that `to` puts outside its limits, where `from` had
     /// it inside or less far outside.
     pub(crate) fn leaves_limits(&self, from: &Joints, to: &Joints) -> Option<usize> {
-        (0..NJOINTS).find(|&j| {
+        (0..self.dof()).find(|&j| {
             let [lo, hi] = self.links()[j].qlim;
             let beyond = |v: f64| (lo - v).max(v - hi).max(0.0);
             // Rounding in a joint that barely moved is not "further out".
@@ -386,7 +427,7 @@ pub(crate) const JUMP_SLACK: f64 = 0.02;
 /// far more than the nearest solution `nearest` (the continuous motion)
 /// does: more than twice as far and by [`JUMP_SLACK`] more.
 fn jumps(q: &Joints, kept: &Joints, nearest: &Joints) -> Vec<Jump> {
-    (0..NJOINTS)
+    (0..q.len())
         .filter_map(|j| {
             let (by, along) = (kept[j] - q[j], (nearest[j] - q[j]).abs());
             (by.abs() > 2.0 * along + JUMP_SLACK).then_some(Jump { joint: j + 1, by })

@@ -16,9 +16,10 @@
 //! (smaller than any body's thickness, so none is passed through), and the
 //! first sample in contact is bisected back to the tolerance.
 
-use crate::collision::{BodySizes, PAIRS};
+use crate::collision::BodySizes;
 use crate::error::{check_range, KinematicsError, Result};
-use crate::robot::{Joints, Robot, MAX_JOINT_ANGLE, NJOINTS};
+use crate::joints::Joints;
+use crate::robot::{Robot, MAX_JOINT_ANGLE};
 
 /// How close to the contact a stopped move ends, m: the most any point of
 /// the arm could still move before the bodies touch (0.1 mm).
@@ -62,8 +63,8 @@ impl Robot {
     /// [`KinematicsError::OutOfRange`] for a joint value beyond
     /// ±[`MAX_JOINT_ANGLE`] (two turns).
     pub fn move_joints(&self, from: &[f64], to: &[f64], sizes: &BodySizes) -> Result<JointMove> {
-        let from = Robot::joints(from)?;
-        let to = Robot::joints(to)?;
+        let from = self.joints(from)?;
+        let to = self.joints(to)?;
         // Bounded so the walk is: at most Σ reach·|Δq| / MIN_ADVANCE samples (a few 10⁵).
         check_range("joint vector from", &from, MAX_JOINT_ANGLE)?;
         check_range("joint vector to", &to, MAX_JOINT_ANGLE)?;
@@ -74,7 +75,7 @@ impl Robot {
         };
         let reach = self.joint_reach(sizes);
         // The most any surface distance can change over the whole line, m.
-        let span: f64 = (0..NJOINTS)
+        let span: f64 = (0..from.len())
             .map(|j| reach[j] * (to[j] - from[j]).abs())
             .sum();
         if span == 0.0 {
@@ -84,11 +85,14 @@ impl Robot {
             if s >= 1.0 {
                 to
             } else {
-                std::array::from_fn(|j| from[j] + s * (to[j] - from[j]))
+                Joints::from_fn(from.len(), |j| from[j] + s * (to[j] - from[j]))
             }
         };
         // Each pair may not go below its floor: 0, or its overlap at `from`.
-        let floors = self.pair_distances(&from, sizes, span).map(|d| d.min(0.0));
+        let mut floors = self.pair_distances(&from, sizes, span);
+        for d in &mut floors {
+            *d = d.min(0.0);
+        }
         let margin = |q: &Joints, cap: f64| -> (f64, usize) {
             let d = self.pair_distances(q, sizes, cap);
             (0..d.len())
@@ -122,7 +126,7 @@ impl Robot {
         }
         // How deep the rest of the line would have taken that pair: its
         // deepest overlap over 33 poses from the contact to `to`.
-        let (a, b) = PAIRS[pair];
+        let (a, b) = self.pairs[pair];
         let distance = (0..=DEPTH_SAMPLES)
             .map(|k| s_hi + (1.0 - s_hi) * k as f64 / DEPTH_SAMPLES as f64)
             .map(|s| self.pair_distances(&at(s), sizes, 0.0)[pair])

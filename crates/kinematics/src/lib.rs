@@ -57,6 +57,7 @@ pub mod ik;
 pub mod jacobian;
 pub mod jog;
 mod joint_move;
+mod joints;
 mod math;
 #[cfg(feature = "json")]
 mod models;
@@ -91,9 +92,10 @@ pub use program::{
     Move, Program, TaughtPoint, MAX_MOVES, MAX_MOVE_DURATION, MAX_NAME, MAX_POINTS, PROGRAM_FORMAT,
     PROGRAM_VERSION,
 };
+pub use joints::{Joints, PerJoint, MAX_LINKS};
 pub use robot::{
-    DhConvention, JointKind, Joints, Link, NamedPose, Robot, RobotModel, MAX_JOINT_ANGLE,
-    MAX_JOINT_SPAN, MAX_LENGTH, MAX_LINKS, MAX_LINK_ANGLE, NJOINTS,
+    DhConvention, IkSolver, JointKind, Link, NamedPose, Robot, RobotModel, MAX_JOINT_ANGLE,
+    MAX_JOINT_SPAN, MAX_LENGTH, MAX_LINK_ANGLE, NJOINTS,
 };
 pub use traj::{
     colon, ctraj, jtraj, time_vector, trapezoidal, CartesianJointPath, CartesianTrajectory,

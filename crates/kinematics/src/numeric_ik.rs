@@ -16,7 +16,8 @@ use nalgebra::{Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::chain::Chain;
 use crate::error::{check_finite, Result};
-use crate::robot::{JointKind, MAX_LINKS};
+use crate::joints::MAX_LINKS;
+use crate::robot::JointKind;
 use crate::transform::transform_from_row_major;
 
 /// How close `fkine(solution)` is to the target for a solution to count: every element of the

@@ -4,12 +4,13 @@
 
 use nalgebra::Vector6;
 
-use crate::collision::{BodySizes, Contact};
+use crate::collision::Contact;
 use crate::error::{check_range, Jump, KinematicsError, Result, Singularity, TimeProblem};
 use crate::ik::Configuration;
 use crate::jog::JUMP_SLACK;
 use crate::program::{Move, Program};
-use crate::robot::{Joints, Robot, NJOINTS};
+use crate::joints::Joints;
+use crate::robot::Robot;
 use crate::traj::{ctraj, jtraj, JointTrajectory, Time, MAX_JOINT_VALUE, MAX_SAMPLES, MIN_STEP};
 
 /// How a program is sampled and checked.
@@ -82,9 +83,10 @@ fn local_times(duration: f64, dt: f64) -> Vec<f64> {
 }
 
 /// Kinds recorded once per move.
-const KINDS: [&str; 6] = [
+const KINDS: [&str; 7] = [
     "OutOfLimits",
     "Unreachable",
+    "NotSolved",
     "ConfigChange",
     "Singular",
     "TooFast",
@@ -130,7 +132,7 @@ fn derivative(t: &[f64], f: &[Joints]) -> Vec<Joints> {
     (0..n)
         .map(|i| {
             let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
-            std::array::from_fn(|j| (f[b][j] - f[a][j]) / (t[b] - t[a]))
+            Joints::from_fn(f[i].len(), |j| (f[b][j] - f[a][j]) / (t[b] - t[a]))
         })
         .collect()
 }
@@ -153,7 +155,7 @@ impl Robot {
     /// (`ConfigChange`, at the move's start) or that crosses a singularity
     /// (`Singular`), a joint faster than `qdmax` (`TooFast`), a sample where
     /// two bodies of the arm, the pedestal or the floor overlap
-    /// (`Collision`, the view's shapes [`BodySizes::VIEW`]: contact, not the
+    /// (`Collision`, the view's shapes [`Robot::body_sizes`]: contact, not the
     /// clearance margin; the point named when the move's target itself is in
     /// contact; the start point in contact is a problem of the program as a
     /// whole, as one outside the limits).
@@ -197,6 +199,11 @@ impl Robot {
                 limit: duration / (MAX_SAMPLES - program.moves.len() - 1) as f64,
             });
         }
+        // Every point of the robot's length before any is used.
+        for p in &program.points {
+            self.joints(&p.q)?;
+        }
+        let zero = Joints::filled(self.dof(), 0.0);
         let point = |name: &str| program.point(name).expect("validated").q;
         let q0 = point(&program.start);
         let n = total as usize + 1;
@@ -208,8 +215,8 @@ impl Robot {
         };
         traj.t.push(0.0);
         traj.q.push(q0);
-        traj.qd.push([0.0; NJOINTS]);
-        traj.qdd.push([0.0; NJOINTS]);
+        traj.qd.push(zero);
+        traj.qdd.push(zero);
         let mut moves = Vec::with_capacity(n);
         moves.push(0);
         let mut ends = Vec::with_capacity(program.moves.len());
@@ -222,7 +229,7 @@ impl Robot {
                 error,
             });
         }
-        if let Some(Contact { a, b, distance }) = self.overlap(&q0, &BodySizes::VIEW) {
+        if let Some(Contact { a, b, distance }) = self.overlap(&q0, self.body_sizes()) {
             problems.push(PlanProblem {
                 move_index: None,
                 point: Some(program.start.clone()),
@@ -233,7 +240,7 @@ impl Robot {
         // The collision check's state: the joints of the last sample, the
         // margin (m) at the last one measured and how far the arm has moved
         // since (see `Robot::joint_reach`).
-        let reach = self.joint_reach(&BodySizes::VIEW);
+        let reach = self.joint_reach(self.body_sizes());
         let (mut last, mut margin, mut moved) = (q0, f64::NEG_INFINITY, 0.0);
         let mut start_time = 0.0;
         for (index, m) in program.moves.iter().enumerate() {
@@ -242,7 +249,7 @@ impl Robot {
             let first = problems.len();
             // The first sample faster than `qdmax` (program time, s) and each
             // joint's fastest sample (rad/s, signed).
-            let (mut fast_at, mut peak): (_, Joints) = (None, [0.0; NJOINTS]);
+            let (mut fast_at, mut peak): (_, Joints) = (None, zero);
             let mut found = MoveProblems {
                 out: &mut problems,
                 index,
@@ -252,13 +259,16 @@ impl Robot {
                 Move::MoveJ { to, .. } => {
                     jtraj(&q_prev, &point(to), Time::Vector(&local), None, None)?
                 }
-                Move::MoveL { to, .. } => {
+                Move::MoveL { to, .. } if self.puma.is_ok() => {
                     self.move_line(&q_prev, &point(to), &local, start_time, &mut found)?
+                }
+                Move::MoveL { to, .. } => {
+                    self.move_line_numeric(&q_prev, &point(to), &local, start_time, &mut found)?
                 }
                 Move::Wait { .. } => JointTrajectory {
                     q: vec![q_prev; local.len()],
-                    qd: vec![[0.0; NJOINTS]; local.len()],
-                    qdd: vec![[0.0; NJOINTS]; local.len()],
+                    qd: vec![zero; local.len()],
+                    qdd: vec![zero; local.len()],
                     t: local.clone(),
                 },
             };
@@ -283,22 +293,22 @@ impl Robot {
                 // samples are not measured. Nor are samples that cannot be
                 // in contact: the arm has moved less since the last
                 // measurement than the margin it then had.
-                moved += (0..NJOINTS)
+                moved += (0..q.len())
                     .map(|j| reach[j] * (q[j] - last[j]).abs())
                     .sum::<f64>();
                 last = q;
                 if !found.has("Collision") && moved >= margin {
-                    let (contact, m) = self.overlap_and_margin(&q, &BodySizes::VIEW, MARGIN_CAP);
+                    let (contact, m) = self.overlap_and_margin(&q, self.body_sizes(), MARGIN_CAP);
                     (margin, moved) = (m, 0.0);
                     if let Some(Contact { a, b, distance }) = contact {
                         found.add(t, KinematicsError::Collision { a, b, distance });
                     }
                 }
                 if let Some(limit) = &qdmax {
-                    if fast_at.is_none() && (0..NJOINTS).any(|j| qd[j].abs() > limit[j]) {
+                    if fast_at.is_none() && (0..qd.len()).any(|j| qd[j].abs() > limit[j]) {
                         fast_at = Some(t);
                     }
-                    for j in 0..NJOINTS {
+                    for j in 0..qd.len() {
                         if qd[j].abs() > peak[j].abs() {
                             peak[j] = qd[j];
                         }
@@ -323,7 +333,7 @@ impl Robot {
                 let q_to = point(to);
                 let mine = |kind: &str| problems[first..].iter().any(|p| p.error.kind() == kind);
                 let out = !self.within_limits(&q_to);
-                let touching = mine("Collision") && self.overlap(&q_to, &BodySizes::VIEW).is_some();
+                let touching = mine("Collision") && self.overlap(&q_to, self.body_sizes()).is_some();
                 for p in problems[first..].iter_mut() {
                     let kind = p.error.kind();
                     if (out && kind == "OutOfLimits") || (touching && kind == "Collision") {
@@ -375,7 +385,7 @@ impl Robot {
                         error,
                     });
                 }
-                if let Some(Contact { a, b, distance }) = self.overlap(&p.q, &BodySizes::VIEW) {
+                if let Some(Contact { a, b, distance }) = self.overlap(&p.q, self.body_sizes()) {
                     problems.push(PlanProblem {
                         move_index: None,
                         point: Some(p.name.clone()),
@@ -435,7 +445,7 @@ impl Robot {
         let mut q = Vec::with_capacity(local.len());
         let mut qd: Vec<Joints> = Vec::with_capacity(local.len());
         q.push(*q0);
-        qd.push([0.0; NJOINTS]);
+        qd.push(Joints::filled(q0.len(), 0.0));
         let (mut prev, mut prev_config): (Joints, Configuration) = (*q0, config);
         let mut prev_singularities = here;
         for k in 1..local.len() {
@@ -472,13 +482,14 @@ impl Robot {
                 );
             }
             if let (Some(s), Some(there)) = (step.solution, there) {
-                (prev, prev_config, prev_singularities) = (s.q, s.config, there);
+                (prev, prev_config, prev_singularities) =
+                    (s.q, s.config.unwrap_or(prev_config), there);
             }
             if last && change.is_none() {
                 // The point itself, not its pose solved back to rounding
                 // (joint by joint: on a wrist singularity only q4 + q6 is
                 // the point's, and the line arrives with its own q4).
-                for j in 0..NJOINTS {
+                for j in 0..prev.len() {
                     if (prev[j] - q1[j]).abs() < 1e-9 {
                         prev[j] = q1[j];
                     }
@@ -488,18 +499,22 @@ impl Robot {
             let rate = if cart.velocity[k] == [0.0; 6] {
                 Some(Vector6::zeros())
             } else {
-                self.jacob0(&prev)?.lu().solve(&v)
+                self.jacob0(&prev)?
+                    .fixed_columns::<6>(0)
+                    .into_owned()
+                    .lu()
+                    .solve(&v)
             };
             // A singular Jacobian: the backward difference instead.
             let h = local[k] - local[k - 1];
             let rate: Joints = match rate {
-                Some(r) if r.iter().all(|x| x.is_finite()) => std::array::from_fn(|j| r[j]),
-                _ => std::array::from_fn(|j| (prev[j] - q[k - 1][j]) / h),
+                Some(r) if r.iter().all(|x| x.is_finite()) => Joints::from_fn(6, |j| r[j]),
+                _ => Joints::from_fn(prev.len(), |j| (prev[j] - q[k - 1][j]) / h),
             };
             // A joint that jumps between samples, far beyond what its speed
             // at either sample covers: the line leaves (or crosses) a
             // singularity, where the joint would have to turn without bound.
-            let jumps: Vec<Jump> = (0..NJOINTS)
+            let jumps: Vec<Jump> = (0..prev.len())
                 .filter_map(|j| {
                     let covered = 2.0 * h * qd[k - 1][j].abs().max(rate[j].abs());
                     let by = prev[j] - q[k - 1][j];
@@ -528,13 +543,66 @@ impl Robot {
             qdd,
         })
     }
+
+    /// A `MoveL` of an arm without the closed form: each sample of the straight line solved
+    /// by the numeric IK from the one before (the continuous motion), its rate by backward
+    /// differences. A sample it cannot solve there ([`KinematicsError::NotSolved`]: out of
+    /// reach, beyond a limit, or a singularity the line crosses) is reported once, and the
+    /// arm holds until the line can be followed again.
+    fn move_line_numeric(
+        &self,
+        q0: &Joints,
+        q1: &Joints,
+        local: &[f64],
+        start_time: f64,
+        found: &mut MoveProblems<'_>,
+    ) -> Result<JointTrajectory> {
+        let (t0, t1) = (self.fkine_joints(q0), self.fkine_joints(q1));
+        let cart = ctraj(&t0, &t1, Time::Vector(local))?;
+        let from_previous = crate::NumericIk {
+            restarts: 0,
+            ..self.numeric
+        };
+        let mut q = Vec::with_capacity(local.len());
+        q.push(*q0);
+        let mut prev = *q0;
+        for k in 1..local.len() {
+            let last = k == local.len() - 1;
+            let solved = if last {
+                // The point itself, not its pose solved back to rounding.
+                Some(*q1)
+            } else {
+                self.chain()
+                    .ikine_numeric(&cart.poses[k], &prev, &from_previous)?
+                    .first()
+                    .and_then(|v| Joints::from_slice(v))
+            };
+            match solved {
+                Some(next) => prev = next,
+                None if !found.has("NotSolved") => found.add(
+                    start_time + local[k],
+                    KinematicsError::NotSolved { seeds: 1 },
+                ),
+                None => {}
+            }
+            q.push(prev);
+        }
+        let qd = derivative(local, &q);
+        let qdd = derivative(local, &qd);
+        Ok(JointTrajectory {
+            t: local.to_vec(),
+            q,
+            qd,
+            qdd,
+        })
+    }
 }
 
 /// Each joint's peak speed (rad/s, signed) in a [`jtraj`] from `q0` to `q1`
 /// lasting `duration` s: the quintic's speed `Δ/T · 30τ²(1 − τ)²` is
 /// greatest at `τ = ½`, `15/8 · Δ/T`, whether or not a sample falls there.
 fn quintic_peak(q0: &Joints, q1: &Joints, duration: f64) -> Joints {
-    std::array::from_fn(|j| 1.875 * (q1[j] - q0[j]) / duration)
+    Joints::from_fn(q0.len(), |j| 1.875 * (q1[j] - q0[j]) / duration)
 }
 
 /// The [`KinematicsError::TooFast`] of a move lasting `duration` s whose
@@ -548,7 +616,7 @@ fn quintic_peak(q0: &Joints, q1: &Joints, duration: f64) -> Joints {
 /// the one at which that sample would be at the limit.
 fn too_fast(peak: &Joints, limit: &Joints, duration: f64) -> KinematicsError {
     let ratio = |j: usize| peak[j].abs() / limit[j];
-    let j = (1..NJOINTS).fold(0, |best, j| if ratio(j) > ratio(best) { j } else { best });
+    let j = (1..peak.len()).fold(0, |best, j| if ratio(j) > ratio(best) { j } else { best });
     KinematicsError::TooFast {
         joint: j + 1,
         value: peak[j],

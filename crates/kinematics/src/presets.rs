@@ -2,7 +2,8 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use crate::robot::{DhConvention, Joints, Link, NamedPose, Robot, RobotModel};
+
+use crate::robot::{DhConvention, Link, NamedPose, Robot, RobotModel, NJOINTS};
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
@@ -39,19 +40,19 @@ pub const LIMITS_AS_PRINTED_DEG: [[f64; 2]; 6] = [
 ];
 
 /// The paper's pose A: all joints zero (L-shaped, forearm pointing down).
-pub const QA: Joints = [0.0; 6];
+pub const QA: [f64; NJOINTS] = [0.0; 6];
 /// The paper's pose B, `[π/2, 0, −π/2, 0, 0, 0]` (erratum 2: the paper
 /// drops a comma): the arm stretched horizontally along +y.
-pub const QB: Joints = [FRAC_PI_2, 0.0, -FRAC_PI_2, 0.0, 0.0, 0.0];
+pub const QB: [f64; NJOINTS] = [FRAC_PI_2, 0.0, -FRAC_PI_2, 0.0, 0.0, 0.0];
 /// Ready: upper arm and forearm pointing straight up (`q2 = q3 = −90°`).
-pub const QR: Joints = [0.0, -FRAC_PI_2, -FRAC_PI_2, 0.0, 0.0, 0.0];
+pub const QR: [f64; NJOINTS] = [0.0, -FRAC_PI_2, -FRAC_PI_2, 0.0, 0.0, 0.0];
 /// Stretched: the arm straight and horizontal along +x.
-pub const QS: Joints = [0.0, 0.0, -FRAC_PI_2, 0.0, 0.0, 0.0];
+pub const QS: [f64; NJOINTS] = [0.0, 0.0, -FRAC_PI_2, 0.0, 0.0, 0.0];
 /// Nominal: a pose away from the wrist, elbow and shoulder singularities.
-pub const QN: Joints = [0.0, -45.0 * DEG, -30.0 * DEG, 0.0, 45.0 * DEG, 0.0];
+pub const QN: [f64; NJOINTS] = [0.0, -45.0 * DEG, -30.0 * DEG, 0.0, 45.0 * DEG, 0.0];
 
 fn named_poses() -> Vec<NamedPose> {
-    let pose = |name: &str, description: &str, q: Joints| NamedPose {
+    let pose = |name: &str, description: &str, q: [f64; NJOINTS]| NamedPose {
         name: name.into(),
         description: description.into(),
         q: q.to_vec(),

@@ -6,7 +6,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{KinematicsError, ProgramProblem, Result};
-use crate::robot::{Joints, MAX_JOINT_ANGLE};
+use crate::joints::Joints;
+use crate::robot::{MAX_JOINT_ANGLE};
 use crate::traj::MIN_DURATION;
 
 /// The value of a program's `format` field.

@@ -4,17 +4,15 @@
 use nalgebra::Matrix4;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{
-    to_array, GeometryProblem, KinematicsError, ModelProblem, Result, TransformProblem,
-};
+use crate::chain::Chain;
+use crate::error::{GeometryProblem, KinematicsError, ModelProblem, Result, TransformProblem};
 use crate::ik::PumaGeometry;
+use crate::joints::{joints_of, Joints, PerJoint, MAX_LINKS};
+use crate::numeric_ik::NumericIk;
 use crate::transform::{is_rigid, Frame};
 
-/// Number of joints of a [`Robot`] (the six-revolute arms with the closed-form IK).
+/// Number of joints of the PUMA family (the six-revolute arms with the closed-form IK).
 pub const NJOINTS: usize = 6;
-
-/// The most links a model (a [`crate::Chain`]) may have.
-pub const MAX_LINKS: usize = 12;
 
 /// The largest magnitude (m) of a link length `a`, a link offset `d` and a
 /// base or tool translation: far beyond any arm, and small enough that every
@@ -32,9 +30,6 @@ pub const MAX_JOINT_ANGLE: f64 = 2.0 * std::f64::consts::TAU;
 /// The widest span `max − min` (rad) of a revolute joint's limits: three turns, 6π (the
 /// IRB140's sixth joint turns ±400°).
 pub const MAX_JOINT_SPAN: f64 = 3.0 * std::f64::consts::TAU;
-
-/// A joint vector: one angle per joint, rad, joint 1 first.
-pub type Joints = [f64; NJOINTS];
 
 /// Which Denavit–Hartenberg convention a link's parameters follow.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -223,8 +218,9 @@ impl From<Link> for LinkForm {
 }
 
 /// A link twist classified for the forward-kinematics hot path.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub(crate) enum TwistKind {
+    #[default]
     Zero,
     PlusQuarter,
     MinusQuarter,
@@ -302,45 +298,58 @@ fn identity_rows() -> [[f64; 4]; 4] {
     RobotModel::IDENTITY_ROWS
 }
 
-fn rows_of(m: &Matrix4<f64>) -> [[f64; 4]; 4] {
-    std::array::from_fn(|r| std::array::from_fn(|c| m[(r, c)]))
-}
-
 fn matrix_of(rows: &[[f64; 4]; 4]) -> Matrix4<f64> {
     Matrix4::from_fn(|r, c| rows[r][c])
 }
 
-/// A six-joint revolute arm: links, limits, base and tool, named poses.
+/// A serial arm of 1 to [`MAX_LINKS`] joints (revolute or prismatic) with the pendant's full
+/// toolset: its [`Chain`] (links, limits, base and tool, named poses) and the IK solver its
+/// geometry allows ([`IkSolver`]).
 ///
-/// Build one with [`Robot::puma560`], [`Robot::puma560_as_printed`],
-/// [`Robot::new`] from a [`RobotModel`], or [`Robot::from_json`]. A `Robot`
-/// is always valid: every parameter finite and bounded (see [`Robot::new`]),
-/// limits ordered, base and tool rigid, so that every kinematic result for a
-/// finite joint vector is finite. The kinematics are methods in [`crate::fk`], [`crate::ik`] and
-/// [`crate::jacobian`].
+/// Build one with [`Robot::puma560`], [`Robot::puma560_as_printed`], [`Robot::new`] from a
+/// [`RobotModel`], [`Robot::from_json`] or [`Robot::bundled`]. A `Robot` is always valid:
+/// every parameter finite and bounded (see [`Robot::new`]), limits ordered, base and tool
+/// rigid, so that every kinematic result for a finite joint vector is finite. The kinematics
+/// are methods in [`crate::fk`], [`crate::ik`] and [`crate::jacobian`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "RobotModel", into = "RobotModel")]
 pub struct Robot {
-    name: String,
-    convention: DhConvention,
-    links: [Link; NJOINTS],
-    base: Matrix4<f64>,
-    tool: Matrix4<f64>,
-    named: Vec<NamedPose>,
+    chain: Chain,
     /// Precomputed for forward kinematics: `(cos alpha, sin alpha)` per link.
-    pub(crate) twist_trig: [(f64, f64); NJOINTS],
+    pub(crate) twist_trig: PerJoint<(f64, f64)>,
     /// Which twists are multiples of 90°, so the link update can skip them.
-    pub(crate) twist_kind: [TwistKind; NJOINTS],
+    pub(crate) twist_kind: PerJoint<TwistKind>,
+    /// Whether every joint is revolute and unflipped (`theta = q + offset`), so the link
+    /// update takes `q` straight.
+    pub(crate) plain_revolute: bool,
     /// `base` and `tool` as rigid frames, `None` when they are the identity.
     pub(crate) base_frame: Option<Frame>,
     pub(crate) tool_frame: Option<Frame>,
-    /// The closed-form IK's view of the arm, or why it has none.
+    /// The closed-form IK's view of the arm, or why it has none (then the IK is numeric).
     pub(crate) puma: Result<PumaGeometry>,
     /// Whether the links are Table 1's shape, so that FK takes the closed
     /// form (see `Robot::is_puma_shape`); fixed when the robot is built.
     pub(crate) puma_shape: bool,
+    /// The numeric IK's options, for an arm without the closed form.
+    pub(crate) numeric: NumericIk,
+    /// The pairs of bodies the collision check measures.
+    pub(crate) pairs: Vec<(crate::Body, crate::Body)>,
+    /// The bodies drawn and checked for collisions.
+    pub(crate) body_sizes: crate::BodySizes,
     /// The workspace, built the first time an error needs its distance.
     pub(crate) workspace: crate::workspace::WorkspaceCache,
+}
+
+/// Which inverse kinematics a [`Robot`] uses: the seam between the closed form and the numeric
+/// solver, chosen from the geometry when the robot is built.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum IkSolver {
+    /// The PUMA family's closed form (paper section 2.3): all eight configurations, labelled.
+    ClosedForm,
+    /// Levenberg–Marquardt on the pose error ([`NumericIk`]), for any other chain: every
+    /// distinct solution its seeds find, inside the limits, unlabelled.
+    Numeric,
 }
 
 impl TryFrom<RobotModel> for Robot {
@@ -507,66 +516,32 @@ impl Robot {
     /// `min < max` or spans more than two turns, the base or tool is not a
     /// rigid transform, or a named pose is not finite or exceeds its bound.
     pub fn new(model: RobotModel) -> Result<Self> {
-        let RobotModel {
-            name,
-            convention,
-            links,
-            base,
-            tool,
-            named,
-            ..
-        } = model;
-        check_model_parts(&links, &base, &tool, &named)?;
-        if links.len() != NJOINTS {
-            return Err(invalid(
-                "links".into(),
-                ModelProblem::NotSixRevolute,
-                links.len() as f64,
-                NJOINTS as f64,
-            ));
-        }
-        if let Some((i, link)) = links
-            .iter()
-            .enumerate()
-            .find(|(_, l)| l.kind != JointKind::Revolute || l.flip)
-        {
-            let field = if link.flip { "flip" } else { "kind" };
-            return Err(invalid(
-                format!("links[{i}].{field}"),
-                ModelProblem::NotSixRevolute,
-                links.len() as f64,
-                NJOINTS as f64,
-            ));
-        }
-        // (no `expect`: the Vec's Debug would link float formatting into the wasm module)
-        let Ok(links): std::result::Result<[Link; NJOINTS], _> = links.try_into() else {
-            unreachable!("six links, checked above")
-        };
-        let base = matrix_of(&base);
-        let tool = matrix_of(&tool);
-        let twist_kind = std::array::from_fn(|i| TwistKind::of(links[i].alpha));
+        let chain = Chain::new(model)?;
+        let links = chain.links();
+        let n = links.len();
+        let twist_kind = PerJoint::from_fn(n, |i| TwistKind::of(links[i].alpha));
         // Exact cosines and sines for the right-angle twists, as the link
         // update's axis swaps use them (cos 90° is 0, not 6e-17).
-        let twist_trig: [(f64, f64); NJOINTS] = std::array::from_fn(|i| match twist_kind[i] {
+        let twist_trig = PerJoint::from_fn(n, |i| match twist_kind[i] {
             TwistKind::Zero => (1.0, 0.0),
             TwistKind::PlusQuarter => (0.0, 1.0),
             TwistKind::MinusQuarter => (0.0, -1.0),
             TwistKind::Half => (-1.0, 0.0),
             TwistKind::General => (links[i].alpha.cos(), links[i].alpha.sin()),
         });
+        let plain_revolute = links
+            .iter()
+            .all(|l| l.kind == JointKind::Revolute && !l.flip);
         let frame_unless_identity =
             |m: &Matrix4<f64>| (*m != Matrix4::identity()).then(|| Frame::from_matrix(m));
+        let pairs = crate::collision::pairs_of(links);
         let mut robot = Self {
-            name,
-            convention,
-            base_frame: frame_unless_identity(&base),
-            tool_frame: frame_unless_identity(&tool),
-            links,
-            base,
-            tool,
-            named,
+            base_frame: frame_unless_identity(chain.base()),
+            tool_frame: frame_unless_identity(chain.tool()),
             twist_trig,
             twist_kind,
+            plain_revolute,
+            chain,
             // Replaced just below, once the robot exists to be reduced.
             puma: Err(KinematicsError::UnsupportedGeometry {
                 parameter: String::new(),
@@ -575,11 +550,60 @@ impl Robot {
                 required: 0.0,
             }),
             puma_shape: false,
+            numeric: NumericIk::default(),
+            pairs,
+            body_sizes: crate::BodySizes::puma560(),
             workspace: Default::default(),
         };
         robot.puma = PumaGeometry::of(&robot);
         robot.puma_shape = robot.is_puma_shape();
+        robot.body_sizes = crate::BodySizes::for_robot(&robot);
         Ok(robot)
+    }
+
+    /// The bundled model called `name` (see [`crate::bundled_models`]: the toolbox's 24 DH
+    /// models and the paper's two tables).
+    ///
+    /// # Errors
+    /// [`KinematicsError::UnknownModel`] listing the bundled names.
+    #[cfg(feature = "json")]
+    pub fn bundled(name: &str) -> Result<Self> {
+        Self::new(Chain::bundled(name)?.model())
+    }
+
+    /// The arm as a [`Chain`]: its links, limits, base and tool.
+    pub fn chain(&self) -> &Chain {
+        &self.chain
+    }
+
+    /// The number of joints.
+    pub fn dof(&self) -> usize {
+        self.chain.dof()
+    }
+
+    /// The bodies drawn and checked for collisions ([`crate::BodySizes::for_robot`]).
+    pub fn body_sizes(&self) -> &crate::BodySizes {
+        &self.body_sizes
+    }
+
+    /// Which inverse kinematics [`Robot::ikine`] uses for this arm.
+    pub fn ik_solver(&self) -> IkSolver {
+        if self.puma.is_ok() {
+            IkSolver::ClosedForm
+        } else {
+            IkSolver::Numeric
+        }
+    }
+
+    /// The numeric IK's options (restarts, iterations), used when [`Robot::ik_solver`] is
+    /// [`IkSolver::Numeric`].
+    pub fn numeric_ik(&self) -> &NumericIk {
+        &self.numeric
+    }
+
+    /// Sets the numeric IK's options.
+    pub fn set_numeric_ik(&mut self, options: NumericIk) {
+        self.numeric = options;
     }
 
     /// Reads a robot from JSON text in the [`RobotModel`] form and validates it.
@@ -589,10 +613,7 @@ impl Robot {
     /// of [`Robot::new`].
     #[cfg(feature = "json")]
     pub fn from_json(text: &str) -> Result<Self> {
-        let model: RobotModel = serde_json::from_str(text).map_err(|e| KinematicsError::Json {
-            message: e.to_string(),
-        })?;
-        Self::new(model)
+        Self::new(Chain::from_json(text)?.model())
     }
 
     /// Writes the robot as pretty-printed JSON in the [`RobotModel`] form.
@@ -603,50 +624,42 @@ impl Robot {
 
     /// The robot's data as a plain [`RobotModel`].
     pub fn model(&self) -> RobotModel {
-        RobotModel {
-            name: self.name.clone(),
-            convention: self.convention,
-            links: self.links.to_vec(),
-            base: rows_of(&self.base),
-            tool: rows_of(&self.tool),
-            named: self.named.clone(),
-            ..RobotModel::default()
-        }
+        self.chain.model()
     }
 
     /// Display name.
     pub fn name(&self) -> &str {
-        &self.name
+        self.chain.name()
     }
 
     /// DH convention of the links.
     pub fn convention(&self) -> DhConvention {
-        self.convention
+        self.chain.convention()
     }
 
-    /// The six links, joint 1 first.
-    pub fn links(&self) -> &[Link; NJOINTS] {
-        &self.links
+    /// The links, joint 1 first.
+    pub fn links(&self) -> &[Link] {
+        self.chain.links()
     }
 
     /// Pose of frame 0 in the world (4×4 homogeneous).
     pub fn base(&self) -> &Matrix4<f64> {
-        &self.base
+        self.chain.base()
     }
 
     /// Pose of the tool in the last link frame (4×4 homogeneous).
     pub fn tool(&self) -> &Matrix4<f64> {
-        &self.tool
+        self.chain.tool()
     }
 
-    /// Joint limits `[min, max]` per joint, rad.
-    pub fn qlim(&self) -> [[f64; 2]; NJOINTS] {
-        std::array::from_fn(|i| self.links[i].qlim)
+    /// Joint limits `[min, max]` per joint (rad, or m for a prismatic joint).
+    pub fn qlim(&self) -> PerJoint<[f64; 2]> {
+        PerJoint::from_fn(self.dof(), |i| self.links()[i].qlim)
     }
 
     /// The named poses.
     pub fn named_poses(&self) -> &[NamedPose] {
-        &self.named
+        self.chain.named_poses()
     }
 
     /// The joint vector of the pose called `name`.
@@ -654,27 +667,25 @@ impl Robot {
     /// # Errors
     /// [`KinematicsError::UnknownPose`] listing the known names.
     pub fn named(&self, name: &str) -> Result<Joints> {
-        self.named
+        let named = self.named_poses();
+        named
             .iter()
             .find(|p| p.name == name)
-            .map(|p| {
-                // six values, validated (no `expect`: see `Robot::new`)
-                let mut q = [0.0; NJOINTS];
-                q.copy_from_slice(&p.q);
-                q
-            })
+            // dof values, validated with the model
+            .map(|p| Joints::from_slice(&p.q).unwrap_or_else(|| Joints::filled(self.dof(), 0.0)))
             .ok_or_else(|| KinematicsError::UnknownPose {
                 name: name.to_owned(),
-                known: self.named.iter().map(|p| p.name.clone()).collect(),
+                known: named.iter().map(|p| p.name.clone()).collect(),
             })
     }
 
-    /// Checks a joint vector's length and finiteness and returns it as an array.
+    /// Checks a joint vector's length (the robot's [`Robot::dof`]) and finiteness and returns
+    /// it as [`Joints`].
     ///
     /// # Errors
     /// [`KinematicsError::WrongLength`], [`KinematicsError::NotFinite`].
-    pub fn joints(q: &[f64]) -> Result<Joints> {
-        to_array("joint vector q", q)
+    pub fn joints(&self, q: &[f64]) -> Result<Joints> {
+        joints_of("joint vector q", q, self.dof())
     }
 
     /// Checks that every joint of `q` is within its limits.
@@ -683,10 +694,10 @@ impl Robot {
     /// [`KinematicsError::OutOfLimits`] for the first joint outside, and the
     /// errors of [`Robot::joints`].
     pub fn check_limits(&self, q: &[f64]) -> Result<Joints> {
-        let q = Self::joints(q)?;
+        let q = self.joints(q)?;
         match self.first_violation(&q) {
             Some(joint) => {
-                let [min, max] = self.links[joint].qlim;
+                let [min, max] = self.links()[joint].qlim;
                 Err(KinematicsError::OutOfLimits {
                     joint: joint + 1,
                     value: q[joint],
@@ -699,14 +710,15 @@ impl Robot {
         }
     }
 
-    /// Whether every joint of `q` is within its limits (inclusive).
-    pub fn within_limits(&self, q: &Joints) -> bool {
-        self.first_violation(q).is_none()
+    /// Whether `q` has the robot's length and every joint is within its limits (inclusive).
+    pub fn within_limits(&self, q: &[f64]) -> bool {
+        q.len() == self.dof() && self.first_violation(q).is_none()
     }
 
-    fn first_violation(&self, q: &Joints) -> Option<usize> {
-        (0..NJOINTS).find(|&i| {
-            let [lo, hi] = self.links[i].qlim;
+    fn first_violation(&self, q: &[f64]) -> Option<usize> {
+        let links = self.links();
+        (0..links.len()).find(|&i| {
+            let [lo, hi] = links[i].qlim;
             !(lo..=hi).contains(&q[i])
         })
     }
@@ -716,11 +728,11 @@ impl Robot {
     ///
     /// # Errors
     /// [`Robot::joints`]'s errors: clamping never hides a NaN.
-    pub fn clamp(&self, q: &[f64]) -> Result<(Joints, [Option<f64>; NJOINTS])> {
-        let mut q = Self::joints(q)?;
-        let mut applied = [None; NJOINTS];
-        for i in 0..NJOINTS {
-            let [lo, hi] = self.links[i].qlim;
+    pub fn clamp(&self, q: &[f64]) -> Result<(Joints, PerJoint<Option<f64>>)> {
+        let mut q = self.joints(q)?;
+        let mut applied = PerJoint::filled(q.len(), None);
+        for (i, link) in self.links().iter().enumerate() {
+            let [lo, hi] = link.qlim;
             if q[i] < lo {
                 q[i] = lo;
                 applied[i] = Some(lo);
@@ -737,9 +749,9 @@ impl Robot {
     /// (by how much, in ranges). A joint whose range is empty is 0 at it and
     /// −1 anywhere else. What the view's limit tint and the joint panel's
     /// track colour read ("within 10 % of the range from a limit").
-    pub fn limit_margins(&self, q: &Joints) -> [f64; NJOINTS] {
-        std::array::from_fn(|i| {
-            let [lo, hi] = self.links[i].qlim;
+    pub fn limit_margins(&self, q: &[f64]) -> Joints {
+        Joints::from_fn(self.dof().min(q.len()), |i| {
+            let [lo, hi] = self.links()[i].qlim;
             let range = hi - lo;
             let from_nearer = (q[i] - lo).min(hi - q[i]);
             if range > 0.0 {

@@ -4,9 +4,10 @@
 
 use nalgebra::{Matrix4, UnitQuaternion, Vector3};
 
-use crate::error::{check_finite, check_range, to_array, KinematicsError, Result, TimeProblem};
+use crate::error::{check_finite, check_range, KinematicsError, Result, TimeProblem};
 use crate::ik::Configuration;
-use crate::robot::{Joints, Robot, NJOINTS};
+use crate::joints::{joints_of, Joints, PerJoint};
+use crate::robot::{Robot, NJOINTS};
 use crate::transform::{is_rigid, Frame, NotRigid};
 
 /// The most bytes of numbers a sampled result may hold: 8 MiB (8,388,608).
@@ -217,18 +218,29 @@ pub fn time_vector(duration: f64, step: f64) -> Result<Vec<f64>> {
     Ok(t)
 }
 
-/// A trajectory's joint vector (rad) or joint velocities (rad/s): six finite
-/// values within ±[`MAX_JOINT_VALUE`].
-fn traj_joints(what: &'static str, v: &[f64]) -> Result<Joints> {
-    let v = to_array(what, v)?;
+/// A trajectory's joint vector (rad, or m) or joint velocities (rad/s, or m/s): `n` finite
+/// values within ±[`MAX_JOINT_VALUE`] (`n` is 1 to [`crate::MAX_LINKS`]: the start vector's
+/// length, which every other vector must have).
+fn traj_joints(what: &'static str, v: &[f64], n: usize) -> Result<Joints> {
+    let v = joints_of(what, v, n)?;
     check_range(what, &v, MAX_JOINT_VALUE)?;
     Ok(v)
 }
 
-fn joints_or_zero(what: &'static str, v: Option<&[f64]>) -> Result<Joints> {
+/// The start vector `q0` of a trajectory: 1 to [`crate::MAX_LINKS`] values.
+fn start_joints(q0: &[f64]) -> Result<Joints> {
+    let n = if (1..=crate::MAX_LINKS).contains(&q0.len()) {
+        q0.len()
+    } else {
+        NJOINTS
+    };
+    traj_joints("start joint vector q0", q0, n)
+}
+
+fn joints_or_zero(what: &'static str, v: Option<&[f64]>, n: usize) -> Result<Joints> {
     match v {
-        Some(v) => traj_joints(what, v),
-        None => Ok([0.0; NJOINTS]),
+        Some(v) => traj_joints(what, v, n),
+        None => Ok(Joints::filled(n, 0.0)),
     }
 }
 
@@ -256,14 +268,15 @@ pub fn jtraj(
     qd0: Option<&[f64]>,
     qd1: Option<&[f64]>,
 ) -> Result<JointTrajectory> {
-    let q0 = traj_joints("start joint vector q0", q0)?;
-    let q1 = traj_joints("end joint vector q1", q1)?;
-    let qd0 = joints_or_zero("start velocity qd0", qd0)?;
-    let qd1 = joints_or_zero("end velocity qd1", qd1)?;
+    let q0 = start_joints(q0)?;
+    let n = q0.len();
+    let q1 = traj_joints("end joint vector q1", q1, n)?;
+    let qd0 = joints_or_zero("start velocity qd0", qd0, n)?;
+    let qd1 = joints_or_zero("end velocity qd1", qd1, n)?;
     let (t, tscal) = samples(time, MAX_SAMPLES)?;
     // q(τ) = A τ⁵ + B τ⁴ + C τ³ + E τ + F, τ = t / tscal.
-    let mut coef = [[0.0; 5]; NJOINTS];
-    for j in 0..NJOINTS {
+    let mut coef = PerJoint::filled(n, [0.0; 5]);
+    for j in 0..n {
         let dq = q1[j] - q0[j];
         let (v0, v1) = (qd0[j] * tscal, qd1[j] * tscal);
         coef[j] = [
@@ -274,7 +287,7 @@ pub fn jtraj(
             q0[j],
         ];
     }
-    Ok(sample_joints(t, |ti, j| {
+    Ok(sample_joints(t, n, |ti, j| {
         let [ca, cb, cc, ce, cf] = coef[j];
         let s = ti / tscal;
         // The polynomial at τ = 1 is q1 up to rounding; land on it exactly.
@@ -295,17 +308,22 @@ pub fn jtraj(
 }
 
 /// Evaluates `f(t, joint) → (position, velocity, acceleration)` at every
-/// sample time for every joint.
-fn sample_joints(t: Vec<f64>, f: impl Fn(f64, usize) -> (f64, f64, f64)) -> JointTrajectory {
+/// sample time for each of the `joints` joints.
+fn sample_joints(
+    t: Vec<f64>,
+    joints: usize,
+    f: impl Fn(f64, usize) -> (f64, f64, f64),
+) -> JointTrajectory {
     let n = t.len();
     let (mut q, mut qd, mut qdd) = (
         Vec::with_capacity(n),
         Vec::with_capacity(n),
         Vec::with_capacity(n),
     );
+    let zero = Joints::filled(joints, 0.0);
     for &ti in &t {
-        let (mut p, mut v, mut a) = ([0.0; NJOINTS], [0.0; NJOINTS], [0.0; NJOINTS]);
-        for j in 0..NJOINTS {
+        let (mut p, mut v, mut a) = (zero, zero, zero);
+        for j in 0..joints {
             (p[j], v[j], a[j]) = f(ti, j);
         }
         q.push(p);
@@ -370,11 +388,12 @@ impl Trapezoid {
 /// # Errors
 /// As [`jtraj`].
 pub fn trapezoidal(q0: &[f64], q1: &[f64], time: Time<'_>) -> Result<JointTrajectory> {
-    let q0 = traj_joints("start joint vector q0", q0)?;
-    let q1 = traj_joints("end joint vector q1", q1)?;
+    let q0 = start_joints(q0)?;
+    let n = q0.len();
+    let q1 = traj_joints("end joint vector q1", q1, n)?;
     let (t, tf) = samples(time, MAX_SAMPLES)?;
-    let profiles: [Trapezoid; NJOINTS] = std::array::from_fn(|j| Trapezoid::new(q0[j], q1[j], tf));
-    Ok(sample_joints(t, |ti, j| profiles[j].at(ti)))
+    let profiles: Vec<Trapezoid> = (0..n).map(|j| Trapezoid::new(q0[j], q1[j], tf)).collect();
+    Ok(sample_joints(t, n, |ti, j| profiles[j].at(ti)))
 }
 
 /// A Cartesian straight-line trajectory.
@@ -470,7 +489,7 @@ pub struct CartesianJointPath {
     /// of the positions: central inside, one-sided at the ends).
     pub trajectory: JointTrajectory,
     /// The configuration kept along the whole path.
-    pub config: Configuration,
+    pub config: Option<Configuration>,
     /// The first [`MAX_PROBLEMS`] samples that are unreachable or outside the
     /// joint limits, in order. An unreachable sample repeats the previous
     /// joint vector.
@@ -497,13 +516,16 @@ impl Robot {
         time: Time<'_>,
         qref: &[f64],
     ) -> Result<CartesianJointPath> {
-        let qref = Robot::joints(qref)?;
+        let qref = self.joints(qref)?;
         check_count(time, MAX_CARTESIAN_JOINT_SAMPLES)?;
         let cart = ctraj(t0, t1, time)?;
         let first = self.ikine(&cart.poses[0], &qref)?;
         let config = first[0].config;
-        let (mut prev, mut prev_config) = (first[0].q, config);
-        let mut here = self.singularities_of(&prev)?;
+        let mut prev = first[0].q;
+        let from_previous = crate::NumericIk {
+            restarts: 0,
+            ..self.numeric
+        };
         let mut q = Vec::with_capacity(cart.t.len());
         let (mut problems, mut more_problems) = (Vec::new(), 0);
         let mut note = |index: usize, error: KinematicsError| {
@@ -517,21 +539,43 @@ impl Robot {
                 more_problems += 1;
             }
         };
-        for (index, pose) in cart.poses.iter().enumerate() {
-            // The pendant's own step: the configuration-keeping solution
-            // nearest the previous sample (a singularity crossed is not a
-            // problem here, only reach and limits are).
-            let (step, there) = self.step_from(&prev, prev_config, &here, pose)?;
-            match (step.solution, there) {
-                (Some(s), Some(there)) => {
-                    if let Err(error) = self.check_limits(&s.q) {
-                        note(index, error);
+        match config {
+            Some(mut prev_config) => {
+                let mut here = self.singularities_of(&prev)?;
+                for (index, pose) in cart.poses.iter().enumerate() {
+                    // The pendant's own step: the configuration-keeping solution
+                    // nearest the previous sample (a singularity crossed is not a
+                    // problem here, only reach and limits are).
+                    let (step, there) = self.step_from(&prev, prev_config, &here, pose)?;
+                    match (step.solution, there) {
+                        (Some(s), Some(there)) => {
+                            if let Err(error) = self.check_limits(&s.q) {
+                                note(index, error);
+                            }
+                            prev = s.q;
+                            prev_config = s.config.unwrap_or(prev_config);
+                            here = there;
+                        }
+                        _ => note(index, step.problem.expect("an unreachable step says so")),
                     }
-                    (prev, prev_config, here) = (s.q, s.config, there);
+                    q.push(prev);
                 }
-                _ => note(index, step.problem.expect("an unreachable step says so")),
             }
-            q.push(prev);
+            // No closed form: the numeric IK from the previous sample (the continuous motion).
+            None => {
+                for (index, pose) in cart.poses.iter().enumerate() {
+                    let next = self
+                        .chain()
+                        .ikine_numeric(pose, &prev, &from_previous)?
+                        .first()
+                        .and_then(|v| Joints::from_slice(v));
+                    match next {
+                        Some(next) => prev = next,
+                        None => note(index, KinematicsError::NotSolved { seeds: 1 }),
+                    }
+                    q.push(prev);
+                }
+            }
         }
         let (qd, qdd) = differentiate(&cart.t, &q);
         Ok(CartesianJointPath {
@@ -562,7 +606,7 @@ fn differentiate(t: &[f64], q: &[Joints]) -> (Vec<Joints>, Vec<Joints>) {
                 } else {
                     (i - 1, i + 1)
                 };
-                std::array::from_fn(|j| (f[b][j] - f[a][j]) / (t[b] - t[a]))
+                Joints::from_fn(f[i].len(), |j| (f[b][j] - f[a][j]) / (t[b] - t[a]))
             })
             .collect()
     };

@@ -13,6 +13,13 @@ pub(crate) struct Frame {
     pub p: Vector3<f64>,
 }
 
+impl Default for Frame {
+    /// The identity.
+    fn default() -> Self {
+        Self::IDENTITY
+    }
+}
+
 impl Frame {
     pub const IDENTITY: Frame = Frame {
         r: Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),

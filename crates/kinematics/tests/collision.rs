@@ -15,7 +15,7 @@ fn overlaps(robot: &Robot, q: &[f64]) -> Vec<Contact> {
             q,
             &BodySizes {
                 clearance: 0.0,
-                ..BodySizes::VIEW
+                ..BodySizes::puma560()
             },
         )
         .unwrap()
@@ -56,7 +56,7 @@ both! {
 fn lower_limits_bring_the_forearm_against_the_pedestal() {
     let robot = Robot::puma560();
     let lower: Vec<f64> = robot.qlim().iter().map(|l| l[0]).collect();
-    let contacts = robot.self_collisions(&lower, &BodySizes::default()).unwrap();
+    let contacts = robot.self_collisions(&lower, &BodySizes::puma560()).unwrap();
     let first = contacts.first().expect("a contact");
     assert_eq!((first.a, first.b), (Body::Pedestal, Body::Link(3)), "{contacts:?}");
     // Within the 3 cm clearance: 19 mm from the pedestal.
@@ -70,7 +70,7 @@ fn the_named_poses_are_clear() {
     let robot = Robot::puma560();
     for name in ["qA", "qB", "qz", "qr", "qs", "qn"] {
         let q = robot.named(name).unwrap();
-        let contacts = robot.self_collisions(&q, &BodySizes::default()).unwrap();
+        let contacts = robot.self_collisions(&q, &BodySizes::puma560()).unwrap();
         assert!(contacts.is_empty(), "{name}: {contacts:?}");
     }
 }
@@ -82,7 +82,7 @@ fn distances_are_surface_distances() {
     // gap between the capsules: shrinking every radius by δ grows every
     // link–link gap by 2δ and every floor gap by δ.
     let robot = Robot::puma560();
-    let wide = BodySizes { clearance: 100.0, ..BodySizes::default() };
+    let wide = BodySizes { clearance: 100.0, ..BodySizes::puma560() };
     let delta = 0.01;
     let thin = BodySizes {
         link_radius: wide.link_radius.map(|r| r - delta),
@@ -100,7 +100,7 @@ fn distances_are_surface_distances() {
         // The broad phase skips only pairs beyond the clearance: the default
         // list is the wide one cut at 3 cm, the same numbers.
         let near: Vec<_> = a.iter().filter(|c| c.distance < 0.03).copied().collect();
-        assert_eq!(robot.self_collisions(&q, &BodySizes::VIEW).unwrap(), near);
+        assert_eq!(robot.self_collisions(&q, &BodySizes::puma560()).unwrap(), near);
         for c in &a {
             let d = b.iter().find(|d| d.a == c.a && d.b == c.b).unwrap();
             let grow = if c.a == Body::Floor { delta } else { 2.0 * delta };
@@ -115,9 +115,9 @@ fn distances_are_surface_distances() {
 both! {
 fn bad_joints_are_errors() {
     let robot = Robot::puma560();
-    assert_eq!(robot.self_collisions(&[0.0; 5], &BodySizes::default()).unwrap_err().kind(), "WrongLength");
+    assert_eq!(robot.self_collisions(&[0.0; 5], &BodySizes::puma560()).unwrap_err().kind(), "WrongLength");
     assert_eq!(
-        robot.self_collisions(&[0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0], &BodySizes::default()).unwrap_err().kind(),
+        robot.self_collisions(&[0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0], &BodySizes::puma560()).unwrap_err().kind(),
         "NotFinite"
     );
     assert_eq!(Body::Link(3).name(), "link3");
@@ -140,7 +140,7 @@ fn a_jog_toward_the_pedestal_stops_on_contact() {
     assert!(distance < 0.0 && distance > -0.005, "a step deep: {distance}");
     // Where it stopped, nothing overlaps, and the pedestal is a step away.
     assert!(overlaps(&robot, &q).is_empty(), "{:?}", overlaps(&robot, &q));
-    let near = robot.self_collisions(&q, &BodySizes::VIEW).unwrap();
+    let near = robot.self_collisions(&q, &BodySizes::puma560()).unwrap();
     assert_eq!((near[0].a, near[0].b), (Body::Pedestal, Body::Link(5)));
     assert!(near[0].distance < 0.005, "{near:?}");
     // The reason's fields and message.

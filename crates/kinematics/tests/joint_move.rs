@@ -16,7 +16,7 @@ fn deg(q: [f64; 6]) -> [f64; 6] {
 fn deepest(robot: &Robot, q: &[f64]) -> Option<f64> {
     let sizes = BodySizes {
         clearance: 0.0,
-        ..BodySizes::VIEW
+        ..BodySizes::puma560()
     };
     robot
         .self_collisions(q, &sizes)
@@ -64,7 +64,7 @@ fn eight_presses_of_j3_stop_at_the_pedestal() {
     for _ in 0..8 {
         let mut to = q;
         to[2] += 10.0 * DEG;
-        let m = robot.move_joints(&q, &to, &BodySizes::VIEW).unwrap();
+        let m = robot.move_joints(&q, &to, &BodySizes::puma560()).unwrap();
         q = m.q;
         if let Some(e) = m.stopped_by {
             assert!(!m.reached);
@@ -95,7 +95,7 @@ fn a_link_drag_of_j3_stops_at_contact_and_a_move_out_is_made() {
     let to = deg([0.0, -220.0, -134.0, 0.0, 0.0, 0.0]);
     let deep = deepest(&robot, &to).expect("the target is in contact");
     assert!(deep < -0.05, "{deep}");
-    let m = robot.move_joints(&from, &to, &BodySizes::VIEW).unwrap();
+    let m = robot.move_joints(&from, &to, &BodySizes::puma560()).unwrap();
     assert!(!m.reached && m.q[2] > from[2] && m.q[2] < to[2]);
     assert_eq!(deepest(&robot, &m.q), None);
     // The depth is how far in the rest of the drag would have gone: deep,
@@ -112,9 +112,9 @@ fn a_link_drag_of_j3_stops_at_contact_and_a_move_out_is_made() {
     deeper[2] += 5.0 * DEG;
     let depth = |q: &[f64; 6]| deepest(&robot, q).unwrap();
     assert!(depth(&out) > depth(&inside) && depth(&deeper) < depth(&inside));
-    let back = robot.move_joints(&inside, &out, &BodySizes::VIEW).unwrap();
+    let back = robot.move_joints(&inside, &out, &BodySizes::puma560()).unwrap();
     assert!(back.reached && back.stopped_by.is_none() && back.q == out, "{back:?}");
-    let worse = robot.move_joints(&inside, &deeper, &BodySizes::VIEW).unwrap();
+    let worse = robot.move_joints(&inside, &deeper, &BodySizes::puma560()).unwrap();
     assert!(!worse.reached);
     assert!(matches!(worse.stopped_by, Some(KinematicsError::Collision { .. })));
     assert!((worse.q[2] - inside[2]).abs() < 0.01 * DEG, "it stays where it was: {:?}", worse.q);
@@ -125,11 +125,11 @@ both! {
 fn bad_vectors_are_errors() {
     let robot = Robot::puma560();
     let q = [0.0; 6];
-    assert!(matches!(robot.move_joints(&q[..5], &q, &BodySizes::VIEW), Err(KinematicsError::WrongLength { .. })));
-    assert!(matches!(robot.move_joints(&q, &[f64::NAN; 6], &BodySizes::VIEW), Err(KinematicsError::NotFinite { .. })));
+    assert!(matches!(robot.move_joints(&q[..5], &q, &BodySizes::puma560()), Err(KinematicsError::WrongLength { .. })));
+    assert!(matches!(robot.move_joints(&q, &[f64::NAN; 6], &BodySizes::puma560()), Err(KinematicsError::NotFinite { .. })));
     // A million radians would be a walk of 10⁹ samples: beyond two turns is refused.
-    assert!(matches!(robot.move_joints(&q, &[1e6; 6], &BodySizes::VIEW), Err(KinematicsError::OutOfRange { .. })));
-    let same = robot.move_joints(&q, &q, &BodySizes::VIEW).unwrap();
+    assert!(matches!(robot.move_joints(&q, &[1e6; 6], &BodySizes::puma560()), Err(KinematicsError::OutOfRange { .. })));
+    let same = robot.move_joints(&q, &q, &BodySizes::puma560()).unwrap();
     assert!(same.reached && same.q == q);
 }
 }
@@ -151,7 +151,7 @@ fn random_lines_by_the_pedestal_stop_where_a_fine_walk_first_meets_contact() {
         } else {
             std::array::from_fn(|j| (from[j] + rng.uniform(-0.6, 0.6)).clamp(lim[j][0], lim[j][1]))
         };
-        let m = robot.move_joints(&from, &to, &BodySizes::VIEW).unwrap();
+        let m = robot.move_joints(&from, &to, &BodySizes::puma560()).unwrap();
         let first = (1..=SAMPLES)
             .map(|k| k as f64 / SAMPLES as f64)
             .find(|&s| deepest(&robot, &lerp(&from, &to, s)).is_some());

@@ -165,7 +165,7 @@ fn bench(c: &mut Criterion) {
             let q = black_box(&q);
             let margins = robot.limit_margins(q);
             let contacts = robot
-                .self_collisions(q, &puma_kinematics::BodySizes::default())
+                .self_collisions(q, &puma_kinematics::BodySizes::puma560())
                 .unwrap();
             let s = robot.singularities(q).unwrap();
             black_box((margins, contacts, s))

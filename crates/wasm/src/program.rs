@@ -385,7 +385,7 @@ impl Robot {
         let to = joints("joint vector to", &to)?;
         let m = self
             .core()
-            .move_joints(&from, &to, &puma_kinematics::BodySizes::VIEW)
+            .move_joints(&from, &to, &puma_kinematics::BodySizes::puma560())
             .js()?;
         let stopped = m
             .stopped_by

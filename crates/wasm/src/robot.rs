@@ -415,7 +415,7 @@ impl Robot {
     ) -> JsResult<Array> {
         let contacts = self
             .inner
-            .self_collisions(&q_arg(&q)?, &core::BodySizes::default())
+            .self_collisions(&q_arg(&q)?, &core::BodySizes::puma560())
             .js()?;
         Ok(array(contacts.iter().map(|c| {
             Obj::new()

@@ -568,7 +568,7 @@ fn arm_status(core: &puma_kinematics::Robot, q: &[f64; 6]) -> ArmStatus {
         Body::Pedestal => Some(0),
         Body::Link(k) => Some(usize::from(k)),
     };
-    if let Ok(contacts) = core.self_collisions(q, &BodySizes::default()) {
+    if let Ok(contacts) = core.self_collisions(q, &BodySizes::puma560()) {
         for c in contacts {
             status.add_contact(index(c.a), index(c.b), c.distance);
         }

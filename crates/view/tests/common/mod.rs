@@ -69,7 +69,7 @@ pub fn puma_status(q: [f64; 6]) -> puma_view::ArmStatus {
         Body::Pedestal => Some(0),
         Body::Link(k) => Some(usize::from(k)),
     };
-    for c in robot.self_collisions(&q, &BodySizes::default()).unwrap() {
+    for c in robot.self_collisions(&q, &BodySizes::puma560()).unwrap() {
         status.add_contact(index(c.a), index(c.b), c.distance);
     }
     let s = robot.singularities(&q).unwrap();
