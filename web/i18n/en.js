@@ -56,7 +56,7 @@ const problem = (e, p) => {
 /** InvalidProgram's `problem` codes, from `path`, `detail`, `value`, `limit`. */
 const PROGRAM = {
   NotJson: (e) => `it is not JSON (${str(e.detail)})`,
-  WrongType: (e) => `${str(e.path) || 'the program'} must be ${TYPES[e.detail] ?? str(e.detail)}`,
+  WrongType: (e) => `${str(e.path) || 'the program'} must be ${typeName(e.detail)}`,
   Missing: (e) => `${str(e.path)} is missing`,
   UnknownField: (e) => `${str(e.path) || 'the program'} has a field “${str(e.detail)}” that programs do not have`,
   BadFormat: (e) => `its format is “${str(e.detail)}”, not “puma-pendant-program”`,
@@ -71,8 +71,13 @@ const PROGRAM = {
   NotUnicode: (e) => `${str(e.path)} is not valid Unicode text (it holds half of a UTF-16 surrogate pair)`,
   BadJoints: (e, p) => `${str(e.path)} is ${Number.isFinite(e.value) ? angle(e.value, p) : nonFinite(e.value)}; a joint angle must be finite and within ±${angle(e.limit, p)}`,
 };
+/** The module's type names ("array of 6 numbers", "array of 1 to 12 numbers") in words. */
+const typeName = (detail) => {
+  const count = /^array of ([0-9]+(?: to [0-9]+)?) numbers$/.exec(String(detail));
+  return count ? `a list of ${count[1]} numbers` : TYPES[detail] ?? str(detail);
+};
 const TYPES = {
-  object: 'an object', array: 'a list', string: 'text', number: 'a number', 'array of 6 numbers': 'a list of 6 numbers',
+  object: 'an object', array: 'a list', string: 'text', number: 'a number',
 };
 
 const BODIES = {
@@ -136,7 +141,8 @@ const errors = {
     + 'and n/f (wrist no flip/flipped), e.g. “lun”',
   UnknownPose: (e) => `There is no pose named “${e.pose}”; the known poses are ${e.known.join(', ')}`,
   UnknownModel: (e) => `There is no bundled arm named “${e.model}”; the bundled arms are ${e.known.join(', ')}`,
-  BadJointIndex: (e) => `There is no joint ${e.index}: the joints are numbered 1 to 6`,
+  BadJointIndex: (e) => `There is no joint ${e.index}: the joints are numbered 1 to ${int(e.dof)}`,
+  NotSolved: (e) => `No joint values inside the limits reach this target: the numeric inverse kinematics tried ${int(e.seeds)} starting points`,
   Json: (e) => `The robot model’s JSON could not be read: ${e.detail}`,
   InvalidModel: (e, p) => `The robot model is not valid: ${problem(e, p)}`,
   InvalidTime: (e, p) => `The times are not usable: ${problem(e, p)}`,

@@ -53,13 +53,19 @@ const problem = (e, p) => {
   throw new Error(`no text for problem ${e.problem}`);
 };
 
+/** 模块的类型名（"array of 6 numbers"、"array of 1 to 12 numbers"）的中文。 */
+const typeName = (detail) => {
+  const count = /^array of ([0-9]+)(?: to ([0-9]+))? numbers$/.exec(String(detail));
+  if (!count) return TYPES[detail] ?? str(detail);
+  return count[2] ? `由 ${count[1]} 到 ${count[2]} 个数值组成的列表` : `由 ${count[1]} 个数值组成的列表`;
+};
 const TYPES = {
-  object: '对象', array: '列表', string: '文本', number: '数值', 'array of 6 numbers': '由 6 个数值组成的列表',
+  object: '对象', array: '列表', string: '文本', number: '数值',
 };
 
 const PROGRAM = {
   NotJson: (e) => `它不是 JSON（${str(e.detail)}）`,
-  WrongType: (e) => `${str(e.path) || '程序'} 必须是${TYPES[e.detail] ?? str(e.detail)}`,
+  WrongType: (e) => `${str(e.path) || '程序'} 必须是${typeName(e.detail)}`,
   Missing: (e) => `缺少 ${str(e.path)}`,
   UnknownField: (e) => `${str(e.path) || '程序'} 含有程序中不存在的字段“${str(e.detail)}”`,
   BadFormat: (e) => `其格式为“${str(e.detail)}”，而不是“puma-pendant-program”`,
@@ -137,7 +143,8 @@ const errors = {
     `无法识别构型“${e.given}”：请用 l/r（左肩/右肩）、u/d（肘上/肘下）和 n/f（腕部不翻转/翻转），例如“lun”`,
   UnknownPose: (e) => `没有名为“${e.pose}”的位姿；已有的位姿为 ${list(e.known)}`,
   UnknownModel: (e) => `没有名为“${e.model}”的内置机械臂；内置的机械臂为 ${list(e.known)}`,
-  BadJointIndex: (e) => `没有关节 ${e.index}：关节编号为 1 到 6`,
+  BadJointIndex: (e) => `没有关节 ${e.index}：关节编号为 1 到 ${int(e.dof)}`,
+  NotSolved: (e) => `限位内没有能到达该目标的关节值：数值逆运动学已尝试 ${int(e.seeds)} 个初值`,
   Json: (e) => `无法读取机器人模型的 JSON：${e.detail}`,
   InvalidModel: (e, p) => `机器人模型无效：${problem(e, p)}`,
   InvalidTime: (e, p) => `时间不可用：${problem(e, p)}`,

@@ -22,7 +22,7 @@ fn random_joints(robot: &Robot, n: usize) -> Vec<Joints> {
     let mut uniform = common::uniform(0x5EED_0560);
     let lim = robot.qlim();
     (0..n)
-        .map(|_| std::array::from_fn(|i| uniform(lim[i][0], lim[i][1])))
+        .map(|_| Joints::from_fn(robot.dof(), |i| uniform(lim[i][0], lim[i][1])))
         .collect()
 }
 
@@ -95,7 +95,7 @@ fn programs(c: &mut Criterion) {
     let program = Program::from_json(include_str!("program20.json")).expect("valid program");
     let options = PlanOptions {
         dt: 0.01,
-        qdmax: Some([2.0, 2.0, 2.0, 4.0, 4.0, 4.0]),
+        qdmax: Some(Joints::from([2.0, 2.0, 2.0, 4.0, 4.0, 4.0])),
     };
     c.bench_function("check_program_20", |b| {
         b.iter(|| {
@@ -132,7 +132,7 @@ fn benches(c: &mut Criterion) {
         b.iter(|| {
             let qs: Vec<_> = black_box(&flat)
                 .chunks_exact(6)
-                .map(|c| Robot::joints(c).expect("six finite values"))
+                .map(|c| robot.joints(c).expect("six finite values"))
                 .collect();
             let mut out = Vec::with_capacity(qs.len() * 16);
             for q in &qs {

@@ -5,14 +5,15 @@
 //! its limits (time ÷ 1,000 is per solve): `first` seeded from another random vector, stopping at
 //! the first solution (the toolbox's `ikine_LM` on its own targets does the same); `near` seeded
 //! 0.05 a joint away (what a jog step or a drag asks); `all` tries every restart for the
-//! distinct solutions (the IK panel's ghosts), on 100 targets. The toolbox's `ikine_LM` takes 4–14 ms a solve on this
+//! distinct solutions (the IK panel's ghosts), on 100 targets. `robot_first` and `robot_near` are
+//! `first` and `near` through `Robot::ikine` (the Robot's own link-frame updates). The toolbox's `ikine_LM` takes 4–14 ms a solve on this
 //! machine (tests/fixtures/ikine-lm-baseline.json).
 
 mod common;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use puma_kinematics::nalgebra::Matrix4;
-use puma_kinematics::{Chain, NumericIk};
+use puma_kinematics::{Chain, NumericIk, Robot};
 use std::hint::black_box;
 
 const TARGETS: usize = 1000;
@@ -72,6 +73,26 @@ fn numeric_ik(c: &mut Criterion) {
                 }
             })
         });
+        // The same solves through the Robot, whose link-frame updates drive the solver (the
+        // PUMA's Robot has the closed form; only the other arms go numeric).
+        if name != "puma560" {
+            let mut robot = Robot::bundled(name).expect("bundled");
+            robot.set_numeric_ik(first);
+            g.bench_function("robot_first", |b| {
+                b.iter(|| {
+                    for (t, s) in targets.iter().zip(&seeds) {
+                        black_box(robot.ikine(black_box(t), s).ok());
+                    }
+                })
+            });
+            g.bench_function("robot_near", |b| {
+                b.iter(|| {
+                    for (t, s) in targets.iter().zip(&near) {
+                        black_box(robot.ikine(black_box(t), s).ok());
+                    }
+                })
+            });
+        }
         if name == "ur5" || name == "puma560" {
             g.bench_function("all", |b| {
                 b.iter(|| {

@@ -24,10 +24,10 @@ use std::str::FromStr;
 
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
-use crate::error::{GeometryProblem, KinematicsError, Result, UnreachableReason};
+use crate::error::{GeometryProblem, KinematicsError, ModelProblem, Result, UnreachableReason};
 use crate::math::{atan2, atan2_n, floor};
 use crate::joints::Joints;
-use crate::robot::{DhConvention, Robot, NJOINTS};
+use crate::robot::{DhConvention, JointKind, Robot, NJOINTS};
 use crate::transform::{is_rigid, Frame, NotRigid};
 
 /// Shoulder configuration (toolbox letters `l`/`r`).
@@ -262,6 +262,24 @@ impl PumaGeometry {
     /// Reduces `robot` to the canonical PUMA form, or says why it is not one.
     pub(crate) fn of(robot: &Robot) -> Result<Self> {
         let links = robot.links();
+        // The closed form is of six revolute, unflipped joints (every index below assumes six).
+        let not_six_revolute = |field: String| KinematicsError::InvalidModel {
+            field,
+            problem: ModelProblem::NotSixRevolute,
+            value: links.len() as f64,
+            limit: NJOINTS as f64,
+        };
+        if links.len() != NJOINTS {
+            return Err(not_six_revolute("links".into()));
+        }
+        if let Some((i, link)) = links
+            .iter()
+            .enumerate()
+            .find(|(_, l)| l.kind != JointKind::Revolute || l.flip)
+        {
+            let field = if link.flip { "flip" } else { "kind" };
+            return Err(not_six_revolute(format!("links[{i}].{field}")));
+        }
         // Everything as modified-DH quadruples (alpha_{i-1}, a_{i-1}, d_i, offset_i)
         // plus a fixed transform after the last joint (standard DH's Tx(a6) Rx(alpha6)).
         let (quads, post): (Vec<(f64, f64, f64, f64)>, Frame) = match robot.convention() {
@@ -435,7 +453,7 @@ impl Robot {
     /// # Errors
     /// [`KinematicsError::NotSolved`] when none is found.
     fn ikine_numeric(&self, target: &Matrix4<f64>, qref: &Joints) -> Result<Vec<IkSolution>> {
-        let found = self.chain().ikine_numeric(target, qref, &self.numeric)?;
+        let found = crate::numeric_ik::solve(self, target, qref, &self.numeric);
         if found.is_empty() {
             return Err(KinematicsError::NotSolved {
                 seeds: self.numeric.restarts + 1,

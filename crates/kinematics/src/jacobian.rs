@@ -54,15 +54,27 @@ impl Robot {
     /// As [`Robot::fkine`].
     pub fn jacob0(&self, q: &[f64]) -> Result<Matrix6xX<f64>> {
         let q = self.joints(q)?;
+        let mut j = Matrix6xX::zeros(q.len());
+        self.pose_and_jacobian_of(&q, |r, c, v| j[(r, c)] = v);
+        Ok(j)
+    }
+
+    /// The tool's world pose at `q` and every element `(row, column, value)` of the 6 × n
+    /// world Jacobian there, from one pass over the link frames.
+    #[inline]
+    pub(crate) fn pose_and_jacobian_of(
+        &self,
+        q: &Joints,
+        mut set: impl FnMut(usize, usize, f64),
+    ) -> Frame {
         let base = self.base_frame.unwrap_or(Frame::IDENTITY);
-        let chain = self.link_frames_of(&q);
+        let chain = self.link_frames_of(q);
         let n = chain.len();
         let mut flange = base.compose(&chain[n - 1]);
         if let Some(tool) = &self.tool_frame {
             flange = flange.compose(tool);
         }
         let tip = flange.p;
-        let mut j = Matrix6xX::zeros(n);
         for (i, link) in self.links().iter().enumerate() {
             // The axis of joint i: z of frame i (modified) or of frame i−1 (standard).
             let frame = match self.convention() {
@@ -75,10 +87,12 @@ impl Robot {
                 JointKind::Revolute => (z.cross(&(tip - frame.p)), z),
                 JointKind::Prismatic => (z, Vector3::zeros()),
             };
-            j.fixed_view_mut::<3, 1>(0, i).copy_from(&v);
-            j.fixed_view_mut::<3, 1>(3, i).copy_from(&w);
+            for r in 0..3 {
+                set(r, i, v[r]);
+                set(r + 3, i, w[r]);
+            }
         }
-        Ok(j)
+        flange
     }
 
     /// Yoshikawa's manipulability `sqrt(det(J Jᵀ))` (toolbox `manipulability`) of the world
@@ -163,4 +177,21 @@ pub(crate) fn yoshikawa(j: &Matrix6xX<f64>) -> f64 {
 fn off_pi(x: f64) -> f64 {
     let k = (x / std::f64::consts::PI + 0.5).floor();
     (x - k * std::f64::consts::PI).abs()
+}
+
+impl crate::numeric_ik::Kinematic for Robot {
+    fn links(&self) -> &[crate::Link] {
+        Robot::links(self)
+    }
+    fn pose(&self, q: &[f64]) -> nalgebra::Matrix4<f64> {
+        // q is the arm's length (the solver's own vectors)
+        let q = Joints::from_slice(q).unwrap_or_else(|| Joints::filled(self.dof(), 0.0));
+        self.tool_frame_of(&q).to_matrix()
+    }
+    fn pose_and_jacobian(&self, q: &[f64], j: &mut [f64]) -> nalgebra::Matrix4<f64> {
+        let q = Joints::from_slice(q).unwrap_or_else(|| Joints::filled(self.dof(), 0.0));
+        let n = q.len();
+        self.pose_and_jacobian_of(&q, |r, c, v| j[r * n + c] = v)
+            .to_matrix()
+    }
 }

@@ -225,10 +225,7 @@ impl Robot {
             stopped_by: Some(e),
             target: *target,
         };
-        let found = match self.chain().ikine_numeric(target, q, &from_here) {
-            Ok(found) => found,
-            Err(e) => return stopped(e),
-        };
+        let found = crate::numeric_ik::solve(self, target, q, &from_here);
         let Some(next) = found.first().and_then(|v| Joints::from_slice(v)) else {
             return stopped(KinematicsError::NotSolved { seeds: 1 });
         };

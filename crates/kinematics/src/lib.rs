@@ -59,7 +59,6 @@ pub mod jog;
 mod joint_move;
 mod joints;
 mod math;
-#[cfg(feature = "json")]
 mod models;
 mod numeric_ik;
 pub mod orientation;
@@ -83,8 +82,7 @@ pub use ik::{Configuration, Elbow, IkSolution, Shoulder, Wrist};
 pub use jacobian::Singularities;
 pub use jog::{Jog, JogFrame, Step, MAX_JOG_STEP};
 pub use joint_move::{JointMove, CONTACT_TOLERANCE};
-#[cfg(feature = "json")]
-pub use models::bundled_models;
+pub use models::{bundled_model_json, bundled_models, unknown_model};
 pub use numeric_ik::{NumericIk, IK_TOLERANCE};
 pub use orientation::{eul2tr, noa, pose_distance, rpy2tr, tr2eul, tr2rpy, xyz_rpy2tr, RpyOrder};
 pub use plan::{PlanOptions, PlanProblem, ProgramPlan};

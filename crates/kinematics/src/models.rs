@@ -2,8 +2,11 @@
 //! a JSON file each in `models/` (written from the toolbox by `tests/fixtures/dh_zoo.py`, the
 //! toolbox's version in each file's `source`): the robot is data.
 
+#[cfg(feature = "json")]
 use crate::chain::Chain;
-use crate::error::{KinematicsError, Result};
+use crate::error::KinematicsError;
+#[cfg(feature = "json")]
+use crate::error::Result;
 
 /// `(name, JSON text)` of every bundled model, in the toolbox's grouping: the PUMA first, then
 /// the industrial arms, the collaborative ones, the small and the planar ones.
@@ -39,18 +42,30 @@ pub fn bundled_models() -> impl Iterator<Item = &'static str> {
     BUNDLED.iter().map(|(name, _)| *name)
 }
 
+/// The JSON text (the [`crate::RobotModel`] form) of the bundled model called `name`, for a
+/// reader of its own (the wasm module reads it with the browser's `JSON.parse`).
+pub fn bundled_model_json(name: &str) -> Option<&'static str> {
+    BUNDLED.iter().find(|(n, _)| *n == name).map(|(_, text)| *text)
+}
+
+/// [`KinematicsError::UnknownModel`] for `name`, listing `extra` names and the bundled ones.
+pub fn unknown_model(name: &str, extra: &[&str]) -> KinematicsError {
+    let mut known: Vec<String> = extra.iter().map(|s| (*s).to_owned()).collect();
+    known.extend(bundled_models().map(str::to_owned));
+    KinematicsError::UnknownModel {
+        name: name.to_owned(),
+        known,
+    }
+}
+
+#[cfg(feature = "json")]
 impl Chain {
     /// The bundled model called `name` (one of [`bundled_models`]).
     ///
     /// # Errors
     /// [`KinematicsError::UnknownModel`] listing the known names.
     pub fn bundled(name: &str) -> Result<Chain> {
-        let (_, text) = BUNDLED.iter().find(|(n, _)| *n == name).ok_or_else(|| {
-            KinematicsError::UnknownModel {
-                name: name.to_owned(),
-                known: bundled_models().map(str::to_owned).collect(),
-            }
-        })?;
+        let text = bundled_model_json(name).ok_or_else(|| unknown_model(name, &[]))?;
         Chain::from_json(text)
     }
 }

@@ -16,6 +16,7 @@ use nalgebra::{Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::chain::Chain;
 use crate::error::{check_finite, Result};
+use crate::robot::Link;
 use crate::joints::MAX_LINKS;
 use crate::robot::JointKind;
 use crate::transform::transform_from_row_major;
@@ -101,12 +102,35 @@ fn halton(mut k: usize, base: usize) -> f64 {
 
 const PRIMES: [usize; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
 
-impl Chain {
+/// What the solver needs of an arm: its links (kinds and limits), its tool pose and its world
+/// Jacobian. [`Chain`] gives them by 4 × 4 products; [`crate::Robot`] by its link-frame updates,
+/// about three times fewer operations (`cargo bench -p puma-kinematics --bench numeric_ik`).
+pub(crate) trait Kinematic {
+    /// The links, joint 1 first.
+    fn links(&self) -> &[Link];
+    /// The tool pose at `q` (the arm's length, finite).
+    fn pose(&self, q: &[f64]) -> Matrix4<f64>;
+    /// The tool pose at `q` and the 6 × n world Jacobian there, row-major into `j`.
+    fn pose_and_jacobian(&self, q: &[f64], j: &mut [f64]) -> Matrix4<f64>;
+}
+
+impl Kinematic for Chain {
+    fn links(&self) -> &[Link] {
+        Chain::links(self)
+    }
+    fn pose(&self, q: &[f64]) -> Matrix4<f64> {
+        self.fkine_unchecked(q)
+    }
+    fn pose_and_jacobian(&self, q: &[f64], j: &mut [f64]) -> Matrix4<f64> {
+        Chain::pose_and_jacobian(self, q, j)
+    }
+}
+
     /// `q` moved into the limits: a revolute joint outside its range first by a whole turn (if
     /// that lands inside), then every joint clamped.
-    fn project_into_limits(&self, q: &mut [f64]) {
+fn project_into_limits(arm: &impl Kinematic, q: &mut [f64]) {
         use std::f64::consts::TAU;
-        for (v, link) in q.iter_mut().zip(self.links()) {
+        for (v, link) in q.iter_mut().zip(arm.links()) {
             let [lo, hi] = link.qlim;
             if link.kind == JointKind::Revolute && !(lo..=hi).contains(v) {
                 let turns = ((lo - *v) / TAU).ceil();
@@ -124,18 +148,18 @@ impl Chain {
 
     /// One Levenberg–Marquardt descent from `seed` (inside the limits): the joint vector it ends
     /// at, if `fkine` of it is within [`IK_TOLERANCE`] of `target` element by element.
-    pub(crate) fn lm_from(
-        &self,
+pub(crate) fn lm_from(
+        arm: &impl Kinematic,
         target: &Matrix4<f64>,
         seed: &[f64],
         max_iterations: usize,
     ) -> Option<Vec<f64>> {
-        let n = self.dof();
+        let n = arm.links().len();
         let mut q = seed.to_vec();
-        self.project_into_limits(&mut q);
+        project_into_limits(arm, &mut q);
         let mut jac = [0.0; 6 * MAX_LINKS];
         let j = &mut jac[..6 * n];
-        let mut t = self.pose_and_jacobian(&q, j);
+        let mut t = arm.pose_and_jacobian(&q, j);
         let mut e = pose_error(&t, target);
         let mut cost = e.norm_squared();
         let mut lambda = LAMBDA_START;
@@ -159,9 +183,9 @@ impl Chain {
             for (k, v) in trial.iter_mut().enumerate() {
                 *v = q[k] + (0..6).map(|r| j[r * n + k] * y[r]).sum::<f64>();
             }
-            self.project_into_limits(&mut trial);
+            project_into_limits(arm, &mut trial);
             // the pose first: a refused step costs no Jacobian
-            let t2 = self.fkine_unchecked(&trial);
+            let t2 = arm.pose(&trial);
             let e2 = pose_error(&t2, target);
             let cost2 = e2.norm_squared();
             if cost2 < cost {
@@ -176,7 +200,7 @@ impl Chain {
                     break;
                 }
                 q.copy_from_slice(&trial);
-                t = self.pose_and_jacobian(&q, j);
+                t = arm.pose_and_jacobian(&q, j);
                 e = e2;
                 cost = cost2;
                 lambda = (lambda / 3.0).max(LAMBDA_MIN);
@@ -192,9 +216,9 @@ impl Chain {
 
     /// The `k`-th spread seed (from 1): a Halton point inside the joint limits (a revolute
     /// joint wider than a turn is seeded within one turn of the middle of its range).
-    fn seed(&self, k: usize) -> Vec<f64> {
+fn seed(arm: &impl Kinematic, k: usize) -> Vec<f64> {
         use std::f64::consts::{PI, TAU};
-        self.links()
+        arm.links()
             .iter()
             .enumerate()
             .map(|(i, l)| {
@@ -208,6 +232,7 @@ impl Chain {
             .collect()
     }
 
+impl Chain {
     /// Every distinct solution the numeric IK finds for the world pose `target` (4 × 4), inside
     /// the limits and with `fkine` within [`IK_TOLERANCE`] of it element by element, nearest
     /// `qref` first (by the sum of squared joint differences). Seeded from `qref` (clamped into
@@ -225,27 +250,7 @@ impl Chain {
     ) -> Result<Vec<Vec<f64>>> {
         self.check_q(qref)?;
         check_finite("target pose T", target.as_slice())?;
-        let mut found: Vec<Vec<f64>> = Vec::new();
-        for k in 0..=options.restarts {
-            if found.len() >= options.max_solutions {
-                break;
-            }
-            let seed = if k == 0 { qref.to_vec() } else { self.seed(k) };
-            if let Some(q) = self.lm_from(target, &seed, options.max_iterations) {
-                let same = |p: &Vec<f64>| p.iter().zip(&q).all(|(a, b)| (a - b).abs() <= SAME);
-                if !found.iter().any(same) {
-                    found.push(q);
-                }
-            }
-        }
-        let dist = |q: &Vec<f64>| {
-            q.iter()
-                .zip(qref)
-                .map(|(a, b)| (a - b).powi(2))
-                .sum::<f64>()
-        };
-        found.sort_by(|a, b| dist(a).total_cmp(&dist(b)));
-        Ok(found)
+        Ok(solve(self, target, qref, options))
     }
 
     /// [`Chain::ikine_numeric`] of a target given as 16 row-major numbers.
@@ -262,4 +267,35 @@ impl Chain {
         let t = transform_from_row_major(target)?;
         self.ikine_numeric(&t, qref, options)
     }
+}
+
+/// [`Chain::ikine_numeric`] for any [`Kinematic`] arm, `qref` of its length and finite, `target`
+/// finite.
+pub(crate) fn solve(
+    arm: &impl Kinematic,
+    target: &Matrix4<f64>,
+    qref: &[f64],
+    options: &NumericIk,
+) -> Vec<Vec<f64>> {
+    let mut found: Vec<Vec<f64>> = Vec::new();
+    for k in 0..=options.restarts {
+        if found.len() >= options.max_solutions {
+            break;
+        }
+        let seed = if k == 0 { qref.to_vec() } else { seed(arm, k) };
+        if let Some(q) = lm_from(arm, target, &seed, options.max_iterations) {
+            let same = |p: &Vec<f64>| p.iter().zip(&q).all(|(a, b)| (a - b).abs() <= SAME);
+            if !found.iter().any(same) {
+                found.push(q);
+            }
+        }
+    }
+    let dist = |q: &Vec<f64>| {
+        q.iter()
+            .zip(qref)
+            .map(|(a, b)| (a - b).powi(2))
+            .sum::<f64>()
+    };
+    found.sort_by(|a, b| dist(a).total_cmp(&dist(b)));
+    found
 }

@@ -200,8 +200,8 @@ impl Robot {
             });
         }
         // Every point of the robot's length before any is used.
-        for p in &program.points {
-            self.joints(&p.q)?;
+        if let Some(p) = self.wrong_length_points(program).into_iter().next() {
+            return Err(p.error);
         }
         let zero = Joints::filled(self.dof(), 0.0);
         let point = |name: &str| program.point(name).expect("validated").q;
@@ -355,6 +355,31 @@ impl Robot {
         })
     }
 
+    /// The points whose joint vector is not of the robot's length: an
+    /// [`KinematicsError::InvalidProgram`] `WrongType` at `points[i].q` each (detail
+    /// `"array of 6 numbers"` for a six-joint arm), as a malformed program's.
+    fn wrong_length_points(&self, program: &Program) -> Vec<PlanProblem> {
+        let dof = self.dof();
+        program
+            .points
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.q.len() != dof)
+            .map(|(i, p)| PlanProblem {
+                move_index: None,
+                point: Some(p.name.clone()),
+                t: 0.0,
+                error: KinematicsError::InvalidProgram {
+                    path: format!("points[{i}].q"),
+                    problem: crate::ProgramProblem::WrongType,
+                    detail: format!("array of {dof} numbers"),
+                    value: p.q.len() as f64,
+                    limit: dof as f64,
+                },
+            })
+            .collect()
+    }
+
     /// Everything [`Robot::plan_program`] would find wrong, and a
     /// malformed program's [`Program::problems`] (with the move they are in
     /// where the path names one), and any point that no move uses but that is
@@ -368,7 +393,8 @@ impl Robot {
         program: &Program,
         options: &PlanOptions,
     ) -> Result<Vec<PlanProblem>> {
-        let invalid = program.placed_problems();
+        let mut invalid = program.placed_problems();
+        invalid.extend(self.wrong_length_points(program));
         if !invalid.is_empty() {
             return Ok(invalid);
         }
@@ -572,8 +598,7 @@ impl Robot {
                 // The point itself, not its pose solved back to rounding.
                 Some(*q1)
             } else {
-                self.chain()
-                    .ikine_numeric(&cart.poses[k], &prev, &from_previous)?
+                crate::numeric_ik::solve(self, &cart.poses[k], &prev, &from_previous)
                     .first()
                     .and_then(|v| Joints::from_slice(v))
             };

@@ -564,9 +564,7 @@ impl Robot {
             // No closed form: the numeric IK from the previous sample (the continuous motion).
             None => {
                 for (index, pose) in cart.poses.iter().enumerate() {
-                    let next = self
-                        .chain()
-                        .ikine_numeric(pose, &prev, &from_previous)?
+                    let next = crate::numeric_ik::solve(self, pose, &prev, &from_previous)
                         .first()
                         .and_then(|v| Joints::from_slice(v));
                     match next {

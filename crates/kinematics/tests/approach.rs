@@ -4,7 +4,7 @@
 mod common;
 use common::*;
 use puma_kinematics::{
-    approach_duration, KinematicsError, Move, PlanOptions, Program, Robot, TaughtPoint,
+    approach_duration, Joints, KinematicsError, Move, PlanOptions, Program, Robot, TaughtPoint,
     APPROACH_SPEED, MIN_APPROACH_DURATION,
 };
 
@@ -15,7 +15,7 @@ fn the_issues_run_from_elsewhere_starts_with_a_smooth_approach() {
     // The arm at (0, −45, −30, 0, 45, 0)°, the program starting at P1 = qA.
     let robot = Robot::puma560();
     let program = example_program();
-    let here = [0.0, -45.0, -30.0, 0.0, 45.0, 0.0].map(|x: f64| x * DEG);
+    let here = Joints::from([0.0, -45.0, -30.0, 0.0, 45.0, 0.0].map(|x: f64| x * DEG));
     let run = program.with_approach(&here, None).unwrap().expect("an approach");
     assert_eq!(run.start, "here");
     assert_eq!(run.points[0], TaughtPoint { name: "here".into(), q: here });
@@ -60,11 +60,11 @@ fn the_approach_keeps_to_the_speed_limit_and_to_its_bounds() {
     // One point and a short wait: the approach is what is checked.
     let program = Program::new(
         "puma560",
-        vec![TaughtPoint { name: "P1".into(), q: [0.0; 6] }],
+        vec![TaughtPoint { name: "P1".into(), q: Joints::from([0.0; 6]) }],
         "P1",
         vec![Move::Wait { duration: 0.1 }],
     );
-    let limit = [0.3; 6];
+    let limit = Joints::from([0.3; 6]);
     let mut rng = Rng::new(3);
     let lim = robot.qlim();
     for _ in 0..60 {
@@ -86,8 +86,8 @@ fn the_approach_keeps_to_the_speed_limit_and_to_its_bounds() {
             assert!(peak > 0.3, "{d} s is longer than needed");
         }
     }
-    assert_eq!(approach_duration(&[0.0; 6], &[1e-6; 6], None), MIN_APPROACH_DURATION);
-    assert_eq!(approach_duration(&[0.0; 6], &[1.0; 6], Some(&[0.0; 6])), 3600.0);
+    assert_eq!(approach_duration(&Joints::from([0.0; 6]), &Joints::from([1e-6; 6]), None), MIN_APPROACH_DURATION);
+    assert_eq!(approach_duration(&Joints::from([0.0; 6]), &Joints::from([1.0; 6]), Some(&Joints::from([0.0; 6]))), 3600.0);
 }
 }
 
@@ -107,7 +107,7 @@ fn a_name_taken_gets_a_number_and_bad_input_is_refused() {
     assert!(run.validate().is_ok());
     assert!(matches!(program.with_approach(&[0.1; 5], None), Err(KinematicsError::WrongLength { .. })));
     assert!(matches!(program.with_approach(&[f64::NAN; 6], None), Err(KinematicsError::NotFinite { .. })));
-    assert!(matches!(program.with_approach(&[0.1; 6], Some(&[f64::INFINITY; 6])), Err(KinematicsError::NotFinite { .. })));
+    assert!(matches!(program.with_approach(&[0.1; 6], Some(&Joints::from([f64::INFINITY; 6]))), Err(KinematicsError::NotFinite { .. })));
 }
 }
 
@@ -139,7 +139,7 @@ both! {
 fn a_program_at_the_limits_still_runs_from_elsewhere_and_only_the_approach_is_extra() {
     use puma_kinematics::{ProgramProblem, MAX_MOVES, MAX_POINTS};
     let points: Vec<TaughtPoint> = (0..MAX_POINTS)
-        .map(|i| TaughtPoint { name: format!("P{}", i + 1), q: [0.01 * i as f64; 6] })
+        .map(|i| TaughtPoint { name: format!("P{}", i + 1), q: Joints::from([0.01 * i as f64; 6]) })
         .collect();
     let moves: Vec<Move> = (0..MAX_MOVES)
         .map(|i| Move::MoveJ { to: format!("P{}", (i * 7 + 1) % MAX_POINTS + 1), duration: 1.0 })
@@ -155,14 +155,14 @@ fn a_program_at_the_limits_still_runs_from_elsewhere_and_only_the_approach_is_ex
         Err(KinematicsError::InvalidProgram { problem: ProgramProblem::TooMany, .. })
     );
     let mut more = program.clone();
-    more.points.push(TaughtPoint { name: "extra".into(), q: [0.0; 6] });
+    more.points.push(TaughtPoint { name: "extra".into(), q: Joints::from([0.0; 6]) });
     assert!(too_many(&more));
     // a "here" start that is not an approach's shape (its move 0 a Wait) gets no room
     let mut wait_first = run.clone();
     wait_first.moves[0] = Move::Wait { duration: 1.0 };
     assert!(too_many(&wait_first));
     let mut beyond = run.clone();
-    beyond.points.push(TaughtPoint { name: "extra".into(), q: [0.0; 6] });
+    beyond.points.push(TaughtPoint { name: "extra".into(), q: Joints::from([0.0; 6]) });
     assert!(too_many(&beyond));
 }
 }

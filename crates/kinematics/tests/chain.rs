@@ -7,8 +7,8 @@ mod common;
 use common::*;
 use puma_kinematics::nalgebra::Matrix4;
 use puma_kinematics::{
-    Chain, DhConvention, JointKind, KinematicsError, Link, ModelProblem, NumericIk, Robot,
-    RobotModel, IK_TOLERANCE,
+    Chain, DhConvention, IkSolver, JointKind, KinematicsError, Link, ModelProblem, NumericIk,
+    Robot, RobotModel, IK_TOLERANCE,
 };
 
 fn puma_chain() -> Chain {
@@ -224,7 +224,7 @@ fn bad_input_is_a_typed_error_never_a_panic() {
     ));
     assert!(matches!(
         chain.a(6, 0.0),
-        Err(KinematicsError::BadJointIndex { index: 7 })
+        Err(KinematicsError::BadJointIndex { index: 7, dof: 6 })
     ));
     assert!(matches!(
         chain.a(0, f64::INFINITY),
@@ -297,17 +297,16 @@ fn malformed_models_name_the_field() {
         "\"alpha\": 0.0, \"a\": 0.0, \"d\": 0.0, \"flip\": 3,",
     ));
     assert!(m.starts_with("links[0].flip: invalid type"), "{m}");
-    // a prismatic link reads, and a Robot refuses what a Chain takes
+    // a prismatic link reads, and a Robot takes what a Chain takes, with the numeric IK
     let prismatic = with(
         first,
         "\"kind\": \"prismatic\", \"alpha\": 0.0, \"a\": 0.0, \"theta\": 0.0,",
     );
     let chain = Chain::from_json(&prismatic).unwrap();
     assert_eq!(chain.links()[0].kind, JointKind::Prismatic);
-    assert!(matches!(
-        Robot::from_json(&prismatic),
-        Err(KinematicsError::InvalidModel { problem: ModelProblem::NotSixRevolute, ref field, .. }) if field == "links[0].kind"
-    ));
+    let robot = Robot::from_json(&prismatic).unwrap();
+    assert_eq!(robot.chain(), &chain);
+    assert_eq!((robot.dof(), robot.ik_solver()), (6, IkSolver::Numeric));
     // counts: 1 to 12 links
     let mut model: RobotModel = Robot::puma560().model();
     model.named.clear();

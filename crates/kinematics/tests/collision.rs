@@ -4,7 +4,7 @@
 mod common;
 use common::*;
 use puma_kinematics::{
-    Body, BodySizes, Contact, JogFrame, KinematicsError, Move, PlanOptions, Program, Robot,
+    Body, BodySizes, Contact, JogFrame, Joints, KinematicsError, Move, PlanOptions, Program, Robot,
     TaughtPoint,
 };
 
@@ -22,7 +22,7 @@ fn overlaps(robot: &Robot, q: &[f64]) -> Vec<Contact> {
 }
 
 /// 2 mm towards the waist axis, horizontally, in the world frame.
-fn toward_the_axis(robot: &Robot, q: &[f64; 6], step: f64) -> [f64; 6] {
+fn toward_the_axis(robot: &Robot, q: &[f64], step: f64) -> [f64; 6] {
     let t = robot.fkine(q).unwrap();
     let (x, y) = (t[(0, 3)], t[(1, 3)]);
     let h = x.hypot(y);
@@ -37,9 +37,9 @@ const NEAR_LOWER: [f64; 6] = [0.05, -3.22, -3.67, 0.24, 0.77, 0.0];
 /// and the reason.
 fn jog_until_stopped(
     robot: &Robot,
-    mut q: [f64; 6],
+    mut q: Joints,
     max: usize,
-) -> ([f64; 6], usize, Option<KinematicsError>) {
+) -> (Joints, usize, Option<KinematicsError>) {
     for n in 0..max {
         let delta = toward_the_axis(robot, &q, 0.002);
         let jog = robot.jog(&q, &delta, JogFrame::World).unwrap();
@@ -131,7 +131,7 @@ fn a_jog_toward_the_pedestal_stops_on_contact() {
     // limits of joints 2 and 3 stop it first): it is the wrist that meets it.
     let robot = Robot::puma560();
     assert!(robot.within_limits(&NEAR_LOWER) && overlaps(&robot, &NEAR_LOWER).is_empty());
-    let (q, n, stop) = jog_until_stopped(&robot, NEAR_LOWER, 400);
+    let (q, n, stop) = jog_until_stopped(&robot, NEAR_LOWER.into(), 400);
     assert!(n > 10, "it moved {n} jogs before stopping");
     let Some(KinematicsError::Collision { a, b, distance }) = stop else {
         panic!("stopped by {stop:?}");
@@ -155,7 +155,7 @@ fn a_jog_toward_the_pedestal_stops_on_contact() {
 both! {
 fn a_jog_out_of_contact_is_allowed() {
     let robot = Robot::puma560();
-    let (q, _, _) = jog_until_stopped(&robot, NEAR_LOWER, 400);
+    let (q, _, _) = jog_until_stopped(&robot, NEAR_LOWER.into(), 400);
     // The step the jog refused, taken anyway: a pose in contact.
     let delta = toward_the_axis(&robot, &q, 0.002);
     let target = {
@@ -164,7 +164,7 @@ fn a_jog_out_of_contact_is_allowed() {
         t[(1, 3)] += delta[1];
         t
     };
-    let config = robot.configuration(&q).unwrap();
+    let config = robot.configuration(&q).unwrap().unwrap();
     let inside = robot.step_to(&q, config, &target).unwrap().solution.unwrap().q;
     let depth = overlaps(&robot, &inside);
     assert_eq!((depth[0].a, depth[0].b), (Body::Pedestal, Body::Link(5)), "{depth:?}");
@@ -218,7 +218,7 @@ fn random_jogs_never_land_in_contact() {
             // The step refused: the same jog's solution overlaps that pair.
             let t = robot.fkine(&q).unwrap();
             let target = stepped(&t, &delta, frame);
-            let config = robot.configuration(&q).unwrap();
+            let config = robot.configuration(&q).unwrap().unwrap();
             let there = robot.step_to(&q, config, &target).unwrap().solution.unwrap().q;
             let o = overlaps(&robot, &there);
             assert_eq!((o[0].a, o[0].b, o[0].distance), (a, b, distance), "the deepest pair");
@@ -250,10 +250,10 @@ fn stepped(
     out
 }
 
-fn point(name: &str, q: [f64; 6]) -> TaughtPoint {
+fn point(name: &str, q: impl Into<Joints>) -> TaughtPoint {
     TaughtPoint {
         name: name.into(),
-        q,
+        q: q.into(),
     }
 }
 
@@ -303,12 +303,12 @@ fn a_point_in_contact_is_named() {
     // A MoveJ to a point where the wrist is inside the pedestal: the problem
     // names the point; as the start, it is the program's problem; unused, too.
     let robot = Robot::puma560();
-    let (q, _, _) = jog_until_stopped(&robot, NEAR_LOWER, 400);
+    let (q, _, _) = jog_until_stopped(&robot, NEAR_LOWER.into(), 400);
     let delta = toward_the_axis(&robot, &q, 0.004);
     let mut target = robot.fkine(&q).unwrap();
     target[(0, 3)] += delta[0];
     target[(1, 3)] += delta[1];
-    let config = robot.configuration(&q).unwrap();
+    let config = robot.configuration(&q).unwrap().unwrap();
     let inside = robot.step_to(&q, config, &target).unwrap().solution.unwrap().q;
     assert!(!overlaps(&robot, &inside).is_empty() && robot.within_limits(&inside));
     let points = vec![point("Clear", NEAR_LOWER), point("In", inside), point("Spare", inside)];

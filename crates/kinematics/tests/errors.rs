@@ -76,7 +76,7 @@ fn limit_margins_are_fractions_of_the_range() {
     let middle = lim.map(|l| 0.5 * (l[0] + l[1]));
     assert_eq!(robot.limit_margins(&lower), [0.0; 6]);
     assert_eq!(robot.limit_margins(&upper), [0.0; 6]);
-    for m in robot.limit_margins(&middle) {
+    for m in robot.limit_margins(&middle).iter() {
         assert!((m - 0.5).abs() < 1e-12, "{m}");
     }
     // J3 (−225…45°) at 18°: 27° from the upper limit, a tenth of its 270° range
@@ -311,7 +311,8 @@ fn every_error() -> Vec<E> {
         E::Json {
             message: "EOF".into(),
         },
-        E::BadJointIndex { index: 7 },
+        E::BadJointIndex { index: 7, dof: 6 },
+        E::NotSolved { seeds: 9 },
         E::Collision {
             a: puma_kinematics::Body::Pedestal,
             b: puma_kinematics::Body::Link(5),
@@ -364,7 +365,7 @@ fn every_template_names_only_fields_it_has() {
     let all = every_error();
     let mut kinds: Vec<&str> = all.iter().map(|e| e.kind()).collect();
     kinds.dedup();
-    assert_eq!(kinds.len(), 17, "one of each variant: {kinds:?}");
+    assert_eq!(kinds.len(), 18, "one of each variant: {kinds:?}");
     for e in &all {
         let fields = e.fields();
         let names: Vec<&str> = fields.iter().map(|(n, _)| *n).collect();

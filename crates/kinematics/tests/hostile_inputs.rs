@@ -5,7 +5,7 @@
 mod common;
 use common::*;
 use puma_kinematics::nalgebra::Matrix4;
-use puma_kinematics::{KinematicsError as E, Robot};
+use puma_kinematics::{IkSolver, Joints, KinematicsError as E, Robot};
 
 const TOL: f64 = 1e-9;
 
@@ -40,7 +40,7 @@ fn check_solutions(robot: &Robot, target: &Matrix4<f64>, qref: &[f64; 6]) {
         let (dp, dr) = pose_error(&robot.fkine(&s.q).unwrap(), target);
         assert!(
             dp < TOL && dr < TOL,
-            "qref {qref:?}: {:?} ({}) misses by {dp:e} m, {dr:e}",
+            "qref {qref:?}: {:?} ({:?}) misses by {dp:e} m, {dr:e}",
             s.q,
             s.config
         );
@@ -82,7 +82,7 @@ fn huge_ik_references_give_exact_solutions_promptly() {
             check_solutions(&robot, &tb, &qref);
             let nearest = robot.ikine_nearest(&tb, &qref).unwrap();
             assert!(nearest.within_limits);
-            let q = robot.ikine_config(&tb, nearest.config, &qref).unwrap();
+            let q = robot.ikine_config(&tb, nearest.config.unwrap(), &qref).unwrap();
             let (dp, dr) = pose_error(&robot.fkine(&q).unwrap(), &tb);
             assert!(dp < TOL && dr < TOL, "ikine_config, qref {qref:?}");
         }
@@ -110,7 +110,7 @@ fn huge_ik_references_give_exact_solutions_promptly() {
 }
 }
 
-fn all_finite<'a>(rows: impl IntoIterator<Item = &'a [f64; 6]>) -> bool {
+fn all_finite<'a>(rows: impl IntoIterator<Item = &'a Joints>) -> bool {
     rows.into_iter().all(|r| r.iter().all(|v| v.is_finite()))
 }
 
@@ -374,6 +374,17 @@ fn trapezoidal_and_jtraj_end_exactly_and_never_overshoot() {
 }
 }
 
+/// The PUMA560's model edited by `json_edit`, which both doors accept alike.
+fn model_loads(json_edit: impl FnOnce(&mut puma_kinematics::RobotModel)) -> Robot {
+    let mut model = Robot::puma560().model();
+    json_edit(&mut model);
+    let text = serde_json::to_string(&model).unwrap();
+    let from_json = Robot::from_json(&text).unwrap();
+    let robot = Robot::new(model).unwrap();
+    assert_eq!(from_json, robot);
+    robot
+}
+
 fn model_error(json_edit: impl FnOnce(&mut puma_kinematics::RobotModel)) -> E {
     let mut model = Robot::puma560().model();
     json_edit(&mut model);
@@ -415,11 +426,18 @@ fn extreme_models_are_refused_with_the_field() {
     assert_eq!(field_of(&model_error(|m| m.named[0].q[5] = f64::NAN)), ("named[0].q[5]".into(), P::NotFinite));
     assert_eq!(field_of(&model_error(|m| m.links[0].d = f64::INFINITY)), ("links[0].d".into(), P::NotFinite));
     assert_eq!(field_of(&model_error(|m| m.links.pop().map(|_| ()).unwrap())), ("named[0].q".into(), P::WrongPoseLength));
-    assert_eq!(field_of(&model_error(|m| { m.links.pop(); m.named.clear(); })), ("links".into(), P::NotSixRevolute));
+    // Five links: a robot of five joints, with the numeric IK.
+    let five = model_loads(|m| { m.links.pop(); m.named.clear(); });
+    assert_eq!((five.dof(), five.ik_solver()), (5, IkSolver::Numeric));
     assert_eq!(field_of(&model_error(|m| m.links.clear())), ("links".into(), P::WrongLinkCount));
     assert_eq!(field_of(&model_error(|m| m.links = vec![m.links[0].clone(); 13])), ("links".into(), P::WrongLinkCount));
-    assert_eq!(field_of(&model_error(|m| m.links[2].kind = puma_kinematics::JointKind::Prismatic)), ("links[2].kind".into(), P::NotSixRevolute));
-    assert_eq!(field_of(&model_error(|m| m.links[0].flip = true)), ("links[0].flip".into(), P::NotSixRevolute));
+    // A prismatic or a flipped joint: six joints, with the numeric IK.
+    let prismatic = model_loads(|m| m.links[2].kind = puma_kinematics::JointKind::Prismatic);
+    assert_eq!((prismatic.dof(), prismatic.ik_solver()), (6, IkSolver::Numeric));
+    assert_eq!(prismatic.links()[2].kind, puma_kinematics::JointKind::Prismatic);
+    let flipped = model_loads(|m| m.links[0].flip = true);
+    assert_eq!((flipped.dof(), flipped.ik_solver()), (6, IkSolver::Numeric));
+    assert!(flipped.links()[0].flip);
     assert_eq!(field_of(&model_error(|m| m.named[1].q.pop().map(|_| ()).unwrap())), ("named[1].q".into(), P::WrongPoseLength));
     let e = model_error(|m| m.tool[0][0] = 2.0);
     assert!(matches!(e, E::InvalidModel { problem: P::NotOrthonormal, .. }), "{e:?}");
@@ -449,7 +467,18 @@ fn extreme_models_are_refused_with_the_field() {
     model.links[3].d = 0.0;
     let robot = Robot::new(model).unwrap();
     let t = robot.fkine(&[0.1; 6]).unwrap();
-    let e = robot.ikine(&t, &[0.0; 6]).unwrap_err();
+    // Its IK is the numeric one; the closed form's reason is what a closed-form step gives.
+    assert_eq!(robot.ik_solver(), IkSolver::Numeric);
+    match robot.ikine(&t, &[0.0; 6]) {
+        Ok(solutions) => {
+            for s in solutions {
+                let (dp, dr) = pose_error(&robot.fkine(&s.q).unwrap(), &t);
+                assert!(dp < TOL && dr < TOL, "{:?} misses by {dp:e} m, {dr:e}", s.q);
+            }
+        }
+        Err(e) => assert!(matches!(e, E::NotSolved { .. }), "{e:?}"),
+    }
+    let e = robot.step_to(&[0.0; 6], Default::default(), &t).unwrap_err();
     assert!(matches!(e, E::UnsupportedGeometry { problem: puma_kinematics::GeometryProblem::ZeroForearm, .. }), "{e:?}");
 }
 }
@@ -552,8 +581,8 @@ fn every_accepted_model_gives_finite_results() {
             assert!(robot.jacob0(&q).unwrap().iter().all(|v| v.is_finite()));
             assert!(robot.manipulability(&q).unwrap().is_finite());
             match robot.singularities(&q) {
-                Ok(s) => assert!(s.wrist.is_finite() && s.elbow.is_finite() && s.shoulder.is_finite()),
-                Err(E::UnsupportedGeometry { .. }) => {}
+                Ok(Some(s)) => assert!(s.wrist.is_finite() && s.elbow.is_finite() && s.shoulder.is_finite()),
+                Ok(None) => assert_eq!(robot.ik_solver(), IkSolver::Numeric),
                 Err(e) => panic!("{e:?}"),
             }
             for qref in [q, [0.0; 6], [1e300; 6]] {
@@ -565,7 +594,7 @@ fn every_accepted_model_gives_finite_results() {
                             assert!(robot.fkine(&s.q).unwrap().iter().all(|v| v.is_finite()));
                         }
                     }
-                    Err(E::UnsupportedGeometry { .. } | E::Unreachable { .. }) => {}
+                    Err(E::UnsupportedGeometry { .. } | E::Unreachable { .. } | E::NotSolved { .. }) => {}
                     Err(e) => panic!("{e:?}"),
                 }
             }

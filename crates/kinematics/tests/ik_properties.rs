@@ -13,7 +13,7 @@ const ROT_TOL: f64 = 1e-9;
 
 /// The configuration of `q`, from the link frames (not from the IK code).
 /// `None` for a label the geometry leaves open (at a singularity).
-fn geometric_config(robot: &Robot, q: &[f64; 6]) -> (Option<Shoulder>, Option<Elbow>, Wrist) {
+fn geometric_config(robot: &Robot, q: &[f64]) -> (Option<Shoulder>, Option<Elbow>, Wrist) {
     let f = robot.fkine_all(q).unwrap();
     let origin = |m: &Matrix4<f64>| Vector3::new(m[(0, 3)], m[(1, 3)], m[(2, 3)]);
     let axis = |m: &Matrix4<f64>, c: usize| Vector3::new(m[(0, c)], m[(1, c)], m[(2, c)]);
@@ -60,7 +60,13 @@ fn check_round_trip(robot: &Robot, q: &[f64; 6], qref: &[f64; 6]) -> bool {
         .ikine(&target, qref)
         .unwrap_or_else(|e| panic!("q = {q:?}: {e}"));
     assert_eq!(solutions.len(), 8, "q = {q:?}");
-    let mut configs: Vec<Configuration> = solutions.iter().map(|s| s.config).collect();
+    let mut configs: Vec<Configuration> = solutions
+        .iter()
+        .map(|s| {
+            s.config
+                .expect("a closed-form solution has its configuration")
+        })
+        .collect();
     configs.sort_by_key(|c| c.to_string());
     configs.dedup();
     assert_eq!(
@@ -70,24 +76,27 @@ fn check_round_trip(robot: &Robot, q: &[f64; 6], qref: &[f64; 6]) -> bool {
     );
     let mut found = false;
     for s in &solutions {
+        let config = s
+            .config
+            .expect("a closed-form solution has its configuration");
         let (dp, dr) = pose_error(&robot.fkine(&s.q).unwrap(), &target);
         assert!(
             dp < POS_TOL && dr < ROT_TOL,
             "q = {q:?}: solution {:?} ({}) misses by {dp:e} m, {dr:e}",
             s.q,
-            s.config
+            config
         );
         assert_eq!(s.within_limits, robot.within_limits(&s.q));
         if !s.wrist_singular {
             let (sh, el, wr) = geometric_config(robot, &s.q);
-            assert_eq!(wr, s.config.wrist, "wrist label of {:?}", s.q);
+            assert_eq!(wr, config.wrist, "wrist label of {:?}", s.q);
             assert!(
-                sh.is_none_or(|sh| sh == s.config.shoulder),
+                sh.is_none_or(|sh| sh == config.shoulder),
                 "shoulder label of {:?}",
                 s.q
             );
             assert!(
-                el.is_none_or(|el| el == s.config.elbow),
+                el.is_none_or(|el| el == config.elbow),
                 "elbow label of {:?}",
                 s.q
             );
@@ -123,7 +132,7 @@ fn ten_thousand_random_poses_round_trip() {
     for _ in 0..10_000 {
         let q = random_q(&mut rng, &robot);
         // Away from singularities the generating q must be among the solutions.
-        let s = robot.singularities(&q).unwrap();
+        let s = robot.singularities(&q).unwrap().unwrap();
         let regular = s.wrist > 1e-3 && s.elbow > 1e-3 && s.shoulder > 1e-3;
         if !check_round_trip(&robot, &q, &[0.0; 6]) && regular {
             missing += 1;
@@ -186,8 +195,8 @@ fn wrist_singular_keeps_reference_q4() {
     // Only the shoulder-left, elbow-up pair shares qB's q5 = 0.
     let singular: Vec<_> = sols.iter().filter(|s| s.wrist_singular).collect();
     assert_eq!(singular.len(), 2);
-    assert!(singular.iter().all(|s| s.config.shoulder == Shoulder::Left && s.config.elbow == Elbow::Up));
-    let n = singular.iter().find(|s| s.config.wrist == Wrist::NoFlip).unwrap();
+    assert!(singular.iter().all(|s| s.config.unwrap().shoulder == Shoulder::Left && s.config.unwrap().elbow == Elbow::Up));
+    let n = singular.iter().find(|s| s.config.unwrap().wrist == Wrist::NoFlip).unwrap();
     assert!((n.q[3] - 0.7).abs() < 1e-12, "q4 kept at the reference, got {}", n.q[3]);
     // The rest went into q6: q4 + q6 is what qB has (0).
     assert!(angle_diff(n.q[3] + n.q[5], 0.0).abs() < 1e-9);
@@ -204,7 +213,7 @@ fn paper_step_4_ik_of_tb_returns_qb() {
     let best = sols[0];
     assert!(best.within_limits);
     assert!(max_diff(&best.q, &qb) < 1e-9, "got {:?}", best.q);
-    assert_eq!(best.config.to_string(), "lun");
+    assert_eq!(best.config.unwrap().to_string(), "lun");
     // Under "Table 1 as printed" the same solution is out of limits (erratum 3).
     let printed = Robot::puma560_as_printed();
     let sols = printed.ikine(&tb, &qb).unwrap();
@@ -220,7 +229,7 @@ fn ikine_config_selects_by_letters() {
     let t = robot.fkine(&qn).unwrap();
     let all = robot.ikine(&t, &qn).unwrap();
     for s in all.iter().filter(|s| s.within_limits) {
-        let q = robot.ikine_config(&t, s.config, &qn).unwrap();
+        let q = robot.ikine_config(&t, s.config.unwrap(), &qn).unwrap();
         assert_eq!(q, s.q);
     }
     let c: Configuration = "r".parse().unwrap();
@@ -302,7 +311,7 @@ fn other_puma_tables_work() {
                 assert!(dp < POS_TOL && dr < ROT_TOL, "{}: misses by {dp:e}, {dr:e}", robot.name());
                 found |= s.q.iter().zip(&q).all(|(a, b)| angle_diff(*a, *b).abs() < 1e-7);
             }
-            assert!(found || robot.singularities(&q).unwrap().wrist < 1e-3, "{}: {q:?} not found", robot.name());
+            assert!(found || robot.singularities(&q).unwrap().unwrap().wrist < 1e-3, "{}: {q:?} not found", robot.name());
         }
     }
 }
@@ -310,16 +319,33 @@ fn other_puma_tables_work() {
 
 both! {
 fn other_geometries_are_refused() {
+    // The closed form refuses them (a closed-form step says why); their IK is the numeric one,
+    // whose every solution reproduces the target.
+    use puma_kinematics::{IkSolver, KinematicsError, IK_TOLERANCE};
+    let numeric_ik_holds = |robot: &Robot, t: &Matrix4<f64>| {
+        assert_eq!(robot.ik_solver(), IkSolver::Numeric);
+        match robot.ikine(t, &[0.0; 6]) {
+            Ok(solutions) => {
+                for s in solutions {
+                    let d = mat_diff(&robot.fkine(&s.q).unwrap(), t);
+                    assert!(d <= IK_TOLERANCE && s.config.is_none(), "{:?} misses by {d:e}", s.q);
+                }
+            }
+            Err(e) => assert!(matches!(e, KinematicsError::NotSolved { .. }), "{e:?}"),
+        }
+    };
     let mut model = Robot::puma560().model();
     model.links[4].d = 0.05; // the wrist axes no longer meet
     let robot = Robot::new(model).unwrap();
     let t = robot.fkine(&[0.0; 6]).unwrap();
-    let err = robot.ikine(&t, &[0.0; 6]).unwrap_err();
-    assert!(matches!(err, puma_kinematics::KinematicsError::UnsupportedGeometry { .. }), "{err}");
+    numeric_ik_holds(&robot, &t);
+    let err = robot.step_to(&[0.0; 6], Configuration::default(), &t).unwrap_err();
+    assert!(matches!(err, KinematicsError::UnsupportedGeometry { .. }), "{err}");
     assert!(err.to_string().contains("d5"), "{err}");
     let mut model = Robot::puma560().model();
     model.links[2].alpha = 0.3;
     let robot = Robot::new(model).unwrap();
-    assert!(robot.ikine(&t, &[0.0; 6]).unwrap_err().to_string().contains("the twist links[2].alpha is 17.19°, but must be 0.00° or differ from it by 180°"));
+    numeric_ik_holds(&robot, &t);
+    assert!(robot.step_to(&[0.0; 6], Configuration::default(), &t).unwrap_err().to_string().contains("the twist links[2].alpha is 17.19°, but must be 0.00° or differ from it by 180°"));
 }
 }

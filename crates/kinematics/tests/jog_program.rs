@@ -6,7 +6,7 @@ mod common;
 use common::*;
 use puma_kinematics::nalgebra::{Matrix4, Rotation3, Vector3};
 use puma_kinematics::{
-    Jog, JogFrame, KinematicsError, Move, PlanOptions, Program, Robot, TaughtPoint,
+    Jog, JogFrame, Joints, KinematicsError, Move, PlanOptions, Program, Robot, TaughtPoint,
 };
 
 fn random_q(rng: &mut Rng, robot: &Robot, margin: f64) -> [f64; 6] {
@@ -275,10 +275,10 @@ fn bad_jog_arguments_are_errors() {
 }
 }
 
-fn point(name: &str, q: [f64; 6]) -> TaughtPoint {
+fn point(name: &str, q: impl Into<Joints>) -> TaughtPoint {
     TaughtPoint {
         name: name.into(),
-        q,
+        q: q.into(),
     }
 }
 
@@ -350,7 +350,7 @@ fn a_straight_move_is_ctraj() {
     // away from the singular ends, where J⁻¹ is ill-conditioned.
     let fine = robot.plan_program(&program, &PlanOptions { dt: 0.0005, qdmax: None }).unwrap().trajectory;
     for k in 2..fine.t.len() - 1 {
-        if robot.singularities(&fine.q[k]).unwrap().wrist < 2f64.to_radians() {
+        if robot.singularities(&fine.q[k]).unwrap().unwrap().wrist < 2f64.to_radians() {
             continue;
         }
         let h = fine.t[k + 1] - fine.t[k - 1];
@@ -457,7 +457,7 @@ fn check_finds_joints_too_fast() {
     let robot = Robot::puma560();
     let program = paper_program(&robot, |to, duration| Move::MoveJ { to, duration });
     // jtraj qA→qB: joints 1 and 3 move π/2 in 1.96 s, peak 15/8·(π/2)/1.96 = 1.5 rad/s.
-    let slow = PlanOptions { dt: 0.01, qdmax: Some([1.0; 6]) };
+    let slow = PlanOptions { dt: 0.01, qdmax: Some(Joints::from([1.0; 6])) };
     let problems = robot.check_program(&program, &slow).unwrap();
     assert_eq!(problems.len(), 1, "{problems:?}");
     match problems[0].error {
@@ -467,7 +467,7 @@ fn check_finds_joints_too_fast() {
         }
         _ => panic!("{problems:?}"),
     }
-    let fast = PlanOptions { dt: 0.01, qdmax: Some([1.6; 6]) };
+    let fast = PlanOptions { dt: 0.01, qdmax: Some(Joints::from([1.6; 6])) };
     assert!(robot.check_program(&program, &fast).unwrap().is_empty());
 }
 }
@@ -530,7 +530,7 @@ fn jogs_from_singular_poses_are_exact_or_say_why() {
             1 => q[2] = stretched,
             _ => q[1] = -std::f64::consts::FRAC_PI_2,
         }
-        cases.push(q);
+        cases.push(Joints::from(q));
     }
     for name in ["qz", "qr", "qs", "qn", "qA", "qB"] {
         cases.push(robot.named(name).unwrap());
@@ -579,7 +579,7 @@ fn random_programs_plan_consistently() {
             })
             .collect();
         let program = Program::new("puma560", points, "P0", moves);
-        let options = PlanOptions { dt: rng.uniform(0.005, 0.1), qdmax: Some([3.0; 6]) };
+        let options = PlanOptions { dt: rng.uniform(0.005, 0.1), qdmax: Some(Joints::from([3.0; 6])) };
         let plan = robot.plan_program(&program, &options).unwrap();
         let tr = &plan.trajectory;
         assert!(tr.t.windows(2).all(|w| w[1] > w[0]));

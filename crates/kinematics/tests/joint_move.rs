@@ -4,7 +4,7 @@
 
 mod common;
 use common::*;
-use puma_kinematics::{Body, BodySizes, KinematicsError, Robot, CONTACT_TOLERANCE};
+use puma_kinematics::{Body, BodySizes, Joints, KinematicsError, Robot, CONTACT_TOLERANCE};
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
@@ -25,12 +25,12 @@ fn deepest(robot: &Robot, q: &[f64]) -> Option<f64> {
         .map(|c| c.distance)
 }
 
-fn lerp(a: &[f64; 6], b: &[f64; 6], s: f64) -> [f64; 6] {
+fn lerp(a: &[f64], b: &[f64], s: f64) -> [f64; 6] {
     std::array::from_fn(|j| a[j] + s * (b[j] - a[j]))
 }
 
 /// Where `q` lies on the line `a`–`b` (by the joint that moves most).
-fn param(a: &[f64; 6], b: &[f64; 6], q: &[f64; 6]) -> f64 {
+fn param(a: &[f64], b: &[f64], q: &[f64]) -> f64 {
     let j = (0..6)
         .max_by(|&i, &k| (b[i] - a[i]).abs().total_cmp(&(b[k] - a[k]).abs()))
         .unwrap();
@@ -39,7 +39,7 @@ fn param(a: &[f64; 6], b: &[f64; 6], q: &[f64; 6]) -> f64 {
 
 /// The most any point can move per unit of the line's parameter, m (an upper
 /// bound, the same the module uses: the links' lengths out from each joint).
-fn span_bound(robot: &Robot, a: &[f64; 6], b: &[f64; 6]) -> f64 {
+fn span_bound(robot: &Robot, a: &[f64], b: &[f64]) -> f64 {
     let links = robot.links();
     (0..6usize)
         .map(|j| {
@@ -59,7 +59,7 @@ fn eight_presses_of_j3_stop_at_the_pedestal() {
     let robot = Robot::puma560();
     let from = deg([0.0, -220.0, -225.0, 0.0, 0.0, 0.0]);
     assert_eq!(deepest(&robot, &from), None, "the start is clear");
-    let mut q = from;
+    let mut q = Joints::from(from);
     let mut stop = None;
     for _ in 0..8 {
         let mut to = q;

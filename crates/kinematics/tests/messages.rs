@@ -5,7 +5,7 @@
 mod common;
 use puma_kinematics::nalgebra::{Matrix4, Rotation3, Vector3};
 use puma_kinematics::{
-    to_fixed, Field, JogFrame, Jump, KinematicsError, Move, PlanOptions, Program, Robot,
+    to_fixed, Field, JogFrame, Joints, Jump, KinematicsError, Move, PlanOptions, Program, Robot,
     TaughtPoint,
 };
 
@@ -17,9 +17,9 @@ fn deg(q: [f64; 6]) -> [f64; 6] {
 
 /// A program of one move from A to B.
 fn one_move(a: [f64; 6], b: [f64; 6], mv: Move) -> Program {
-    let point = |name: &str, q| TaughtPoint {
+    let point = |name: &str, q: [f64; 6]| TaughtPoint {
         name: name.into(),
-        q,
+        q: Joints::from(q),
     };
     Program::new("puma560", vec![point("A", a), point("B", b)], "A", vec![mv])
 }
@@ -27,7 +27,7 @@ fn one_move(a: [f64; 6], b: [f64; 6], mv: Move) -> Program {
 fn too_fast(robot: &Robot, program: &Program, limit: f64) -> Option<KinematicsError> {
     let options = PlanOptions {
         dt: 0.01,
-        qdmax: Some([limit; 6]),
+        qdmax: Some(Joints::from([limit; 6])),
     };
     let problems = robot.check_program(program, &options).unwrap();
     problems
@@ -115,7 +115,7 @@ fn a_singular_jog_names_the_joints_that_would_jump() {
     let target = turned(&robot.fkine(&q).unwrap(), Vector3::new(0.0, -10.0 * DEG, 0.0));
     let solutions = robot.ikine(&target, &q).unwrap();
     let config = robot.configuration(&q).unwrap();
-    let d2 = |s: &[f64; 6]| s.iter().zip(&q).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
+    let d2 = |s: &[f64]| s.iter().zip(&q).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
     let nearest = solutions.iter().min_by(|a, b| d2(&a.q).total_cmp(&d2(&b.q))).unwrap();
     let kept = solutions.iter().filter(|s| s.config == config).min_by(|a, b| d2(&a.q).total_cmp(&d2(&b.q))).unwrap();
     assert!((nearest.q[4] - -5.0 * DEG).abs() < 1e-9, "J5 → {}", nearest.q[4] / DEG);
@@ -158,7 +158,7 @@ fn a_joint_limit_stop_says_the_target_and_the_current_value() {
     let robot = Robot::puma560();
     let q = deg([0.0, -45.0, 44.0, 0.0, 45.0, 0.0]);
     let config = robot.configuration(&q).unwrap();
-    let d2 = |s: &[f64; 6]| s.iter().zip(&q).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
+    let d2 = |s: &[f64]| s.iter().zip(&q).map(|(a, b)| (a - b) * (a - b)).sum::<f64>();
     let mut found = false;
     for axis in 0..3 {
         for sign in [-1.0, 1.0] {

@@ -87,8 +87,13 @@ pub fn random_joints(robot: &Robot, n: usize, seed: u64) -> Vec<Joints> {
     let mut rng = Rng::new(seed);
     let lim = robot.qlim();
     (0..n)
-        .map(|_| std::array::from_fn(|i| rng.uniform(lim[i][0], lim[i][1])))
+        .map(|_| Joints::from_fn(robot.dof(), |i| rng.uniform(lim[i][0], lim[i][1])))
         .collect()
+}
+
+/// `q` as the peer's joint vector (six values; panics for another length).
+pub fn six(q: &[f64]) -> [f64; 6] {
+    q.try_into().expect("six joint values")
 }
 
 /// Our 4×4 target as the peer's pose (translation and unit quaternion).
@@ -123,11 +128,11 @@ pub fn angle_diff(a: f64, b: f64) -> f64 {
 /// The largest joint difference, modulo 2π, between two solution sets when
 /// each solution of one is paired with its nearest in the other, or `None`
 /// when the sets differ in size or two solutions pair with the same one.
-pub fn set_distance(ours: &[Joints], theirs: &[Joints]) -> Option<f64> {
+pub fn set_distance(ours: &[impl AsRef<[f64]>], theirs: &[impl AsRef<[f64]>]) -> Option<f64> {
     if ours.len() != theirs.len() {
         return None;
     }
-    let dist = |a: &Joints, b: &Joints| {
+    let dist = |a: &[f64], b: &[f64]| {
         a.iter()
             .zip(b)
             .map(|(x, y)| angle_diff(*x, *y).abs())
@@ -139,7 +144,7 @@ pub fn set_distance(ours: &[Joints], theirs: &[Joints]) -> Option<f64> {
         let (k, d) = theirs
             .iter()
             .enumerate()
-            .map(|(k, b)| (k, dist(a, b)))
+            .map(|(k, b)| (k, dist(a.as_ref(), b.as_ref())))
             .min_by(|x, y| x.1.total_cmp(&y.1))?;
         if std::mem::replace(&mut used[k], true) {
             return None;
@@ -170,7 +175,7 @@ pub fn compare(robot: &Robot, peer: &OPWKinematics, qs: &[Joints]) -> Agreement 
     };
     for q in qs {
         let t = robot.fkine(q).expect("finite joints");
-        let theirs = to_matrix(&peer.forward(q));
+        let theirs = to_matrix(&peer.forward(&six(q)));
         out.fkine = out.fkine.max((t - theirs).abs().max());
         let ours: Vec<Joints> = robot
             .ikine(&t, &[0.0; 6])

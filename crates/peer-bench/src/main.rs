@@ -17,7 +17,7 @@ use std::ops::Range;
 use std::time::Instant;
 
 use puma_kinematics::{Joints, Robot};
-use puma_peer_bench::{compare, peer, random_joints, to_pose, SEED};
+use puma_peer_bench::{compare, peer, random_joints, six, to_pose, SEED};
 use rs_opw_kinematics::kinematic_traits::Kinematics;
 
 /// Poses per block: ours and the peer's take turns block by block, so that
@@ -92,6 +92,8 @@ fn count(what: &str, n: usize) {
     let qs: Vec<Joints> = random_joints(&robot, n, SEED);
     let targets: Vec<_> = qs.iter().map(|q| robot.fkine(q).expect("finite")).collect();
     let poses: Vec<_> = targets.iter().map(to_pose).collect();
+    // the peer's own joint vectors, made before any timing
+    let peer_qs: Vec<[f64; 6]> = qs.iter().map(|q| six(q)).collect();
     let qref = [0.0; 6];
     let mut f: Box<dyn FnMut()> = match what {
         "fkine" => Box::new(|| {
@@ -105,7 +107,7 @@ fn count(what: &str, n: usize) {
             }
         }),
         "peer-fkine" => Box::new(|| {
-            for q in &qs {
+            for q in &peer_qs {
                 black_box(opw.forward(black_box(q)));
             }
         }),
@@ -151,6 +153,8 @@ fn main() {
 
     let targets: Vec<_> = qs.iter().map(|q| robot.fkine(q).expect("finite")).collect();
     let poses: Vec<_> = targets.iter().map(to_pose).collect();
+    // the peer's own joint vectors, made before any timing
+    let peer_qs: Vec<[f64; 6]> = qs.iter().map(|q| six(q)).collect();
     let qref = [0.0; 6];
 
     duel(
@@ -163,7 +167,7 @@ fn main() {
             }
         },
         &mut |range| {
-            for q in &qs[range] {
+            for q in &peer_qs[range] {
                 black_box(opw.forward(black_box(q)));
             }
         },

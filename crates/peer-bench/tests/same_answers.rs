@@ -3,7 +3,7 @@
 //! ours, on the poses the benchmark times.
 
 use puma_kinematics::Robot;
-use puma_peer_bench::{compare, peer, random_joints, SEED};
+use puma_peer_bench::{compare, peer, random_joints, six, SEED};
 
 #[test]
 fn peer_solves_table_1_as_we_do() {
@@ -20,6 +20,6 @@ fn paper_pose_b_matches() {
     use rs_opw_kinematics::kinematic_traits::Kinematics;
     let robot = Robot::puma560();
     let qb = robot.named("qB").unwrap();
-    let t = puma_peer_bench::to_matrix(&peer().forward(&qb));
+    let t = puma_peer_bench::to_matrix(&peer().forward(&six(&qb)));
     assert!((t - robot.fkine(&qb).unwrap()).abs().max() < 1e-12, "{t}");
 }

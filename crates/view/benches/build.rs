@@ -125,7 +125,7 @@ fn bench(c: &mut Criterion) {
     // two bodies in contact and one near (outlined), all three singularity labels, one ringed
     let d = |value: f64, near: f64| SingularityDistance { value, near };
     let mut status = ArmStatus {
-        limit_margins: Some([0.0, 0.05, 0.3, 0.4, 0.2, 0.5]),
+        limit_margins: Some(vec![0.0, 0.05, 0.3, 0.4, 0.2, 0.5]),
         singularities: Some(SingularityStatus {
             wrist: d(0.02, 0.087),
             elbow: d(0.2, 0.087),

@@ -68,7 +68,7 @@ impl Builder<'_> {
             let half = 0.5 * self.opt.joint_axis_length;
             let width = self.px(1.0);
             let color = self.opt.palette.joint_axis;
-            for j in 1..=6 {
+            for j in 1..=pose.joints() {
                 let m = pose.world(j);
                 let (o, z) = (translation(&m), axis(&m, 2));
                 self.line_world(
@@ -85,14 +85,14 @@ impl Builder<'_> {
             self.triad(&pose.base, TriadKind::Base, None, None);
         }
         if self.opt.show_link_triads {
-            for i in 1..=5 {
+            for i in 1..pose.joints() {
                 self.triad(&pose.world(i), TriadKind::Link(i as u8), None, None);
             }
         }
         if self.opt.show_tool_triad {
-            self.triad(&pose.world(6), TriadKind::Tool, None, None);
+            self.triad(&pose.tool(), TriadKind::Tool, None, None);
             if self.opt.show_drag_rings {
-                self.drag_rings(&pose.world(6));
+                self.drag_rings(&pose.tool());
             }
         }
         if let Some(g) = self.opt.goal {

@@ -8,12 +8,26 @@ use crate::display::{Layer, Part, Primitive, ScreenPoint};
 use crate::options::SceneOptions;
 use crate::scene::{axis, translation, ArmPose, Builder};
 
-/// Link radius scale per link index (see [`Part::Link`]): shoulder, upper arm, forearm, wrist.
+/// Link radius scale per link index (see [`Part::Link`]): shoulder, upper arm, forearm, wrist
+/// (the PUMA560's; a link past the table takes the last value, see [`scale`]).
 const LINK_SCALE: [f64; 7] = [1.0, 1.0, 1.0, 0.8, 0.7, 0.7, 0.6];
-/// Joint radius scale for joints 1–6.
+/// Joint radius scale for joints 1–6 (an arm's joints past the sixth take the last value).
 pub(crate) const JOINT_R_SCALE: [f64; 6] = [1.0, 1.0, 0.9, 0.72, 0.68, 0.62];
-/// Joint length scale for joints 1–6 (joint 6 is a thin flange disc).
+/// Joint length scale for joints 1–6 (joint 6 is a thin flange disc; an arm's joints past the
+/// sixth take the last value).
 pub(crate) const JOINT_L_SCALE: [f64; 6] = [1.0, 1.0, 0.9, 0.8, 0.75, 0.3];
+
+/// `table[i]`, or its last value for an `i` past its end (an arm of more joints than the
+/// PUMA560's six).
+pub(crate) fn scale(table: &[f64], i: usize) -> f64 {
+    table[i.min(table.len() - 1)]
+}
+
+/// The joint (0-based) whose hub the flange disc of an arm of `n` joints is drawn past: the
+/// first wrist joint, joint 4 of the PUMA560 (two before the last).
+pub(crate) fn flange_hub(n: usize) -> usize {
+    n.saturating_sub(3)
+}
 /// Radius of the pedestal's foot (plinth) over the column's.
 pub(crate) const PLINTH_SCALE: f64 = 1.5;
 /// Segments shorter than this (metres) are not drawn.
@@ -291,8 +305,9 @@ pub(crate) fn collect_solids(
     look: &Look,
     solids: &mut Vec<Solid>,
 ) {
-    let world: [Matrix4<f64>; 7] = core::array::from_fn(|i| pose.world(i));
-    let origin: [Vector3<f64>; 7] = core::array::from_fn(|i| translation(&world[i]));
+    let n = pose.joints();
+    let world: Vec<Matrix4<f64>> = (0..=n).map(|i| pose.world(i)).collect();
+    let origin: Vec<Vector3<f64>> = world.iter().map(translation).collect();
     let first = solids.len();
 
     // Pedestal: a vertical column from the floor to just below joint 1.
@@ -318,10 +333,11 @@ pub(crate) fn collect_solids(
         }
     }
 
-    // Joints: short cylinders along each joint's z axis, centred on the frame origin; joint 6
-    // is a flange disc just past the wrist so it is not hidden inside joints 4 and 5.
-    let mut hubs: [Option<Hub>; 6] = [None; 6];
-    for j in 0..6 {
+    // Joints: short cylinders along each joint's z axis, centred on the frame origin; the last
+    // (joint 6 of the PUMA560) is a flange disc just past the wrist so it is not hidden inside
+    // joints 4 and 5.
+    let mut hubs: Vec<Option<Hub>> = vec![None; n];
+    for j in 0..n {
         let m = &world[j + 1];
         let z = axis(m, 2);
         let zn = z.norm();
@@ -329,11 +345,11 @@ pub(crate) fn collect_solids(
             continue;
         }
         let z = z / zn;
-        let len = opt.joint_length * JOINT_L_SCALE[j];
-        let radius = opt.joint_radius * JOINT_R_SCALE[j];
+        let len = opt.joint_length * scale(&JOINT_L_SCALE, j);
+        let radius = opt.joint_radius * scale(&JOINT_R_SCALE, j);
         let o = origin[j + 1];
-        let (a, b) = if j == 5 {
-            let start = 0.5 * opt.joint_length * JOINT_L_SCALE[3] + 0.1 * len;
+        let (a, b) = if j + 1 == n {
+            let start = 0.5 * opt.joint_length * scale(&JOINT_L_SCALE, flange_hub(n)) + 0.1 * len;
             (o + z * start, o + z * (start + len))
         } else {
             hubs[j] = Some(Hub {
@@ -357,11 +373,11 @@ pub(crate) fn collect_solids(
     // modified-DH offset a_i (along x_i) ends and d_{i+1} (along z_{i+1}) begins. Ends that sit
     // on a joint centre are pulled back to just inside that joint, so the painter's sort never
     // has to order a link against the inside of the joint it plugs into.
-    for i in 0..6 {
+    for i in 0..n {
         let (p, q) = (origin[i], origin[i + 1]);
         let x = axis(&world[i], 0);
         let corner = p + x * (q - p).dot(&x);
-        let radius = opt.link_radius * LINK_SCALE[i];
+        let radius = opt.link_radius * scale(&LINK_SCALE, i);
         let part = look.part.unwrap_or(Part::Link(i as u8));
         let pieces: [(Vector3<f64>, Vector3<f64>); 2] =
             if (corner - p).norm() > EPS_LEN && (q - corner).norm() > EPS_LEN {

@@ -122,13 +122,14 @@ pub enum Layer {
 pub enum TriadKind {
     /// Frame 0 (the base), at `ArmPose::base`.
     Base,
-    /// Frame 6 (the tool / end-effector frame).
+    /// The tool / end-effector frame: the last, frame `n` (frame 6 of the PUMA560).
     Tool,
     /// The ghost / target tool frame (`SceneOptions::ghost`).
     Ghost,
     /// The goal frame (`SceneOptions::goal`).
     Goal,
-    /// Link frame `i` (1–5), drawn when `SceneOptions::show_link_triads` is set.
+    /// Link frame `i` (1 to n − 1: 1–5 of the PUMA560), drawn when
+    /// `SceneOptions::show_link_triads` is set.
     Link(u8),
 }
 
@@ -147,9 +148,9 @@ pub enum Part {
     Pedestal,
     /// Link cylinder leaving frame `i` (0 = from frame 0, 6 = the flange stub past the wrist).
     Link(u8),
-    /// Joint `i` (1–6) cylinder.
+    /// Joint `i` (1–n; 1–6 of the PUMA560) cylinder.
     Joint(u8),
-    /// Axis line of joint `i` (1–6).
+    /// Axis line of joint `i` (1–n).
     JointAxis(u8),
     /// An axis triad or its labels.
     Triad(TriadKind),

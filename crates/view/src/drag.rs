@@ -63,7 +63,8 @@ pub enum Grab {
     /// The tool (flange, wrist or the tool frame's origin): a drag moves it in the plane facing
     /// the camera.
     Tool,
-    /// A link or joint body moved by joint `1..=6`: a drag turns that joint.
+    /// A link or joint body moved by joint `1..n` (the last joint's body is the tool's; `1..=5`
+    /// of the PUMA560): a drag turns that joint.
     Link(u8),
 }
 
@@ -74,7 +75,7 @@ pub enum DragStep {
     Translate(Vector3<f64>),
     /// Turn the tool about its origin by this world rotation vector (axis × angle, rad).
     Rotate(Vector3<f64>),
-    /// Turn joint `joint` (1–6) by `angle`, rad.
+    /// Turn joint `joint` (1–n) by `angle`, rad.
     Joint {
         /// The joint, 1-based.
         joint: u8,
@@ -192,7 +193,7 @@ impl ViewState {
         let dpr = self.camera().dpr();
         let view = self.camera().view();
         let css = |p: &Vector3<f64>| view.project(p).map(|(px, py, _)| (px / dpr, py / dpr));
-        let tool = self.pose().world(6);
+        let tool = self.pose().tool();
         let o = translation(&tool);
         let here = (x, y);
         let opt = self.options();
@@ -234,12 +235,18 @@ impl ViewState {
             }
         }
         let dpr = self.camera().dpr();
+        let last = self.last_joint();
         match self.scene_part_at(x * dpr, y * dpr)? {
-            // the flange and the last hub are the tool's
-            Part::Link(6) | Part::Joint(6) => Some(Grab::Tool),
-            Part::Link(k) | Part::Joint(k) if (1..=5).contains(&k) => Some(Grab::Link(k)),
+            // the flange and the last hub (joint 6 of the PUMA560) are the tool's
+            Part::Link(k) | Part::Joint(k) if k == last => Some(Grab::Tool),
+            Part::Link(k) | Part::Joint(k) if (1..last).contains(&k) => Some(Grab::Link(k)),
             _ => None,
         }
+    }
+
+    /// The last joint, 1-based (6 for the PUMA560): its body is the tool's.
+    fn last_joint(&self) -> u8 {
+        u8::try_from(self.pose().joints()).unwrap_or(u8::MAX)
     }
 
     /// [`ViewState::grab_at_with`] for a finger; the point and the pose are finite.
@@ -248,7 +255,7 @@ impl ViewState {
         let dpr = self.camera().dpr();
         let view = self.camera().view();
         let css = |p: &Vector3<f64>| view.project(p).map(|(px, py, d)| (px / dpr, py / dpr, d));
-        let tool = self.pose().world(6);
+        let tool = self.pose().tool();
         let o = translation(&tool);
         let here = (x, y);
         let Some((ox, oy, od)) = css(&o) else {
@@ -301,6 +308,7 @@ impl ViewState {
             pedestal: None,
             part: None,
         };
+        let last = self.last_joint();
         let mut solids = Vec::with_capacity(16);
         collect_solids(opt, self.pose(), &look, &mut solids);
         // Each solid drawn: its link's grab, its ends in CSS px and its drawn half-width (at
@@ -309,8 +317,8 @@ impl ViewState {
             .iter()
             .filter_map(|s| {
                 let grab = match s.part {
-                    Part::Link(6) | Part::Joint(6) => Grab::Tool,
-                    Part::Link(k) | Part::Joint(k) if (1..=5).contains(&k) => Grab::Link(k),
+                    Part::Link(k) | Part::Joint(k) if k == last => Grab::Tool,
+                    Part::Link(k) | Part::Joint(k) if (1..last).contains(&k) => Grab::Link(k),
                     _ => return None,
                 };
                 let (a, b) = (css(&s.a)?, css(&s.b)?);
@@ -335,7 +343,7 @@ impl ViewState {
             }
             best.map(|(_, g)| g)
         };
-        let mut offered = [true; 6];
+        let mut offered = vec![true; usize::from(last)];
         for (k, ok) in offered.iter_mut().enumerate().skip(1) {
             let grab = Grab::Link(k as u8);
             let mut b = (
@@ -389,9 +397,9 @@ impl ViewState {
         }
         // on the drawn arm: the body drawn there, as a mouse would have it
         Some(match self.scene_part_at(x * dpr, y * dpr) {
-            Some(Part::Link(6) | Part::Joint(6)) => Grab::Tool,
+            Some(Part::Link(k) | Part::Joint(k)) if k == last => Grab::Tool,
             Some(Part::Link(k) | Part::Joint(k))
-                if (1..=5).contains(&k) && offered(Grab::Link(k)) =>
+                if (1..last).contains(&k) && offered(Grab::Link(k)) =>
             {
                 Grab::Link(k)
             }
@@ -423,7 +431,7 @@ impl ViewState {
         let view = self.camera().view();
         // the pointer's motion in device px, and in y-up screen axes
         let (dx, dy) = ((to.0 - from.0) * dpr, (to.1 - from.1) * dpr);
-        let tool = self.pose().world(6);
+        let tool = self.pose().tool();
         let o = translation(&tool);
         let turn = |centre: &Vector3<f64>, a: &Vector3<f64>| -> Option<f64> {
             let (cx, cy, _) = view.project(centre)?;
@@ -463,7 +471,11 @@ impl ViewState {
                 Some(DragStep::Rotate(a * turn(&o, &a)?))
             }
             Grab::Link(k) => {
-                let k = k.clamp(1, 6);
+                let last = self.last_joint();
+                if last == 0 {
+                    return None; // no joint to turn
+                }
+                let k = k.clamp(1, last);
                 let frame = self.pose().world(usize::from(k));
                 let a = axis(&frame, 2);
                 let angle = turn(&translation(&frame), &a)?;

@@ -3,7 +3,7 @@
 
 use nalgebra::Vector3;
 
-use crate::arm::{JOINT_L_SCALE, PLINTH_SCALE};
+use crate::arm::{flange_hub, scale, JOINT_L_SCALE, PLINTH_SCALE};
 use crate::camera::Camera;
 use crate::options::SceneOptions;
 use crate::scene::ArmPose;
@@ -42,15 +42,17 @@ pub const FRAME_MARGIN: f64 = 0.04;
 /// an arm stretched out sideways near the horizontal leaves the canvas there.
 pub const SIDE_REACH: f64 = 0.62;
 
-/// How far the drawn flange sticks out past frame 6 along its approach axis, metres.
-pub(crate) fn flange_length(options: &SceneOptions) -> f64 {
+/// How far the drawn flange of an arm of `n` joints sticks out past its tool frame (frame 6 of
+/// the PUMA560) along its approach axis, metres.
+pub(crate) fn flange_length(options: &SceneOptions, n: usize) -> f64 {
     let joint = options.joint_length.abs();
-    0.5 * joint * JOINT_L_SCALE[3] + 1.1 * joint * JOINT_L_SCALE[5]
+    0.5 * joint * scale(&JOINT_L_SCALE, flange_hub(n))
+        + 1.1 * joint * scale(&JOINT_L_SCALE, n.saturating_sub(1))
 }
 
 /// Appends world points (metres) whose hull holds the arm drawn at `pose` with `options`: a cube
 /// around each frame origin that holds the joint drawn there, and the tip of the flange past
-/// frame 6. What [`crate::ViewState`] keeps in frame besides the reach, for the arm and each
+/// the tool frame (frame 6 of the PUMA560). What [`crate::ViewState`] keeps in frame besides the reach, for the arm and each
 /// ghost arm. `pose` must be finite.
 pub(crate) fn drawn_extent(pose: &ArmPose, options: &SceneOptions, out: &mut Vec<Vector3<f64>>) {
     // every drawn joint (a cylinder about its frame origin) lies in a cube of this half-size
@@ -59,16 +61,17 @@ pub(crate) fn drawn_extent(pose: &ArmPose, options: &SceneOptions, out: &mut Vec
         .abs()
         .max(options.link_radius.abs())
         .max(0.5 * options.joint_length.abs());
-    for i in 0..7 {
+    let n = pose.joints();
+    for i in 0..=n {
         let c = pose.origin(i);
         for k in 0..8 {
             let corner = |bit: usize| if k & bit == 0 { -pad } else { pad };
             out.push(c + Vector3::new(corner(1), corner(2), corner(4)));
         }
     }
-    let tool = pose.world(6);
+    let tool = pose.tool();
     let approach = Vector3::new(tool[(0, 2)], tool[(1, 2)], tool[(2, 2)]);
-    out.push(pose.origin(6) + approach * flange_length(options));
+    out.push(pose.origin(n) + approach * flange_length(options, n));
 }
 
 impl Reach {
@@ -88,20 +91,22 @@ impl Reach {
     /// The reach of the arm whose frames `pose` holds, drawn with `options`. Model-dependent
     /// through the frames only, and the same for every pose of one model: the segments between
     /// consecutive frame origins have fixed lengths for revolute joints. With `ρ = |o₂ − o₁|`
-    /// (the shoulder offset, d₂ = 0.1491 m) and `S = Σᵢ₌₂…₅ |oᵢ₊₁ − oᵢ|` (upper arm, forearm,
-    /// wrist, tool), the radius is `√(ρ² + S²)` plus how far the drawn flange sticks out past
-    /// frame 6 — exact for PUMA-type arms, whose shoulder offset lies along joint 2's axis,
-    /// square to the plane the rest of the arm moves in (0.878 + 0.088 m for the paper's
-    /// table). `None` for a non-finite or degenerate pose (all frames at one point).
+    /// (the shoulder offset, d₂ = 0.1491 m; 0 for one joint) and `S = Σᵢ₌₂…ₙ₋₁ |oᵢ₊₁ − oᵢ|`
+    /// (upper arm, forearm, wrist, tool), the radius is `√(ρ² + S²)` plus how far the drawn
+    /// flange sticks out past the tool frame `n` — exact for PUMA-type arms (`n` = 6), whose
+    /// shoulder offset lies along joint 2's axis, square to the plane the rest of the arm moves
+    /// in (0.878 + 0.088 m for the paper's table). `None` for a non-finite or degenerate pose
+    /// (all frames at one point, or none).
     #[must_use]
     pub fn of_pose(pose: &ArmPose, options: &SceneOptions) -> Option<Self> {
-        if !pose.is_finite() {
+        let n = pose.joints();
+        if !pose.is_finite() || n == 0 {
             return None;
         }
-        let o: [Vector3<f64>; 7] = core::array::from_fn(|i| pose.origin(i));
-        let rho = (o[2] - o[1]).norm();
-        let s: f64 = (2..6).map(|i| (o[i + 1] - o[i]).norm()).sum();
-        let radius = (rho * rho + s * s).sqrt() + flange_length(options);
+        let o: Vec<Vector3<f64>> = (0..=n).map(|i| pose.origin(i)).collect();
+        let rho = if n >= 2 { (o[2] - o[1]).norm() } else { 0.0 };
+        let s: f64 = (2..n).map(|i| (o[i + 1] - o[i]).norm()).sum();
+        let radius = (rho * rho + s * s).sqrt() + flange_length(options, n);
         if !(radius.is_finite() && rho + s > 1e-3) {
             return None;
         }

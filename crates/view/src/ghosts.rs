@@ -37,9 +37,9 @@ impl GhostStyle {
 }
 
 /// One translucent whole arm: its frames (like the arm's, [`ArmPose`]: world pose of frame 0 and
-/// ⁰T₁ … ⁰T₆, metres), its style and whether it is highlighted (drawn more opaque and outlined,
+/// ⁰T₁ … ⁰Tₙ, metres), its style and whether it is highlighted (drawn more opaque and outlined,
 /// e.g. the solution under the pointer). No shadow and no pedestal: it shares the arm's base.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct GhostArm {
     /// The ghost's frames.
     pub pose: ArmPose,

@@ -6,16 +6,18 @@
 //! `CanvasRenderingContext2d` through web-sys.
 //!
 //! Conventions: metres and radians; world z is up; `ArmPose::base` is the world pose of frame 0
-//! (the shoulder, as in the paper) and `ArmPose::frames[i]` is ⁰T₍ᵢ₊₁₎ (modified DH: z of frame i
-//! is joint i's axis). Screen coordinates are device px (CSS px × DPR), origin top-left, y down.
+//! (the shoulder, as in the paper) and `ArmPose::frames[i]` is ⁰T₍ᵢ₊₁₎, one per joint (modified
+//! DH: z of frame i is joint i's axis). Screen coordinates are device px (CSS px × DPR), origin top-left, y down.
 //! The floor (default z = −0.672 m) and pedestal are visual only.
 //!
 //! ```
 //! use nalgebra::{Matrix4, Vector3};
 //! use puma_view::{ArmPose, Camera, Scene, SceneOptions};
 //!
-//! // a toy pose: frames stacked straight up, 0.2 m apart
-//! let frames = core::array::from_fn(|i| Matrix4::new_translation(&Vector3::new(0.0, 0.0, 0.2 * i as f64)));
+//! // a toy pose of six joints: frames stacked straight up, 0.2 m apart
+//! let frames: Vec<_> = (0..6)
+//!     .map(|i| Matrix4::new_translation(&Vector3::new(0.0, 0.0, 0.2 * i as f64)))
+//!     .collect();
 //! let pose = ArmPose::from_frames(frames);
 //! let camera = Camera::new(640.0, 480.0, 2.0);
 //! let list = Scene::build(&pose, &camera, &SceneOptions::default(), &[]);

@@ -14,28 +14,36 @@ use crate::options::SceneOptions;
 /// - `base`: the world pose of frame 0 (identity puts frame 0, the shoulder, at the world
 ///   origin, which is the paper's convention).
 /// - `frames[i]` = ⁰T₍ᵢ₊₁₎, the pose of link frame `i + 1` **relative to frame 0** (modified DH:
-///   the z axis of `frames[i]` is the axis of joint `i + 1` and its origin lies on that axis).
-///   `frames[5]` is the tool/end-effector frame 6. This is exactly the `frames` array of the
-///   kinematics fixtures.
-#[derive(Debug, Clone, Copy, PartialEq)]
+///   the z axis of `frames[i]` is the axis of joint `i + 1` and its origin lies on that axis),
+///   one per joint (the kinematics crate's `link_frames`: six for the PUMA560, 1 to 12 for any
+///   arm). The last, `frames[n − 1]`, is the tool/end-effector frame `n` (frame 6 of the PUMA560).
+///   For the PUMA560 this is exactly the `frames` array of the kinematics fixtures.
+#[derive(Debug, Clone, PartialEq)]
 pub struct ArmPose {
     /// World pose of frame 0.
     pub base: Matrix4<f64>,
-    /// ⁰T₁ … ⁰T₆.
-    pub frames: [Matrix4<f64>; 6],
+    /// ⁰T₁ … ⁰Tₙ.
+    pub frames: Vec<Matrix4<f64>>,
 }
 
 impl ArmPose {
-    /// A pose from the six ⁰Tᵢ with frame 0 at the world origin.
+    /// A pose from the ⁰Tᵢ (an array or a `Vec`, one per joint) with frame 0 at the world
+    /// origin.
     #[must_use]
-    pub fn from_frames(frames: [Matrix4<f64>; 6]) -> Self {
+    pub fn from_frames(frames: impl Into<Vec<Matrix4<f64>>>) -> Self {
         Self {
             base: Matrix4::identity(),
-            frames,
+            frames: frames.into(),
         }
     }
 
-    /// World pose of frame `i` (0 = base, 1–6 = link frames). Panics if `i > 6`.
+    /// The number of joints `n` (link frames).
+    #[must_use]
+    pub fn joints(&self) -> usize {
+        self.frames.len()
+    }
+
+    /// World pose of frame `i` (0 = base, 1–n = link frames). Panics if `i > n`.
     #[must_use]
     pub fn world(&self, i: usize) -> Matrix4<f64> {
         if i == 0 {
@@ -45,8 +53,14 @@ impl ArmPose {
         }
     }
 
-    /// World position of the origin of frame `i` (0–6), metres — `world(6)` origin is the tip
-    /// whose positions the trail usually records.
+    /// World pose of the tool frame, the last one (frame `n`; frame 6 of the PUMA560).
+    #[must_use]
+    pub fn tool(&self) -> Matrix4<f64> {
+        self.world(self.joints())
+    }
+
+    /// World position of the origin of frame `i` (0–n), metres — the tool frame's origin
+    /// (`origin(n)`) is the tip whose positions the trail usually records.
     #[must_use]
     pub fn origin(&self, i: usize) -> Vector3<f64> {
         translation(&self.world(i))
@@ -61,11 +75,11 @@ impl ArmPose {
 }
 
 impl Default for ArmPose {
-    /// All frames at the origin (a degenerate but valid pose).
+    /// Six frames at the origin (a degenerate but valid pose of a six-joint arm).
     fn default() -> Self {
         Self {
             base: Matrix4::identity(),
-            frames: [Matrix4::identity(); 6],
+            frames: vec![Matrix4::identity(); 6],
         }
     }
 }

@@ -363,7 +363,7 @@ impl ViewState {
     /// Append the current tool-frame origin (world) to the trail; see
     /// [`ViewState::push_trail_point`].
     pub fn record_tip(&mut self) -> bool {
-        let tip = self.pose.origin(6);
+        let tip = self.pose.origin(self.pose.joints());
         self.push_trail_point(tip)
     }
 

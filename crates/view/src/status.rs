@@ -15,10 +15,11 @@ use crate::color::Rgba;
 use crate::display::{Layer, Part, Primitive, ScreenPoint, Stroke};
 use crate::scene::{translation, ArmPose, Builder};
 
-/// Bodies the status speaks of: index 0 is the pedestal, `k` (1–6) the body joint `k` moves —
+/// Bodies the status speaks of: index 0 is the pedestal, `k` (1–12) the body joint `k` moves —
 /// its joint cylinder ([`Part::Joint`]`(k)`) and the link leaving frame `k` ([`Part::Link`]`(k)`),
-/// as the kinematics crate's collision bodies `"link1"` … `"link6"`.
-pub const BODIES: usize = 7;
+/// as the kinematics crate's collision bodies `"link1"` … `"link12"` (an arm has at most 12
+/// joints, its `MAX_LINKS`; the PUMA560 uses bodies 0–6).
+pub const BODIES: usize = 13;
 
 /// Margins (fractions of a joint's range from its nearer limit) below this are "at the limit".
 /// Rounding only: one slider step is ~3·10⁻⁴ of the smallest range.
@@ -96,7 +97,7 @@ impl SingularityKind {
     /// Wrist, elbow, shoulder.
     pub const ALL: [Self; 3] = [Self::Wrist, Self::Elbow, Self::Shoulder];
 
-    /// The joint (1–6) the label sits at and the highlight rings.
+    /// The joint (1–6 of the PUMA560) the label sits at and the highlight rings.
     #[must_use]
     pub fn joint(self) -> usize {
         match self {
@@ -156,11 +157,12 @@ impl SingularityStatus {
 
 /// What the caller knows about the arm's pose beyond its frames. The default (nothing known)
 /// draws the arm as before: no tints, no outlines, no labels.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ArmStatus {
-    /// Per joint 1–6 (index 0–5): its distance from the nearer limit as a fraction of its range
-    /// (0 at a limit, 0.5 mid-range, negative outside), or `None` for no limit tint.
-    pub limit_margins: Option<[f64; 6]>,
+    /// Per joint 1–n (index 0–n−1): its distance from the nearer limit as a fraction of its
+    /// range (0 at a limit, 0.5 mid-range, negative outside), or `None` for no limit tint. A
+    /// joint without a value has no tint.
+    pub limit_margins: Option<Vec<f64>>,
     /// Per body ([`BODIES`]: 0 the pedestal, `k` the body joint `k` moves): the surface distance
     /// (m) to the nearest body it can meet, negative when they overlap, `INFINITY` when nothing
     /// is near.
@@ -181,16 +183,16 @@ impl Default for ArmStatus {
 }
 
 impl ArmStatus {
-    /// The limit level of joint `k` (1–6); `Clear` without margins.
+    /// The limit level of joint `k` (1–n); `Clear` without its margin.
     #[must_use]
     pub fn limit_level(&self, k: usize) -> LimitLevel {
-        match (&self.limit_margins, k) {
-            (Some(m), 1..=6) => LimitLevel::of(m[k - 1]),
+        match (&self.limit_margins, k.checked_sub(1)) {
+            (Some(m), Some(i)) => m.get(i).map_or(LimitLevel::Clear, |&v| LimitLevel::of(v)),
             _ => LimitLevel::Clear,
         }
     }
 
-    /// The contact level of body `b` (0 pedestal, 1–6) under `clearance` (m).
+    /// The contact level of body `b` (0 pedestal, 1–n) under `clearance` (m).
     #[must_use]
     pub fn contact_level(&self, b: usize, clearance: f64) -> ContactLevel {
         self.contacts
@@ -215,7 +217,9 @@ impl ArmStatus {
 pub fn body_of(part: Part) -> Option<usize> {
     match part {
         Part::Pedestal => Some(0),
-        Part::Joint(k) | Part::Link(k) if (1..=6).contains(&k) => Some(usize::from(k)),
+        Part::Joint(k) | Part::Link(k) if (1..BODIES).contains(&usize::from(k)) => {
+            Some(usize::from(k))
+        }
         _ => None,
     }
 }
@@ -328,6 +332,9 @@ impl Builder<'_> {
                 continue;
             }
             let joint = kind.joint();
+            if joint > pose.joints() {
+                continue; // not an arm of the PUMA family's joints
+            }
             let centre: Vector3<f64> = translation(&pose.world(joint));
             let Some((x, y, depth)) = self.view.project(&centre) else {
                 continue;

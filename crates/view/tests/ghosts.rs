@@ -320,7 +320,7 @@ fn solutions_at_b() -> Vec<[f64; 6]> {
         .ikine(&t, &q_b())
         .unwrap()
         .iter()
-        .map(|s| s.q)
+        .map(|s| core::array::from_fn(|i| s.q[i]))
         .collect()
 }
 

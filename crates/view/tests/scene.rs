@@ -779,3 +779,85 @@ fn a_link_plugging_into_a_fatter_joint_is_drawn_before_the_whole_joint() {
         "link reaches {nearest} px from the joint axis"
     );
 }
+
+#[test]
+fn arms_of_one_to_twelve_joints_are_drawn_grabbed_and_tinted_per_joint() {
+    use puma_view::{ArmStatus, Grab, LimitLevel, Reach, ViewState};
+    for n in [1, 2, 3, 5, 7, 12] {
+        // a toy arm of n joints: frames turning and climbing
+        let frames: Vec<Matrix4<f64>> = (1..=n)
+            .map(|i| {
+                let mut m = Matrix4::new_rotation(Vector3::new(0.2 * i as f64, 0.4, 0.0));
+                m[(0, 3)] = 0.05 * i as f64;
+                m[(2, 3)] = 0.12 * i as f64;
+                m
+            })
+            .collect();
+        let pose = ArmPose::from_frames(frames);
+        assert_eq!(pose.joints(), n);
+        assert_eq!(pose.tool(), pose.world(n));
+        let opt = SceneOptions {
+            show_joint_axes: true,
+            show_link_triads: true,
+            ..SceneOptions::default()
+        };
+        let list = build(&pose, &camera(), &opt, &[]);
+        for k in 1..=n as u8 {
+            assert_eq!(
+                lines_of(&list, Part::JointAxis(k)),
+                1,
+                "{n} joints: axis {k}"
+            );
+            assert!(
+                count_polygons(&list, |p| p == Part::Joint(k)) > 0,
+                "{n} joints: joint {k}"
+            );
+        }
+        assert_eq!(lines_of(&list, Part::JointAxis(n as u8 + 1)), 0);
+        assert_eq!(
+            lines_of(&list, Part::Triad(TriadKind::Tool)),
+            3,
+            "{n} joints"
+        );
+        assert_eq!(
+            (1..=n as u8)
+                .filter(|&k| lines_of(&list, Part::Triad(TriadKind::Link(k))) > 0)
+                .count(),
+            n - 1,
+            "{n} joints: a triad at every link frame but the tool's"
+        );
+        assert_eq!(Reach::of_pose(&pose, &opt).is_some(), n >= 2, "{n} joints");
+        // the tool is grabbed at its origin (its handles hidden); a link drag turns a joint
+        let mut state = ViewState::new(800.0, 600.0, 1.0);
+        state.set_options(SceneOptions {
+            show_tool_triad: false,
+            ..SceneOptions::default()
+        });
+        state.set_pose(pose.clone());
+        let (x, y, _) = state.camera().view().project(&pose.origin(n)).unwrap();
+        assert_eq!(state.grab_at(x, y), Some(Grab::Tool), "{n} joints");
+        let step = state.drag_step(Grab::Link(n as u8 + 5), (x + 40.0, y), (x + 40.0, y + 30.0));
+        if let Some(puma_view::DragStep::Joint { joint, .. }) = step {
+            assert_eq!(usize::from(joint), n, "clamped to the last joint");
+        }
+        // one limit margin per joint: the last one at its limit
+        let mut margins = vec![0.5; n];
+        margins[n - 1] = 0.0;
+        let status = ArmStatus {
+            limit_margins: Some(margins),
+            ..ArmStatus::default()
+        };
+        assert_eq!(status.limit_level(n), LimitLevel::At);
+        assert_eq!(status.limit_level(n + 1), LimitLevel::Clear);
+        assert_eq!(
+            status.limit_level(1),
+            if n == 1 {
+                LimitLevel::At
+            } else {
+                LimitLevel::Clear
+            }
+        );
+        state.set_status(status);
+        assert!(!state.build().is_empty());
+    }
+}

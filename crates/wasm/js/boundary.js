@@ -261,27 +261,24 @@ export function copyF64s(view) {
   return out;
 }
 
-function sixAt(data, at) {
-  const q = new Float64Array(6);
-  for (let i = 0; i < 6; i++) q[i] = data[at + i];
-  return q;
-}
-
-export function ikSolutions(data, configs) {
+export function ikSolutions(data, configs, dof) {
   const out = [];
-  for (let k = 0; 7 * k < data.length; k++) {
-    const flags = data[7 * k + 6];
+  const stride = dof + 1;
+  for (let k = 0; stride * k < data.length; k++) {
+    const flags = data[stride * k + dof];
+    const config = configs.slice(3 * k, 3 * k + 3);
     out.push({
-      config: configs.slice(3 * k, 3 * k + 3),
+      // three spaces: a numeric solution, which has no configuration
+      config: config === '   ' ? null : config,
       withinLimits: (flags & 1) !== 0,
       wristSingular: (flags & 2) !== 0,
-      q: sixAt(data, 7 * k),
+      q: data.slice(stride * k, stride * k + dof),
     });
   }
   return out;
 }
 
-/** A joint trajectory `{n, t, q, qd, qdd}` (q, qd, qdd n×6). */
+/** A joint trajectory `{n, t, q, qd, qdd}` (q, qd, qdd n×dof, flattened). */
 export function jointTrajectory(t, q, qd, qdd) {
   const [tc, qc, qdc, qddc] = copies(t, q, qd, qdd);
   return { n: t.length, t: tc, q: qc, qd: qdc, qdd: qddc };

@@ -12,7 +12,7 @@
 //! keeps Rust's float formatting (about 20 KB of wasm) out of the module.
 
 use js_sys::{Array, Float64Array, JsString, Object, Reflect};
-use puma_kinematics::nalgebra::{Matrix4, Matrix6};
+use puma_kinematics::nalgebra::{Matrix4, Matrix6xX};
 use puma_kinematics::{row_major, transform_from_row_major, Field, KinematicsError};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
@@ -40,7 +40,7 @@ extern "C" {
     fn copy_f64s(values: &[f64]) -> Float64Array;
 
     #[wasm_bindgen(js_name = ikSolutions)]
-    pub fn ik_solutions(data: &[f64], configs: &str) -> JsValue;
+    pub fn ik_solutions(data: &[f64], configs: &str, dof: u32) -> JsValue;
 
     #[wasm_bindgen(js_name = jointTrajectory)]
     pub fn joint_trajectory(t: &[f64], q: &[f64], qd: &[f64], qdd: &[f64]) -> JsValue;
@@ -189,9 +189,24 @@ pub fn optional_numbers(what: &str, value: &JsValue, len: Len) -> JsResult<Optio
     }
 }
 
-/// A joint vector: six numbers (rad).
-pub fn joints(what: &str, value: &JsValue) -> JsResult<Vec<f64>> {
-    numbers(what, value, Len::Exactly(6))
+/// A joint vector: `dof` numbers (rad, or m for a prismatic joint).
+pub fn joints(what: &str, value: &JsValue, dof: usize) -> JsResult<Vec<f64>> {
+    numbers(what, value, Len::Exactly(dof as u32))
+}
+
+/// A joint vector of an arm not known here (a free function's): 1 to 12 numbers, which the
+/// core checks against each other.
+pub fn any_joints(what: &str, value: &JsValue) -> JsResult<Vec<f64>> {
+    numbers(what, value, Len::Multiple(1, puma_kinematics::MAX_LINKS as u32))
+}
+
+/// Joint vectors one after the other, flattened (k × dof numbers).
+pub fn flat_joints(rows: &[puma_kinematics::Joints]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(rows.iter().map(|q| q.len()).sum());
+    for q in rows {
+        out.extend_from_slice(q);
+    }
+    out
 }
 
 /// Reads a rigid 4×4 transform from 16 row-major numbers.
@@ -293,12 +308,10 @@ pub fn matrix4_out(m: &Matrix4<f64>) -> Float64Array {
     f64s(&row_major(m))
 }
 
-/// A 6×6 matrix as 36 row-major numbers.
-pub fn matrix6_out(m: &Matrix6<f64>) -> Float64Array {
-    let mut v = [0.0; 36];
-    for (i, x) in v.iter_mut().enumerate() {
-        *x = m[(i / 6, i % 6)];
-    }
+/// A 6×n matrix as 6·n row-major numbers.
+pub fn matrix6_out(m: &Matrix6xX<f64>) -> Float64Array {
+    let n = m.ncols();
+    let v: Vec<f64> = (0..6 * n).map(|i| m[(i / n, i % n)]).collect();
     f64s(&v)
 }
 

@@ -11,13 +11,16 @@
 
 use js_sys::{Array, Object};
 use puma_kinematics::{
-    self as core, JogFrame, KinematicsError, Move, PlanOptions, PlanProblem, Program,
-    ProgramProblem, TaughtPoint, NJOINTS,
+    self as core, JogFrame, Joints, KinematicsError, Move, PlanOptions, PlanProblem, Program,
+    ProgramProblem, TaughtPoint, MAX_LINKS,
 };
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
-use crate::convert::{array, joints, js_fields, number, numbers, string, IntoJs, JsResult, Len};
+use crate::convert::{
+    any_joints, array, flat_joints, joints, js_fields, number, numbers, string, IntoJs, JsResult,
+    Len,
+};
 use crate::model::{field, index, join};
 use crate::robot::Robot;
 
@@ -172,9 +175,9 @@ fn point(value: &JsValue, path: &str) -> Read<TaughtPoint> {
     let q = required(obj, "q", path)?;
     let q = q
         .dyn_ref::<Array>()
-        .filter(|a| a.length() as usize == NJOINTS)
-        .ok_or_else(|| invalid(&q_path, ProgramProblem::WrongType, "array of 6 numbers"))?;
-    let mut joints = [0.0; NJOINTS];
+        .filter(|a| (1..=MAX_LINKS).contains(&(a.length() as usize)))
+        .ok_or_else(|| invalid(&q_path, ProgramProblem::WrongType, "array of 1 to 12 numbers"))?;
+    let mut joints = Joints::filled(q.length() as usize, 0.0);
     for (i, x) in joints.iter_mut().enumerate() {
         *x = q
             .get(i as u32)
@@ -274,8 +277,9 @@ fn read_options(value: &JsValue) -> JsResult<PlanOptions> {
         options.dt = number("plan option dt", &dt)?;
     }
     if let Some(v) = field(obj, "qdmax").filter(|v| !v.is_null()) {
-        let v = numbers("joint speed limits qdmax", &v, Len::Exactly(6))?;
-        options.qdmax = Some(core::Robot::joints(&v).js()?);
+        let v = any_joints("joint speed limits qdmax", &v)?;
+        // Checked against the arm's length where it is used (plan, check, approach).
+        options.qdmax = Joints::from_slice(&v);
     }
     Ok(options)
 }
@@ -311,13 +315,19 @@ fn problems_out(problems: &[PlanProblem]) -> Array {
 #[wasm_bindgen]
 impl Robot {
     /// The arm configuration of `q` in toolbox letters (`"lun"` … `"rdf"`):
-    /// shoulder left/right, elbow up/down, wrist no-flip/flip.
+    /// shoulder left/right, elbow up/down, wrist no-flip/flip; `null` for an arm that is not
+    /// of the PUMA family (its geometry defines none).
+    #[wasm_bindgen(unchecked_return_type = "string | null")]
     pub fn configuration(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
-    ) -> JsResult<String> {
-        let q = joints("joint vector q", &q)?;
-        Ok(self.core().configuration(&q).js()?.to_string())
+    ) -> JsResult<JsValue> {
+        let q = joints("joint vector q", &q, self.core().dof())?;
+        Ok(self
+            .core()
+            .configuration(&q)
+            .js()?
+            .map_or(JsValue::NULL, |c| JsValue::from(c.to_string())))
     }
 
     /// Jogs the tool by `delta = [dx, dy, dz, rx, ry, rz]` (m; a rotation
@@ -339,7 +349,7 @@ impl Robot {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] delta: JsValue,
         #[wasm_bindgen(unchecked_param_type = "\"world\" | \"tool\"")] frame: JsValue,
     ) -> JsResult<JsValue> {
-        let q = joints("joint vector q", &q)?;
+        let q = joints("joint vector q", &q, self.core().dof())?;
         let delta = numbers("jog step delta", &delta, Len::Exactly(6))?;
         let frame: JogFrame = string("jog frame", &frame)?.parse().js()?;
         let jog = self.core().jog(&q, &delta, frame).js()?;
@@ -381,12 +391,11 @@ impl Robot {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] from: JsValue,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] to: JsValue,
     ) -> JsResult<JsValue> {
-        let from = joints("joint vector from", &from)?;
-        let to = joints("joint vector to", &to)?;
-        let m = self
-            .core()
-            .move_joints(&from, &to, &puma_kinematics::BodySizes::puma560())
-            .js()?;
+        let dof = self.core().dof();
+        let from = joints("joint vector from", &from, dof)?;
+        let to = joints("joint vector to", &to, dof)?;
+        let core = self.core();
+        let m = core.move_joints(&from, &to, core.body_sizes()).js()?;
         let stopped = m
             .stopped_by
             .as_ref()
@@ -410,7 +419,7 @@ impl Robot {
         #[wasm_bindgen(unchecked_optional_param_type = "PlanOptions")] options: JsValue,
     ) -> JsResult<JsValue> {
         let program = read_program(&program).js()?;
-        let q = joints("joint vector q", &q)?;
+        let q = joints("joint vector q", &q, self.core().dof())?;
         let options = read_options(&options)?;
         let Some(run) = program.with_approach(&q, options.qdmax.as_ref()).js()? else {
             return Ok(JsValue::NULL);
@@ -420,7 +429,7 @@ impl Robot {
             .iter()
             .map(|p| JsValue::from_str(&p.name))
             .collect();
-        let qs: Vec<f64> = run.points.iter().flat_map(|p| p.q).collect();
+        let qs: Vec<f64> = run.points.iter().flat_map(|p| p.q.to_vec()).collect();
         let types: Array = run
             .moves
             .iter()
@@ -469,9 +478,9 @@ impl Robot {
         let tr = &plan.trajectory;
         Ok(program_plan(
             &tr.t,
-            tr.q.as_flattened(),
-            tr.qd.as_flattened(),
-            tr.qdd.as_flattened(),
+            &flat_joints(&tr.q),
+            &flat_joints(&tr.qd),
+            &flat_joints(&tr.qdd),
             &moves,
             &plan.ends,
             &problems_out(&plan.problems),
@@ -538,13 +547,27 @@ pub fn approach_duration(
     #[wasm_bindgen(unchecked_param_type = "Numbers")] to: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "Numbers | null")] qdmax: JsValue,
 ) -> JsResult<f64> {
-    let from = core::Robot::joints(&joints("joint vector from", &from)?).js()?;
-    let to = core::Robot::joints(&joints("joint vector to", &to)?).js()?;
+    let from = any_joints("joint vector from", &from)?;
+    let n = Len::Exactly(from.len() as u32);
+    let to = numbers("joint vector to", &to, n)?;
+    let (from, to) = (joints_value(&from)?, joints_value(&to)?);
     let qdmax = if qdmax.is_undefined() || qdmax.is_null() {
         None
     } else {
-        let v = numbers("joint speed limits qdmax", &qdmax, Len::Exactly(6))?;
-        Some(core::Robot::joints(&v).js()?)
+        let v = numbers("joint speed limits qdmax", &qdmax, n)?;
+        Some(joints_value(&v)?)
     };
     Ok(core::approach_duration(&from, &to, qdmax.as_ref()))
+}
+
+/// 1 to 12 finite values (read by `any_joints` or `numbers`) as [`Joints`].
+fn joints_value(v: &[f64]) -> JsResult<Joints> {
+    core::check_finite("joint vector", v).js()?;
+    Joints::from_slice(v).ok_or_else(|| {
+        crate::convert::js_err(KinematicsError::WrongLength {
+            what: "joint vector",
+            expected: MAX_LINKS,
+            length: v.len(),
+        })
+    })
 }

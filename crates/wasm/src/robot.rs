@@ -1,7 +1,7 @@
 //! The `Robot` class: the core's robot with the toolbox's method names.
 
 use js_sys::{Array, Float64Array};
-use puma_kinematics::{self as core, Configuration, Joints, NJOINTS};
+use puma_kinematics::{self as core, Configuration, Joints};
 use wasm_bindgen::prelude::*;
 
 use crate::convert::{
@@ -10,7 +10,10 @@ use crate::convert::{
 };
 use crate::traj::{joint_trajectory_obj, time_arg, with_time};
 
-/// A six-joint arm (the paper's PUMA560 by default).
+/// The paper's two tables, as `Robot.model` names them.
+const PAPER_MODELS: [&str; 2] = ["table1", "table1AsPrinted"];
+
+/// A serial arm of 1 to 12 joints (the paper's PUMA560 by default).
 #[wasm_bindgen]
 pub struct Robot {
     inner: core::Robot,
@@ -31,6 +34,11 @@ impl Robot {
         &self.inner
     }
 
+    /// The joint vector argument `q`: `dof` numbers.
+    fn q_arg(&self, value: &JsValue) -> JsResult<Vec<f64>> {
+        joints("joint vector q", value, self.inner.dof())
+    }
+
     /// The core workspace, computed once.
     pub(crate) fn core_workspace(&self) -> JsResult<&core::Workspace> {
         self.workspace
@@ -40,11 +48,6 @@ impl Robot {
     }
 }
 
-/// The joint vector argument `q`.
-fn q_arg(value: &JsValue) -> JsResult<Vec<f64>> {
-    joints("joint vector q", value)
-}
-
 fn joints_out(q: &Joints) -> Float64Array {
     f64s(q)
 }
@@ -52,16 +55,21 @@ fn joints_out(q: &Joints) -> Float64Array {
 /// The IK solutions as plain objects, built in JS from one array of numbers
 /// and one string of labels (see `ikSolutions` in js/boundary.js).
 fn solutions_out(solutions: &[core::IkSolution]) -> JsValue {
-    let mut data = Vec::with_capacity(7 * solutions.len());
+    let dof = solutions.first().map_or(0, |s| s.q.len());
+    let mut data = Vec::with_capacity((dof + 1) * solutions.len());
     let mut configs = String::with_capacity(3 * solutions.len());
     for s in solutions {
         data.extend_from_slice(&s.q);
         data.push(f64::from(
             u8::from(s.within_limits) | (u8::from(s.wrist_singular) << 1),
         ));
-        configs.push_str(&s.config.to_string());
+        // Three letters, or three spaces for a solution without a configuration.
+        match s.config {
+            Some(c) => configs.push_str(&c.to_string()),
+            None => configs.push_str("   "),
+        }
     }
-    crate::convert::ik_solutions(&data, &configs)
+    crate::convert::ik_solutions(&data, &configs, dof as u32)
 }
 
 #[wasm_bindgen]
@@ -77,6 +85,37 @@ impl Robot {
     #[wasm_bindgen(js_name = puma560AsPrinted)]
     pub fn puma560_as_printed() -> Robot {
         Robot::of(core::Robot::puma560_as_printed())
+    }
+
+    /// The names `Robot.model` takes: the paper's two tables (`"table1"`, what `puma560()`
+    /// gives, and `"table1AsPrinted"`), then the Robotics Toolbox's 24 DH models
+    /// (`"puma560"`, `"stanford"`, `"ur3"`, `"ur5"`, …: `roboticstoolbox.models.DH`).
+    #[wasm_bindgen(unchecked_return_type = "string[]")]
+    pub fn models() -> Array {
+        array(
+            PAPER_MODELS
+                .iter()
+                .copied()
+                .chain(core::bundled_models())
+                .map(JsValue::from_str),
+        )
+    }
+
+    /// The model called `name` (one of `Robot.models()`). Throws `UnknownModel` listing them.
+    pub fn model(
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+    ) -> JsResult<Robot> {
+        let name = string("model name", &name)?;
+        match name.as_str() {
+            "table1" => return Ok(Robot::puma560()),
+            "table1AsPrinted" => return Ok(Robot::puma560_as_printed()),
+            _ => {}
+        }
+        let text = core::bundled_model_json(&name)
+            .ok_or_else(|| js_err(core::unknown_model(&name, &PAPER_MODELS)))?;
+        core::Robot::new(crate::model::from_json(text)?)
+            .map(Robot::of)
+            .js()
     }
 
     /// A robot from JSON text (the form `toJson` writes). Throws on bad JSON
@@ -115,7 +154,17 @@ impl Robot {
     /// The number of joints.
     #[wasm_bindgen(getter)]
     pub fn dof(&self) -> usize {
-        self.inner.links().len()
+        self.inner.dof()
+    }
+
+    /// `"closedForm"` (the PUMA family's eight labelled solutions) or `"numeric"` (any
+    /// other arm): which inverse kinematics `ikine` uses.
+    #[wasm_bindgen(getter, js_name = ikSolver)]
+    pub fn ik_solver(&self) -> String {
+        match self.inner.ik_solver() {
+            core::IkSolver::ClosedForm => "closedForm".into(),
+            _ => "numeric".into(),
+        }
     }
 
     /// Each joint, joint 1 first: `{name, kind, qlim, unit}`, `name` the model's or `"J1"`…,
@@ -141,7 +190,7 @@ impl Robot {
         }))
     }
 
-    /// Joint limits: min1, max1, …, min6, max6 (rad).
+    /// Joint limits: min1, max1, …, minN, maxN (rad, or m for a prismatic joint).
     pub fn qlim(&self) -> Float64Array {
         flat(&self.inner.qlim())
     }
@@ -179,7 +228,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<bool> {
-        let q = core::Robot::joints(&q_arg(&q)?).js()?;
+        let q = self.inner.joints(&self.q_arg(&q)?).js()?;
         Ok(self.inner.within_limits(&q))
     }
 
@@ -190,7 +239,7 @@ impl Robot {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<Float64Array> {
         self.inner
-            .check_limits(&q_arg(&q)?)
+            .check_limits(&self.q_arg(&q)?)
             .map(|q| joints_out(&q))
             .js()
     }
@@ -201,7 +250,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<JsValue> {
-        let (q, applied) = self.inner.clamp(&q_arg(&q)?).js()?;
+        let (q, applied) = self.inner.clamp(&self.q_arg(&q)?).js()?;
         let qlim = self.inner.qlim();
         // [joint (1-based), 1 = max / 0 = min, limit] per clamped joint.
         let mut clamped = Vec::new();
@@ -214,12 +263,12 @@ impl Robot {
         Ok(crate::convert::clamp_result(&q, &clamped))
     }
 
-    /// Tool pose T = base · A1…A6 · tool (paper equation 3), 16 numbers row-major.
+    /// Tool pose T = base · A1…An · tool (paper equation 3), 16 numbers row-major.
     pub fn fkine(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<Float64Array> {
-        self.inner.fkine(&q_arg(&q)?).map(|t| matrix4_out(&t)).js()
+        self.inner.fkine(&self.q_arg(&q)?).map(|t| matrix4_out(&t)).js()
     }
 
     /// `fkine` into a caller's `Float64Array(16)` instead of a new one, for
@@ -233,23 +282,23 @@ impl Robot {
         // A view the caller cannot have tampered with (its own `length`
         // redefined, a detached buffer), so copy_from below cannot throw.
         let out = crate::convert::output_f64s("the output array out", &out, 16)?;
-        let t = self.inner.fkine(&q_arg(&q)?).js()?;
+        let t = self.inner.fkine(&self.q_arg(&q)?).js()?;
         out.copy_from(&core::row_major(&t));
         Ok(())
     }
 
-    /// Link frames base·0T1 … base·0T6 (paper equation 2), 6×16 numbers.
+    /// Link frames base·0T1 … base·0Tn (paper equation 2), n×16 numbers.
     #[wasm_bindgen(js_name = fkineAll)]
     pub fn fkine_all(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<Float64Array> {
-        let frames = self.inner.fkine_all(&q_arg(&q)?).js()?;
+        let frames = self.inner.fkine_all(&self.q_arg(&q)?).js()?;
         let rows: Vec<[f64; 16]> = frames.iter().map(core::row_major).collect();
         Ok(flat(&rows))
     }
 
-    /// Tool poses for many joint vectors (`qs` flattened n×6, at most 65,536
+    /// Tool poses for many joint vectors (`qs` flattened k×dof, at most 65,536
     /// vectors: 8 MiB of poses) → n×16 numbers.
     #[wasm_bindgen(js_name = fkineMany)]
     pub fn fkine_many(
@@ -257,7 +306,7 @@ impl Robot {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] qs: JsValue,
     ) -> JsResult<Float64Array> {
         // 16 numbers out a vector: the result within MAX_RESULT_BYTES (65,536 vectors).
-        let qs = many_joints(&qs, (core::MAX_RESULT_BYTES / (16 * 8)) as u32)?;
+        let qs = self.many_joints(&qs, (core::MAX_RESULT_BYTES / (16 * 8)) as u32)?;
         let mut out = Vec::with_capacity(qs.len() * 16);
         for q in &qs {
             out.extend_from_slice(&core::row_major(&self.inner.fkine_joints(q)));
@@ -265,13 +314,13 @@ impl Robot {
         Ok(f64s(&out))
     }
 
-    /// Tool positions for many joint vectors (`qs` flattened n×6) → n×3 numbers (m).
+    /// Tool positions for many joint vectors (`qs` flattened k×dof) → k×3 numbers (m).
     #[wasm_bindgen(js_name = tipPositions)]
     pub fn tip_positions(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] qs: JsValue,
     ) -> JsResult<Float64Array> {
-        let qs = many_joints(&qs, MAX_NUMBERS / 6)?;
+        let qs = self.many_joints(&qs, MAX_NUMBERS / self.inner.dof() as u32)?;
         let tips = self.inner.tip_positions(&qs).js()?;
         let rows: Vec<[f64; 3]> = tips.iter().map(|p| [p.x, p.y, p.z]).collect();
         Ok(flat(&rows))
@@ -285,11 +334,12 @@ impl Robot {
         #[wasm_bindgen(unchecked_param_type = "number")] qi: JsValue,
     ) -> JsResult<Float64Array> {
         let (i, qi) = (number("joint index i", &i)?, number("joint value qi", &qi)?);
-        if !(i.fract() == 0.0 && (1.0..=NJOINTS as f64).contains(&i)) {
+        let dof = self.inner.dof() as f64;
+        if !(i.fract() == 0.0 && (1.0..=dof).contains(&i)) {
             return Err(error(
                 "BadJointIndex",
-                "joint index {index} is out of range: joints are numbered 1 to 6",
-                &[("index", i.into())],
+                "joint index {index} is out of range: joints are numbered 1 to {dof}",
+                &[("index", i.into()), ("dof", dof.into())],
             ));
         }
         self.inner
@@ -308,7 +358,7 @@ impl Robot {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] qref: JsValue,
     ) -> JsResult<JsValue> {
         let target = transform("pose T", &t)?;
-        let qref = joints("reference qref", &qref)?;
+        let qref = joints("reference qref", &qref, self.inner.dof())?;
         let solutions = self.inner.ikine(&target, &qref).js()?;
         Ok(solutions_out(&solutions))
     }
@@ -326,20 +376,34 @@ impl Robot {
         let target = transform("pose T", &t)?;
         let config = optional_string("configuration", &config)?;
         let config: Configuration = config.as_deref().unwrap_or("lun").parse().js()?;
-        let qref = optional_numbers("reference qref", &qref, Len::Exactly(6))?
-            .unwrap_or_else(|| vec![0.0; NJOINTS]);
+        let dof = self.inner.dof();
+        let qref = optional_numbers("reference qref", &qref, Len::Exactly(dof as u32))?
+            .unwrap_or_else(|| vec![0.0; dof]);
         self.inner
             .ikine_config(&target, config, &qref)
             .map(|q| joints_out(&q))
             .js()
     }
 
-    /// The 6×6 Jacobian in the base frame (toolbox `jacob0`), 36 numbers row-major.
+    /// The 6×n Jacobian in the base frame (toolbox `jacob0`), 6·n numbers row-major.
     pub fn jacob0(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<Float64Array> {
-        self.inner.jacob0(&q_arg(&q)?).map(|j| matrix6_out(&j)).js()
+        self.inner
+            .jacob0(&self.q_arg(&q)?)
+            .map(|j| matrix6_out(&j))
+            .js()
+    }
+
+    /// The Jacobian's smallest singular value (m/s per rad/s): for any arm, the distance
+    /// from a singularity (0 on one).
+    #[wasm_bindgen(js_name = minSingularValue)]
+    pub fn min_singular_value(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
+    ) -> JsResult<f64> {
+        self.inner.min_singular_value(&self.q_arg(&q)?).js()
     }
 
     /// Yoshikawa's manipulability (toolbox `manipulability`).
@@ -347,7 +411,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<f64> {
-        self.inner.manipulability(&q_arg(&q)?).js()
+        self.inner.manipulability(&self.q_arg(&q)?).js()
     }
 
     /// The workspace: the region of wrist-centre positions within the joint
@@ -415,7 +479,7 @@ impl Robot {
     ) -> JsResult<Array> {
         let contacts = self
             .inner
-            .self_collisions(&q_arg(&q)?, &core::BodySizes::puma560())
+            .self_collisions(&self.q_arg(&q)?, self.inner.body_sizes())
             .js()?;
         Ok(array(contacts.iter().map(|c| {
             Obj::new()
@@ -426,13 +490,17 @@ impl Robot {
         })))
     }
 
-    /// Distances from the wrist (rad), elbow (rad) and shoulder (m) singularities.
-    #[wasm_bindgen(unchecked_return_type = "Singularities")]
+    /// Distances from the wrist (rad), elbow (rad) and shoulder (m) singularities; `null`
+    /// for an arm that is not of the PUMA family (its geometry names none: see
+    /// `manipulability` and `minSingularValue`).
+    #[wasm_bindgen(unchecked_return_type = "Singularities | null")]
     pub fn singularities(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<JsValue> {
-        let s = self.inner.singularities(&q_arg(&q)?).js()?;
+        let Some(s) = self.inner.singularities(&self.q_arg(&q)?).js()? else {
+            return Ok(JsValue::NULL);
+        };
         let near = u32::from(s.near_wrist())
             | u32::from(s.near_elbow()) << 1
             | u32::from(s.near_shoulder()) << 2;
@@ -458,8 +526,9 @@ impl Robot {
             transform("start pose T0", &t0)?,
             transform("end pose T1", &t1)?,
         );
-        let qref = optional_numbers("reference qref", &qref, Len::Exactly(6))?
-            .unwrap_or_else(|| vec![0.0; NJOINTS]);
+        let dof = self.inner.dof();
+        let qref = optional_numbers("reference qref", &qref, Len::Exactly(dof as u32))?
+            .unwrap_or_else(|| vec![0.0; dof]);
         let time = time_arg(&t)?;
         let path = with_time(&time, |time| self.inner.ctraj_joint(&a, &b, time, &qref))?;
         let poses: Vec<[f64; 16]> = path
@@ -478,21 +547,28 @@ impl Robot {
         }));
         Ok(Obj::extend(joint_trajectory_obj(&path.trajectory))
             .set("T", flat(&poses))
-            .set("config", path.config.to_string())
+            .set(
+                "config",
+                path.config
+                    .map_or(JsValue::NULL, |c| JsValue::from(c.to_string())),
+            )
             .set("problems", problems)
             .set("moreProblems", path.more_problems as f64)
             .build())
     }
 }
 
-/// Reads a flat n×6 list of joint vectors, at most [`MAX_NUMBERS`] numbers
-/// and at most `max_vectors` vectors.
-fn many_joints(value: &JsValue, max_vectors: u32) -> JsResult<Vec<Joints>> {
-    let max = (6 * max_vectors).min(MAX_NUMBERS / 6 * 6);
-    let flat = numbers("joint vectors qs", value, Len::Multiple(6, max))?;
-    let mut qs = Vec::with_capacity(flat.len() / NJOINTS);
-    for c in flat.chunks_exact(NJOINTS) {
-        qs.push(core::Robot::joints(c).js()?);
+impl Robot {
+    /// Reads a flat k×dof list of joint vectors, at most [`MAX_NUMBERS`] numbers
+    /// and at most `max_vectors` vectors.
+    fn many_joints(&self, value: &JsValue, max_vectors: u32) -> JsResult<Vec<Joints>> {
+        let dof = self.inner.dof() as u32;
+        let max = (dof * max_vectors).min(MAX_NUMBERS / dof * dof);
+        let flat = numbers("joint vectors qs", value, Len::Multiple(dof, max))?;
+        let mut qs = Vec::with_capacity(flat.len() / dof as usize);
+        for c in flat.chunks_exact(dof as usize) {
+            qs.push(self.inner.joints(c).js()?);
+        }
+        Ok(qs)
     }
-    Ok(qs)
 }

@@ -5,7 +5,8 @@ use puma_kinematics::{self as core, JointTrajectory, KinematicsError, Time};
 use wasm_bindgen::prelude::*;
 
 use crate::convert::{
-    error, f64s, joints, number, numbers, optional_numbers, transform, IntoJs, JsResult, Len,
+    any_joints, error, f64s, flat_joints, number, numbers, optional_numbers, transform, IntoJs,
+    JsResult, Len,
 };
 
 /// A time argument as JS gives it: a time vector or a sample count.
@@ -48,13 +49,13 @@ pub(crate) fn with_time<T>(
     .js()
 }
 
-/// `{ n, t, q, qd, qdd }` with n×6 row-major arrays, as a plain object.
+/// `{ n, t, q, qd, qdd }` with n×dof row-major arrays, as a plain object.
 pub(crate) fn joint_trajectory_obj(traj: &JointTrajectory) -> JsValue {
     crate::convert::joint_trajectory(
         &traj.t,
-        traj.q.as_flattened(),
-        traj.qd.as_flattened(),
-        traj.qdd.as_flattened(),
+        &flat_joints(&traj.q),
+        &flat_joints(&traj.qd),
+        &flat_joints(&traj.qdd),
     )
 }
 
@@ -70,9 +71,10 @@ pub fn jtraj(
     #[wasm_bindgen(unchecked_optional_param_type = "Numbers")] qd0: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "Numbers")] qd1: JsValue,
 ) -> JsResult<JsValue> {
-    let (q0, q1) = (joints("start q0", &q0)?, joints("end q1", &q1)?);
-    let qd0 = optional_numbers("start velocity qd0", &qd0, Len::Exactly(6))?;
-    let qd1 = optional_numbers("end velocity qd1", &qd1, Len::Exactly(6))?;
+    let (q0, q1) = (any_joints("start q0", &q0)?, any_joints("end q1", &q1)?);
+    let n = Len::Exactly(q0.len() as u32);
+    let qd0 = optional_numbers("start velocity qd0", &qd0, n)?;
+    let qd1 = optional_numbers("end velocity qd1", &qd1, n)?;
     let time = time_arg(&t)?;
     let traj = with_time(&time, |time| {
         core::jtraj(&q0, &q1, time, qd0.as_deref(), qd1.as_deref())
@@ -88,7 +90,7 @@ pub fn trapezoidal(
     #[wasm_bindgen(unchecked_param_type = "Numbers")] q1: JsValue,
     #[wasm_bindgen(unchecked_param_type = "Numbers | number")] t: JsValue,
 ) -> JsResult<JsValue> {
-    let (q0, q1) = (joints("start q0", &q0)?, joints("end q1", &q1)?);
+    let (q0, q1) = (any_joints("start q0", &q0)?, any_joints("end q1", &q1)?);
     let time = time_arg(&t)?;
     let traj = with_time(&time, |time| core::trapezoidal(&q0, &q1, time))?;
     Ok(joint_trajectory_obj(&traj))

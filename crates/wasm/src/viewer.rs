@@ -3,7 +3,7 @@
 
 use js_sys::Float64Array;
 use puma_kinematics::nalgebra::Vector3;
-use puma_kinematics::{Body, BodySizes, Singularities};
+use puma_kinematics::{Body, Singularities};
 use puma_view::{
     canvas, ArmPose, ArmStatus, DragStep, GhostArm, GhostArmError, GhostStyle, Grab, Pointer,
     SingularityDistance, SingularityStatus, ViewState, WorkspaceShell, MAX_GHOST_ARMS,
@@ -108,7 +108,7 @@ impl Viewer {
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<()> {
         let core = robot.core();
-        let q = joints("joint vector q", &q)?;
+        let q = joints("joint vector q", &q, core.dof())?;
         let frames = core.link_frames(&q).js()?;
         self.state.set_pose(ArmPose {
             base: *core.base(),
@@ -558,9 +558,9 @@ impl Viewer {
 /// for the view's tints and labels: the joints' limit margins, each body's
 /// nearest contact (`Robot::self_collisions`, the same capsules the view
 /// draws) and the singularity distances with the core's "near" thresholds.
-fn arm_status(core: &puma_kinematics::Robot, q: &[f64; 6]) -> ArmStatus {
+fn arm_status(core: &puma_kinematics::Robot, q: &[f64]) -> ArmStatus {
     let mut status = ArmStatus {
-        limit_margins: Some(core.limit_margins(q)),
+        limit_margins: Some(core.limit_margins(q).to_vec()),
         ..ArmStatus::default()
     };
     let index = |b: Body| match b {
@@ -568,12 +568,12 @@ fn arm_status(core: &puma_kinematics::Robot, q: &[f64; 6]) -> ArmStatus {
         Body::Pedestal => Some(0),
         Body::Link(k) => Some(usize::from(k)),
     };
-    if let Ok(contacts) = core.self_collisions(q, &BodySizes::puma560()) {
+    if let Ok(contacts) = core.self_collisions(q, core.body_sizes()) {
         for c in contacts {
             status.add_contact(index(c.a), index(c.b), c.distance);
         }
     }
-    status.singularities = core.singularities(q).ok().map(|s| SingularityStatus {
+    status.singularities = core.singularities(q).ok().flatten().map(|s| SingularityStatus {
         wrist: SingularityDistance {
             value: s.wrist,
             near: Singularities::WRIST_NEAR,

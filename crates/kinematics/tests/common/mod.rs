@@ -125,7 +125,7 @@ pub fn example_program() -> puma_kinematics::Program {
 
 /// A pose with the shoulder and elbow near their lower limits (where the wrist and forearm come
 /// down by the pedestal), the rest spread: most collisions inside the limits happen here.
-pub fn near_pedestal(rng: &mut Rng, lim: &[[f64; 2]; 6]) -> [f64; 6] {
+pub fn near_pedestal(rng: &mut Rng, lim: &[[f64; 2]]) -> [f64; 6] {
     [
         rng.uniform(-0.5, 0.5),
         lim[1][0] + rng.uniform(0.0, 0.8),

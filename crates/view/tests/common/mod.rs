@@ -61,7 +61,7 @@ pub fn puma_status(q: [f64; 6]) -> puma_view::ArmStatus {
     use puma_view::{ArmStatus, SingularityDistance, SingularityStatus};
     let robot = Robot::puma560();
     let mut status = ArmStatus {
-        limit_margins: Some(robot.limit_margins(&q)),
+        limit_margins: Some(robot.limit_margins(&q).to_vec()),
         ..ArmStatus::default()
     };
     let index = |b: Body| match b {
@@ -72,7 +72,10 @@ pub fn puma_status(q: [f64; 6]) -> puma_view::ArmStatus {
     for c in robot.self_collisions(&q, &BodySizes::puma560()).unwrap() {
         status.add_contact(index(c.a), index(c.b), c.distance);
     }
-    let s = robot.singularities(&q).unwrap();
+    let s = robot
+        .singularities(&q)
+        .unwrap()
+        .expect("the PUMA560's singularities");
     let d = |value, near| SingularityDistance { value, near };
     status.singularities = Some(SingularityStatus {
         wrist: d(s.wrist, Singularities::WRIST_NEAR),
@@ -84,5 +87,6 @@ pub fn puma_status(q: [f64; 6]) -> puma_view::ArmStatus {
 
 /// The PUMA560's joint limits, rad.
 pub fn puma_limits() -> [[f64; 2]; 6] {
-    puma_kinematics::Robot::puma560().qlim()
+    let lim = puma_kinematics::Robot::puma560().qlim();
+    core::array::from_fn(|i| lim[i])
 }
