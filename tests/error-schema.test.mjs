@@ -44,13 +44,16 @@ test('every catalogue words every example in its own language', () => {
   try {
     for (const code of Object.keys(CATALOGUES)) {
       setLanguage(code);
-      for (const e of examples) {
+      for (const example of examples) {
+        // The module's own message replaced: a text that falls back to it shows the marker.
+        const e = Object.assign(new Error('FALLBACK'), example);
+        e.kind = example.kind;
         for (const prefs of [{ angle: 'deg', length: 'm' }, { angle: 'rad', length: 'mm' }]) {
           const text = describeError(e, prefs);
+          assert.ok(!text.includes('FALLBACK'), `${code} ${e.kind} (${e.problem ?? e.reason ?? ''}) is worded by the catalogue: ${text}`);
           assert.ok(text.length > 10, `${code} ${e.kind}: ${text}`);
           assert.ok(!/undefined|NaN|\{\w+\}/.test(text.replace(/NaN \(not a number\)|非数值/g, '')), `${code} ${e.kind}: ${text}`);
           if (code === 'zh') assert.match(text, /[\u4e00-\u9fff]/, `zh ${e.kind} (${e.problem ?? e.reason ?? ''}): ${text}`);
-          else assert.notEqual(text, `${e.message.charAt(0).toUpperCase()}${e.message.slice(1)}.`, `en ${e.kind} is worded by the catalogue`);
         }
       }
     }

@@ -82,7 +82,8 @@ test('the other kinds', () => {
   assert.match(say('NoSuchConfiguration', { config: 'rdf' }), /configuration “rdf”/);
   assert.match(say('BadConfiguration', { given: 'xyz' }), /“xyz” not understood/);
   assert.equal(say('UnknownPose', { pose: 'qq', known: ['qA', 'qB'] }), 'There is no pose named “qq”; the known poses are qA, qB.');
-  assert.equal(say('BadJointIndex', { index: 7 }), 'There is no joint 7: the joints are numbered 1 to 6.');
+  assert.equal(say('BadJointIndex', { index: 7, dof: 6 }), 'There is no joint 7: the joints are numbered 1 to 6.');
+  assert.equal(say('NotSolved', { seeds: 101 }), 'No joint values inside the limits reach this target: the numeric inverse kinematics tried 101 starting points.');
   assert.match(say('Json', { detail: 'expected value at line 1' }), /JSON could not be read: expected value at line 1\.$/);
   assert.match(say('InvalidModel', { field: 'links[1].qlim', problem: 'ReversedLimits', value: 1, limit: 0 }),
     /not valid: the joint limits links\[1\]\.qlim must have min below max, but are 57\.3° … 0\.0°\.$/);

@@ -64,9 +64,9 @@ test('a malformed model is refused, naming the field', () => {
   assert.deepEqual([e.problem, e.value, e.limit], ['WrongLinkCount', 13, 12]);
   e = throwsKind(() => readModel(JSON.stringify({ ...stanford, named: [{ name: 'q', q: [0, 0] }] })), 'InvalidModel');
   assert.deepEqual([e.problem, e.field], ['WrongPoseLength', 'named[0].q']);
-  // a Robot still takes six revolute joints, and says so
-  e = throwsKind(() => Robot.fromJson(models.stanford), 'InvalidModel');
-  assert.deepEqual([e.problem, e.field], ['NotSixRevolute', 'links[2].kind']);
+  // a Robot takes any valid chain: the Stanford arm's prismatic joint 3 too
+  const robot = Robot.fromJson(models.stanford);
+  assert.deepEqual([robot.dof, robot.joints()[2].kind, robot.ikSolver], [6, 'prismatic', 'numeric']);
   throwsKind(() => readModel(42), 'WrongType');
 });
 

@@ -15,7 +15,15 @@ export async function example(wasm: BufferSource, ur5Json: string): Promise<stri
   const qB: Float64Array = robot.named('qB');
   const T: Float64Array = robot.fkine(qB);
   const solutions: IkSolution[] = robot.ikine(T, robot.named('qA'));
-  const first: string = solutions[0].config;
+  // the closed form labels its solutions; a numeric solution's config is null
+  const first: string = solutions[0].config ?? 'numeric';
+  const ur5: Robot = Robot.model('ur5');
+  const names: string[] = Robot.models();
+  const solver: string = ur5.ikSolver;
+  const measure: number = ur5.minSingularValue(ur5.named('qz'));
+  const numeric: IkSolution[] = ur5.ikine(ur5.fkine(ur5.named('qz')), ur5.named('qz'));
+  const label: string | null = numeric[0].config;
+  ur5.free();
   const path = jtraj(robot.named('qA'), qB, colon(0.056, 2));
   const samples: number = path.n;
   const jog = robot.jog(qB, [0.01, 0, 0, 0, 0, 0], 'world');
@@ -35,5 +43,5 @@ export async function example(wasm: BufferSource, ur5Json: string): Promise<stri
   const model: string = readModel(ur5Json);
   const code: string = modelToScript(JSON.parse(model) as object, 'matlab');
   robot.free();
-  return [String(dof), kinds.join(), units.join(), first, String(samples), stopped ?? '', String(form.ok && check.ok), script, code];
+  return [String(dof), kinds.join(), units.join(), first, names.join(), solver, String(measure), String(label), String(samples), stopped ?? '', String(form.ok && check.ok), script, code];
 }

@@ -10,5 +10,8 @@ export function wrong(robot: Robot): void {
   robot.dof = 7; // error: read-only
   readModel({ links: [] }); // error: the model's JSON text
   modelToScript('{}', 'julia'); // error: python or matlab
+  const label: string = robot.ikine([], [])[0].config; // error: null for a numeric solution
+  Robot.model(5); // error: a model's name
+  void label;
   void kind;
 }

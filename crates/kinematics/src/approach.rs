@@ -8,8 +8,8 @@
 //! moves following from index 1.
 
 use crate::error::{check_range, Result};
-use crate::program::{Move, Program, TaughtPoint, MAX_MOVE_DURATION};
 use crate::joints::{joints_of, Joints};
+use crate::program::{Move, Program, TaughtPoint, MAX_MOVE_DURATION};
 use crate::traj::MAX_JOINT_VALUE;
 
 /// The approach's peak joint speed without a speed limit, rad/s (about
@@ -62,7 +62,11 @@ pub(crate) fn has_approach(program: &Program) -> bool {
 /// [`MIN_APPROACH_DURATION`] and at most [`MAX_MOVE_DURATION`].
 #[allow(clippy::manual_clamp)] // deliberately not f64::clamp (see below)
 pub fn approach_duration(from: &Joints, to: &Joints, qdmax: Option<&Joints>) -> f64 {
-    let speed = |j: usize| qdmax.map_or(APPROACH_SPEED, |v| v[j].abs());
+    let speed = |j: usize| {
+        qdmax
+            .and_then(|v| v.get(j))
+            .map_or(APPROACH_SPEED, |v| v.abs())
+    };
     let t = (0..from.len().min(to.len()))
         .map(|j| QUINTIC_PEAK * (to[j] - from[j]).abs() / speed(j))
         .fold(0.0, f64::max);
@@ -91,6 +95,7 @@ impl Program {
         let start = self.point(&self.start).expect("validated").q;
         let from = joints_of("joint vector q", from, start.len())?;
         if let Some(v) = qdmax {
+            joints_of("joint speed limits qdmax", v, start.len())?;
             check_range("joint speed limits qdmax", v, MAX_JOINT_VALUE)?;
         }
         if from == start {

@@ -220,13 +220,10 @@ impl Chain {
     /// [`KinematicsError::BadJointIndex`] for `i ≥ dof` (its `index` 1-based), `NotFinite`
     /// for `qi`.
     pub fn a(&self, i: usize, qi: f64) -> Result<Matrix4<f64>> {
-        let link = self
-            .links
-            .get(i)
-            .ok_or(KinematicsError::BadJointIndex {
-                index: i + 1,
-                dof: self.dof(),
-            })?;
+        let link = self.links.get(i).ok_or(KinematicsError::BadJointIndex {
+            index: i + 1,
+            dof: self.dof(),
+        })?;
         crate::error::check_finite("joint value", &[qi])?;
         Ok(self.link_matrix(link, qi))
     }

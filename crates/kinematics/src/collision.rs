@@ -83,11 +83,10 @@ impl BodySizes {
 
     /// The bodies of `robot`: the PUMA560's ([`BodySizes::puma560`]) for an arm of the PUMA
     /// family, else derived from its DH segments. An arm's size `L` is the sum of its link
-    /// lengths and offsets (`|a| + |d|`, and a prismatic joint's upper limit); each link is
-    /// `L/20` in radius (2–5 cm), tapering to 60 % at the last joint, its hub 1.3 × that
-    /// radius and 2.4 × it long; the pedestal 1.8 × the first radius; the floor one first
-    /// radius below the lowest point frame 0's column can reach down to, at least 5 cm
-    /// below frame 0 (the arm stands on it, as the PUMA on its pedestal).
+    /// lengths and offsets (`|a| + |d|`, and a prismatic joint's longer limit); each link is
+    /// `L/25` in radius (1.5–4.5 cm), tapering to 60 % at the last joint, its hub 1.2 × that
+    /// radius and 2 × it long; the pedestal 1.5 × the first radius, the clearance half of it. The
+    /// floor is set by [`Robot::new`] under the arm at its zero pose (see `fit_to_arm`).
     pub fn for_robot(robot: &Robot) -> Self {
         if robot.ik_solver() == crate::IkSolver::ClosedForm {
             return Self::puma560();
@@ -106,7 +105,7 @@ impl BodySizes {
             })
             .sum();
         #[allow(clippy::manual_clamp)] // no float formatting in the module (see error.rs)
-        let r0 = (size / 20.0).max(0.02).min(0.05);
+        let r0 = (size / 25.0).max(0.015).min(0.045);
         let taper = |i: usize| {
             if n == 1 {
                 1.0
@@ -115,19 +114,46 @@ impl BodySizes {
             }
         };
         let link_radius = PerJoint::from_fn(n, |i| r0 * taper(i));
-        // Frame 0 sits at the base; the floor under it, below the first link's own offset when
-        // that points down (standard DH: d1 along z0).
-        let below = match robot.convention() {
-            DhConvention::Standard | DhConvention::Modified => links[0].d.min(0.0),
-        };
         BodySizes {
-            floor_z: robot.base()[(2, 3)] + below - (1.2 * r0).max(0.05),
-            pedestal_radius: 1.8 * r0,
-            hub_radius: link_radius.map(|r| 1.3 * r),
-            hub_length: link_radius.map(|r| 2.4 * r),
+            floor_z: robot.base()[(2, 3)] - 2.0 * r0,
+            pedestal_radius: 1.5 * r0,
+            hub_radius: link_radius.map(|r| 1.2 * r),
+            hub_length: link_radius.map(|r| 2.0 * r),
             link_radius,
-            clearance: 0.6 * r0,
+            clearance: 0.5 * r0,
         }
+    }
+}
+
+impl Robot {
+    /// For an arm whose bodies are derived ([`BodySizes::for_robot`]), fits the floor and the
+    /// pairs to the arm at its zero pose (every joint 0, clamped into its limits), where nothing
+    /// can be in contact by construction: the floor goes a clearance below the lowest body, and
+    /// a pair closer than the clearance there is one the derived shapes make touch wherever the
+    /// arm is (two bodies at a short link's ends), so it is not checked. The PUMA's bodies and
+    /// its 16 pairs are left as they are.
+    pub(crate) fn fit_bodies_to_arm(&mut self) {
+        if self.ik_solver() == crate::IkSolver::ClosedForm {
+            return;
+        }
+        #[allow(clippy::manual_clamp)] // no float formatting in the module (see error.rs)
+        let zero = Joints::from_fn(self.dof(), |i| {
+            let [lo, hi] = self.links()[i].qlim;
+            0.0_f64.max(lo).min(hi)
+        });
+        let mut sizes = self.body_sizes;
+        let capsules = self.capsules(&zero, &sizes);
+        let lowest = capsules.bodies[..self.dof()]
+            .iter()
+            .zip(&capsules.parts)
+            .flat_map(|(parts, &k)| parts[..k].iter())
+            .map(|c| c.a.z.min(c.b.z) - c.r)
+            .fold(f64::INFINITY, f64::min);
+        sizes.floor_z = sizes.floor_z.min(lowest - sizes.clearance);
+        self.body_sizes = sizes;
+        let capsules = self.capsules(&zero, &sizes);
+        self.pairs
+            .retain(|&(a, b)| capsules.distance(a, b, f64::INFINITY) >= sizes.clearance);
     }
 }
 

@@ -1355,10 +1355,18 @@ mod tests {
         let mut kinds: Vec<&str> = all.iter().map(KinematicsError::kind).collect();
         kinds.sort_unstable();
         kinds.dedup();
-        assert_eq!(kinds.len(), KinematicsError::KINDS, "one of each kind: {kinds:?}");
+        assert_eq!(
+            kinds.len(),
+            KinematicsError::KINDS,
+            "one of each kind: {kinds:?}"
+        );
         for e in &all {
             let text = e.to_string();
-            assert!(!text.contains('{') && !text.contains('}'), "{}: {text}", e.kind());
+            assert!(
+                !text.contains('{') && !text.contains('}'),
+                "{}: {text}",
+                e.kind()
+            );
         }
     }
 

@@ -3,8 +3,8 @@
 use nalgebra::{ArrayStorage, Matrix3, Matrix4, Vector3};
 
 use crate::error::{KinematicsError, Result};
-use crate::math::{sin_cos, sin_cos6};
 use crate::joints::{Joints, PerJoint};
+use crate::math::{sin_cos, sin_cos6};
 use crate::robot::{DhConvention, Robot, TwistKind, NJOINTS};
 
 /// The twists of Table 1 (Craig's PUMA 560 frames), alpha_0 … alpha_5.
@@ -282,7 +282,11 @@ impl Robot {
     /// As [`Robot::fkine`].
     pub fn link_frames(&self, q: &[f64]) -> Result<Vec<Matrix4<f64>>> {
         let q = self.joints(q)?;
-        Ok(self.link_frames_of(&q).iter().map(|f| f.to_matrix()).collect())
+        Ok(self
+            .link_frames_of(&q)
+            .iter()
+            .map(|f| f.to_matrix())
+            .collect())
     }
 
     /// The single link transform `A_i(q_i)` of joint `i` (1-based), paper

@@ -25,8 +25,8 @@ use std::str::FromStr;
 use nalgebra::{Matrix3, Matrix4, Vector3};
 
 use crate::error::{GeometryProblem, KinematicsError, ModelProblem, Result, UnreachableReason};
-use crate::math::{atan2, atan2_n, floor};
 use crate::joints::Joints;
+use crate::math::{atan2, atan2_n, floor};
 use crate::robot::{DhConvention, JointKind, Robot, NJOINTS};
 use crate::transform::{is_rigid, Frame, NotRigid};
 

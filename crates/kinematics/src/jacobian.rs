@@ -114,8 +114,20 @@ impl Robot {
     /// As [`Robot::fkine`].
     pub fn min_singular_value(&self, q: &[f64]) -> Result<f64> {
         let j = self.jacob0(q)?;
-        let sv = j.singular_values_unordered();
-        Ok(sv.iter().copied().fold(f64::INFINITY, f64::min))
+        let n = j.ncols();
+        // σ_min² is the smallest eigenvalue of Jᵀ J (n ≤ 6) or of J Jᵀ (n > 6), at most 6 × 6.
+        let k = n.min(6);
+        let mut g = [[0.0; 6]; 6];
+        for (r, row) in g.iter_mut().enumerate().take(k) {
+            for (c, v) in row.iter_mut().enumerate().take(k) {
+                *v = if n <= 6 {
+                    (0..6).map(|i| j[(i, r)] * j[(i, c)]).sum()
+                } else {
+                    (0..n).map(|i| j[(r, i)] * j[(c, i)]).sum()
+                };
+            }
+        }
+        Ok(smallest_eigenvalue(&mut g, k).max(0.0).sqrt())
     }
 
     /// How near `q` is to the wrist, elbow and shoulder singularities: `None` for an arm
@@ -167,8 +179,54 @@ pub(crate) fn yoshikawa(j: &Matrix6xX<f64>) -> f64 {
     match j.ncols() {
         6 => j.fixed_columns::<6>(0).into_owned().determinant().abs(),
         n if n < 6 => 0.0,
-        _ => (j * j.transpose()).determinant().max(0.0).sqrt(),
+        // J Jᵀ by hand into a fixed 6 × 6: a dynamic product linked a general matrix multiply
+        // into the wasm module (3 KB).
+        n => nalgebra::Matrix6::from_fn(|r, c| (0..n).map(|i| j[(r, i)] * j[(c, i)]).sum::<f64>())
+            .determinant()
+            .max(0.0)
+            .sqrt(),
     }
+}
+
+/// The smallest eigenvalue of the symmetric `k × k` top-left block of `a` (k ≤ 6), by cyclic
+/// Jacobi rotations (destroys `a`). Written out rather than nalgebra's SVD or symmetric eigen
+/// decomposition, which cost the wasm module 9 KB (twiggy, 2026-12-21) for a 6 × 6 at most;
+/// converges to the last digits in a handful of sweeps.
+fn smallest_eigenvalue(a: &mut [[f64; 6]; 6], k: usize) -> f64 {
+    for _sweep in 0..50 {
+        let off: f64 = (0..k)
+            .flat_map(|p| (0..k).filter(move |&q| q != p).map(move |q| (p, q)))
+            .map(|(p, q)| a[p][q] * a[p][q])
+            .sum();
+        let scale: f64 = (0..k).map(|p| a[p][p] * a[p][p]).sum();
+        if off <= 1e-30 * scale || off == 0.0 {
+            break;
+        }
+        for p in 0..k {
+            for q in p + 1..k {
+                if a[p][q] == 0.0 {
+                    continue;
+                }
+                // The rotation that zeroes a[p][q] (Golub & Van Loan, the symmetric Schur step).
+                let tau = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+                let t = tau.signum() / (tau.abs() + (1.0 + tau * tau).sqrt());
+                let t = if tau == 0.0 { 1.0 } else { t };
+                let c = 1.0 / (1.0 + t * t).sqrt();
+                let s = t * c;
+                for row in a.iter_mut().take(k) {
+                    let (arp, arq) = (row[p], row[q]);
+                    row[p] = c * arp - s * arq;
+                    row[q] = s * arp + c * arq;
+                }
+                let (rp, rq) = (a[p], a[q]);
+                for r in 0..k {
+                    a[p][r] = c * rp[r] - s * rq[r];
+                    a[q][r] = s * rp[r] + c * rq[r];
+                }
+            }
+        }
+    }
+    (0..k).map(|p| a[p][p]).fold(f64::INFINITY, f64::min)
 }
 
 /// How far `x` (rad) is from the nearest multiple of π, in [0, π/2]: what
@@ -193,5 +251,28 @@ impl crate::numeric_ik::Kinematic for Robot {
         let n = q.len();
         self.pose_and_jacobian_of(&q, |r, c, v| j[r * n + c] = v)
             .to_matrix()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::smallest_eigenvalue;
+
+    #[test]
+    fn jacobi_finds_the_smallest_eigenvalue() {
+        // diag(4, 1, 9) turned by a rotation: eigenvalues 1, 4, 9.
+        let (c, s) = (0.6_f64, 0.8_f64);
+        let r = [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]];
+        let d = [4.0, 1.0, 9.0];
+        let mut a = [[0.0; 6]; 6];
+        for i in 0..3 {
+            for j in 0..3 {
+                a[i][j] = (0..3).map(|k| r[i][k] * d[k] * r[j][k]).sum();
+            }
+        }
+        assert!((smallest_eigenvalue(&mut a, 3) - 1.0).abs() < 1e-14);
+        let mut zero = [[0.0; 6]; 6];
+        zero[0][0] = 2.0;
+        assert_eq!(smallest_eigenvalue(&mut zero, 2), 0.0);
     }
 }

@@ -82,6 +82,7 @@ pub use ik::{Configuration, Elbow, IkSolution, Shoulder, Wrist};
 pub use jacobian::Singularities;
 pub use jog::{Jog, JogFrame, Step, MAX_JOG_STEP};
 pub use joint_move::{JointMove, CONTACT_TOLERANCE};
+pub use joints::{Joints, PerJoint, MAX_LINKS};
 pub use models::{bundled_model_json, bundled_models, unknown_model};
 pub use numeric_ik::{NumericIk, IK_TOLERANCE};
 pub use orientation::{eul2tr, noa, pose_distance, rpy2tr, tr2eul, tr2rpy, xyz_rpy2tr, RpyOrder};
@@ -90,7 +91,6 @@ pub use program::{
     Move, Program, TaughtPoint, MAX_MOVES, MAX_MOVE_DURATION, MAX_NAME, MAX_POINTS, PROGRAM_FORMAT,
     PROGRAM_VERSION,
 };
-pub use joints::{Joints, PerJoint, MAX_LINKS};
 pub use robot::{
     DhConvention, IkSolver, JointKind, Link, NamedPose, Robot, RobotModel, MAX_JOINT_ANGLE,
     MAX_JOINT_SPAN, MAX_LENGTH, MAX_LINK_ANGLE, NJOINTS,

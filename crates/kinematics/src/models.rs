@@ -9,8 +9,10 @@ use crate::error::KinematicsError;
 use crate::error::Result;
 
 /// `(name, JSON text)` of every bundled model, in the toolbox's grouping: the PUMA first, then
-/// the industrial arms, the collaborative ones, the small and the planar ones.
-const BUNDLED: [(&str, &str); 24] = [
+/// the industrial arms, the collaborative ones, the small and the planar ones. A `static`, not a
+/// `const`: each use of a `const` array got its own copy of the 40 KB of text in the wasm module
+/// (measured with twiggy, 2026-12-21).
+static BUNDLED: [(&str, &str); 24] = [
     ("puma560", include_str!("../models/puma560.json")),
     ("stanford", include_str!("../models/stanford.json")),
     ("ur3", include_str!("../models/ur3.json")),
@@ -45,7 +47,10 @@ pub fn bundled_models() -> impl Iterator<Item = &'static str> {
 /// The JSON text (the [`crate::RobotModel`] form) of the bundled model called `name`, for a
 /// reader of its own (the wasm module reads it with the browser's `JSON.parse`).
 pub fn bundled_model_json(name: &str) -> Option<&'static str> {
-    BUNDLED.iter().find(|(n, _)| *n == name).map(|(_, text)| *text)
+    BUNDLED
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, text)| *text)
 }
 
 /// [`KinematicsError::UnknownModel`] for `name`, listing `extra` names and the bundled ones.

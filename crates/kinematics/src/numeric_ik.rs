@@ -16,9 +16,9 @@ use nalgebra::{Matrix4, Matrix6, Vector3, Vector6};
 
 use crate::chain::Chain;
 use crate::error::{check_finite, Result};
-use crate::robot::Link;
 use crate::joints::MAX_LINKS;
 use crate::robot::JointKind;
+use crate::robot::Link;
 use crate::transform::transform_from_row_major;
 
 /// How close `fkine(solution)` is to the target for a solution to count: every element of the
@@ -126,111 +126,111 @@ impl Kinematic for Chain {
     }
 }
 
-    /// `q` moved into the limits: a revolute joint outside its range first by a whole turn (if
-    /// that lands inside), then every joint clamped.
+/// `q` moved into the limits: a revolute joint outside its range first by a whole turn (if
+/// that lands inside), then every joint clamped.
 fn project_into_limits(arm: &impl Kinematic, q: &mut [f64]) {
-        use std::f64::consts::TAU;
-        for (v, link) in q.iter_mut().zip(arm.links()) {
-            let [lo, hi] = link.qlim;
-            if link.kind == JointKind::Revolute && !(lo..=hi).contains(v) {
-                let turns = ((lo - *v) / TAU).ceil();
-                let w = *v + turns * TAU;
-                if (lo..=hi).contains(&w) {
-                    *v = w;
-                }
-            }
-            #[allow(clippy::manual_clamp)] // no float formatting in the module (see error.rs)
-            {
-                *v = v.max(lo).min(hi);
+    use std::f64::consts::TAU;
+    for (v, link) in q.iter_mut().zip(arm.links()) {
+        let [lo, hi] = link.qlim;
+        if link.kind == JointKind::Revolute && !(lo..=hi).contains(v) {
+            let turns = ((lo - *v) / TAU).ceil();
+            let w = *v + turns * TAU;
+            if (lo..=hi).contains(&w) {
+                *v = w;
             }
         }
+        #[allow(clippy::manual_clamp)] // no float formatting in the module (see error.rs)
+        {
+            *v = v.max(lo).min(hi);
+        }
     }
+}
 
-    /// One Levenberg–Marquardt descent from `seed` (inside the limits): the joint vector it ends
-    /// at, if `fkine` of it is within [`IK_TOLERANCE`] of `target` element by element.
+/// One Levenberg–Marquardt descent from `seed` (inside the limits): the joint vector it ends
+/// at, if `fkine` of it is within [`IK_TOLERANCE`] of `target` element by element.
 pub(crate) fn lm_from(
-        arm: &impl Kinematic,
-        target: &Matrix4<f64>,
-        seed: &[f64],
-        max_iterations: usize,
-    ) -> Option<Vec<f64>> {
-        let n = arm.links().len();
-        let mut q = seed.to_vec();
-        project_into_limits(arm, &mut q);
-        let mut jac = [0.0; 6 * MAX_LINKS];
-        let j = &mut jac[..6 * n];
-        let mut t = arm.pose_and_jacobian(&q, j);
-        let mut e = pose_error(&t, target);
-        let mut cost = e.norm_squared();
-        let mut lambda = LAMBDA_START;
-        let mut stalled = 0;
-        let mut trial = vec![0.0; n];
-        for _ in 0..max_iterations {
-            if cost.sqrt() < CONVERGED {
+    arm: &impl Kinematic,
+    target: &Matrix4<f64>,
+    seed: &[f64],
+    max_iterations: usize,
+) -> Option<Vec<f64>> {
+    let n = arm.links().len();
+    let mut q = seed.to_vec();
+    project_into_limits(arm, &mut q);
+    let mut jac = [0.0; 6 * MAX_LINKS];
+    let j = &mut jac[..6 * n];
+    let mut t = arm.pose_and_jacobian(&q, j);
+    let mut e = pose_error(&t, target);
+    let mut cost = e.norm_squared();
+    let mut lambda = LAMBDA_START;
+    let mut stalled = 0;
+    let mut trial = vec![0.0; n];
+    for _ in 0..max_iterations {
+        if cost.sqrt() < CONVERGED {
+            break;
+        }
+        // (J Jᵀ + λ I) y = e, Δq = Jᵀ y
+        let mut a =
+            Matrix6::from_fn(|r, c| (0..n).map(|k| j[r * n + k] * j[c * n + k]).sum::<f64>());
+        for d in 0..6 {
+            a[(d, d)] += lambda;
+        }
+        let Some(chol) = a.cholesky() else {
+            lambda = (lambda * 4.0).min(LAMBDA_MAX);
+            continue;
+        };
+        let y = chol.solve(&e);
+        for (k, v) in trial.iter_mut().enumerate() {
+            *v = q[k] + (0..6).map(|r| j[r * n + k] * y[r]).sum::<f64>();
+        }
+        project_into_limits(arm, &mut trial);
+        // the pose first: a refused step costs no Jacobian
+        let t2 = arm.pose(&trial);
+        let e2 = pose_error(&t2, target);
+        let cost2 = e2.norm_squared();
+        if cost2 < cost {
+            // a descent that has stalled far from the target is a local minimum (often
+            // against a limit): give up on this seed, the next one is likelier
+            stalled = if cost2 > STALL * cost && cost2 > 1e-12 {
+                stalled + 1
+            } else {
+                0
+            };
+            if stalled >= STALL_STEPS {
                 break;
             }
-            // (J Jᵀ + λ I) y = e, Δq = Jᵀ y
-            let mut a =
-                Matrix6::from_fn(|r, c| (0..n).map(|k| j[r * n + k] * j[c * n + k]).sum::<f64>());
-            for d in 0..6 {
-                a[(d, d)] += lambda;
-            }
-            let Some(chol) = a.cholesky() else {
-                lambda = (lambda * 4.0).min(LAMBDA_MAX);
-                continue;
-            };
-            let y = chol.solve(&e);
-            for (k, v) in trial.iter_mut().enumerate() {
-                *v = q[k] + (0..6).map(|r| j[r * n + k] * y[r]).sum::<f64>();
-            }
-            project_into_limits(arm, &mut trial);
-            // the pose first: a refused step costs no Jacobian
-            let t2 = arm.pose(&trial);
-            let e2 = pose_error(&t2, target);
-            let cost2 = e2.norm_squared();
-            if cost2 < cost {
-                // a descent that has stalled far from the target is a local minimum (often
-                // against a limit): give up on this seed, the next one is likelier
-                stalled = if cost2 > STALL * cost && cost2 > 1e-12 {
-                    stalled + 1
-                } else {
-                    0
-                };
-                if stalled >= STALL_STEPS {
-                    break;
-                }
-                q.copy_from_slice(&trial);
-                t = arm.pose_and_jacobian(&q, j);
-                e = e2;
-                cost = cost2;
-                lambda = (lambda / 3.0).max(LAMBDA_MIN);
-            } else {
-                lambda *= 4.0;
-                if lambda > LAMBDA_MAX {
-                    break; // no step lowers the error: a local minimum or a limit
-                }
+            q.copy_from_slice(&trial);
+            t = arm.pose_and_jacobian(&q, j);
+            e = e2;
+            cost = cost2;
+            lambda = (lambda / 3.0).max(LAMBDA_MIN);
+        } else {
+            lambda *= 4.0;
+            if lambda > LAMBDA_MAX {
+                break; // no step lowers the error: a local minimum or a limit
             }
         }
-        (pose_gap(&t, target) <= IK_TOLERANCE).then_some(q)
     }
+    (pose_gap(&t, target) <= IK_TOLERANCE).then_some(q)
+}
 
-    /// The `k`-th spread seed (from 1): a Halton point inside the joint limits (a revolute
-    /// joint wider than a turn is seeded within one turn of the middle of its range).
+/// The `k`-th spread seed (from 1): a Halton point inside the joint limits (a revolute
+/// joint wider than a turn is seeded within one turn of the middle of its range).
 fn seed(arm: &impl Kinematic, k: usize) -> Vec<f64> {
-        use std::f64::consts::{PI, TAU};
-        arm.links()
-            .iter()
-            .enumerate()
-            .map(|(i, l)| {
-                let [mut lo, mut hi] = l.qlim;
-                if l.kind == JointKind::Revolute && hi - lo > TAU {
-                    let mid = 0.5 * (lo + hi);
-                    (lo, hi) = (mid - PI, mid + PI);
-                }
-                lo + (hi - lo) * halton(k, PRIMES[i % PRIMES.len()])
-            })
-            .collect()
-    }
+    use std::f64::consts::{PI, TAU};
+    arm.links()
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            let [mut lo, mut hi] = l.qlim;
+            if l.kind == JointKind::Revolute && hi - lo > TAU {
+                let mid = 0.5 * (lo + hi);
+                (lo, hi) = (mid - PI, mid + PI);
+            }
+            lo + (hi - lo) * halton(k, PRIMES[i % PRIMES.len()])
+        })
+        .collect()
+}
 
 impl Chain {
     /// Every distinct solution the numeric IK finds for the world pose `target` (4 × 4), inside
@@ -296,6 +296,8 @@ pub(crate) fn solve(
             .map(|(a, b)| (a - b).powi(2))
             .sum::<f64>()
     };
-    found.sort_by(|a, b| dist(a).total_cmp(&dist(b)));
+    // Insertion sort of at most restarts + 1 solutions: the standard library's stable sort of a
+    // Vec<Vec<f64>> cost the wasm module 15 KB (twiggy, 2026-12-21).
+    crate::math::sort_small_by(&mut found, |a, b| dist(a) < dist(b));
     found
 }

@@ -8,8 +8,8 @@ use crate::collision::Contact;
 use crate::error::{check_range, Jump, KinematicsError, Result, Singularity, TimeProblem};
 use crate::ik::Configuration;
 use crate::jog::JUMP_SLACK;
-use crate::program::{Move, Program};
 use crate::joints::Joints;
+use crate::program::{Move, Program};
 use crate::robot::Robot;
 use crate::traj::{ctraj, jtraj, JointTrajectory, Time, MAX_JOINT_VALUE, MAX_SAMPLES, MIN_STEP};
 
@@ -167,6 +167,10 @@ impl Robot {
     /// `NotFinite`/`OutOfRange`, and [`KinematicsError::UnsupportedGeometry`]
     /// for an arm that is not of the PUMA family with a `MoveL`.
     pub fn plan_program(&self, program: &Program, options: &PlanOptions) -> Result<ProgramPlan> {
+        // Every point of the robot's length, then the rest of the form (as `validate_program`).
+        if let Some(p) = self.wrong_length_points(program).into_iter().next() {
+            return Err(p.error);
+        }
         program.validate()?;
         let dt = options.dt;
         if !(dt.is_finite() && dt >= MIN_STEP) {
@@ -179,6 +183,13 @@ impl Robot {
         }
         let qdmax = match &options.qdmax {
             Some(v) => {
+                if v.len() != self.dof() {
+                    return Err(KinematicsError::WrongLength {
+                        what: "joint speed limits qdmax",
+                        expected: self.dof(),
+                        length: v.len(),
+                    });
+                }
                 check_range("joint speed limits qdmax", v, MAX_JOINT_VALUE)?;
                 Some(v.map(f64::abs))
             }
@@ -198,10 +209,6 @@ impl Robot {
                 value: dt,
                 limit: duration / (MAX_SAMPLES - program.moves.len() - 1) as f64,
             });
-        }
-        // Every point of the robot's length before any is used.
-        if let Some(p) = self.wrong_length_points(program).into_iter().next() {
-            return Err(p.error);
         }
         let zero = Joints::filled(self.dof(), 0.0);
         let point = |name: &str| program.point(name).expect("validated").q;
@@ -333,7 +340,8 @@ impl Robot {
                 let q_to = point(to);
                 let mine = |kind: &str| problems[first..].iter().any(|p| p.error.kind() == kind);
                 let out = !self.within_limits(&q_to);
-                let touching = mine("Collision") && self.overlap(&q_to, self.body_sizes()).is_some();
+                let touching =
+                    mine("Collision") && self.overlap(&q_to, self.body_sizes()).is_some();
                 for p in problems[first..].iter_mut() {
                     let kind = p.error.kind();
                     if (out && kind == "OutOfLimits") || (touching && kind == "Collision") {
@@ -353,6 +361,16 @@ impl Robot {
             ends,
             problems,
         })
+    }
+
+    /// What is wrong with `program`'s form for this arm, without planning it: its points'
+    /// lengths (each the arm's [`Robot::dof`]) and then [`Program::placed_problems`]. What a
+    /// reader of a file or a link asks before it takes a program in; [`Robot::check_program`]
+    /// reports these first.
+    pub fn validate_program(&self, program: &Program) -> Vec<PlanProblem> {
+        let mut problems = self.wrong_length_points(program);
+        problems.extend(program.placed_problems());
+        problems
     }
 
     /// The points whose joint vector is not of the robot's length: an
@@ -393,8 +411,7 @@ impl Robot {
         program: &Program,
         options: &PlanOptions,
     ) -> Result<Vec<PlanProblem>> {
-        let mut invalid = program.placed_problems();
-        invalid.extend(self.wrong_length_points(program));
+        let invalid = self.validate_program(program);
         if !invalid.is_empty() {
             return Ok(invalid);
         }

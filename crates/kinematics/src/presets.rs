@@ -2,7 +2,6 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-
 use crate::robot::{DhConvention, Link, NamedPose, Robot, RobotModel, NJOINTS};
 
 const DEG: f64 = std::f64::consts::PI / 180.0;

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{KinematicsError, ProgramProblem, Result};
 use crate::joints::Joints;
-use crate::robot::{MAX_JOINT_ANGLE};
+use crate::robot::MAX_JOINT_ANGLE;
 use crate::traj::MIN_DURATION;
 
 /// The value of a program's `format` field.

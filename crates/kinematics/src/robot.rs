@@ -558,6 +558,7 @@ impl Robot {
         robot.puma = PumaGeometry::of(&robot);
         robot.puma_shape = robot.is_puma_shape();
         robot.body_sizes = crate::BodySizes::for_robot(&robot);
+        robot.fit_bodies_to_arm();
         Ok(robot)
     }
 

@@ -5,7 +5,7 @@
 mod common;
 use common::*;
 use puma_kinematics::nalgebra::Matrix4;
-use puma_kinematics::{IkSolver, Joints, KinematicsError as E, Robot};
+use puma_kinematics::{IkSolver, Joints, KinematicsError as E, NumericIk, Robot};
 
 const TOL: f64 = 1e-9;
 
@@ -567,7 +567,10 @@ fn every_accepted_model_gives_finite_results() {
     let mut rng = Rng::new(308);
     let mut solved = 0;
     for _ in 0..400 {
-        let robot = Robot::new(random_model(&mut rng)).expect("inside every bound");
+        let mut robot = Robot::new(random_model(&mut rng)).expect("inside every bound");
+        // A few restarts: finiteness, not the search, is what this test is about (the full 100
+        // made it 20 s in release and minutes under wasm).
+        robot.set_numeric_ik(NumericIk { restarts: 3, ..NumericIk::default() });
         let lim = robot.qlim();
         for k in 0..10 {
             let q: [f64; 6] = match k {

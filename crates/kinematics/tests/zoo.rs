@@ -6,7 +6,7 @@
 
 mod common;
 use common::*;
-use puma_kinematics::{bundled_models, Chain, KinematicsError, NumericIk, IK_TOLERANCE};
+use puma_kinematics::{bundled_models, Chain, KinematicsError, NumericIk, Robot, IK_TOLERANCE};
 use serde_json::Value;
 
 fn fixture(name: &str) -> Value {
@@ -58,6 +58,38 @@ fn every_bundled_model_loads_and_equals_the_toolboxs_fkine_and_jacob0() {
         // the model's JSON round-trips
         let again = Chain::new(chain.model()).unwrap();
         assert_eq!(again, chain, "{name}");
+        // The Robot of the same model: the same numbers through its own link-frame updates, and
+        // its smallest singular value that of nalgebra's SVD of the same Jacobian.
+        let robot = Robot::bundled(name).unwrap();
+        assert_eq!(robot.dof(), chain.dof());
+        for case in want["cases"].as_array().unwrap() {
+            let q = vec_f64(&case["q"]);
+            let dt = mat_diff(&robot.fkine(&q).unwrap(), &matrix4(&case["T"]));
+            assert!(dt <= 1e-12, "{name}: Robot fkine off by {dt:e}");
+            let j = robot.jacob0(&q).unwrap();
+            let row_major: Vec<f64> = (0..6 * chain.dof())
+                .map(|i| j[(i / chain.dof(), i % chain.dof())])
+                .collect();
+            let dj = max_diff(&row_major, &rows(&case["jacob0"]).concat());
+            assert!(dj <= 1e-10, "{name}: Robot jacob0 off by {dj:e}");
+            let m = robot.manipulability(&q).unwrap();
+            assert!(
+                (m - case["manipulability"].as_f64().unwrap()).abs() <= 1e-9,
+                "{name}: Robot manipulability {m}"
+            );
+            let svd = j.clone().svd(false, false).singular_values;
+            let want_sv = svd.iter().copied().fold(f64::INFINITY, f64::min);
+            let sv = robot.min_singular_value(&q).unwrap();
+            assert!(
+                (sv - want_sv).abs() <= 1e-7 * (1.0 + want_sv),
+                "{name}: σ_min {sv} vs SVD {want_sv}"
+            );
+            let frames = robot.fkine_all(&q).unwrap();
+            let chain_frames = chain.fkine_all(&q).unwrap();
+            for (a, b) in frames.iter().zip(&chain_frames) {
+                assert!(mat_diff(a, b) <= 1e-12, "{name}: fkine_all");
+            }
+        }
     }
     println!("24 models × 20 poses: fkine within {worst_t:e}, jacob0 within {worst_j:e}");
     assert!(

@@ -197,7 +197,11 @@ pub fn joints(what: &str, value: &JsValue, dof: usize) -> JsResult<Vec<f64>> {
 /// A joint vector of an arm not known here (a free function's): 1 to 12 numbers, which the
 /// core checks against each other.
 pub fn any_joints(what: &str, value: &JsValue) -> JsResult<Vec<f64>> {
-    numbers(what, value, Len::Multiple(1, puma_kinematics::MAX_LINKS as u32))
+    numbers(
+        what,
+        value,
+        Len::Multiple(1, puma_kinematics::MAX_LINKS as u32),
+    )
 }
 
 /// Joint vectors one after the other, flattened (k × dof numbers).

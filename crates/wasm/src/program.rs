@@ -176,7 +176,13 @@ fn point(value: &JsValue, path: &str) -> Read<TaughtPoint> {
     let q = q
         .dyn_ref::<Array>()
         .filter(|a| (1..=MAX_LINKS).contains(&(a.length() as usize)))
-        .ok_or_else(|| invalid(&q_path, ProgramProblem::WrongType, "array of 1 to 12 numbers"))?;
+        .ok_or_else(|| {
+            invalid(
+                &q_path,
+                ProgramProblem::WrongType,
+                "array of 1 to 12 numbers",
+            )
+        })?;
     let mut joints = Joints::filled(q.length() as usize, 0.0);
     for (i, x) in joints.iter_mut().enumerate() {
         *x = q
@@ -498,7 +504,7 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Program | string")] program: JsValue,
     ) -> JsResult<JsValue> {
-        check_with(&program, |p| Ok(p.placed_problems()))
+        check_with(&program, |p| Ok(self.core().validate_program(p)))
     }
 
     /// Checks a program before it runs: `{ok, problems}`, each problem

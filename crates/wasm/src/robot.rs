@@ -268,7 +268,10 @@ impl Robot {
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] q: JsValue,
     ) -> JsResult<Float64Array> {
-        self.inner.fkine(&self.q_arg(&q)?).map(|t| matrix4_out(&t)).js()
+        self.inner
+            .fkine(&self.q_arg(&q)?)
+            .map(|t| matrix4_out(&t))
+            .js()
     }
 
     /// `fkine` into a caller's `Float64Array(16)` instead of a new one, for

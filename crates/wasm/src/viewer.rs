@@ -573,20 +573,24 @@ fn arm_status(core: &puma_kinematics::Robot, q: &[f64]) -> ArmStatus {
             status.add_contact(index(c.a), index(c.b), c.distance);
         }
     }
-    status.singularities = core.singularities(q).ok().flatten().map(|s| SingularityStatus {
-        wrist: SingularityDistance {
-            value: s.wrist,
-            near: Singularities::WRIST_NEAR,
-        },
-        elbow: SingularityDistance {
-            value: s.elbow,
-            near: Singularities::ELBOW_NEAR,
-        },
-        shoulder: SingularityDistance {
-            value: s.shoulder,
-            near: Singularities::SHOULDER_NEAR,
-        },
-    });
+    status.singularities = core
+        .singularities(q)
+        .ok()
+        .flatten()
+        .map(|s| SingularityStatus {
+            wrist: SingularityDistance {
+                value: s.wrist,
+                near: Singularities::WRIST_NEAR,
+            },
+            elbow: SingularityDistance {
+                value: s.elbow,
+                near: Singularities::ELBOW_NEAR,
+            },
+            shoulder: SingularityDistance {
+                value: s.shoulder,
+                near: Singularities::SHOULDER_NEAR,
+            },
+        });
     status
 }
 

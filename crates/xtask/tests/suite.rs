@@ -18,6 +18,7 @@ fn the_node_step_has_the_files_that_never_launch_chromium() {
     let files = test_files().unwrap();
     let (node, browser) = (names(&files.node), names(&files.browser));
     for name in [
+        "error-schema.test.mjs",
         "i18n.test.mjs",
         "js-api.test.mjs",
         "model-script.test.mjs",
@@ -27,6 +28,7 @@ fn the_node_step_has_the_files_that_never_launch_chromium() {
         "types.test.mjs",
         "url.test.mjs",
         "workspace-api.test.mjs",
+        "zoo-api.test.mjs",
     ] {
         assert!(node.iter().any(|n| n == name), "{name} in {node:?}");
     }
