@@ -12,6 +12,11 @@
 // SplitMix64, in BigInt), check once that the results are right, and report
 // ns per pose. The "flat" report then makes 200,000 unfreed ikine + jtraj
 // calls and shows that neither the time per call nor the memory grows.
+//
+// `robot.ikineLM` is timed on the Robotics Toolbox's own targets
+// (tests/fixtures/ikine-lm-baseline.json: 50 a model for its 24 DH arms, each
+// seeded from the same q0 the toolbox's `ikine_LM` was), checked first, and
+// reported against the toolbox's median time a solve from Python.
 
 import { readFileSync, mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -62,6 +67,13 @@ const randomTs = randomQs.map((q) => robot.fkine(q));
 const zeros6 = new Float64Array(6);
 const jogStep = [1e-3, 0, 0, 0, 0, 0];
 // The 20-move program the native check_program_20 bench checks (shared file).
+// The toolbox's ikine_LM targets: one Robot per arm, the targets in its order.
+const LM = JSON.parse(readFileSync(join(ROOT, 'tests', 'fixtures', 'ikine-lm-baseline.json'), 'utf8'));
+const lmTargets = Object.entries(LM.models).flatMap(([name, m]) => {
+  const arm = mod.Robot.model(name);
+  return m.targets.map((t) => ({ arm, name, T: Float64Array.from(t.T.flat()), q0: Float64Array.from(t.q0) }));
+});
+
 const PROGRAM_20 = readFileSync(join(ROOT, 'crates', 'kinematics', 'benches', 'program20.json'), 'utf8');
 const PROGRAM_OPTIONS = { dt: 0.01, qdmax: [2, 2, 2, 4, 4, 4] };
 
@@ -123,6 +135,24 @@ const BENCHMARKS = [
     native: 'check_program_20',
     perCall: 1,
     fn: () => robot.checkProgram(PROGRAM_20, PROGRAM_OPTIONS),
+  },
+  {
+    name: `robot.ikineLM(T, q0) ${lmTargets.length} toolbox targets`,
+    native: null,
+    toolboxMs: LM.total.ikine_lm.median_ms,
+    perCall: 1,
+    poses: lmTargets.length,
+    fn: () => {
+      let last;
+      for (const { arm, T, q0 } of lmTargets) {
+        try {
+          last = arm.ikineLM(T, q0);
+        } catch (e) {
+          last = e;
+        }
+      }
+      return last;
+    },
   },
   {
     name: `robot.jacob0(q) ${POSES} random`,
@@ -229,6 +259,19 @@ function verify() {
       }
     }
   }
+  // ikineLM on the toolbox's targets: how many it solves to 1e-9 inside the limits.
+  let lmSolved = 0;
+  for (const { arm, T, q0 } of lmTargets) {
+    try {
+      const s = arm.ikineLM(T, q0);
+      if (s.withinLimits && maxAbsDiff(arm.fkine(s.q), T) <= TOL) lmSolved++;
+    } catch (e) {
+      if (e.kind !== 'NotSolved') throw e;
+    }
+  }
+  if (lmSolved < 0.99 * lmTargets.length) {
+    throw new Error(`bench-wasm: ikineLM solved only ${lmSolved} of ${lmTargets.length} toolbox targets`);
+  }
   const summary = {
     poses: POSES,
     first_pose: Array.from(randomQs[0]),
@@ -236,11 +279,15 @@ function verify() {
     worst_fkine_of_ikine: worstRoundTrip,
     worst_recovered_q_rad: worstRecovery,
     worst_jacobian_vs_finite_difference: worstJacobian,
+    ikine_lm_toolbox_targets: lmTargets.length,
+    ikine_lm_solved_1e9: lmSolved,
   };
   console.log(
     `bench-wasm: verified ${POSES} random poses: fkine·ikine round trip ≤ ${worstRoundTrip.toExponential(1)} ` +
       `over ${solutions} solutions, q recovered to ${worstRecovery.toExponential(1)} rad, ` +
-      `jacob0 vs finite differences ≤ ${worstJacobian.toExponential(1)}`,
+      `jacob0 vs finite differences ≤ ${worstJacobian.toExponential(1)}; ikineLM solved ${lmSolved} of ` +
+      `${lmTargets.length} toolbox targets to 1e-9 (the toolbox's ikine_LM: ` +
+      `${(100 * LM.total.ikine_lm.success_1e9).toFixed(0)} % to 1e-9, ${(100 * LM.total.ikine_lm.success_1e4).toFixed(0)} % to 1e-4)`,
   );
   return summary;
 }
@@ -371,13 +418,18 @@ function main() {
       min_ns: m.min_ns / poses,
       max_ns: m.max_ns / poses,
     };
-    const native = nativeNs(bench.native);
+    const native = bench.native === null ? null : nativeNs(bench.native);
     r.native = bench.native;
     r.native_ns = native === null ? null : (native * bench.perCall) / poses;
     r.ratio = native === null ? null : r.median_ns / r.native_ns;
+    if (bench.toolboxMs) {
+      r.toolbox_median_ms = bench.toolboxMs;
+      r.faster_than_toolbox = (bench.toolboxMs * 1e6) / r.median_ns;
+    }
     results.push(r);
-    const ratio =
-      r.ratio === null
+    const ratio = bench.toolboxMs
+      ? `the toolbox's ikine_LM from Python ${bench.toolboxMs.toFixed(2)} ms: ×${r.faster_than_toolbox.toFixed(0)} faster`
+      : r.ratio === null
         ? `native ${bench.native}: run cargo bench first`
         : `native ${r.native_ns.toFixed(1)} ns, ×${r.ratio.toFixed(2)}`;
     console.log(

@@ -89,6 +89,28 @@ test('every bundled arm solves the poses its own fkine makes: ≥ 99 % to 1e-9, 
   assert.ok(solved >= 0.99 * tried, `solved ${solved} of ${tried}`);
 });
 
+test('robot.ikineLM solves the toolbox\'s own ikine_LM targets to 1e-9, where the toolbox reaches 1e-4', () => {
+  const lm = JSON.parse(readFileSync(fileURLToPath(new URL('tests/fixtures/ikine-lm-baseline.json', root)), 'utf8'));
+  let solved = 0;
+  let tried = 0;
+  for (const [name, m] of Object.entries(lm.models)) {
+    const robot = Robot.model(name);
+    for (const t of m.targets.slice(0, 10)) {
+      tried++;
+      const T = Float64Array.from(t.T.flat());
+      try {
+        const s = robot.ikineLM(T, t.q0);
+        assert.equal(s.config, null);
+        if (s.withinLimits && maxDiff(robot.fkine(s.q), T) <= 1e-9) solved++;
+      } catch (e) {
+        assert.equal(e.kind, 'NotSolved', `${name}: ${e.message}`);
+      }
+    }
+  }
+  assert.ok(solved >= 0.99 * tried, `ikineLM solved ${solved} of ${tried}`);
+  assert.equal(lm.total.ikine_lm.success_1e9, 0, 'the toolbox\'s defaults stop at about 1e-4');
+});
+
 test('a jog step of every bundled arm moves the tool by what it asked, or says why not', () => {
   let moved = 0;
   for (const [name, { cases }] of Object.entries(zoo.models)) {

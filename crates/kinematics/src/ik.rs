@@ -470,6 +470,34 @@ impl Robot {
             .collect())
     }
 
+    /// The numeric IK's first solution for `target` (toolbox `ikine_LM`), for any arm, the PUMA
+    /// family's too: Levenberg–Marquardt from `qref`, then from the robot's spread restarts
+    /// until one reaches `target` to [`crate::IK_TOLERANCE`] inside the limits.
+    ///
+    /// # Errors
+    /// [`KinematicsError::NotATransform`] if `target` is not rigid, [`KinematicsError::NotSolved`]
+    /// when no seed leads to a solution, and [`Robot::joints`]'s errors for `qref`.
+    pub fn ikine_lm(&self, target: &Matrix4<f64>, qref: &[f64]) -> Result<IkSolution> {
+        let qref = self.joints(qref)?;
+        is_rigid(target).map_err(NotRigid::into_error)?;
+        let first = crate::NumericIk {
+            max_solutions: 1,
+            ..self.numeric
+        };
+        let found = crate::numeric_ik::solve(self, target, &qref, &first);
+        let q = found.first().and_then(|q| Joints::from_slice(q)).ok_or(
+            KinematicsError::NotSolved {
+                seeds: first.restarts + 1,
+            },
+        )?;
+        Ok(IkSolution {
+            q,
+            config: None,
+            within_limits: true,
+            wrist_singular: false,
+        })
+    }
+
     /// The solution with configuration `config` (toolbox `ikine6s`/`ikine_a`).
     ///
     /// # Errors

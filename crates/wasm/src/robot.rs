@@ -3,6 +3,7 @@
 use js_sys::{Array, Float64Array};
 use puma_kinematics::{self as core, Configuration, Joints};
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 
 use crate::convert::{
     array, error, f64s, flat, joints, js_err, matrix4_out, matrix6_out, number, numbers,
@@ -364,6 +365,23 @@ impl Robot {
         let qref = joints("reference qref", &qref, self.inner.dof())?;
         let solutions = self.inner.ikine(&target, &qref).js()?;
         Ok(solutions_out(&solutions))
+    }
+
+    /// The numeric IK's first solution of the pose `T` (toolbox `ikine_LM`), for any arm:
+    /// Levenberg–Marquardt from `q0`, then from 100 spread restarts until one reaches `T` to
+    /// 1e-9 inside the limits. A plain `{config: null, withinLimits: true, wristSingular: false,
+    /// q}`; throws `NotSolved` when none does.
+    #[wasm_bindgen(js_name = ikineLM, unchecked_return_type = "IkSolution")]
+    pub fn ikine_lm(
+        &self,
+        #[wasm_bindgen(js_name = T, unchecked_param_type = "Numbers")] t: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] q0: JsValue,
+    ) -> JsResult<JsValue> {
+        let target = transform("pose T", &t)?;
+        let q0 = joints("start q0", &q0, self.inner.dof())?;
+        let solution = self.inner.ikine_lm(&target, &q0).js()?;
+        let list: js_sys::Array = solutions_out(&[solution]).unchecked_into();
+        Ok(list.get(0))
     }
 
     /// The solution with configuration `config` (toolbox letters, e.g.
