@@ -5,12 +5,12 @@ use nalgebra::{Matrix4, Vector3};
 
 use crate::color::Rgba;
 use crate::display::{Layer, Part, Primitive, ScreenPoint};
-use crate::options::SceneOptions;
+use crate::options::{LinkCorner, SceneOptions};
 use crate::scene::{axis, translation, ArmPose, Builder};
 
 /// Link radius scale per link index (see [`Part::Link`]): shoulder, upper arm, forearm, wrist
 /// (the PUMA560's; a link past the table takes the last value, see [`scale`]).
-const LINK_SCALE: [f64; 7] = [1.0, 1.0, 1.0, 0.8, 0.7, 0.7, 0.6];
+pub(crate) const LINK_SCALE: [f64; 7] = [1.0, 1.0, 1.0, 0.8, 0.7, 0.7, 0.6];
 /// Joint radius scale for joints 1–6 (an arm's joints past the sixth take the last value).
 pub(crate) const JOINT_R_SCALE: [f64; 6] = [1.0, 1.0, 0.9, 0.72, 0.68, 0.62];
 /// Joint length scale for joints 1–6 (joint 6 is a thin flange disc; an arm's joints past the
@@ -28,6 +28,25 @@ pub(crate) fn scale(table: &[f64], i: usize) -> f64 {
 pub(crate) fn flange_hub(n: usize) -> usize {
     n.saturating_sub(3)
 }
+
+/// Where the last joint's hub of an arm of `n` joints is drawn, frame `n`'s origin at `tool` and
+/// the centre of the flange hub ([`flange_hub`]) at `wrist`: `Some(start)`, a flange disc from
+/// `start` to `start +` its length past `tool` along `z_n`, so that it is not hidden inside the
+/// wrist's hubs — always without [`SceneOptions::bodies`] (the PUMA560's look), and with them
+/// when frame `n` is at that hub's centre (a spherical wrist's); `None`, centred on frame `n`
+/// like the collision check's hub (and then the link before it plugs into it).
+pub(crate) fn flange_start(
+    opt: &SceneOptions,
+    tool: &Vector3<f64>,
+    wrist: &Vector3<f64>,
+    n: usize,
+) -> Option<f64> {
+    let fh = flange_hub(n);
+    let hidden = fh + 1 < n && (tool - wrist).norm() <= EPS_LEN;
+    (opt.bodies.is_none() || hidden)
+        .then(|| 0.5 * opt.hub_length(fh) + 0.1 * opt.hub_length(n.saturating_sub(1)))
+}
+
 /// Radius of the pedestal's foot (plinth) over the column's.
 pub(crate) const PLINTH_SCALE: f64 = 1.5;
 /// Segments shorter than this (metres) are not drawn.
@@ -251,8 +270,9 @@ impl Builder<'_> {
     /// Shadow of a cylinder under a light straight overhead: the "stadium" swept by a disc of the
     /// cylinder's radius along the segment's vertical projection onto the floor.
     pub(crate) fn shadow(&mut self, s: &Solid) {
-        let z = self.opt.floor_z + 1e-4;
-        if s.a.z.max(s.b.z) < self.opt.floor_z {
+        let floor_z = self.opt.drawn_floor_z();
+        let z = floor_z + 1e-4;
+        if s.a.z.max(s.b.z) < floor_z {
             return;
         }
         let a = Vector3::new(s.a.x, s.a.y, z);
@@ -312,21 +332,22 @@ pub(crate) fn collect_solids(
 
     // Pedestal: a vertical column from the floor to just below joint 1.
     if let Some(pedestal) = look.pedestal {
-        let top = origin[0] - Vector3::z() * (0.5 * opt.joint_length * JOINT_L_SCALE[0]);
-        if top.z > opt.floor_z + EPS_LEN {
-            let foot = Vector3::new(top.x, top.y, opt.floor_z);
+        let (floor_z, pedestal_radius) = (opt.drawn_floor_z(), opt.drawn_pedestal_radius());
+        let top = origin[0] - Vector3::z() * (0.5 * opt.hub_length(0));
+        if top.z > floor_z + EPS_LEN {
+            let foot = Vector3::new(top.x, top.y, floor_z);
             solids.push(Solid {
                 a: foot,
                 b: top,
-                radius: opt.pedestal_radius,
+                radius: pedestal_radius,
                 color: pedestal,
                 part: look.part.unwrap_or(Part::Pedestal),
             });
-            let plinth = Vector3::new(top.x, top.y, (opt.floor_z + 0.03).min(top.z));
+            let plinth = Vector3::new(top.x, top.y, (floor_z + 0.03).min(top.z));
             solids.push(Solid {
                 a: foot,
                 b: plinth,
-                radius: opt.pedestal_radius * PLINTH_SCALE,
+                radius: pedestal_radius * PLINTH_SCALE,
                 color: pedestal,
                 part: look.part.unwrap_or(Part::Pedestal),
             });
@@ -335,7 +356,10 @@ pub(crate) fn collect_solids(
 
     // Joints: short cylinders along each joint's z axis, centred on the frame origin; the last
     // (joint 6 of the PUMA560) is a flange disc just past the wrist so it is not hidden inside
-    // joints 4 and 5.
+    // joints 4 and 5 (see `flange_start`).
+    let flange = (n > 0)
+        .then(|| flange_start(opt, &origin[n], &origin[flange_hub(n) + 1], n))
+        .flatten();
     let mut hubs: Vec<Option<Hub>> = vec![None; n];
     for j in 0..n {
         let m = &world[j + 1];
@@ -345,11 +369,10 @@ pub(crate) fn collect_solids(
             continue;
         }
         let z = z / zn;
-        let len = opt.joint_length * scale(&JOINT_L_SCALE, j);
-        let radius = opt.joint_radius * scale(&JOINT_R_SCALE, j);
+        let len = opt.hub_length(j);
+        let radius = opt.hub_radius(j);
         let o = origin[j + 1];
-        let (a, b) = if j + 1 == n {
-            let start = 0.5 * opt.joint_length * scale(&JOINT_L_SCALE, flange_hub(n)) + 0.1 * len;
+        let (a, b) = if let Some(start) = flange.filter(|_| j + 1 == n) {
             (o + z * start, o + z * (start + len))
         } else {
             hubs[j] = Some(Hub {
@@ -370,14 +393,19 @@ pub(crate) fn collect_solids(
     }
 
     // Links: origin i → origin i+1 through the corner point O_i + a_i·x_i, which is where the
-    // modified-DH offset a_i (along x_i) ends and d_{i+1} (along z_{i+1}) begins. Ends that sit
+    // modified-DH offset a_i (along x_i) ends and d_{i+1} (along z_{i+1}) begins (in standard
+    // DH, `LinkCorner::AlongZ`: O_i + d_{i+1}·z_i, then a_{i+1} along x_{i+1}). Ends that sit
     // on a joint centre are pulled back to just inside that joint, so the painter's sort never
     // has to order a link against the inside of the joint it plugs into.
+    let corner_axis = match opt.link_corner() {
+        LinkCorner::AlongX => 0,
+        LinkCorner::AlongZ => 2,
+    };
     for i in 0..n {
         let (p, q) = (origin[i], origin[i + 1]);
-        let x = axis(&world[i], 0);
+        let x = axis(&world[i], corner_axis);
         let corner = p + x * (q - p).dot(&x);
-        let radius = opt.link_radius * scale(&LINK_SCALE, i);
+        let radius = opt.link_radius_from(i);
         let part = look.part.unwrap_or(Part::Link(i as u8));
         let pieces: [(Vector3<f64>, Vector3<f64>); 2] =
             if (corner - p).norm() > EPS_LEN && (q - corner).norm() > EPS_LEN {
@@ -410,4 +438,133 @@ pub(crate) fn collect_solids(
         index += 1;
         index <= first || ((s.b - s.a).norm() >= EPS_LEN && s.radius > 0.0)
     });
+}
+
+#[cfg(test)]
+mod tests {
+    //! The solids drawn with `SceneOptions::bodies` are the collision check's capsules (the
+    //! kinematics crate's `capsules_in_world`, a dev-dependency here) as cylinders: the same
+    //! segments and radii, body for body.
+    use super::*;
+    use crate::options::BodyShapes;
+    use puma_kinematics::{BodySizes, DhConvention, Robot};
+
+    fn solids_of(robot: &Robot, q: &[f64]) -> (Vec<Solid>, BodySizes, Vec<Vector3<f64>>) {
+        let sizes = *robot.body_sizes();
+        let opt = SceneOptions {
+            bodies: Some(BodyShapes {
+                link_radius: sizes.link_radius.to_vec(),
+                hub_radius: sizes.hub_radius.to_vec(),
+                hub_length: sizes.hub_length.to_vec(),
+                pedestal_radius: sizes.pedestal_radius,
+                floor_z: sizes.floor_z,
+                corner: match robot.convention() {
+                    DhConvention::Modified => LinkCorner::AlongX,
+                    DhConvention::Standard => LinkCorner::AlongZ,
+                },
+            }),
+            ..SceneOptions::default()
+        };
+        let pose = ArmPose {
+            base: *robot.base(),
+            frames: robot.link_frames(q).unwrap(),
+        };
+        let c = Rgba::new(0, 0, 0, 255);
+        let look = Look {
+            link: c,
+            joint: c,
+            pedestal: Some(c),
+            part: None,
+        };
+        let mut solids = Vec::new();
+        collect_solids(&opt, &pose, &look, &mut solids);
+        let origins = (0..=pose.joints()).map(|i| pose.origin(i)).collect();
+        (solids, sizes, origins)
+    }
+
+    /// Distance of `p` from the segment `a`–`b`.
+    fn off_segment(p: &Vector3<f64>, a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
+        let d = b - a;
+        let t = if d.norm_squared() > 0.0 {
+            ((p - a).dot(&d) / d.norm_squared()).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (p - (a + d * t)).norm()
+    }
+
+    #[test]
+    fn a_derived_arms_solids_are_its_collision_capsules() {
+        let robot = Robot::bundled("ur5").unwrap();
+        let n = robot.dof();
+        for q in [[0.0; 6], [0.3, -1.2, 1.4, -0.6, 1.1, 0.2]] {
+            let (solids, sizes, o) = solids_of(&robot, &q);
+            let frames: Vec<_> = (0..=n)
+                .map(|i| {
+                    if i == 0 {
+                        *robot.base()
+                    } else {
+                        robot.base() * robot.link_frames(&q).unwrap()[i - 1]
+                    }
+                })
+                .collect();
+            let z =
+                |i: usize| Vector3::new(frames[i][(0, 2)], frames[i][(1, 2)], frames[i][(2, 2)]);
+            // the pedestal: the floor up to half joint 1's hub below frame 0
+            let pedestal = solids.iter().find(|s| s.part == Part::Pedestal).unwrap();
+            let top = o[0] - Vector3::z() * (0.5 * sizes.hub_length[0]);
+            assert!((pedestal.b - top).norm() < 1e-12);
+            assert!((pedestal.a.z - sizes.floor_z).abs() < 1e-12);
+            assert_eq!(pedestal.radius, sizes.pedestal_radius);
+            for k in 1..=n {
+                // the hub: centred on frame k along z_k, every one (the UR5's frame 6 is
+                // past its wrist, not inside it)
+                let hubs: Vec<_> = solids
+                    .iter()
+                    .filter(|s| s.part == Part::Joint(k as u8))
+                    .collect();
+                assert_eq!(hubs.len(), 1, "joint {k}");
+                let h = hubs[0];
+                let half = z(k) * (0.5 * sizes.hub_length[k - 1]);
+                assert!((h.a - (o[k] - half)).norm() < 1e-12, "hub {k}");
+                assert!((h.b - (o[k] + half)).norm() < 1e-12, "hub {k}");
+                assert_eq!(h.radius, sizes.hub_radius[k - 1], "hub {k}");
+                // the link to frame k + 1: along z_k (standard DH) to the corner, then on
+                if k == n {
+                    continue;
+                }
+                let (p, next) = (o[k], o[k + 1]);
+                let corner = p + z(k) * (next - p).dot(&z(k));
+                let links: Vec<_> = solids
+                    .iter()
+                    .filter(|s| s.part == Part::Link(k as u8))
+                    .collect();
+                let length = (corner - p).norm() + (next - corner).norm();
+                // all of it but the ends inside the hubs at frames k and k + 1
+                let inside =
+                    |j: usize| (0.5 * sizes.hub_length[j - 1]).hypot(sizes.hub_radius[j - 1]);
+                let drawn: f64 = links.iter().map(|s| (s.b - s.a).norm()).sum();
+                assert!(
+                    drawn <= length + 1e-12 && drawn >= length - inside(k) - inside(k + 1),
+                    "body {k}: {drawn} of {length} drawn"
+                );
+                for s in links {
+                    assert_eq!(s.radius, sizes.link_radius[k - 1], "body {k}");
+                    let on = |a, b| off_segment(&s.a, a, b).max(off_segment(&s.b, a, b)) < 1e-9;
+                    assert!(on(&p, &corner) || on(&corner, &next), "body {k}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_pumas_last_hub_is_drawn_past_its_wrist() {
+        // Table 1: frames 4, 5 and 6 share the wrist centre, where hub 6 would be hidden
+        let robot = Robot::puma560();
+        let (solids, sizes, o) = solids_of(&robot, &[0.0; 6]);
+        let flange = solids.iter().find(|s| s.part == Part::Joint(6)).unwrap();
+        let start = 0.5 * sizes.hub_length[3] + 0.1 * sizes.hub_length[5];
+        assert!(((flange.a - o[6]).norm() - start).abs() < 1e-12);
+        assert!(((flange.b - flange.a).norm() - sizes.hub_length[5]).abs() < 1e-12);
+    }
 }

@@ -3,7 +3,7 @@
 
 use nalgebra::Vector3;
 
-use crate::arm::{flange_hub, scale, JOINT_L_SCALE, PLINTH_SCALE};
+use crate::arm::{flange_hub, flange_start, scale, JOINT_L_SCALE, PLINTH_SCALE};
 use crate::camera::Camera;
 use crate::options::SceneOptions;
 use crate::scene::ArmPose;
@@ -42,12 +42,27 @@ pub const FRAME_MARGIN: f64 = 0.04;
 /// an arm stretched out sideways near the horizontal leaves the canvas there.
 pub const SIDE_REACH: f64 = 0.62;
 
-/// How far the drawn flange of an arm of `n` joints sticks out past its tool frame (frame 6 of
-/// the PUMA560) along its approach axis, metres.
-pub(crate) fn flange_length(options: &SceneOptions, n: usize) -> f64 {
-    let joint = options.joint_length.abs();
-    0.5 * joint * scale(&JOINT_L_SCALE, flange_hub(n))
-        + 1.1 * joint * scale(&JOINT_L_SCALE, n.saturating_sub(1))
+/// How far the drawn flange of an arm of `n` joints, its frame origins `o` (0…n),
+/// sticks out past its tool frame (frame 6 of the PUMA560) along its approach axis, metres: the
+/// flange disc's far end, or half the last hub's length when it is centred on the tool frame
+/// (see [`flange_start`]).
+pub(crate) fn flange_length(options: &SceneOptions, o: &[Vector3<f64>], n: usize) -> f64 {
+    if options.bodies.is_none() {
+        let joint = options.joint_length.abs();
+        return 0.5 * joint * scale(&JOINT_L_SCALE, flange_hub(n))
+            + 1.1 * joint * scale(&JOINT_L_SCALE, n.saturating_sub(1));
+    }
+    if n == 0 {
+        return 0.0;
+    }
+    let last = options.hub_length(n - 1).abs();
+    match flange_start(options, &o[n], &o[flange_hub(n) + 1], n) {
+        // the disc's start (half the flange hub's length and a tenth of its own) and its
+        // length, summed as above: the PUMA560's bodies frame it to the last bit as its
+        // defaults do
+        Some(_) => 0.5 * options.hub_length(flange_hub(n)).abs() + 1.1 * last,
+        None => 0.5 * last,
+    }
 }
 
 /// Appends world points (metres) whose hull holds the arm drawn at `pose` with `options`: a cube
@@ -56,14 +71,23 @@ pub(crate) fn flange_length(options: &SceneOptions, n: usize) -> f64 {
 /// ghost arm. `pose` must be finite.
 pub(crate) fn drawn_extent(pose: &ArmPose, options: &SceneOptions, out: &mut Vec<Vector3<f64>>) {
     // every drawn joint (a cylinder about its frame origin) lies in a cube of this half-size
-    let pad = options
-        .joint_radius
-        .abs()
-        .max(options.link_radius.abs())
-        .max(0.5 * options.joint_length.abs());
+    let pad = match &options.bodies {
+        None => options
+            .joint_radius
+            .abs()
+            .max(options.link_radius.abs())
+            .max(0.5 * options.joint_length.abs()),
+        Some(b) => b
+            .hub_radius
+            .iter()
+            .chain(&b.link_radius)
+            .map(|r| r.abs())
+            .chain(b.hub_length.iter().map(|l| 0.5 * l.abs()))
+            .fold(0.0, f64::max),
+    };
     let n = pose.joints();
-    for i in 0..=n {
-        let c = pose.origin(i);
+    let o: Vec<Vector3<f64>> = (0..=n).map(|i| pose.origin(i)).collect();
+    for &c in &o {
         for k in 0..8 {
             let corner = |bit: usize| if k & bit == 0 { -pad } else { pad };
             out.push(c + Vector3::new(corner(1), corner(2), corner(4)));
@@ -71,7 +95,7 @@ pub(crate) fn drawn_extent(pose: &ArmPose, options: &SceneOptions, out: &mut Vec
     }
     let tool = pose.tool();
     let approach = Vector3::new(tool[(0, 2)], tool[(1, 2)], tool[(2, 2)]);
-    out.push(pose.origin(n) + approach * flange_length(options, n));
+    out.push(o[n] + approach * flange_length(options, &o, n));
 }
 
 impl Reach {
@@ -106,15 +130,15 @@ impl Reach {
         let o: Vec<Vector3<f64>> = (0..=n).map(|i| pose.origin(i)).collect();
         let rho = if n >= 2 { (o[2] - o[1]).norm() } else { 0.0 };
         let s: f64 = (2..n).map(|i| (o[i + 1] - o[i]).norm()).sum();
-        let radius = (rho * rho + s * s).sqrt() + flange_length(options, n);
+        let radius = (rho * rho + s * s).sqrt() + flange_length(options, &o, n);
         if !(radius.is_finite() && rho + s > 1e-3) {
             return None;
         }
         Some(Self {
             center: o[1],
             radius,
-            floor_z: options.floor_z,
-            foot_radius: options.pedestal_radius.abs() * PLINTH_SCALE,
+            floor_z: options.drawn_floor_z(),
+            foot_radius: options.drawn_pedestal_radius().abs() * PLINTH_SCALE,
         })
     }
 

@@ -8,7 +8,9 @@
 //! Conventions: metres and radians; world z is up; `ArmPose::base` is the world pose of frame 0
 //! (the shoulder, as in the paper) and `ArmPose::frames[i]` is ⁰T₍ᵢ₊₁₎, one per joint (modified
 //! DH: z of frame i is joint i's axis). Screen coordinates are device px (CSS px × DPR), origin top-left, y down.
-//! The floor (default z = −0.672 m) and pedestal are visual only.
+//! The bodies — pedestal, hubs, links — and the floor are drawn with [`SceneOptions::bodies`]
+//! when it is set (the collision check's sizes, from the kinematics crate), else with the
+//! PUMA560's (floor at z = −0.672 m), which are the same numbers (`tests/bodies.rs`).
 //!
 //! ```
 //! use nalgebra::{Matrix4, Vector3};
@@ -63,7 +65,7 @@ pub use display::{
 pub use drag::{DragStep, Grab, Pointer, GRAB_PX, RING_SCALE, TOOL_GRAB_PX, TOUCH_TARGET_PX};
 pub use framing::{Reach, FRAME_MARGIN, SIDE_REACH};
 pub use ghosts::{GhostArm, GhostArmError, GhostStyle, FADED_GHOST_ALPHA, MAX_GHOST_ARMS};
-pub use options::SceneOptions;
+pub use options::{BodyShapes, LinkCorner, SceneOptions};
 pub use scene::{lambert, ArmPose, Scene};
 pub use shell::{WorkspaceShell, MERIDIANS, RING_STEP_DEG};
 pub use state::ViewState;

@@ -2,6 +2,7 @@
 
 use nalgebra::{Matrix4, Vector3};
 
+use crate::arm::{scale, JOINT_L_SCALE, JOINT_R_SCALE, LINK_SCALE};
 use crate::color::Palette;
 use crate::ghosts::GhostArm;
 use crate::shell::WorkspaceShell;
@@ -14,6 +15,7 @@ use std::sync::Arc;
 #[derive(Debug, Clone, PartialEq)]
 pub struct SceneOptions {
     /// World z of the floor, metres (the PUMA560's shoulder is 0.672 m above it). Default −0.672.
+    /// Ignored when [`SceneOptions::bodies`] is set (its `floor_z` is drawn).
     pub floor_z: f64,
     /// Grid spacing, metres (default 0.1).
     pub grid_spacing: f64,
@@ -50,14 +52,24 @@ pub struct SceneOptions {
     /// Longest cylinder section along its axis, metres: longer links are split so the painter's
     /// sort stays right where links meet joints (default 0.12).
     pub max_section_length: f64,
-    /// Radius of the upper arm, metres; other links are proportionally thinner (default 0.05).
+    /// Radius of the upper arm, metres; other links are proportionally thinner (default 0.05,
+    /// the PUMA560's). Ignored when [`SceneOptions::bodies`] is set.
     pub link_radius: f64,
-    /// Radius of joints 1 and 2, metres; wrist joints are smaller (default 0.065).
+    /// Radius of joints 1 and 2, metres; wrist joints are smaller (default 0.065). Ignored when
+    /// [`SceneOptions::bodies`] is set.
     pub joint_radius: f64,
-    /// Length of joints 1 and 2 along their axes, metres (default 0.12).
+    /// Length of joints 1 and 2 along their axes, metres (default 0.12). Ignored when
+    /// [`SceneOptions::bodies`] is set.
     pub joint_length: f64,
-    /// Pedestal column radius, metres (default 0.09).
+    /// Pedestal column radius, metres (default 0.09). Ignored when [`SceneOptions::bodies`] is
+    /// set.
     pub pedestal_radius: f64,
+    /// The arm's bodies joint by joint, as the collision check has them (the kinematics
+    /// crate's `Robot::body_sizes`): when set, the pedestal, hubs, links and floor are drawn —
+    /// and grabbed, framed, ghosted and tinted — with these sizes instead of `link_radius`,
+    /// `joint_radius`, `joint_length`, `pedestal_radius` and `floor_z` scaled by the PUMA560's
+    /// proportions. `None` (the default) draws the PUMA560's.
+    pub bodies: Option<BodyShapes>,
     /// Triad axis length, metres (default 0.15).
     pub triad_length: f64,
     /// Total length of a joint axis line, metres, centred on the frame origin (default 0.35).
@@ -147,6 +159,7 @@ impl Default for SceneOptions {
             joint_radius: 0.065,
             joint_length: 0.12,
             pedestal_radius: 0.09,
+            bodies: None,
             triad_length: 0.15,
             joint_axis_length: 0.35,
             line_width: 2.0,
@@ -175,6 +188,118 @@ impl Default for SceneOptions {
                 Cow::Borrowed("shoulder"),
             ],
             palette: Palette::default(),
+        }
+    }
+}
+
+/// Which axis of frame `k` a link leaves frame `k`'s origin along, to the corner where it turns
+/// towards frame `k + 1`'s origin (the foot of the perpendicular from there).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LinkCorner {
+    /// Along `x_k`: modified DH, where the offset `a_k` comes first (the PUMA560 of Table 1;
+    /// what the view draws without [`SceneOptions::bodies`]).
+    #[default]
+    AlongX,
+    /// Along `z_k`: standard DH, where the offset `d_{k+1}` comes first.
+    AlongZ,
+}
+
+/// The arm's bodies, the shapes the collision check's capsules have (the kinematics crate's
+/// `BodySizes`): all lengths metres, the per-joint lists joint 1 first. A list shorter than the
+/// arm's joints repeats its last value (an empty one draws nothing of that kind).
+///
+/// Joint `k`'s hub is a cylinder along `z_k`, centred on frame `k`'s origin (the last joint's
+/// is drawn as a flange disc past frame `n` when that origin is also joint `n − 2`'s, inside the
+/// wrist: the PUMA560's spherical wrist). The link from frame `k` to frame `k + 1` (and the one
+/// from frame 0 to frame 1, with joint 1's radius) runs along [`BodyShapes::corner`] to the
+/// corner, then on to frame `k + 1`'s origin. The pedestal is a vertical column from the floor
+/// up to half joint 1's hub length below frame 0.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodyShapes {
+    /// Radius of the link leaving frame `k` (to frame `k + 1`) for joint `k` = 1…n, metres.
+    pub link_radius: Vec<f64>,
+    /// Radius of joint `k`'s hub, metres.
+    pub hub_radius: Vec<f64>,
+    /// Length of joint `k`'s hub along `z_k`, metres.
+    pub hub_length: Vec<f64>,
+    /// Radius of the pedestal column, metres.
+    pub pedestal_radius: f64,
+    /// World z of the floor, metres.
+    pub floor_z: f64,
+    /// The axis each link leaves its frame along: [`LinkCorner::AlongX`] for modified DH,
+    /// [`LinkCorner::AlongZ`] for standard DH.
+    pub corner: LinkCorner,
+}
+
+/// `values[i]`, or the last value for an `i` past the end; 0 for no values.
+fn pick(values: &[f64], i: usize) -> f64 {
+    values.get(i).or(values.last()).copied().unwrap_or(0.0)
+}
+
+impl SceneOptions {
+    /// World z of the floor drawn, metres: [`BodyShapes::floor_z`] when `bodies` is set, else
+    /// `floor_z`.
+    #[must_use]
+    pub fn drawn_floor_z(&self) -> f64 {
+        self.bodies.as_ref().map_or(self.floor_z, |b| b.floor_z)
+    }
+
+    /// Radius of the pedestal column drawn, metres.
+    #[must_use]
+    pub fn drawn_pedestal_radius(&self) -> f64 {
+        self.bodies
+            .as_ref()
+            .map_or(self.pedestal_radius, |b| b.pedestal_radius)
+    }
+
+    /// Radius of the hub drawn for joint `j + 1` (`j` 0-based), metres.
+    #[must_use]
+    pub fn hub_radius(&self, j: usize) -> f64 {
+        match &self.bodies {
+            Some(b) => pick(&b.hub_radius, j),
+            None => self.joint_radius * scale(&JOINT_R_SCALE, j),
+        }
+    }
+
+    /// Length of the hub drawn for joint `j + 1` (`j` 0-based) along its axis, metres.
+    #[must_use]
+    pub fn hub_length(&self, j: usize) -> f64 {
+        match &self.bodies {
+            Some(b) => pick(&b.hub_length, j),
+            None => self.joint_length * scale(&JOINT_L_SCALE, j),
+        }
+    }
+
+    /// Radius of the link drawn from frame `i` to frame `i + 1` (0: from frame 0, the base,
+    /// to frame 1, as thick as joint 1's link), metres.
+    #[must_use]
+    pub fn link_radius_from(&self, i: usize) -> f64 {
+        match &self.bodies {
+            Some(b) => pick(&b.link_radius, i.saturating_sub(1)),
+            None => self.link_radius * scale(&LINK_SCALE, i),
+        }
+    }
+
+    /// The axis the links leave their frames along ([`BodyShapes::corner`]; x without
+    /// `bodies`).
+    #[must_use]
+    pub fn link_corner(&self) -> LinkCorner {
+        self.bodies
+            .as_ref()
+            .map_or(LinkCorner::AlongX, |b| b.corner)
+    }
+
+    /// The bodies drawn for an arm of `n` joints, whether from `bodies` or from the PUMA560's
+    /// defaults: every size the drawing, grabbing, framing and tinting read.
+    #[must_use]
+    pub fn body_shapes(&self, n: usize) -> BodyShapes {
+        BodyShapes {
+            link_radius: (1..=n).map(|k| self.link_radius_from(k)).collect(),
+            hub_radius: (0..n).map(|j| self.hub_radius(j)).collect(),
+            hub_length: (0..n).map(|j| self.hub_length(j)).collect(),
+            pedestal_radius: self.drawn_pedestal_radius(),
+            floor_z: self.drawn_floor_z(),
+            corner: self.link_corner(),
         }
     }
 }

@@ -387,7 +387,7 @@ impl Builder<'_> {
         } else {
             (0.0, 0.0)
         };
-        (ox, oy, self.opt.grid_extent.abs(), self.opt.floor_z)
+        (ox, oy, self.opt.grid_extent.abs(), self.opt.drawn_floor_z())
     }
 
     fn floor(&mut self, pose: &ArmPose) {

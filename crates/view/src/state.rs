@@ -138,7 +138,7 @@ impl ViewState {
     /// auto-framed.
     fn update_reach(&mut self) {
         let reach = Reach::of_pose(&self.pose, &self.options).unwrap_or_else(|| Reach {
-            floor_z: self.options.floor_z,
+            floor_z: self.options.drawn_floor_z(),
             ..Reach::puma560()
         });
         let moved = (reach.center - self.reach.center).norm()

@@ -341,10 +341,7 @@ impl Builder<'_> {
             };
             let near = dist.is_near();
             let part = Part::Singularity(kind);
-            let radius = self.view.px_at_depth(
-                opt.joint_radius * crate::arm::JOINT_R_SCALE[joint - 1],
-                depth,
-            );
+            let radius = self.view.px_at_depth(opt.hub_radius(joint - 1), depth);
             if near {
                 self.list.push(
                     Layer::Overlay,

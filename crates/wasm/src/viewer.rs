@@ -5,8 +5,9 @@ use js_sys::Float64Array;
 use puma_kinematics::nalgebra::Vector3;
 use puma_kinematics::{Body, Singularities};
 use puma_view::{
-    canvas, ArmPose, ArmStatus, DragStep, GhostArm, GhostArmError, GhostStyle, Grab, Pointer,
-    SingularityDistance, SingularityStatus, ViewState, WorkspaceShell, MAX_GHOST_ARMS,
+    canvas, ArmPose, ArmStatus, BodyShapes, DragStep, GhostArm, GhostArmError, GhostStyle, Grab,
+    LinkCorner, Pointer, SingularityDistance, SingularityStatus, ViewState, WorkspaceShell,
+    MAX_GHOST_ARMS,
 };
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
@@ -110,11 +111,16 @@ impl Viewer {
         let core = robot.core();
         let q = joints("joint vector q", &q, core.dof())?;
         let frames = core.link_frames(&q).js()?;
+        let new_model = self.model.as_ref() != Some(core);
+        if new_model {
+            // the bodies first, so that the new pose is framed with them
+            self.set_bodies(core);
+        }
         self.state.set_pose(ArmPose {
             base: *core.base(),
             frames,
         });
-        if self.model.as_ref() != Some(core) {
+        if new_model {
             self.model = Some(core.clone());
             self.refresh_shell();
         }
@@ -513,6 +519,29 @@ impl Viewer {
 }
 
 impl Viewer {
+    /// Draws the bodies of `core` as its collision check has them (`Robot::body_sizes`: the
+    /// PUMA560's for the PUMA family, drawn exactly as the view's defaults, which
+    /// `crates/view/tests/bodies.rs` checks; derived from the DH segments for any other arm),
+    /// and marks as near the bodies within its clearance.
+    fn set_bodies(&mut self, core: &puma_kinematics::Robot) {
+        let sizes = core.body_sizes();
+        let corner = match core.convention() {
+            puma_kinematics::DhConvention::Modified => LinkCorner::AlongX,
+            puma_kinematics::DhConvention::Standard => LinkCorner::AlongZ,
+        };
+        let mut options = self.state.options().clone();
+        options.bodies = Some(BodyShapes {
+            link_radius: sizes.link_radius.to_vec(),
+            hub_radius: sizes.hub_radius.to_vec(),
+            hub_length: sizes.hub_length.to_vec(),
+            pedestal_radius: sizes.pedestal_radius,
+            floor_z: sizes.floor_z,
+            corner,
+        });
+        options.contact_clearance = sizes.clearance;
+        self.state.set_options(options);
+    }
+
     /// Builds the workspace shell of the current model when it is shown and
     /// not yet built for that model (a few ms, once per model).
     fn refresh_shell(&mut self) {

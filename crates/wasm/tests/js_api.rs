@@ -403,9 +403,12 @@ fn every_bad_input_throws_a_readable_error() {
         "a robot has 1 to 12 links, this model has 0",
     );
     let five = r#"{"name":"x","links":[{"alpha":0,"a":0,"d":0,"qlim":[-1,1]},{"alpha":0,"a":0,"d":0,"qlim":[-1,1]},{"alpha":0,"a":0,"d":0,"qlim":[-1,1]},{"alpha":0,"a":0,"d":0,"qlim":[-1,1]},{"alpha":0,"a":0,"d":0,"qlim":[-1,1]}]}"#;
+    // Any chain of 1 to 12 links is a robot: five joints, read at its own length.
+    let five = Robot::from_json(five.into()).expect("a five-link arm");
+    assert_eq!(five.dof(), 5);
     assert_js_error(
-        Robot::from_json(five.into()),
-        "this arm type needs exactly 6 revolute, unflipped links",
+        five.fkine(arr(&[0.0; 6])),
+        "must have 5 elements, but has 6",
     );
     let q = arr(&[0.0; 6]);
     assert_js_error(
