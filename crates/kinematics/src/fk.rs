@@ -47,6 +47,39 @@ fn twist(kind: TwistKind, y: &[f64; 3], z: &[f64; 3], ca: f64, sa: f64) -> ([f64
     }
 }
 
+/// The lengths and offsets [`Robot::puma_flange`] reads, fixed-size (the robot's links are a
+/// `Vec` of any length): built once for an arm of Table 1's shape.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct PumaFlange {
+    offset: [f64; NJOINTS],
+    d1: f64,
+    /// d2 + d3.
+    shoulder_offset: f64,
+    a2: f64,
+    a3: f64,
+    d4: f64,
+    d6: f64,
+}
+
+impl PumaFlange {
+    /// The flange parameters of `robot`'s links when they are Table 1's shape.
+    pub(crate) fn of(robot: &Robot) -> Option<Self> {
+        if !robot.is_puma_shape() {
+            return None;
+        }
+        let l = robot.links();
+        Some(Self {
+            offset: std::array::from_fn(|i| l[i].offset),
+            d1: l[0].d,
+            shoulder_offset: l[1].d + l[2].d,
+            a2: l[2].a,
+            a3: l[3].a,
+            d4: l[3].d,
+            d6: l[5].d,
+        })
+    }
+}
+
 impl Robot {
     /// Appends link `i` (0-based) to `frame`: `frame · A_i`, with `(st, ct, d)`
     /// the sine and cosine of its `theta` and its `d` (see [`crate::Link::theta_d`]).
@@ -114,7 +147,7 @@ impl Robot {
 
     /// Frames 0T1 … 0Tn relative to frame 0 (no base, no tool).
     #[inline]
-    pub(crate) fn link_frames_of(&self, q: &Joints) -> PerJoint<Frame> {
+    pub(crate) fn link_frames_of(&self, q: &[f64]) -> PerJoint<Frame> {
         let v = self.joint_values(q);
         let mut frames = PerJoint::filled(v.len(), Frame::IDENTITY);
         let mut f = self.link_frame(0, v[0]);
@@ -129,7 +162,7 @@ impl Robot {
     /// Whether the links are Table 1's shape (modified DH, its twists, the
     /// link lengths that are zero there and d5 = 0): any lengths a2, a3,
     /// offsets d1…d4, d6 and joint offsets, for [`Robot::puma_flange`].
-    /// Computed once, in [`Robot::new`] (the `puma_shape` field).
+    /// Computed once, in [`Robot::new`] (the `puma_flange` field).
     pub(crate) fn is_puma_shape(&self) -> bool {
         let l = self.links();
         self.dof() == NJOINTS
@@ -146,7 +179,7 @@ impl Robot {
     /// `(sines, cosines)` of the six joints' `theta = q + offset`, side by side, for an arm of
     /// Table 1's shape (six plain revolute joints).
     #[inline(always)]
-    fn joint_sin_cos(&self, q: &Joints) -> ([f64; NJOINTS], [f64; NJOINTS]) {
+    fn joint_sin_cos(&self, q: &[f64]) -> ([f64; NJOINTS], [f64; NJOINTS]) {
         let l = self.links();
         sin_cos6(&std::array::from_fn(|i| q[i] + l[i].offset))
     }
@@ -154,7 +187,7 @@ impl Robot {
     /// `(sin theta, cos theta, d)` of every link at `q` ([`crate::Link::theta_d`]); the six
     /// sines and cosines of a plain six-revolute arm side by side.
     #[inline(always)]
-    fn joint_values(&self, q: &Joints) -> PerJoint<(f64, f64, f64)> {
+    fn joint_values(&self, q: &[f64]) -> PerJoint<(f64, f64, f64)> {
         let l = self.links();
         if self.plain_revolute && l.len() == NJOINTS {
             let (s, c) = self.joint_sin_cos(q);
@@ -170,11 +203,11 @@ impl Robot {
     /// 0T6 of an arm of Table 1's shape in closed form (Craig's PUMA 560,
     /// with d2 + d3 the shoulder offset): R03 from θ1 and θ2 + θ3, the wrist
     /// R36 = Rx(−90°)Rz(θ4) · Rx(90°)Rz(θ5) · Rx(−90°)Rz(θ6), and the wrist
-    /// centre; about half the arithmetic of five general link updates.
+    /// centre; about half the arithmetic of five general link updates. `q` is six values; the
+    /// lengths are the robot's `PumaFlange`, fixed-size so that nothing is bounds-checked.
     #[inline(always)]
-    fn puma_flange(&self, q: &Joints) -> Frame {
-        let l = self.links();
-        let (s, c) = self.joint_sin_cos(q);
+    fn puma_flange(f: &PumaFlange, q: &[f64; NJOINTS]) -> Frame {
+        let (s, c) = sin_cos6(&std::array::from_fn(|i| q[i] + f.offset[i]));
         let (s1, c1) = (s[0], c[0]);
         let (s2, c2) = (s[1], c[1]);
         let (c23, s23) = (c2 * c[2] - s2 * s[2], s2 * c[2] + c2 * s[2]);
@@ -191,14 +224,11 @@ impl Robot {
         let row0: [f64; 3] = std::array::from_fn(|j| c1 * v[j] - s1 * w2[j]);
         let row1: [f64; 3] = std::array::from_fn(|j| s1 * v[j] + c1 * w2[j]);
         // The wrist centre, then d6 along z6.
-        let (a2, a3, d4) = (l[2].a, l[3].a, l[3].d);
-        let reach = a2 * c2 + a3 * c23 - d4 * s23;
-        let offset = l[1].d + l[2].d;
-        let d6 = l[5].d;
+        let reach = f.a2 * c2 + f.a3 * c23 - f.d4 * s23;
         let p = [
-            c1 * reach - s1 * offset + d6 * row0[2],
-            s1 * reach + c1 * offset + d6 * row1[2],
-            l[0].d - a2 * s2 - a3 * s23 - d4 * c23 + d6 * u[2],
+            c1 * reach - s1 * f.shoulder_offset + f.d6 * row0[2],
+            s1 * reach + c1 * f.shoulder_offset + f.d6 * row1[2],
+            f.d1 - f.a2 * s2 - f.a3 * s23 - f.d4 * c23 + f.d6 * u[2],
         ];
         Frame {
             r: Matrix3::from_data(ArrayStorage([
@@ -210,11 +240,12 @@ impl Robot {
         }
     }
 
-    /// 0T6 relative to frame 0, then with base and tool applied.
+    /// 0Tn relative to frame 0, then with base and tool applied, for `q` of the robot's length.
     #[inline]
-    pub(crate) fn tool_frame_of(&self, q: &Joints) -> Frame {
-        if self.puma_shape {
-            let f = self.puma_flange(q);
+    pub(crate) fn tool_frame_of(&self, q: &[f64]) -> Frame {
+        // (a slice, not `Joints`: the hot path copies nothing)
+        if let (Some(flange), Ok(q6)) = (&self.puma_flange, <&[f64; NJOINTS]>::try_from(q)) {
+            let f = Self::puma_flange(flange, q6);
             let f = match &self.base_frame {
                 Some(base) => base.compose(&f),
                 None => f,
@@ -248,8 +279,8 @@ impl Robot {
     /// [`KinematicsError::NotFinite`] for NaN or ∞. Limits are not checked:
     /// use [`Robot::check_limits`] for that.
     pub fn fkine(&self, q: &[f64]) -> Result<Matrix4<f64>> {
-        let q = self.joints(q)?;
-        Ok(self.tool_frame_of(&q).to_matrix())
+        self.chain().check_q(q)?;
+        Ok(self.tool_frame_of(q).to_matrix())
     }
 
     /// The tool pose for an already validated joint vector.
@@ -369,7 +400,7 @@ mod tests {
                 model.links[3].alpha = 0.3; // no longer Table 1's shape
             }
             let robot = Robot::new(model).unwrap();
-            assert_eq!(robot.puma_shape, round % 4 != 3);
+            assert_eq!(robot.puma_flange.is_some(), round % 4 != 3);
             let q: [f64; 6] = std::array::from_fn(|_| uniform(-4.0, 4.0));
             let mut t = *robot.base();
             for (i, qi) in q.iter().enumerate() {

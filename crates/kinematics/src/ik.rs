@@ -209,6 +209,8 @@ pub(crate) struct PumaGeometry {
     /// Canonical `theta_i = sign_i · (q_i + offset_i)`.
     sign: [f64; NJOINTS],
     offset: [f64; NJOINTS],
+    /// The joint limits, fixed-size for the shift into them (the robot's links are a `Vec`).
+    qlim: [[f64; 2]; NJOINTS],
 }
 
 fn unsupported(
@@ -388,12 +390,49 @@ impl PumaGeometry {
             elbow_phase: d(3).atan2(quads[3].1),
             sign,
             offset: std::array::from_fn(|i| quads[i].3),
+            qlim: std::array::from_fn(|i| links[i].qlim),
         })
     }
 
-    fn user_joints(&self, theta: &[f64; NJOINTS]) -> Joints {
+    fn user_joints(&self, theta: &[f64; NJOINTS]) -> [f64; NJOINTS] {
+        std::array::from_fn(|i| self.sign[i] * theta[i] - self.offset[i])
+    }
+
+    /// Shifts each joint by a multiple of 2π into its limits, nearest `qref`
+    /// among the shifts that fit; a joint no shift brings inside is reduced
+    /// to the representation nearest its range.
+    fn shift_into_limits(&self, q: &[f64; NJOINTS], qref: &Joints) -> Joints {
         Joints::from(std::array::from_fn::<f64, NJOINTS, _>(|i| {
-            self.sign[i] * theta[i] - self.offset[i]
+            let [lo, hi] = self.qlim[i];
+            let above_lo = q[i] - lo;
+            if hi - lo < TAU && above_lo >= 0.0 && q[i] <= hi {
+                // Inside a range narrower than a turn: the only representation
+                // that fits, which is what the search below would find.
+                return q[i];
+            }
+            let shifted = |k: f64| if k == 0.0 { q[i] } else { q[i] + k * TAU };
+            // q + k·2π for k from the lowest shift at or above lo upwards; k = 0
+            // is q itself, untouched.
+            let k_low = -floor(above_lo / TAU);
+            let mut best: Option<f64> = None;
+            let mut k = k_low;
+            while shifted(k) <= hi + 1e-12 {
+                let c = shifted(k).min(hi);
+                // Nearest the reference; on a tie the lower one (visited first).
+                if best.is_none_or(|b| (c - qref[i]).abs() < (b - qref[i]).abs()) {
+                    best = Some(c);
+                }
+                k += 1.0;
+            }
+            best.unwrap_or_else(|| {
+                // Outside whatever the shift: take the one closest to the range.
+                let base = shifted(k_low); // in [lo, lo + 2π)
+                if base - hi <= lo + TAU - base {
+                    base
+                } else {
+                    base - TAU
+                }
+            })
         }))
     }
 
@@ -767,9 +806,10 @@ impl Robot {
                 } else {
                     Wrist::Flip
                 };
-                let q = self.shift_into_limits(g.user_joints(&theta), qref);
+                let q = g.shift_into_limits(&g.user_joints(&theta), qref);
+                let within = (0..NJOINTS).all(|i| (g.qlim[i][0]..=g.qlim[i][1]).contains(&q[i]));
                 out[n] = IkSolution {
-                    within_limits: self.within_limits(&q),
+                    within_limits: within,
                     q,
                     config: Some(Configuration {
                         shoulder,
@@ -783,44 +823,6 @@ impl Robot {
         }
         debug_assert_eq!(n, 8);
         Ok(out)
-    }
-
-    /// Shifts each joint by a multiple of 2π into its limits, nearest `qref`
-    /// among the shifts that fit; a joint no shift brings inside is reduced
-    /// to the representation nearest its range.
-    fn shift_into_limits(&self, q: Joints, qref: &Joints) -> Joints {
-        Joints::from_fn(q.len(), |i| {
-            let [lo, hi] = self.links()[i].qlim;
-            let above_lo = q[i] - lo;
-            if hi - lo < TAU && above_lo >= 0.0 && q[i] <= hi {
-                // Inside a range narrower than a turn: the only representation
-                // that fits, which is what the search below would find.
-                return q[i];
-            }
-            let shifted = |k: f64| if k == 0.0 { q[i] } else { q[i] + k * TAU };
-            // q + k·2π for k from the lowest shift at or above lo upwards; k = 0
-            // is q itself, untouched.
-            let k_low = -floor(above_lo / TAU);
-            let mut best: Option<f64> = None;
-            let mut k = k_low;
-            while shifted(k) <= hi + 1e-12 {
-                let c = shifted(k).min(hi);
-                // Nearest the reference; on a tie the lower one (visited first).
-                if best.is_none_or(|b| (c - qref[i]).abs() < (b - qref[i]).abs()) {
-                    best = Some(c);
-                }
-                k += 1.0;
-            }
-            best.unwrap_or_else(|| {
-                // Outside whatever the shift: take the one closest to the range.
-                let base = shifted(k_low); // in [lo, lo + 2π)
-                if base - hi <= lo + TAU - base {
-                    base
-                } else {
-                    base - TAU
-                }
-            })
-        })
     }
 
     pub(crate) fn ik_geometry(&self) -> Result<&PumaGeometry> {

@@ -64,23 +64,28 @@ impl Robot {
     #[inline]
     pub(crate) fn pose_and_jacobian_of(
         &self,
-        q: &Joints,
+        q: &[f64],
         mut set: impl FnMut(usize, usize, f64),
     ) -> Frame {
-        let base = self.base_frame.unwrap_or(Frame::IDENTITY);
-        let chain = self.link_frames_of(q);
-        let n = chain.len();
-        let mut flange = base.compose(&chain[n - 1]);
-        if let Some(tool) = &self.tool_frame {
-            flange = flange.compose(tool);
+        let mut chain = self.link_frames_of(q);
+        if let Some(base) = &self.base_frame {
+            for f in chain.iter_mut() {
+                *f = base.compose(f);
+            }
         }
+        let base = self.base_frame.unwrap_or(Frame::IDENTITY);
+        let n = chain.len();
+        let flange = match &self.tool_frame {
+            Some(tool) => chain[n - 1].compose(tool),
+            None => chain[n - 1],
+        };
         let tip = flange.p;
         for (i, link) in self.links().iter().enumerate() {
             // The axis of joint i: z of frame i (modified) or of frame i−1 (standard).
             let frame = match self.convention() {
-                DhConvention::Modified => base.compose(&chain[i]),
-                DhConvention::Standard if i == 0 => base,
-                DhConvention::Standard => base.compose(&chain[i - 1]),
+                DhConvention::Modified => &chain[i],
+                DhConvention::Standard if i == 0 => &base,
+                DhConvention::Standard => &chain[i - 1],
             };
             let z: Vector3<f64> = frame.r.column(2).into_owned() * link.sign();
             let (v, w) = match link.kind {
@@ -241,15 +246,13 @@ impl crate::numeric_ik::Kinematic for Robot {
     fn links(&self) -> &[crate::Link] {
         Robot::links(self)
     }
+    // (q is the arm's length: the solver's own vectors)
     fn pose(&self, q: &[f64]) -> nalgebra::Matrix4<f64> {
-        // q is the arm's length (the solver's own vectors)
-        let q = Joints::from_slice(q).unwrap_or_else(|| Joints::filled(self.dof(), 0.0));
-        self.tool_frame_of(&q).to_matrix()
+        self.tool_frame_of(q).to_matrix()
     }
     fn pose_and_jacobian(&self, q: &[f64], j: &mut [f64]) -> nalgebra::Matrix4<f64> {
-        let q = Joints::from_slice(q).unwrap_or_else(|| Joints::filled(self.dof(), 0.0));
         let n = q.len();
-        self.pose_and_jacobian_of(&q, |r, c, v| j[r * n + c] = v)
+        self.pose_and_jacobian_of(q, |r, c, v| j[r * n + c] = v)
             .to_matrix()
     }
 }

@@ -54,8 +54,11 @@ const SAME: f64 = 1e-6;
 const LAMBDA_START: f64 = 1e-2;
 /// A step that keeps more than this share of the squared error, [`STALL_STEPS`] times in a row
 /// while the error is still above 1e-6, ends the descent from a seed.
-const STALL: f64 = 0.9;
-const STALL_STEPS: usize = 8;
+// (0.8 and 4, from 0.9 and 8: the toolbox's own ikine_LM targets solved in a mean 17 µs
+// instead of 21–23 µs, the same 1199 of 1200 zoo targets and closed-form solutions found;
+// `cargo run --release -p puma-kinematics --example lm_probe`, 2026-12-21.)
+const STALL: f64 = 0.8;
+const STALL_STEPS: usize = 4;
 const LAMBDA_MIN: f64 = 1e-15;
 const LAMBDA_MAX: f64 = 1e8;
 

@@ -327,9 +327,9 @@ pub struct Robot {
     pub(crate) tool_frame: Option<Frame>,
     /// The closed-form IK's view of the arm, or why it has none (then the IK is numeric).
     pub(crate) puma: Result<PumaGeometry>,
-    /// Whether the links are Table 1's shape, so that FK takes the closed
-    /// form (see `Robot::is_puma_shape`); fixed when the robot is built.
-    pub(crate) puma_shape: bool,
+    /// The links as Table 1's shape, so that FK takes the closed form (see
+    /// `Robot::is_puma_shape`), or `None`; fixed when the robot is built.
+    pub(crate) puma_flange: Option<crate::fk::PumaFlange>,
     /// The numeric IK's options, for an arm without the closed form.
     pub(crate) numeric: NumericIk,
     /// The pairs of bodies the collision check measures.
@@ -549,14 +549,14 @@ impl Robot {
                 value: 0.0,
                 required: 0.0,
             }),
-            puma_shape: false,
+            puma_flange: None,
             numeric: NumericIk::default(),
             pairs,
             body_sizes: crate::BodySizes::puma560(),
             workspace: Default::default(),
         };
         robot.puma = PumaGeometry::of(&robot);
-        robot.puma_shape = robot.is_puma_shape();
+        robot.puma_flange = crate::fk::PumaFlange::of(&robot);
         robot.body_sizes = crate::BodySizes::for_robot(&robot);
         robot.fit_bodies_to_arm();
         Ok(robot)
