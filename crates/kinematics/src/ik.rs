@@ -170,6 +170,31 @@ pub struct IkSolution {
     pub wrist_singular: bool,
 }
 
+/// One closed-form solution as the solver makes it: six joint values (not [`Joints`], whose 12
+/// slots made the eight solutions' copies cost the PUMA's `ikine` 5 % against
+/// rs-opw-kinematics), its configuration and flags; [`ClosedSolution::solution`] is the
+/// public form.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct ClosedSolution {
+    pub(crate) q: [f64; NJOINTS],
+    pub(crate) config: Configuration,
+    pub(crate) within_limits: bool,
+    pub(crate) wrist_singular: bool,
+}
+
+impl ClosedSolution {
+    /// As an [`IkSolution`].
+    #[inline]
+    pub(crate) fn solution(&self) -> IkSolution {
+        IkSolution {
+            q: Joints::from(self.q),
+            config: Some(self.config),
+            within_limits: self.within_limits,
+            wrist_singular: self.wrist_singular,
+        }
+    }
+}
+
 /// |sin θ5| below which the wrist counts as singular and `q4` is taken from
 /// the reference. The orientation error this can cause is below this value
 /// times |Δq4| ≤ π.
@@ -401,8 +426,8 @@ impl PumaGeometry {
     /// Shifts each joint by a multiple of 2π into its limits, nearest `qref`
     /// among the shifts that fit; a joint no shift brings inside is reduced
     /// to the representation nearest its range.
-    fn shift_into_limits(&self, q: &[f64; NJOINTS], qref: &Joints) -> Joints {
-        Joints::from(std::array::from_fn::<f64, NJOINTS, _>(|i| {
+    fn shift_into_limits(&self, q: &[f64; NJOINTS], qref: &Joints) -> [f64; NJOINTS] {
+        std::array::from_fn::<f64, NJOINTS, _>(|i| {
             let [lo, hi] = self.qlim[i];
             let above_lo = q[i] - lo;
             if hi - lo < TAU && above_lo >= 0.0 && q[i] <= hi {
@@ -433,7 +458,7 @@ impl PumaGeometry {
                     base - TAU
                 }
             })
-        }))
+        })
     }
 
     /// Joint `i`'s (0-based) canonical angle for the user's `q`.
@@ -483,7 +508,7 @@ impl Robot {
             (u64::from(!s.within_limits) << 63) | dist.abs().to_bits()
         });
         let order = crate::math::sort8(&keys);
-        Ok(order.iter().map(|&i| solutions[i]).collect())
+        Ok(order.iter().map(|&i| solutions[i].solution()).collect())
     }
 
     /// Every solution the numeric IK finds ([`crate::Chain::ikine_numeric`] with the robot's
@@ -597,7 +622,7 @@ impl Robot {
         &self,
         target: &Matrix4<f64>,
         qref: &Joints,
-    ) -> Result<[IkSolution; 8]> {
+    ) -> Result<[ClosedSolution; 8]> {
         let g = self.ik_geometry()?;
         // The target in the canonical frames, as rows of R and p.
         let (r, p) = if g.plain {
@@ -744,9 +769,9 @@ impl Robot {
         }
         let angles = atan2_n(&ys, &xs);
 
-        let mut out = [IkSolution {
-            q: Joints::filled(NJOINTS, 0.0),
-            config: None,
+        let mut out = [ClosedSolution {
+            q: [0.0; NJOINTS],
+            config: Configuration::default(),
             within_limits: false,
             wrist_singular: false,
         }; 8];
@@ -808,14 +833,14 @@ impl Robot {
                 };
                 let q = g.shift_into_limits(&g.user_joints(&theta), qref);
                 let within = (0..NJOINTS).all(|i| (g.qlim[i][0]..=g.qlim[i][1]).contains(&q[i]));
-                out[n] = IkSolution {
+                out[n] = ClosedSolution {
                     within_limits: within,
                     q,
-                    config: Some(Configuration {
+                    config: Configuration {
                         shoulder,
                         elbow,
                         wrist,
-                    }),
+                    },
                     wrist_singular: singular,
                 };
                 n += 1;

@@ -159,7 +159,7 @@ impl Robot {
     /// on the way (for the collision check of a jog).
     pub(crate) fn singularities_and_chain(
         &self,
-        q: &Joints,
+        q: &[f64],
     ) -> Result<(Singularities, PerJoint<Frame>)> {
         let g = self.ik_geometry()?;
         let wrist = off_pi(g.canonical(4, q[4]));

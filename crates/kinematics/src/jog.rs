@@ -114,7 +114,7 @@ fn stepped(t: &Frame, delta: &[f64; 6], frame: JogFrame) -> Frame {
     }
 }
 
-fn squared_distance(a: &Joints, b: &Joints) -> f64 {
+fn squared_distance(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
 }
 
@@ -145,7 +145,7 @@ impl Robot {
             .iter()
             .min_by(|a, b| squared_distance(&a.q, q).total_cmp(&squared_distance(&b.q, q)))
             .expect("eight solutions");
-        Ok(nearest.config.unwrap_or_default())
+        Ok(nearest.config)
     }
 
     /// Jogs the tool by `delta = [dx, dy, dz, rx, ry, rz]` (m; a rotation
@@ -315,8 +315,7 @@ impl Robot {
                 && (free[2] || c.wrist == config.wrist)
         };
         let dist = solutions.map(|s| squared_distance(&s.q, q));
-        // Every closed-form solution has its configuration.
-        let configs = solutions.map(|s| s.config.unwrap_or_default());
+        let configs = solutions.map(|s| s.config);
         let best = |pred: &dyn Fn(usize) -> bool| {
             (0..8)
                 .filter(|&i| pred(i))
@@ -327,7 +326,7 @@ impl Robot {
         let nearest = best(&|_| true);
         let other = configs[nearest];
         let mut crossing = dist[nearest] < dist[kept] && !keeps(&other);
-        let mut solution = solutions[kept];
+        let mut solution = solutions[kept].solution();
         let (mut there, mut chain) = self.singularities_and_chain(&solution.q)?;
         if crossing {
             // A target on a singularity labels its two meeting branches by
@@ -339,7 +338,8 @@ impl Robot {
                 && (other.elbow == config.elbow || free[1] || s.elbow < ON_SINGULARITY)
                 && (other.shoulder == config.shoulder || free[0] || s.shoulder < ON_SINGULARITY);
             if same_arm {
-                (solution, there, chain, crossing) = (solutions[nearest], s, nearest_chain, false);
+                (solution, there, chain, crossing) =
+                    (solutions[nearest].solution(), s, nearest_chain, false);
             }
         }
         let on = [
@@ -423,7 +423,7 @@ pub(crate) const JUMP_SLACK: f64 = 0.02;
 /// The joints that the configuration-keeping solution `kept` turns from `q`
 /// far more than the nearest solution `nearest` (the continuous motion)
 /// does: more than twice as far and by [`JUMP_SLACK`] more.
-fn jumps(q: &Joints, kept: &Joints, nearest: &Joints) -> Vec<Jump> {
+fn jumps(q: &[f64], kept: &[f64], nearest: &[f64]) -> Vec<Jump> {
     (0..q.len())
         .filter_map(|j| {
             let (by, along) = (kept[j] - q[j], (nearest[j] - q[j]).abs());
