@@ -133,6 +133,24 @@ function standardRobot() {
   }));
 }
 
+/**
+ * A program of a bundled arm the pendant solves numerically: from the zoo fixture's first pose
+ * a MoveJ to its second and back, then a short MoveL away (each joint moved by `step`) and back,
+ * and a Wait (the MoveL last: a redundant arm ends a line in joints of its own choosing).
+ */
+const onArm = (name, step) => () => {
+  const zoo = JSON.parse(readFileSync(fileURLToPath(new URL('fixtures/dh-zoo.json', import.meta.url)), 'utf8'));
+  const [first, second] = zoo.models[name].cases;
+  const near = first.q.map((v) => v + step);
+  return program(
+    [{ name: 'P1', q: first.q }, { name: 'P2', q: near }, { name: 'P3', q: second.q }],
+    'P1',
+    [{ type: 'MoveJ', to: 'P3', duration: 1 }, { type: 'MoveJ', to: 'P1', duration: 0.8 },
+      { type: 'MoveL', to: 'P2', duration: 0.6 }, { type: 'MoveL', to: 'P1', duration: 0.5 },
+      { type: 'Wait', duration: 0.2 }],
+  );
+};
+
 /** The cases compared with planProgram: [name, program, dt, robot maker]. */
 const CASES = [
   ['the issue\u2019s example (MoveJ, MoveL, Wait)', example, 0.01, () => Robot.puma560()],
@@ -143,6 +161,9 @@ const CASES = [
   ['hostile point names', hostile, 0.01, () => Robot.puma560()],
   ['the example on a robot with offsets, base and tool', example, 0.01, customRobot],
   ['three MoveL on a standard-DH PUMA', threeLines, 0.02, standardRobot],
+  ['MoveL on the UR5, solved numerically', onArm('ur5', 0.05), 0.02, () => Robot.model('ur5')],
+  ['MoveL on the Stanford arm (a prismatic joint)', onArm('stanford', 0.03), 0.02, () => Robot.model('stanford')],
+  ['MoveL on the Panda (seven joints: the same tool poses)', onArm('panda', 0.04), 0.02, () => Robot.model('panda')],
 ];
 
 // ---------------------------------------------------------------------------
@@ -283,7 +304,7 @@ for (const [name, make, dt, makeRobot] of CASES) {
     checkPythonLiterals(script, p);
     assert.match(script, /^import roboticstoolbox as rtb$/m);
     assert.match(script, new RegExp(`^DT = ${String(dt).replace('.', '\\.')} `, 'm'));
-    assert.equal((script.match(/rtb\.Revolute(MDH|DH)\(/g) ?? []).length, 6);
+    assert.equal((script.match(/rtb\.(Revolute|Prismatic)(MDH|DH)\(/g) ?? []).length, robot.dof);
     if (!TOOLBOX.python) {
       robot.free();
       t.skip(`roboticstoolbox-python not installed: ${TOOLBOX.reason}`);
@@ -291,25 +312,46 @@ for (const [name, make, dt, makeRobot] of CASES) {
     }
     const out = JSON.parse(runPython(TOOLBOX.python, script));
     const plan = robot.planProgram(p, { dt });
+    const dof = robot.dof;
     robot.free();
     assert.equal(out.t.length, plan.n, 'as many samples');
     assert.equal(out.q.length, plan.n);
     let dtMax = 0;
     let dqMax = 0;
     let worst = 0;
+    // An arm of more than six joints reaches each pose along a null space of its own: the
+    // toolbox's solver and the pendant's take different joint values for the same tool pose, so
+    // there the script must reproduce the tool's poses (to 1e-9), the joints only at the points.
+    const redundant = dof > 6;
+    const check = redundant ? makeRobot() : null;
     for (let i = 0; i < plan.n; i++) {
       dtMax = Math.max(dtMax, Math.abs(out.t[i] - plan.t[i]));
-      assert.equal(out.q[i].length, 6);
-      for (let j = 0; j < 6; j++) {
-        const d = Math.abs(out.q[i][j] - plan.q[i * 6 + j]);
+      assert.equal(out.q[i].length, dof);
+      const mine = plan.q.slice(i * dof, (i + 1) * dof);
+      if (redundant) {
+        const a = check.fkine(out.q[i]);
+        const b = check.fkine(mine);
+        for (let k = 0; k < 16; k++) assert.ok(Math.abs(a[k] - b[k]) <= 1e-9, `pose at sample ${i}`);
+        continue;
+      }
+      for (let j = 0; j < dof; j++) {
+        const d = Math.abs(out.q[i][j] - mine[j]);
         if (!(d <= dqMax)) [dqMax, worst] = [d, i];
+      }
+    }
+    check?.free();
+    if (redundant) {
+      // Until the first MoveL, the joints themselves: the MoveJs from the points.
+      const firstLine = Array.from(plan.move).indexOf(p.moves.findIndex((m) => m.type === 'MoveL'));
+      for (let i = 0; i < firstLine; i++) {
+        for (let j = 0; j < dof; j++) assert.ok(Math.abs(out.q[i][j] - plan.q[i * dof + j]) <= TOLERANCE, `joint ${j + 1} at sample ${i}`);
       }
     }
     t.diagnostic(`${plan.n} samples; max |t - plan.t| = ${dtMax} s, max |q - plan.q| = ${dqMax} rad `
       + `(roboticstoolbox ${TOOLBOX.version})`);
     assert.ok(dtMax <= TOLERANCE, `t differs by ${dtMax}`);
     assert.ok(dqMax <= TOLERANCE,
-      `q differs by ${dqMax} at sample ${worst} (t = ${plan.t[worst]}): ${out.q[worst]} vs ${plan.q.slice(worst * 6, worst * 6 + 6)}`);
+      `q differs by ${dqMax} at sample ${worst} (t = ${plan.t[worst]}): ${out.q[worst]} vs ${plan.q.slice(worst * dof, worst * dof + dof)}`);
   });
 }
 
@@ -348,10 +390,12 @@ test('MATLAB: the script builds Table 1 with Link/SerialLink and has every point
     const p = make();
     const script = programToScript(p, 'matlab', { robot, dt });
     const modified = robot.convention === 'modified';
+    const kinds = robot.joints().map((j) => j.kind);
     robot.free();
     checkMatlabLiterals(script, p);
-    const links = script.match(/^L\(\d\) = Link\('revolute', 'd', .*$/gm) ?? [];
-    assert.equal(links.length, 6);
+    const links = script.match(/^L\(\d+\) = Link\('(revolute', 'd'|prismatic', 'theta'), .*$/gm) ?? [];
+    assert.equal(links.length, kinds.length);
+    assert.equal(links.filter((l) => l.includes("'prismatic'")).length, kinds.filter((k) => k === 'prismatic').length);
     for (const l of links) {
       assert.match(l, /'a', .*'alpha', .*'offset', .*'qlim', \[/);
       assert.equal(l.includes(", 'modified');"), modified);

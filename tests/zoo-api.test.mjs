@@ -84,6 +84,7 @@ test('every bundled arm solves the poses its own fkine makes: ≥ 99 % to 1e-9, 
       assert.equal(robot.configuration(cases[0].q), null, `${name} has no configuration labels`);
       assert.equal(robot.singularities(cases[0].q), null, `${name} has no named singularities`);
       assert.ok(robot.minSingularValue(cases[0].q) >= 0);
+      assert.equal(robot.workspace(), null, `${name} has no analytic workspace`);
     }
   }
   assert.ok(solved >= 0.99 * tried, `solved ${solved} of ${tried}`);

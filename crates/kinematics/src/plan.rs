@@ -611,15 +611,21 @@ impl Robot {
         let mut prev = *q0;
         for k in 1..local.len() {
             let last = k == local.len() - 1;
-            let solved = if last {
-                // The point itself, not its pose solved back to rounding.
-                Some(*q1)
-            } else {
-                crate::numeric_ik::solve(self, &cart.poses[k], &prev, &from_previous)
-                    .first()
-                    .and_then(|v| Joints::from_slice(v))
-            };
+            let solved = crate::numeric_ik::solve(self, &cart.poses[k], &prev, &from_previous)
+                .first()
+                .and_then(|v| Joints::from_slice(v));
             match solved {
+                // The point itself where the line arrives at it, joint by joint, not its pose
+                // solved back to rounding. An arm of more than six joints may arrive at the
+                // point's pose with other joints (its null space): it keeps them, no jump.
+                Some(mut next) if last => {
+                    for j in 0..next.len() {
+                        if (next[j] - q1[j]).abs() < 1e-9 {
+                            next[j] = q1[j];
+                        }
+                    }
+                    prev = next;
+                }
                 Some(next) => prev = next,
                 None if !found.has("NotSolved") => found.add(
                     start_time + local[k],

@@ -383,7 +383,9 @@ def on_wrist_singularity(q):
 def wrist_of(q):
     """The wrist configuration of q: "n" (no flip) when the DH angle q5 + offset5, taken
     in (-pi, pi], is positive, "f" when negative; on the singularity "n" (the branch that
-    keeps q4)."""
+    keeps q4). None for an arm the pendant solves numerically (it has no configurations)."""
+    if NUMERIC:
+        return None
     if abs(math.sin(wrist_angles(q)[1])) < 1e-10 or math.sin(q[4] + WRIST_OFFSET[1]) > 0:
         return "n"
     return "f"
@@ -443,6 +445,9 @@ def step_to(pose, q_prev, wrist):
         print(f"warning: a MoveL pose is out of reach; the sample repeats {list(q_prev)}",
               file=sys.stderr)
         return q_prev, wrist
+    if NUMERIC:
+        # The pendant's numeric IK from the previous sample: the continuous motion.
+        return q, wrist
     solutions = wrist_solutions(q, q_prev)
     dist = [float(np.sum((s - q_prev) ** 2)) for s, _ in solutions]
     nearest = min(range(2), key=lambda i: dist[i])
@@ -507,10 +512,10 @@ function pythonScript(data, model, title, wrist, dt) {
   ]);
   return [
     '#!/usr/bin/env python3',
-    `# A PUMA560 teach-pendant program (${moves.length} moves) for the Robotics Toolbox for Python.`,
+    `# A ${wrist === null ? '' : 'PUMA560 '}teach-pendant program (${moves.length} moves) for the Robotics Toolbox for Python.`,
     "# Written by the pendant's programToScript. It computes the samples of the pendant's",
     `# robot.planProgram(program, { dt: ${n(dt)} }) and prints them as one line of JSON:`,
-    '#   {"t": [t0, t1, ...], "q": [[q1, ..., q6], ...]}   (s, rad)',
+    `#   {"t": [t0, t1, ...], "q": [[q1, ..., q${model.links.length}], ...]}   (s, rad or m)`,
     '# Needs: pip install roboticstoolbox-python (numpy and spatialmath come with it).',
     '',
     'import json',
@@ -535,12 +540,18 @@ function pythonScript(data, model, title, wrist, dt) {
     `robot.tool = SE3(${matrix(model.tool)}, check=False)`,
     'QLIM = np.array([link.qlim for link in robot.links])',
     '',
-    "# The pendant's closed-form IK labels the wrist by the canonical angles",
-    '# theta_i = WRIST_SIGN[k] * (q_i + WRIST_OFFSET[k]) of joints 4, 5, 6 (k = 0, 1, 2).',
-    `WRIST_SIGN = ${vec(wrist.sign)}`,
-    `WRIST_OFFSET = ${vec(wrist.offset)}`,
+    ...(wrist === null
+      ? ["# The pendant solves this arm's MoveL numerically, each sample from the one before.",
+        'NUMERIC = True',
+        'WRIST_SIGN = [1.0, 1.0, 1.0]',
+        'WRIST_OFFSET = [0.0, 0.0, 0.0]']
+      : ["# The pendant's closed-form IK labels the wrist by the canonical angles",
+        '# theta_i = WRIST_SIGN[k] * (q_i + WRIST_OFFSET[k]) of joints 4, 5, 6 (k = 0, 1, 2).',
+        'NUMERIC = False',
+        `WRIST_SIGN = ${vec(wrist.sign)}`,
+        `WRIST_OFFSET = ${vec(wrist.offset)}`]),
     '',
-    '# The taught points, by name: joint angles q1..q6 (rad).',
+    `# The taught points, by name: joint values q1..q${model.links.length} (rad, or m for a prismatic joint).`,
     'points = {',
     ...data.points.map((p) => `    ${str(p.name)}: np.array(${vec(p.q)}),`),
     '}',
@@ -694,6 +705,11 @@ end
 function w = wrist_of(q, wrist)
 % The wrist configuration of q: 'n' (no flip) when the DH angle q5 + offset5, taken in
 % (-pi, pi], is positive, 'f' when negative; on the singularity 'n' (the branch that keeps q4).
+% '' for an arm the pendant solves numerically (it has no configurations).
+if wrist.numeric
+    w = '';
+    return
+end
 th = wrist_angles(q, wrist);
 if abs(sin(th(2))) < 1e-10 || sin(q(5) + wrist.offset(2)) > 0
     w = 'n';
@@ -768,6 +784,10 @@ if isempty(q)
     q = q_prev;
     return
 end
+if wrist.numeric
+    % The pendant's numeric IK from the previous sample: the continuous motion.
+    return
+end
 [sols, labels] = wrist_solutions(robot, q, q_prev, wrist);
 dist = sum((sols - q_prev) .^ 2, 2);
 [~, nearest] = min(dist);
@@ -802,10 +822,10 @@ function matlabScript(data, model, title, wrist, dt) {
     ];
   });
   return [
-    `% A PUMA560 teach-pendant program (${moves.length} moves) for the Robotics Toolbox for MATLAB (RTB 10).`,
+    `% A ${wrist === null ? '' : 'PUMA560 '}teach-pendant program (${moves.length} moves) for the Robotics Toolbox for MATLAB (RTB 10).`,
     "% Written by the pendant's programToScript. It computes the samples of the pendant's",
     `% robot.planProgram(program, { dt: ${n(dt)} }) and prints them as one line of JSON:`,
-    '%   {"t": [t0, t1, ...], "q": [[q1, ..., q6], ...]}   (s, rad)',
+    `%   {"t": [t0, t1, ...], "q": [[q1, ..., q${model.links.length}], ...]}   (s, rad or m)`,
     '% Run it as a script (R2016b or later: it ends with local functions).',
     '',
     `% The robot, ${str(model.name)}: ${title[0]}`,
@@ -818,11 +838,14 @@ function matlabScript(data, model, title, wrist, dt) {
     `robot.base = SE3(${matrix(model.base)});`,
     `robot.tool = SE3(${matrix(model.tool)});`,
     '',
-    "% The pendant's closed-form IK labels the wrist by the canonical angles",
-    '% theta_i = wrist.sign(k) * (q_i + wrist.offset(k)) of joints 4, 5, 6 (k = 1, 2, 3).',
-    `wrist = struct('sign', ${vec(wrist.sign)}, 'offset', ${vec(wrist.offset)});`,
+    ...(wrist === null
+      ? ["% The pendant solves this arm's MoveL numerically, each sample from the one before.",
+        "wrist = struct('numeric', true, 'sign', [1 1 1], 'offset', [0 0 0]);"]
+      : ["% The pendant's closed-form IK labels the wrist by the canonical angles",
+        '% theta_i = wrist.sign(k) * (q_i + wrist.offset(k)) of joints 4, 5, 6 (k = 1, 2, 3).',
+        `wrist = struct('numeric', false, 'sign', ${vec(wrist.sign)}, 'offset', ${vec(wrist.offset)});`]),
     '',
-    '% The taught points, by name: joint angles q1..q6 (rad).',
+    `% The taught points, by name: joint values q1..q${model.links.length} (rad, or m for a prismatic joint).`,
     "points = struct('name', {}, 'q', {});",
     ...data.points.map((p) => `points(end+1) = struct('name', ${str(p.name)}, 'q', ${vec(p.q)});`),
     '',
@@ -847,6 +870,14 @@ function matlabScript(data, model, title, wrist, dt) {
 
 // ---------------------------------------------------------------------------
 
+/** Throws `BadLanguage` unless `language` is one of SCRIPT_LANGUAGES. */
+function checkLanguage(language) {
+  if (typeof language !== 'string' || !SCRIPT_LANGUAGES.includes(language)) {
+    throw __makeError('BadLanguage', 'there is no script language "{given}"; the known languages are {known}',
+      ['given', given(language), 'known', [...SCRIPT_LANGUAGES]]);
+  }
+}
+
 /**
  * A taught program (`puma-pendant-program` JSON, as an object or as text) as
  * a self-contained Robotics Toolbox script, `language` "python"
@@ -861,17 +892,15 @@ function matlabScript(data, model, title, wrist, dt) {
  * planProgram's own error (`InvalidProgram`, …) for a program it refuses.
  */
 export function programToScript(program, language, options) {
-  if (typeof language !== 'string' || !SCRIPT_LANGUAGES.includes(language)) {
-    throw __makeError('BadLanguage', 'there is no script language "{given}"; the known languages are {known}',
-      ['given', given(language), 'known', [...SCRIPT_LANGUAGES]]);
-  }
+  checkLanguage(language);
   const { robot: theirs, dt } = readOptions(options);
   const robot = theirs ?? Robot.puma560();
   try {
     const data = snapshot(program, robot, dt === undefined ? {} : { dt });
     const model = JSON.parse(robot.toJson());
     const title = robotTitle(robot, model);
-    const wrist = wristCanonical(model);
+    // The closed form's wrist labels, for an arm of the PUMA family; null for a numeric one.
+    const wrist = robot.ikSolver === 'closedForm' ? wristCanonical(model) : null;
     const step = dt ?? DEFAULT_DT;
     return language === 'python'
       ? pythonScript(data, model, title, wrist, step)
@@ -891,10 +920,7 @@ export function programToScript(program, language, options) {
  * named) for a model it refuses.
  */
 export function modelToScript(model, language) {
-  if (typeof language !== 'string' || !SCRIPT_LANGUAGES.includes(language)) {
-    throw __makeError('BadLanguage', 'there is no script language "{given}"; the known languages are {known}',
-      ['given', given(language), 'known', [...SCRIPT_LANGUAGES]]);
-  }
+  checkLanguage(language);
   let text = model;
   if (typeof model !== 'string') {
     try {

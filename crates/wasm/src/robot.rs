@@ -444,8 +444,13 @@ impl Robot {
     /// plane's distance from that axis (a plane point `(r, z)` at angle θ is
     /// `Rz(θ)·(r, offset, z)`); `frame` the 16 numbers of the world pose of
     /// the frame all that is in (the base, for Table 1).
-    #[wasm_bindgen(unchecked_return_type = "Workspace")]
+    /// `null` for an arm that is not of the PUMA family, whose geometry defines no analytic
+    /// workspace.
+    #[wasm_bindgen(unchecked_return_type = "Workspace | null")]
     pub fn workspace(&self) -> JsResult<JsValue> {
+        if self.inner.ik_solver() != core::IkSolver::ClosedForm {
+            return Ok(JsValue::NULL);
+        }
         let ws = self.core_workspace()?;
         let boundary: Vec<f64> = ws.loops().iter().flatten().flatten().copied().collect();
         let loops = array(ws.loops().iter().map(|l| JsValue::from_f64(l.len() as f64)));
