@@ -371,7 +371,7 @@ test('a huge length is refused before anything is copied, at every entry point',
   refusedWithin(200, () => r.checkProgram(smallProgram(), { qdmax: { length: 1e9 } }), 'WrongType',
     { what: 'joint speed limits qdmax' });
   refusedWithin(200, () => r.planProgram(smallProgram(), { qdmax: new Float64Array(1e7) }), 'WrongLength',
-    { what: 'joint speed limits qdmax', expected: 6, length: 1e7 });
+    { what: 'joint speed limits qdmax', max: 12, length: 1e7 });
   const long = [];
   long.length = 2 ** 32 - 1;
   refusedWithin(200, () => r.checkProgram(smallProgram(), { qdmax: long }), 'WrongLength');

@@ -157,6 +157,28 @@ test('a taught program of every bundled arm plans, checks and ends on its last p
   }
 });
 
+test('a run from where the arm is, speed limits and ikine6s for arms of 3, 6 and 7 joints', () => {
+  for (const name of ['planar3', 'ur5', 'panda']) {
+    const robot = Robot.model(name);
+    const { n, cases } = zoo.models[name];
+    const program = {
+      format: 'puma-pendant-program', version: 1, robot: name,
+      points: [{ name: 'P1', q: cases[0].q }, { name: 'P2', q: cases[1].q }],
+      start: 'P1', moves: [{ type: 'MoveJ', to: 'P2', duration: 2 }],
+    };
+    const run = robot.withApproach(program, cases[2].q);
+    assert.deepEqual(run.points.map((p) => p.q.length), [n, n, n], `${name}: every point of the arm's length`);
+    assert.deepEqual(run.points[0].q, cases[2].q);
+    assert.deepEqual(run.points[1].q, cases[0].q);
+    assert.equal(robot.planProgram(run, { dt: 0.05 }).q.length % n, 0);
+    const slow = robot.checkProgram(program, { dt: 0.05, qdmax: new Array(n).fill(1e-3) });
+    assert.ok(slow.problems.some((p) => p.kind === 'TooFast' && p.move === 0), name);
+    throwsKind(() => robot.checkProgram(program, { qdmax: new Array(n + 1).fill(1) }), 'WrongLength', { expected: n });
+    // No configurations: ikine6s says why at once.
+    throwsKind(() => robot.ikine6s(robot.fkine(cases[0].q), 'lun'), name === 'ur5' ? 'UnsupportedGeometry' : 'InvalidModel');
+  }
+});
+
 test('bad input to any arm is a worded error, never a panic', () => {
   const ur5 = Robot.model('ur5');
   throwsKind(() => ur5.fkine([0, 0, 0, 0, 0]), 'WrongLength', { expected: 6, length: 5 });

@@ -130,10 +130,11 @@ impl Robot {
     /// pairs to the arm at its zero pose (every joint 0, clamped into its limits), where nothing
     /// can be in contact by construction: the floor goes a clearance below the lowest body, and
     /// a pair closer than the clearance there is one the derived shapes make touch wherever the
-    /// arm is (two bodies at a short link's ends), so it is not checked. The PUMA's bodies and
-    /// its 16 pairs are left as they are.
+    /// arm is (two bodies at a short link's ends), so it is not checked. The PUMA family keeps
+    /// its bodies and its 16 pairs.
     pub(crate) fn fit_bodies_to_arm(&mut self) {
         if self.ik_solver() == crate::IkSolver::ClosedForm {
+            self.pairs = PUMA_PAIRS.to_vec();
             return;
         }
         #[allow(clippy::manual_clamp)] // no float formatting in the module (see error.rs)
@@ -195,6 +196,36 @@ impl Capsule {
 }
 
 /// How many pairs of bodies can meet.
+/// Joint `k`'s size in `sizes`, or its last one for a joint beyond (a caller's sizes of
+/// another arm: some shapes, never a panic); 0 for no sizes at all.
+fn per_joint(sizes: &PerJoint<f64>, k: usize) -> f64 {
+    sizes.get(k).or(sizes.last()).copied().unwrap_or(0.0)
+}
+
+/// The PUMA family's pairs (the 16 [`pairs_of`] gives Table 1): fixed for every arm of the
+/// family, whose wrist bodies share the wrist centre even when its d6 is not 0.
+const PUMA_PAIRS: [(Body, Body); 16] = {
+    use Body::{Floor, Link, Pedestal};
+    [
+        (Pedestal, Link(3)),
+        (Pedestal, Link(4)),
+        (Pedestal, Link(5)),
+        (Pedestal, Link(6)),
+        (Floor, Link(2)),
+        (Floor, Link(3)),
+        (Floor, Link(4)),
+        (Floor, Link(5)),
+        (Floor, Link(6)),
+        (Link(1), Link(3)),
+        (Link(1), Link(4)),
+        (Link(1), Link(5)),
+        (Link(1), Link(6)),
+        (Link(2), Link(4)),
+        (Link(2), Link(5)),
+        (Link(2), Link(6)),
+    ]
+};
+
 /// The pairs of bodies that can meet, for an arm of `links`: not neighbours (which share a
 /// joint), not two bodies that meet at a point because every body between them has no length
 /// (the PUMA's wrist: bodies 4–6 share the wrist centre), the floor not with body 1 and the
@@ -443,7 +474,8 @@ impl Robot {
         let links = self.links();
         let extent = (0..links.len())
             .map(|k| {
-                (0.5 * sizes.hub_length[k].abs() + sizes.hub_radius[k]).max(sizes.link_radius[k])
+                (0.5 * per_joint(&sizes.hub_length, k).abs() + per_joint(&sizes.hub_radius, k))
+                    .max(per_joint(&sizes.link_radius, k))
             })
             .fold(0.0, f64::max);
         // A prismatic joint's offset reaches as far as its longer limit.
@@ -538,15 +570,16 @@ fn capsules_in_world(
     for k in 0..n {
         let f = &frames[k];
         let z: Vector3<f64> = f.r.column(2).into_owned();
-        let length = sizes.hub_length[k];
+        let length = per_joint(&sizes.hub_length, k);
         let half = 0.5 * length;
-        bodies[k][0] = Capsule::new(f.p - z * half, f.p + z * half, sizes.hub_radius[k], length);
+        let hub_radius = per_joint(&sizes.hub_radius, k);
+        bodies[k][0] = Capsule::new(f.p - z * half, f.p + z * half, hub_radius, length);
         if k + 2 <= n {
             let (p, next) = (f.p, frames[k + 1].p);
             let x: Vector3<f64> = f.r.column(corner_axis).into_owned();
             let (to_next, along) = ((next - p).norm_squared(), (next - p).dot(&x));
             let corner = p + x * along;
-            let r = sizes.link_radius[k];
+            let r = per_joint(&sizes.link_radius, k);
             // A piece of no length (the wrist's, Table 1's d1) is inside
             // its hub. The corner is the foot of the perpendicular, so
             // the second piece is √(|next − p|² − along²) long.
@@ -561,7 +594,7 @@ fn capsules_in_world(
             }
         }
     }
-    let top = origin - Vector3::z() * (0.5 * sizes.hub_length[0]);
+    let top = origin - Vector3::z() * (0.5 * per_joint(&sizes.hub_length, 0));
     let pedestal = Capsule::new(
         Vector3::new(top.x, top.y, sizes.floor_z),
         top,

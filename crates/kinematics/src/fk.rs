@@ -181,7 +181,9 @@ impl Robot {
     #[inline(always)]
     fn joint_sin_cos(&self, q: &[f64]) -> ([f64; NJOINTS], [f64; NJOINTS]) {
         let l = self.links();
-        sin_cos6(&std::array::from_fn(|i| q[i] + l[i].offset))
+        sin_cos6(&std::array::from_fn(|i| {
+            q.get(i).copied().unwrap_or(0.0) + l[i].offset
+        }))
     }
 
     /// `(sin theta, cos theta, d)` of every link at `q` ([`crate::Link::theta_d`]); the six
@@ -193,8 +195,9 @@ impl Robot {
             let (s, c) = self.joint_sin_cos(q);
             return PerJoint::from_fn(NJOINTS, |i| (s[i], c[i], l[i].d));
         }
+        // (`get`: a caller's vector of another length gives some pose, never a panic)
         PerJoint::from_fn(l.len(), |i| {
-            let (theta, d) = l[i].theta_d(q[i]);
+            let (theta, d) = l[i].theta_d(q.get(i).copied().unwrap_or(0.0));
             let (s, c) = sin_cos(theta);
             (s, c, d)
         })

@@ -573,6 +573,8 @@ impl Robot {
         config: Configuration,
         qref: &[f64],
     ) -> Result<Joints> {
+        // An arm without the closed form has no configurations: why, before any search.
+        self.ik_geometry()?;
         let solutions = self.ikine(target, qref)?;
         let solution = solutions
             .iter()

@@ -225,10 +225,31 @@ impl Robot {
             stopped_by: Some(e),
             target: *target,
         };
+        // A pose outside the limits: the solver would move it inside, a jump the student did
+        // not ask for.
+        if let Some(j) = self.first_violation(q) {
+            let [min, max] = self.links()[j].qlim;
+            return stopped(KinematicsError::OutOfLimits {
+                joint: j + 1,
+                value: q[j],
+                min,
+                max,
+                current: Some(q[j]),
+            });
+        }
         let found = crate::numeric_ik::solve(self, target, q, &from_here);
         let Some(next) = found.first().and_then(|v| Joints::from_slice(v)) else {
             return stopped(KinematicsError::NotSolved { seeds: 1 });
         };
+        // A step that turns a joint far beyond what the step asks (a branch switch at a
+        // singularity) is no continuous motion.
+        if next
+            .iter()
+            .zip(q)
+            .any(|(a, b)| (a - b).abs() > NUMERIC_JOG_MAX_TURN)
+        {
+            return stopped(KinematicsError::NotSolved { seeds: 1 });
+        }
         let frames = self.link_frames_of(&next);
         if let Some(Contact { a, b, distance }) = self.collides(q, &frames, self.body_sizes()) {
             return stopped(KinematicsError::Collision { a, b, distance });
@@ -413,6 +434,10 @@ impl Robot {
         })
     }
 }
+
+/// The most (rad, or m) a numeric arm's joint may move in one jog step (20°): a pendant's
+/// steps (0.1–10 mm or degrees) turn a joint by far less away from a singularity.
+const NUMERIC_JOG_MAX_TURN: f64 = 0.35;
 
 /// How far (rad) beyond what the continuous motion turns it a joint must
 /// turn to count as jumping (1.1°): in a jog, beyond twice what the nearest

@@ -716,7 +716,8 @@ impl Robot {
         q.len() == self.dof() && self.first_violation(q).is_none()
     }
 
-    fn first_violation(&self, q: &[f64]) -> Option<usize> {
+    /// The first joint of `q` outside its limits.
+    pub(crate) fn first_violation(&self, q: &[f64]) -> Option<usize> {
         let links = self.links();
         (0..links.len()).find(|&i| {
             let [lo, hi] = links[i].qlim;

@@ -379,3 +379,38 @@ fn the_first_sample_in_contact_is_never_skipped() {
     assert!(found > 10, "{found} moves in contact");
 }
 }
+
+both! {
+fn the_puma_family_keeps_its_16_pairs_with_a_flange_offset() {
+    // Table 1 with d6 = 5 cm is still of the PUMA family: its wrist bodies share the wrist
+    // centre, so the pairs are the 16 of Table 1 and the nominal pose is clear.
+    let mut model = Robot::puma560().model();
+    model.links[5].d = 0.05;
+    let robot = Robot::new(model).unwrap();
+    assert_eq!(robot.ik_solver(), puma_kinematics::IkSolver::ClosedForm);
+    assert_eq!(robot.collision_pairs(), Robot::puma560().collision_pairs());
+    assert_eq!(robot.collision_pairs().len(), 16);
+    let qn = robot.named("qn").unwrap();
+    assert!(robot.self_collisions(&qn, robot.body_sizes()).unwrap().iter().all(|c| c.distance > 0.0));
+}
+}
+
+both! {
+fn a_numeric_arm_outside_its_limits_does_not_jog() {
+    // The Panda's named pose qz has q4 = 0, outside its limits: a jog from there would be a
+    // jump into them, so it stops and says which joint.
+    let robot = Robot::bundled("panda").unwrap();
+    let qz = robot.named("qz").unwrap();
+    assert!(!robot.within_limits(&qz));
+    let jog = robot.jog(&qz, &[0.001, 0.0, 0.0, 0.0, 0.0, 0.0], puma_kinematics::JogFrame::World).unwrap();
+    assert!(!jog.moved);
+    assert!(matches!(jog.stopped_by, Some(puma_kinematics::KinematicsError::OutOfLimits { joint: 4, .. })), "{:?}", jog.stopped_by);
+    // From inside the limits it moves the tool by the step.
+    let inside = robot.clamp(&qz).unwrap().0;
+    let mid: Vec<f64> = robot.qlim().iter().zip(inside.iter()).map(|(l, &v)| 0.5 * (v + 0.5 * (l[0] + l[1]))).collect();
+    let jog = robot.jog(&mid, &[0.0, 0.0, 0.001, 0.0, 0.0, 0.0], puma_kinematics::JogFrame::World).unwrap();
+    assert!(jog.moved, "{:?}", jog.stopped_by);
+    let (a, b) = (robot.fkine(&mid).unwrap(), robot.fkine(&jog.q).unwrap());
+    assert!((b[(2, 3)] - a[(2, 3)] - 0.001).abs() < 1e-9);
+}
+}

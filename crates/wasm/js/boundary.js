@@ -362,7 +362,8 @@ export function optionsValue(value) {
     throw nameError(ours(e) ? e : unreadable(e), 'plan options');
   }
   try {
-    return { dt, qdmax: qdmax == null ? qdmax : readNumbers(qdmax, 6, 1, 6) };
+    // any length here: the core checks it against the arm's joints
+    return { dt, qdmax: qdmax == null ? qdmax : readNumbers(qdmax, 0, 1, 12) };
   } catch (e) {
     throw nameError(e, 'joint speed limits qdmax');
   }
@@ -386,11 +387,12 @@ export function jogResult(q, moved, stoppedBy, target, outsideWorkspace) {
 
 /**
  * A program as the plain value of the program format (Robot.withApproach):
- * `names[i]` with joints `q[6i … 6i+5]`, and move `k` of `types[k]` to
- * `tos[k]` (null for a Wait) lasting `durations[k]` s.
+ * `names[i]` with joints `q[n·i … n·i + n − 1]` (n the arm's joints, q.length / names.length),
+ * and move `k` of `types[k]` to `tos[k]` (null for a Wait) lasting `durations[k]` s.
  */
 export function programOut(format, version, robot, names, q, start, types, tos, durations) {
-  const points = names.map((name, i) => ({ name, q: Array.from(q.subarray(6 * i, 6 * i + 6)) }));
+  const n = names.length === 0 ? 0 : q.length / names.length;
+  const points = names.map((name, i) => ({ name, q: Array.from(q.subarray(n * i, n * i + n)) }));
   const moves = types.map((type, k) => (tos[k] === null ? { type, duration: durations[k] } : { type, to: tos[k], duration: durations[k] }));
   return { format, version, robot, points, start, moves };
 }
@@ -421,6 +423,9 @@ const GHOST_STYLES = ['goal', 'solution', 'outOfLimits'];
  * `WrongType`, `WrongLength`, `TooManyGhostArms`, `UnknownStyle` or `Unreadable` error; then
  * nothing was read.
  */
+/** Numbers a ghost arm takes in ghostArmsValue's result (viewer.rs reads the same layout). */
+const GHOST_STRIDE = 15;
+
 export function ghostArmsValue(list, max) {
   const what = 'the ghost arm list';
   if (!Array.isArray(list)) {
@@ -436,7 +441,8 @@ export function ghostArmsValue(list, max) {
   if (n > max) {
     throw kinError('TooManyGhostArms', '{count} ghost arms given, at most {max} are drawn', ['count', n, 'max', max]);
   }
-  const out = new Float64Array(8 * n);
+  // Per arm: its number of joints, 12 slots of joints, the style code and the highlight flag.
+  const out = new Float64Array(GHOST_STRIDE * n);
   for (let i = 0; i < n; i++) {
     const entry = `ghost arm ${i}`;
     let item, q, style, highlight;
@@ -452,7 +458,8 @@ export function ghostArmsValue(list, max) {
     }
     let joints;
     try {
-      joints = readNumbers(q, 6, 1, 6);
+      // any length here: the Viewer checks it against the robot's joints
+      joints = readNumbers(q, 0, 1, 12);
     } catch (e) {
       throw nameError(e, `${entry} q`);
     }
@@ -465,9 +472,10 @@ export function ghostArmsValue(list, max) {
       throw kinError('WrongType', '{what} must be {expected}, not {got}',
         ['what', `${entry} highlight`, 'expected', 'true, false or absent', 'got', typeName(highlight), 'index', i]);
     }
-    out.set(joints, 8 * i);
-    out[8 * i + 6] = code;
-    out[8 * i + 7] = highlight ? 1 : 0;
+    out[GHOST_STRIDE * i] = joints.length;
+    out.set(joints, GHOST_STRIDE * i + 1);
+    out[GHOST_STRIDE * i + 13] = code;
+    out[GHOST_STRIDE * i + 14] = highlight ? 1 : 0;
   }
   return out;
 }

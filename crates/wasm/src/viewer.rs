@@ -44,7 +44,7 @@ pub struct Viewer {
     /// That model's workspace, for the shell's shift with the tool's orientation.
     workspace: Option<puma_kinematics::Workspace>,
     /// The joints of the last pose.
-    q: Option<[f64; 6]>,
+    q: Option<Vec<f64>>,
 }
 
 #[wasm_bindgen]
@@ -125,10 +125,8 @@ impl Viewer {
             self.refresh_shell();
         }
         // link_frames has checked the length
-        if let Ok(q) = <[f64; 6]>::try_from(q.as_slice()) {
-            self.state.set_status(arm_status(core, &q));
-            self.q = Some(q);
-        }
+        self.state.set_status(arm_status(core, &q));
+        self.q = Some(q);
         self.shift_shell();
         Ok(())
     }
@@ -193,11 +191,13 @@ impl Viewer {
     ) -> JsResult<()> {
         let flat = ghost_arms_value(&list, MAX_GHOST_ARMS as u32)?.to_vec();
         let core = robot.core();
-        let mut arms = Vec::with_capacity(flat.len() / 8);
-        for entry in flat.chunks_exact(8) {
-            let frames = core.link_frames(&entry[..6]).js()?;
+        // [joints n, q (12 slots), style, highlight] per arm (boundary.js's ghostArmsValue)
+        let mut arms = Vec::with_capacity(flat.len() / GHOST_STRIDE);
+        for entry in flat.chunks_exact(GHOST_STRIDE) {
+            let n = (entry[0] as usize).min(puma_kinematics::MAX_LINKS);
+            let frames = core.link_frames(&entry[1..1 + n]).js()?;
             let style = GHOST_STYLES
-                .get(entry[6] as usize)
+                .get(entry[13] as usize)
                 .and_then(|name| GhostStyle::from_name(name))
                 .unwrap_or_default();
             arms.push(GhostArm {
@@ -206,7 +206,7 @@ impl Viewer {
                     frames,
                 },
                 style,
-                highlight: entry[7] != 0.0,
+                highlight: entry[14] != 0.0,
             });
         }
         self.state.set_ghost_arms(arms).map_err(|e| match e {
@@ -301,7 +301,9 @@ impl Viewer {
             Some("axis") => small(2.0).map(Grab::Axis),
             Some("ring") => small(2.0).map(Grab::Ring),
             Some("tool") => Some(Grab::Tool),
-            Some("link") => small(6.0).filter(|k| *k >= 1).map(Grab::Link),
+            Some("link") => small(puma_kinematics::MAX_LINKS as f64)
+                .filter(|k| *k >= 1)
+                .map(Grab::Link),
             _ => None,
         };
         let pts: Option<Vec<f64>> = [x0, y0, x1, y1].iter().map(JsValue::as_f64).collect();
@@ -582,6 +584,9 @@ impl Viewer {
         }
     }
 }
+
+/// Numbers a ghost arm takes in `ghostArmsValue`'s result (js/boundary.js's `GHOST_STRIDE`).
+const GHOST_STRIDE: usize = 15;
 
 /// How close `q` is to the limits, to self-collision and to the singularities,
 /// for the view's tints and labels: the joints' limit margins, each body's
