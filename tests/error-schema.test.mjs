@@ -10,7 +10,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
-import { CATALOGUES, ERROR_FIELDS, describeError, setLanguage } from '../web/i18n/index.js';
+import { CATALOGUES, ERROR_FIELDS, FIELD_CHECKS, describeError, setLanguage } from '../web/i18n/index.js';
 
 const root = new URL('../', import.meta.url);
 const api = await import(new URL('web/pkg/puma560.js', root).href);
@@ -18,13 +18,6 @@ await api.default({
   module_or_path: readFileSync(fileURLToPath(new URL('web/pkg/puma560_bg.wasm', root))),
 });
 
-const TYPES = {
-  string: (v) => typeof v === 'string',
-  number: (v) => typeof v === 'number',
-  integer: (v) => Number.isInteger(v),
-  'string[]': (v) => Array.isArray(v) && v.every((x) => typeof x === 'string'),
-  'jump[]': (v) => Array.isArray(v) && v.every((x) => Number.isInteger(x?.joint) && typeof x.by === 'number'),
-};
 
 const examples = api.errorExamples();
 
@@ -35,7 +28,7 @@ test('every kind the module throws has its fields in ERROR_FIELDS, of the types 
     assert.ok(e instanceof Error, e.kind);
     assert.ok(Object.hasOwn(ERROR_FIELDS, e.kind), `ERROR_FIELDS has no ${e.kind}`);
     for (const [field, type] of Object.entries(ERROR_FIELDS[e.kind])) {
-      assert.ok(TYPES[type](e[field]), `${e.kind}.${field} is ${type}: ${JSON.stringify(e[field])}`);
+      assert.ok(FIELD_CHECKS[type](e[field]), `${e.kind}.${field} is ${type}: ${JSON.stringify(e[field])}`);
     }
   }
 });

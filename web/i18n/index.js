@@ -74,7 +74,8 @@ export const ERROR_FIELDS = {
   BadLink: { problem: 'string' },
 };
 
-const CHECK = {
+/** The checks of ERROR_FIELDS' types, by type name. */
+export const FIELD_CHECKS = {
   string: (v) => typeof v === 'string',
   number: (v) => typeof v === 'number',
   integer: (v) => Number.isInteger(v),
@@ -129,7 +130,7 @@ export function describeError(err, prefs) {
   const kind = err?.kind;
   const spec = typeof kind === 'string' && Object.hasOwn(ERROR_FIELDS, kind) ? ERROR_FIELDS[kind] : null;
   const say = spec ? current.errors[kind] ?? en.errors[kind] : null;
-  if (say && Object.entries(spec).every(([name, type]) => CHECK[type](err[name]))) {
+  if (say && Object.entries(spec).every(([name, type]) => FIELD_CHECKS[type](err[name]))) {
     try {
       const text = say(err, p);
       if (typeof text === 'string' && text !== '') return sentence(text);

@@ -259,113 +259,17 @@ fn render_fills_each_placeholder_kind() {
 }
 }
 
-/// One value of every variant and every problem or reason code.
-fn every_error() -> Vec<E> {
-    use puma_kinematics::{GeometryProblem, ModelProblem, TimeProblem, TransformProblem};
-    let mut all = vec![
-        E::WrongLength {
-            what: "joint vector q",
-            expected: 6,
-            length: 5,
-        },
-        E::NotFinite {
-            what: "joint vector q",
-            index: 3,
-            value: f64::NAN,
-        },
-        E::OutOfRange {
-            what: "start joint vector q0",
-            index: 1,
-            value: 1e300,
-            limit: 1e6,
-        },
-        E::OutOfLimits {
-            joint: 3,
-            value: 1.0,
-            min: -1.0,
-            max: 0.5,
-            current: None,
-        },
-        E::OutOfLimits {
-            joint: 3,
-            value: 1.0,
-            min: -1.0,
-            max: 0.5,
-            current: Some(0.4),
-        },
-        E::NoSuchConfiguration {
-            config: "lun".into(),
-        },
-        E::BadConfiguration { given: "x".into() },
-        E::BadRpyOrder {
-            given: "yxz".into(),
-        },
-        E::UnknownPose {
-            name: "qX".into(),
-            known: vec!["qA".into()],
-        },
-        E::UnknownModel {
-            name: "ur6".into(),
-            known: vec!["ur5".into()],
-        },
-        E::Json {
-            message: "EOF".into(),
-        },
-        E::BadJointIndex { index: 7, dof: 6 },
-        E::NotSolved { seeds: 9 },
-        E::Collision {
-            a: puma_kinematics::Body::Pedestal,
-            b: puma_kinematics::Body::Link(5),
-            distance: -0.0021,
-        },
-    ];
-    all.extend(
-        UnreachableReason::ALL
-            .iter()
-            .map(|&reason| E::Unreachable { reason, by: 0.01 }),
-    );
-    all.extend(ModelProblem::ALL.iter().map(|&problem| E::InvalidModel {
-        field: "links[3].d".into(),
-        problem,
-        value: 1e3,
-        limit: 100.0,
-    }));
-    all.extend(
-        GeometryProblem::ALL
-            .iter()
-            .map(|&problem| E::UnsupportedGeometry {
-                parameter: "links[4].d".into(),
-                problem,
-                value: 0.05,
-                required: 0.0,
-            }),
-    );
-    all.extend(TimeProblem::ALL.iter().map(|&problem| E::InvalidTime {
-        problem,
-        index: 2,
-        value: 0.5,
-        limit: 1.0,
-    }));
-    all.extend(
-        TransformProblem::ALL
-            .iter()
-            .map(|&problem| E::NotATransform {
-                problem,
-                index: 5,
-                value: 2.0,
-                limit: 1e-6,
-            }),
-    );
-    all
-}
 
 both! {
 fn every_template_names_only_fields_it_has() {
     use puma_kinematics::placeholders;
-    let all = every_error();
+    // One value of every variant and every problem, reason and singularity code: the core's
+    // own list (the schema's one definition).
+    let all = E::examples();
     let mut kinds: Vec<&str> = all.iter().map(|e| e.kind()).collect();
+    kinds.sort_unstable();
     kinds.dedup();
-    assert_eq!(kinds.len(), 18, "one of each variant: {kinds:?}");
+    assert_eq!(kinds.len(), E::KINDS, "one of each variant: {kinds:?}");
     for e in &all {
         let fields = e.fields();
         let names: Vec<&str> = fields.iter().map(|(n, _)| *n).collect();
