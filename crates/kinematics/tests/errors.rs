@@ -259,7 +259,6 @@ fn render_fills_each_placeholder_kind() {
 }
 }
 
-
 both! {
 fn every_template_names_only_fields_it_has() {
     use puma_kinematics::placeholders;
