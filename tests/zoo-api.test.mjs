@@ -59,7 +59,8 @@ test('every bundled arm solves the poses its own fkine makes: ≥ 99 % to 1e-9, 
   for (const [name, { n, cases }] of Object.entries(zoo.models)) {
     const robot = Robot.model(name);
     const numeric = robot.ikSolver === 'numeric';
-    assert.equal(numeric, name !== 'puma560' || robot.ikSolver === 'numeric', name);
+    // The toolbox's Puma560 (standard DH) is of the PUMA family: the closed form; every other arm numeric.
+    assert.equal(numeric, name !== 'puma560', `${name}: ${robot.ikSolver}`);
     const mid = Float64Array.from(robot.joints(), (j) => (j.qlim[0] + j.qlim[1]) / 2);
     for (const c of cases) {
       tried++;
