@@ -13,6 +13,9 @@
 //  - frame intervals, the jog panel's per-frame work (`pendant:jog-frame`) and
 //    long tasks during 3 s of hold-to-jog (the mouse held on the +x button in
 //    hold mode, from pose A, which leaves the arm inside its reach);
+//  - a taught program at the page's limits (tests/support/limits.mjs) opened by a `?prog=`
+//    link, checked and run for half a second: the longest task after the first frame and the
+//    slowest slider key (ms from the key to its handling) of each of BENCH_RUNS fresh pages;
 //  - the bytes the page transfers, raw and gzip-compressed (node:zlib, default
 //    level — what a typical server sends), including the lazily loaded uPlot.
 //
@@ -24,6 +27,8 @@ import { fileURLToPath } from 'node:url';
 import { gzipSync } from 'node:zlib';
 
 import { launchBrowser, openPage } from './support/browser.mjs';
+import { programAtLimits, watch, longTasksSinceFirstFrame } from './support/limits.mjs';
+import { packProgram } from '../web/programLink.js';
 
 const RUNS = Number(process.env.BENCH_RUNS || 5);
 const DRAG_MOVES = Number(process.env.BENCH_DRAG_MOVES || 240);
@@ -33,7 +38,7 @@ const DRAG_PAGES = Number(process.env.BENCH_DRAG_PAGES || 3);
 const RESULTS = join(dirname(fileURLToPath(import.meta.url)), 'results', 'bench-page.json');
 
 const JOG_MS = Number(process.env.BENCH_JOG_MS || 3000);
-const BUDGET = { firstFrameMs: 500, inputP95Ms: 4, longTasks: 0, gzipKiB: 150, jogIntervalP95Ms: 20 };
+const BUDGET = { firstFrameMs: 500, inputP95Ms: 4, longTasks: 0, gzipKiB: 150, jogIntervalP95Ms: 20, limitsAnswerMs: 100 };
 
 const waitFirstFrame = (page) =>
   page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0, null, { timeout: 30_000 });
@@ -242,6 +247,45 @@ async function jogStats(browser) {
   }
 }
 
+/**
+ * One fresh page with a program at the limits: opened by link, a slider key, Check (in the
+ * worker) with a key while it runs, Run for half a second with a key. The longest task after
+ * the first frame and the slowest key, ms.
+ */
+async function limitsOnce(browser, prog) {
+  const { page, context, errors } = await openPage(browser, `/?prog=${prog}`, { beforeGoto: (p) => p.addInitScript(watch) });
+  const key = async () => {
+    const n = await page.evaluate(() => window.__watch.keys.length);
+    await page.locator('#joint-1-slider').press('ArrowRight');
+    await page.waitForFunction((k) => window.__watch.keys.length > k, n);
+  };
+  try {
+    await waitFirstFrame(page);
+    await page.waitForFunction(() => document.getElementById('program-empty').hidden, null, { timeout: 30_000 });
+    await key();
+    await page.click('#program-check');
+    await key();
+    await page.waitForFunction(() => /^Checked/.test(document.getElementById('program-status').textContent), null, { timeout: 60_000 });
+    await page.click('#program-run');
+    await page.waitForFunction(() => document.querySelector('#program-run').textContent.includes('Pause'));
+    await key();
+    await page.waitForTimeout(500); // playing: what is measured is the page's tasks meanwhile
+    await page.click('#program-run');
+    const long = await longTasksSinceFirstFrame(page);
+    const keys = await page.evaluate(() => window.__watch.keys);
+    return { longest: Math.max(0, ...long), slowestKey: Math.max(...keys), errors };
+  } finally {
+    await context.close();
+  }
+}
+
+async function limitsStats(browser) {
+  const prog = await packProgram(JSON.stringify(programAtLimits()));
+  const runs = [];
+  for (let i = 0; i < RUNS; i++) runs.push(await limitsOnce(browser, prog));
+  return { longest: runs.map((r) => r.longest), keys: runs.map((r) => r.slowestKey), errors: runs.flatMap((r) => r.errors) };
+}
+
 const sorted = (xs) => [...xs].sort((a, b) => a - b);
 const quantile = (xs, q) => {
   if (xs.length === 0) return NaN;
@@ -264,8 +308,9 @@ async function main() {
     // The same with seven ghost arms, the workspace shell and the status marks drawn.
     const dragFull = await pooledDragSamples(browser, { full: true });
     const playFull = await playbackStats(browser, { full: true });
+    const limits = await limitsStats(browser);
     const stolen = stolenShare(cpu0, cpuTimes());
-    const errors = [...runs.flatMap((r) => r.errors), ...drag.errors, ...play.errors, ...jog.errors, ...dragFull.errors, ...playFull.errors];
+    const errors = [...runs.flatMap((r) => r.errors), ...drag.errors, ...play.errors, ...jog.errors, ...dragFull.errors, ...playFull.errors, ...limits.errors];
 
     const frames = runs.map((r) => r.firstFrameMs);
     const { files } = runs[0];
@@ -302,6 +347,9 @@ async function main() {
         `p95 ≤ ${BUDGET.inputP95Ms} ms`, quantile(dragFull.samples, 0.95) <= BUDGET.inputP95Ms],
       ['with ghosts + shell + marks: long tasks during playback; frame interval p95', `${playFull.longTasks.length}; ${ms(quantile(playFull.intervals, 0.95))}`,
         `${BUDGET.longTasks}`, playFull.longTasks.length <= BUDGET.longTasks],
+      [`program at the limits: longest task / slowest slider key, median of ${RUNS}`,
+        `${ms(median(limits.longest))} / ${ms(median(limits.keys))}`, `≤ ${BUDGET.limitsAnswerMs} ms`,
+        median(limits.longest) <= BUDGET.limitsAnswerMs && median(limits.keys) <= BUDGET.limitsAnswerMs],
       ['bytes shipped, gzip', kib(totalGzip), `≤ ${BUDGET.gzipKiB} KiB`, totalGzip / 1024 <= BUDGET.gzipKiB],
       ['CPU stolen by the hypervisor during the timed runs', stolen === null ? 'n/a' : `${(100 * stolen).toFixed(1)} %`, '', true],
     ];
@@ -339,6 +387,10 @@ async function main() {
       everything_on: {
         input_to_frame_ms: { samples: dragFull.samples.length, median: median(dragFull.samples), p95: quantile(dragFull.samples, 0.95) },
         playback: { long_tasks: playFull.longTasks, interval_p95_ms: quantile(playFull.intervals, 0.95) },
+      },
+      program_at_limits: {
+        longest_task_ms: { median: median(limits.longest), all: limits.longest },
+        slowest_key_ms: { median: median(limits.keys), all: limits.keys },
       },
       transfer: { bytes: total, gzip_bytes: totalGzip, files },
       budgets: BUDGET,

@@ -13,15 +13,16 @@ import assert from 'node:assert/strict';
 import { launchBrowser, openPage } from './support/browser.mjs';
 import { ready, loadWasm } from './support/pendant.mjs';
 import { packProgram } from '../web/programLink.js';
-import { MAX_POINTS, MAX_MOVES } from '../web/programStore.js';
+import { MAX_POINTS, MAX_MOVES, programAtLimits, watch, longTasksSinceFirstFrame as longTasks } from './support/limits.mjs';
 
-/** The longest the page may leave a caller waiting, ms. */
-// The issue asks for 100 ms. A link's program is now read for its form only (validateProgram,
-// about a millisecond; it was planned, 200–300 ms) and checked in a worker; what is left is the
-// browser laying out the lists of 100 points and 1000 moves and the run's first frames: long
-// tasks of up to 160 ms and a round trip from the test of up to 290 ms on this 2-core machine
-// when quiet, up to 265 ms and 523 ms with a build beside it. This guards against a return to
-// seconds (before the worker: minutes) with room for CI's load; the log line gives the figures.
+/** The longest the page may leave a caller waiting, ms: a guard against a return to seconds. */
+// The 100 ms the page keeps to is measured by `cargo xtask bench` (tests/bench-page.mjs: the
+// longest task and key delay over five runs of this scenario), not here: a timed test on a
+// loaded CI machine fails for the machine's sake. The page now reads a link's program for its
+// form only and lists it in a task of its own, checks it in a worker, builds its lists in
+// chunks of 20 rows and its three plots one per task; on this 2-core machine, quiet, the
+// longest task after the first frame is 60–90 ms and a round trip from the test 60–100 ms.
+// The log line gives the figures.
 const ANSWER_MS = 1000;
 
 let browser;
@@ -49,36 +50,6 @@ test('the page\'s limits are the core\'s: one point or move more is TooMany, wor
   }
 });
 
-/**
- * A program of MAX_POINTS points around (0, −45, −30, 0, 45, 0)° and
- * MAX_MOVES moves through them (two MoveJ, then a Wait, 2 s each) that
- * checks clean, so that it runs: as many samples as the page plans (its
- * MAX_PLAN_SAMPLES) and the targets every point in turn.
- */
-function programAtLimits() {
-  const qA = [0, -Math.PI / 4, -Math.PI / 6, 0, Math.PI / 4, 0];
-  const points = Array.from({ length: MAX_POINTS }, (_, i) => ({
-    name: `P${i + 1}`,
-    q: qA.map((v, j) => Number((v + 0.2 * Math.sin(i * 0.7 + j)).toFixed(4))),
-  }));
-  const moves = Array.from({ length: MAX_MOVES }, (_, i) => (i % 3 === 2
-    ? { type: 'Wait', duration: 2 }
-    : { type: 'MoveJ', to: points[(i * 7 + 1) % MAX_POINTS].name, duration: 2 }));
-  return { format: 'puma-pendant-program', version: 1, robot: 'puma560', points, start: 'P1', moves };
-}
-
-/** Before the page's scripts: every long task, and each slider key's delay (ms from the key to the end of its handling). */
-function watch() {
-  window.__watch = { long: [], keys: [] };
-  new PerformanceObserver((list) => {
-    for (const e of list.getEntries()) window.__watch.long.push({ start: e.startTime, duration: e.duration });
-  }).observe({ type: 'longtask', buffered: true });
-  // Bubbling to the window: after the slider's own handler has stepped the joint.
-  addEventListener('keydown', (e) => {
-    if (e.target.classList?.contains('joint-slider')) window.__watch.keys.push(performance.now() - e.timeStamp);
-  });
-}
-
 /** How long (ms, measured here) `window.pendant.getQ()` takes to answer, every few ms while `until` is false. */
 async function answersWhile(page, until) {
   const waits = [];
@@ -96,12 +67,6 @@ async function sliderStep(page) {
   await page.locator('#joint-1-slider').press('ArrowRight');
   await page.waitForFunction((k) => window.__watch.keys.length > k, n);
 }
-
-/** The long tasks since the first frame, ms. */
-const longTasks = (page) => page.evaluate(() => {
-  const first = performance.getEntriesByName('first-frame')[0]?.startTime ?? 0;
-  return window.__watch.long.filter((e) => e.start >= first).map((e) => Math.round(e.duration));
-});
 
 test(`a program at the limits (${MAX_POINTS} points, ${MAX_MOVES} moves) by link, checked, run and reloaded: the page answers within ${ANSWER_MS} ms`, async () => {
   const text = JSON.stringify(programAtLimits());
@@ -154,6 +119,34 @@ test(`a program at the limits (${MAX_POINTS} points, ${MAX_MOVES} moves) by link
     const relong = await longTasks(page);
     console.log(`reload ${times.reload.toFixed(0)} ms, slider key ${after.keys.at(-1).toFixed(0)} ms, long tasks ${JSON.stringify(relong)}`);
     for (const d of relong) assert.ok(d < ANSWER_MS, `a long task of ${d} ms after the reload`);
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});
+
+test('a long list is built as it scrolls into view: the last move and point rows exist once scrolled to, each labelled with its place', async () => {
+  const prog = await packProgram(JSON.stringify(programAtLimits()));
+  const { page, context, errors } = await openPage(browser, `/?prog=${prog}`);
+  try {
+    await ready(page, errors);
+    await page.waitForFunction(() => document.getElementById('program-empty').hidden);
+    for (const [list, count] of [['#move-list', MAX_MOVES], ['#point-list', MAX_POINTS]]) {
+      const built = () => page.$$eval(`${list} > li:not(.list-gap)`, (rows) => rows.map((r) => Number(r.getAttribute('aria-posinset'))));
+      const first = await built();
+      assert.ok(first.length < count, `${list}: ${first.length} of ${count} rows built before any scroll`);
+      assert.deepEqual(first.slice(0, 5), [1, 2, 3, 4, 5].slice(0, Math.min(5, first.length)));
+      const sizes = await page.$$eval(`${list} > li:not(.list-gap)`, (rows) => [...new Set(rows.map((r) => r.getAttribute('aria-setsize')))]);
+      assert.deepEqual(sizes, [String(count)]);
+      // Scroll, as a student's wheel does, until the last row is built.
+      for (let i = 0; i < 200 && !(await built()).includes(count); i++) {
+        await page.locator(`${list} > li`).last().scrollIntoViewIfNeeded();
+        await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      }
+      const rows = await built();
+      assert.ok(rows.includes(count), `${list}: row ${count} built after scrolling`);
+      assert.equal(new Set(rows).size, rows.length, 'no row built twice');
+    }
     assert.deepEqual(errors, []);
   } finally {
     await context.close();

@@ -150,7 +150,9 @@ export function start(pkg, status) {
     unpackProgram(query.prog).then((text) => {
       const read = readProgram(state.robot, text, { allowNoMoves: true });
       if (read.problem) throw read.problem;
-      store.replace(read.program, 'link');
+      // Listed in a task of its own: reading a program at the limits takes 25 ms, listing it
+      // 60, and in one task they kept a caller waiting past 100 ms (tests/program-limits).
+      return new Promise((listed) => setTimeout(listed, 0)).then(() => store.replace(read.program, 'link'));
     }).catch((e) => notices.warn(t('url.programIgnored', { detail: describeError(e, prefs) })));
   }
   flush();

@@ -76,7 +76,7 @@ export function rebuild(root, build, fallback = null) {
 }
 
 /** Rows per chunk of a windowed list: built together, or stood for by one gap. */
-export const CHUNK_ROWS = 50;
+export const CHUNK_ROWS = 20;
 /** How far outside the viewport a chunk is built ahead of the scroll. */
 const AHEAD_PX = 800;
 
@@ -98,7 +98,16 @@ export function windowedList(root) {
   let buildRow = null;
   let built = new Map(); // chunk → its rows
   let rowHeight = 48; // px, measured from built chunks
+  let measure = null; // the rows last built, whose height is read before the next fill
   const observer = new IntersectionObserver((entries) => {
+    // Read the height while the layout is clean, before this callback changes it: read after
+    // replaceWith, getBoundingClientRect forced a layout of the whole page (100 ms with a
+    // program's 1000 moves listed, measured in Chromium).
+    if (measure?.[0].isConnected) {
+      const span = measure.at(-1).getBoundingClientRect().bottom - measure[0].getBoundingClientRect().top;
+      if (span > 0) rowHeight = span / measure.length;
+    }
+    measure = null;
     for (const e of entries) if (e.isIntersecting) fill(e.target);
   }, { rootMargin: `${AHEAD_PX}px 0px` });
 
@@ -128,8 +137,7 @@ export function windowedList(root) {
     if (!li.isConnected || li.parentNode !== root) return;
     const rows = make(Number(li.dataset.chunk));
     li.replaceWith(...rows);
-    const span = rows.at(-1).getBoundingClientRect().bottom - rows[0].getBoundingClientRect().top;
-    if (span > 0) rowHeight = span / rows.length;
+    measure = rows;
   }
 
   /** Whether a built chunk is within AHEAD_PX of the viewport. */

@@ -82,6 +82,7 @@ export function createPlots(root, { prefs, onScrub }) {
   let loading = null;
   let data = null; // {t, q, qd, tip, n, ends}
   let charts = [];
+  let building = 0; // the latest build's number
   let cursorT = null;
   let cursorK = null;
 
@@ -148,54 +149,78 @@ export function createPlots(root, { prefs, onScrub }) {
     ].map((s) => ({ ...s, t }));
   }
 
+  /**
+   * Builds the three charts, one per task after the caller's: with a program's 20,000 samples
+   * one chart takes about 30 ms, the three at once 90 ms, which left the page
+   * not answering for longer than the 100 ms it may (measured in Chromium,
+   * tests/program-limits.test.mjs). Each chart replaces its old one in place,
+   * so the plots never flash empty; a newer build stops an older one.
+   */
   function build() {
     if (!uPlot || !data) return;
-    for (const c of charts) c.u.destroy();
-    charts = [];
-    for (const s of specs()) {
-      const host = hosts[s.key];
-      host.replaceChildren();
-      host.classList.remove('plot-error');
-      const width = Math.max(200, host.clientWidth || 400);
-      const axis = { stroke: '#4b5563', grid: { stroke: '#eceef2', width: 1 }, ticks: { stroke: '#d3d7de', width: 1 },
-        font: `11px ${FONTS}`, labelFont: `12px ${FONTS}` };
-      const u = new uPlot(
-        {
-          width,
-          height: HEIGHT,
-          scales: { x: { time: false } },
-          axes: [
-            { ...axis, label: msg('plots.time'), labelSize: 18, size: 34, space: tickSpace(50) },
-            { ...axis, label: s.yLabel, labelSize: 18, size: 52, space: tickSpace(30) },
-          ],
-          series: [
-            { label: 't (s)', value: (_, v) => (v == null ? DASH : fmt(v, 3)) },
-            ...s.names.map((name, i) => ({
-              label: name,
-              stroke: s.colors[i],
-              width: 1.75,
-              points: { show: false },
-              value: (_, v) => (v == null ? DASH : fmt(v, s.digits)),
-            })),
-          ],
-          cursor: { drag: { x: false, y: false, setScale: false }, points: { size: 6 } },
-          legend: { live: true },
-          hooks: data.ends ? { draw: [boundaryHook(data.ends)] } : {},
-        },
-        [s.t, ...s.cols],
-        host,
-      );
-      const head = document.createElement('div');
-      head.className = 'playhead';
-      head.hidden = true;
-      u.over.append(head);
-      u.over.addEventListener('click', () => {
-        const idx = u.cursor.idx;
-        if (idx != null) onScrub(idx);
-      });
-      u.root.querySelector('canvas')?.setAttribute('aria-hidden', 'true');
-      charts.push({ u, head, key: s.key });
-    }
+    const generation = ++building;
+    const list = specs();
+    const step = (i) => {
+      if (generation !== building) return;
+      try {
+        buildChart(list[i], i);
+      } catch (e) {
+        report(msg('plots.drawFailed', { detail: describeError(e, prefs) }));
+        return;
+      }
+      if (i + 1 < list.length) setTimeout(() => step(i + 1), 0);
+    };
+    for (const c of charts.splice(list.length)) c.u.destroy();
+    // Not in the caller's task either: it has just changed the page (a program's list), and
+    // the chart's size read would force that layout here (40 ms more in one task).
+    setTimeout(() => step(0), 0);
+  }
+
+  /** Chart `i` from spec `s`, in place of the one before. */
+  function buildChart(s, i) {
+    charts[i]?.u.destroy();
+    const host = hosts[s.key];
+    host.replaceChildren();
+    host.classList.remove('plot-error');
+    const width = Math.max(200, host.clientWidth || 400);
+    const axis = { stroke: '#4b5563', grid: { stroke: '#eceef2', width: 1 }, ticks: { stroke: '#d3d7de', width: 1 },
+      font: `11px ${FONTS}`, labelFont: `12px ${FONTS}` };
+    const u = new uPlot(
+      {
+        width,
+        height: HEIGHT,
+        scales: { x: { time: false } },
+        axes: [
+          { ...axis, label: msg('plots.time'), labelSize: 18, size: 34, space: tickSpace(50) },
+          { ...axis, label: s.yLabel, labelSize: 18, size: 52, space: tickSpace(30) },
+        ],
+        series: [
+          { label: 't (s)', value: (_, v) => (v == null ? DASH : fmt(v, 3)) },
+          ...s.names.map((name, i) => ({
+            label: name,
+            stroke: s.colors[i],
+            width: 1.75,
+            points: { show: false },
+            value: (_, v) => (v == null ? DASH : fmt(v, s.digits)),
+          })),
+        ],
+        cursor: { drag: { x: false, y: false, setScale: false }, points: { size: 6 } },
+        legend: { live: true },
+        hooks: data.ends ? { draw: [boundaryHook(data.ends)] } : {},
+      },
+      [s.t, ...s.cols],
+      host,
+    );
+    const head = document.createElement('div');
+    head.className = 'playhead';
+    head.hidden = true;
+    u.over.append(head);
+    u.over.addEventListener('click', () => {
+      const idx = u.cursor.idx;
+      if (idx != null) onScrub(idx);
+    });
+    u.root.querySelector('canvas')?.setAttribute('aria-hidden', 'true');
+    charts[i] = { u, head, key: s.key };
     placeHeads();
   }
 
