@@ -85,7 +85,23 @@ test('every bundled arm solves the poses its own fkine makes: ≥ 99 % to 1e-9, 
       assert.equal(robot.configuration(cases[0].q), null, `${name} has no configuration labels`);
       assert.equal(robot.singularities(cases[0].q), null, `${name} has no named singularities`);
       assert.ok(robot.minSingularValue(cases[0].q) >= 0);
-      assert.equal(robot.workspace(), null, `${name} has no analytic workspace`);
+    }
+    // The workspace: exact for the PUMA family, else the sampled reach envelope, which holds
+    // the arm's own poses to within 6 % of its reach (99 % within 1 %: crates/kinematics/tests/reach.rs).
+    const ws = robot.workspace();
+    assert.equal(ws.kind, numeric ? 'sampled' : 'exact', name);
+    if (numeric) {
+      assert.equal(ws.samples, 20000);
+      assert.deepEqual([ws.loops.length, ws.boundary.length], [1, 2 * ws.loops[0]]);
+      let reach = 0;
+      for (let i = 0; i < ws.boundary.length; i += 2) reach = Math.max(reach, Math.hypot(ws.boundary[i], ws.boundary[i + 1]));
+      for (const c of cases) {
+        const T = robot.fkine(c.q);
+        assert.ok(robot.workspaceDistance([T[3], T[7], T[11]]) <= 0.06 * reach, `${name}: a pose of its own inside its envelope`);
+        assert.equal(robot.workspaceDistance(T), robot.workspaceDistance([T[3], T[7], T[11]]), `${name}: a pose is its tool point`);
+      }
+      const far = robot.workspaceDistance([ws.frame[3] + 3 * reach, ws.frame[7], ws.frame[11]]);
+      assert.ok(far >= 1.9 * reach, `${name}: a point three reaches away is outside (${far})`);
     }
   }
   assert.ok(solved >= 0.99 * tried, `solved ${solved} of ${tried}`);

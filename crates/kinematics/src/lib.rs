@@ -65,6 +65,7 @@ pub mod orientation;
 pub mod plan;
 pub mod presets;
 pub mod program;
+mod reach;
 mod robot;
 pub mod traj;
 mod transform;
@@ -91,6 +92,7 @@ pub use program::{
     Move, Program, TaughtPoint, MAX_MOVES, MAX_MOVE_DURATION, MAX_NAME, MAX_POINTS, PROGRAM_FORMAT,
     PROGRAM_VERSION,
 };
+pub use reach::ReachEnvelope;
 pub use robot::{
     DhConvention, IkSolver, JointKind, Link, NamedPose, Robot, RobotModel, MAX_JOINT_ANGLE,
     MAX_JOINT_SPAN, MAX_LENGTH, MAX_LINK_ANGLE, NJOINTS,

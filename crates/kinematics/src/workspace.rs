@@ -222,6 +222,14 @@ impl Robot {
     }
 }
 
+/// A point given as three numbers (m), checked as a transform's translation is: beyond
+/// ±[`MAX_TRANSLATION`] the squares of a distance overflow and would mean nothing.
+pub(crate) fn point_of(p: &[f64]) -> Result<Vector3<f64>> {
+    let p: [f64; 3] = to_array("point p", p)?;
+    check_range("point p", &p, MAX_TRANSLATION)?;
+    Ok(Vector3::from(p))
+}
+
 impl Workspace {
     /// The workspace of `robot`; see [`Robot::workspace`].
     ///
@@ -393,9 +401,7 @@ impl Workspace {
     /// [`crate::KinematicsError::OutOfRange`] for a coordinate beyond
     /// ±[`MAX_TRANSLATION`].
     pub fn distance_outside_point(&self, p: &[f64]) -> Result<f64> {
-        let p: [f64; 3] = to_array("point p", p)?;
-        check_range("point p", &p, MAX_TRANSLATION)?;
-        Ok(self.distance_outside(&Vector3::from(p)))
+        Ok(self.distance_outside(&point_of(p)?))
     }
 
     /// Whether the wrist centre `p` (world) is inside (to 1e-9 m).

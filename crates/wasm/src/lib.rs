@@ -105,7 +105,8 @@ export interface Problem { kind: string; joint: number | null; message: string; 
 /** Two bodies of the arm closer than the clearance (Robot.selfCollisions): names ("floor", "pedestal", "link1"…"link12") and the surface distance, m (negative when they overlap). */
 export interface Contact { a: string; b: string; distance: number; }
 /** The workspace (Robot.workspace): every boundary loop's (r, z) pairs, m, one after the other (outer first), the points per loop, joint 1's plane angle range (rad), the shoulder offset (m) and the world pose (16, row-major) of the frame they are in. */
-export interface Workspace { boundary: Float64Array; loops: number[]; j1: [number, number]; offset: number; frame: Float64Array; }
+/** Robot.workspace(): exact for the PUMA family, a sampled reach envelope for any other arm. */
+export interface Workspace { kind: "exact" | "sampled"; boundary: Float64Array; loops: number[]; j1: [number, number]; offset: number; frame: Float64Array; samples: number; }
 /** Result of Robot.jog. */
 export interface JogResult { q: Float64Array; moved: boolean; stoppedBy: Problem | null; target: Float64Array; outsideWorkspace: number; }
 export interface JointMoveResult { q: Float64Array; reached: boolean; stoppedBy: Problem | null; }

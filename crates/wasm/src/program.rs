@@ -369,8 +369,7 @@ impl Robot {
         let outside = if jog.moved {
             0.0
         } else {
-            self.core_workspace()
-                .map_or(0.0, |ws| ws.distance_outside_pose(&jog.target).max(0.0))
+            self.reach().distance_outside_pose(&jog.target).max(0.0)
         };
         Ok(jog_result(
             &jog.q,

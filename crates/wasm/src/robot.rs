@@ -19,7 +19,23 @@ const PAPER_MODELS: [&str; 2] = ["table1", "table1AsPrinted"];
 pub struct Robot {
     inner: core::Robot,
     /// The workspace, computed on first use (a few ms).
-    workspace: std::cell::OnceCell<Result<core::Workspace, core::KinematicsError>>,
+    workspace: std::cell::OnceCell<Reach>,
+}
+
+/// The workspace as the geometry defines it: exact for the PUMA family, sampled for any arm.
+pub(crate) enum Reach {
+    Exact(core::Workspace),
+    Sampled(core::ReachEnvelope),
+}
+
+impl Reach {
+    /// How far (m) the pose's wrist centre (exact) or tool point (sampled) is outside.
+    pub(crate) fn distance_outside_pose(&self, t: &puma_kinematics::nalgebra::Matrix4<f64>) -> f64 {
+        match self {
+            Reach::Exact(ws) => ws.distance_outside_pose(t),
+            Reach::Sampled(env) => env.distance_outside(&t.fixed_view::<3, 1>(0, 3).into_owned()),
+        }
+    }
 }
 
 impl Robot {
@@ -40,12 +56,12 @@ impl Robot {
         joints("joint vector q", value, self.inner.dof())
     }
 
-    /// The core workspace, computed once.
-    pub(crate) fn core_workspace(&self) -> JsResult<&core::Workspace> {
-        self.workspace
-            .get_or_init(|| self.inner.workspace())
-            .as_ref()
-            .map_err(|e| js_err(e.clone()))
+    /// The workspace, computed once: exact where the geometry has one, else sampled.
+    pub(crate) fn reach(&self) -> &Reach {
+        self.workspace.get_or_init(|| match self.inner.workspace() {
+            Ok(ws) => Reach::Exact(ws),
+            Err(_) => Reach::Sampled(self.inner.reach_envelope()),
+        })
     }
 }
 
@@ -435,54 +451,74 @@ impl Robot {
         self.inner.manipulability(&self.q_arg(&q)?).js()
     }
 
-    /// The workspace: the region of wrist-centre positions within the joint
-    /// limits, as its boundary in the arm's vertical plane. `{ boundary,
-    /// loops, j1, offset, frame }`: `boundary` the `(r, z)` pairs (m) of every
-    /// closed loop one after the other, the outer one first; `loops` the
-    /// number of points in each; `j1` `[min, max]` (rad) the angle of the
-    /// arm's plane about frame 0's z; `offset` the shoulder offset (m), the
-    /// plane's distance from that axis (a plane point `(r, z)` at angle θ is
-    /// `Rz(θ)·(r, offset, z)`); `frame` the 16 numbers of the world pose of
-    /// the frame all that is in (the base, for Table 1).
-    /// `null` for an arm that is not of the PUMA family, whose geometry defines no analytic
-    /// workspace.
-    #[wasm_bindgen(unchecked_return_type = "Workspace | null")]
-    pub fn workspace(&self) -> JsResult<JsValue> {
-        if self.inner.ik_solver() != core::IkSolver::ClosedForm {
-            return Ok(JsValue::NULL);
-        }
-        let ws = self.core_workspace()?;
-        let boundary: Vec<f64> = ws.loops().iter().flatten().flatten().copied().collect();
-        let loops = array(ws.loops().iter().map(|l| JsValue::from_f64(l.len() as f64)));
-        let [lo, hi] = ws.theta1_range();
-        Ok(Obj::new()
+    /// The workspace within the joint limits, as its boundary in a plane through frame 0's z
+    /// axis: `{ kind, boundary, loops, j1, offset, frame, samples }`. `boundary` the `(r, z)`
+    /// pairs (m) of every closed loop one after the other, the outer one first; `loops` the
+    /// number of points in each; `j1` `[min, max]` (rad) the plane's angle about frame 0's z;
+    /// `offset` the plane's distance from that axis (m; a plane point `(r, z)` at angle θ is
+    /// `Rz(θ)·(r, offset, z)`); `frame` the 16 numbers of the world pose of the frame all that
+    /// is in. `kind` is `"exact"` for the PUMA family: the wrist centre's region, worked out
+    /// (two loops for Table 1: the outer envelope and the hole about the shoulder; `offset` the
+    /// shoulder offset, `frame` the base); `samples` is 0. For any other arm it is `"sampled"`:
+    /// the tool point's reach envelope over `samples` joint vectors spread over the limits (one
+    /// loop, the farthest and nearest samples from the base's z axis at each height; `offset` 0,
+    /// `frame` the base), to the sampling's resolution: 99 % of an arm's poses within 1 % of its
+    /// reach.
+    #[wasm_bindgen(unchecked_return_type = "Workspace")]
+    pub fn workspace(&self) -> JsValue {
+        let (kind, loops, [lo, hi], offset, frame, samples) = match self.reach() {
+            Reach::Exact(ws) => (
+                "exact",
+                ws.loops().to_vec(),
+                ws.theta1_range(),
+                ws.shoulder_offset(),
+                ws.frame(),
+                0,
+            ),
+            Reach::Sampled(env) => (
+                "sampled",
+                vec![env.profile().to_vec()],
+                env.azimuth_range(),
+                0.0,
+                env.frame(),
+                env.samples(),
+            ),
+        };
+        let boundary: Vec<f64> = loops.iter().flatten().flatten().copied().collect();
+        Obj::new()
+            .set("kind", kind)
             .set("boundary", f64s(&boundary))
-            .set("loops", loops)
+            .set(
+                "loops",
+                array(loops.iter().map(|l| JsValue::from_f64(l.len() as f64))),
+            )
             .set("j1", array([lo.into(), hi.into()]))
-            .set("offset", ws.shoulder_offset())
-            .set("frame", matrix4_out(&ws.frame()))
-            .build())
+            .set("offset", offset)
+            .set("frame", matrix4_out(&frame))
+            .set("samples", samples as f64)
+            .build()
     }
 
-    /// How far (m) a target is outside the workspace: positive outside, 0 or
-    /// negative (how deep) inside. `p` is 3 numbers, the wrist centre (the
-    /// tool point too for Table 1 without a tool), or 16, a tool pose `T`
-    /// whose wrist centre is checked (its orientation carries the tool
-    /// offset).
+    /// How far (m) a target is outside the workspace (`workspace()`): positive outside, 0 or
+    /// negative (how deep) inside. `p` is 3 numbers, a point, or 16, a tool pose `T`. For the
+    /// PUMA family the point is the wrist centre (the tool point too for Table 1 without a
+    /// tool) and a pose's wrist centre is checked (its orientation carries the tool offset),
+    /// exactly; for any other arm the point is the tool point, checked against the sampled
+    /// envelope in its plane (its angle about the base's z is not counted).
     #[wasm_bindgen(js_name = workspaceDistance)]
     pub fn workspace_distance(
         &self,
         #[wasm_bindgen(unchecked_param_type = "Numbers")] p: JsValue,
     ) -> JsResult<f64> {
         let values = numbers("point or pose", &p, Len::Multiple(1, 16))?;
-        let ws = self.core_workspace()?;
-        match values.len() {
-            3 => ws.distance_outside_point(&values).js(),
-            16 => {
+        match (values.len(), self.reach()) {
+            (3, Reach::Exact(ws)) => ws.distance_outside_point(&values).js(),
+            (3, Reach::Sampled(env)) => env.distance_outside_point(&values).js(),
+            (16, reach) => {
                 let t = core::transform_from_row_major(&values).js()?;
-                Ok(ws.distance_outside_pose(&t))
+                Ok(reach.distance_outside_pose(&t))
             }
-            n => Err(error(
+            (n, _) => Err(error(
                 "WrongLength",
                 "{what} must have 3 (a point) or 16 (a pose) elements, but has {length}",
                 &[
