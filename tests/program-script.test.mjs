@@ -164,6 +164,8 @@ const CASES = [
   ['MoveL on the UR5, solved numerically', onArm('ur5', 0.05), 0.02, () => Robot.model('ur5')],
   ['MoveL on the Stanford arm (a prismatic joint)', onArm('stanford', 0.03), 0.02, () => Robot.model('stanford')],
   ['MoveL on the Panda (seven joints: the same tool poses)', onArm('panda', 0.04), 0.02, () => Robot.model('panda')],
+  ['MoveL on the three-joint planar arm (fewer than six joints)', onArm('planar3', 0.05), 0.02, () => Robot.model('planar3')],
+  ['MoveL on the five-joint AL5D', onArm('al5d', 0.03), 0.02, () => Robot.model('al5d')],
 ];
 
 // ---------------------------------------------------------------------------

@@ -731,7 +731,13 @@ function q = ikine_exact(robot, pose, q_prev)
 % The toolbox's numerical ikine (Levenberg-Marquardt) seeded with the previous sample,
 % polished by Newton steps on the toolbox's jacob0: LM stops at its tolerance, the Newton steps
 % go on to rounding and tell an exact solution from an unreachable pose; [] for that (out of reach).
-q = robot.ikine(pose, 'q0', q_prev, 'tol', 1e-12, 'ilimit', 1000, 'quiet');
+% An arm of fewer than six joints: SerialLink.ikine would want a 'mask' of the directions it
+% can move; the Newton steps, least squares on the whole pose error, need none.
+if robot.n < 6
+    q = q_prev;
+else
+    q = robot.ikine(pose, 'q0', q_prev, 'tol', 1e-12, 'ilimit', 1000, 'quiet');
+end
 if isempty(q) || any(isnan(q))
     q = q_prev;
 end

@@ -6,7 +6,10 @@
 //! (`invalid type: floating point 1.5`), which alone linked Rust's float
 //! formatting into the module, and with serde-wasm-bindgen the model's
 //! (de)serialisation cost about 9 KB of gzipped wasm (measured against this
-//! file, 2026-12-15). The field names and defaults are those of the serde
+//! file, 2026-12-15). Measured again for any arm (2026-12-22): reading the model with the
+//! core's own serde reader (`Chain::from_json`, serde_json and serde_path_to_error turned on
+//! in the wasm) made the module 537 → 634 KiB raw and 205 → 250 KiB gzip, a quarter of the
+//! 120 KB the whole module may weigh. The field names and defaults are those of the serde
 //! derive on `RobotModel`, which native Rust users keep (`Robot::from_json`);
 //! `tests/js_api.rs` checks the round trip of a whole model, those defaults
 //! and the refusal of unknown fields.
