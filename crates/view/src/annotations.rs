@@ -69,7 +69,7 @@ impl Builder<'_> {
             let width = self.px(1.0);
             let color = self.opt.palette.joint_axis;
             for j in 1..=pose.joints() {
-                let m = pose.world(j);
+                let m = pose.joint_frame(j);
                 let (o, z) = (translation(&m), axis(&m, 2));
                 self.line_world(
                     &(o - z * half),

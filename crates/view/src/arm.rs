@@ -5,7 +5,7 @@ use nalgebra::{Matrix4, Vector3};
 
 use crate::color::Rgba;
 use crate::display::{Layer, Part, Primitive, ScreenPoint};
-use crate::options::{LinkCorner, SceneOptions};
+use crate::options::SceneOptions;
 use crate::scene::{axis, translation, ArmPose, Builder};
 
 /// Link radius scale per link index (see [`Part::Link`]): shoulder, upper arm, forearm, wrist
@@ -394,13 +394,10 @@ pub(crate) fn collect_solids(
 
     // Links: origin i → origin i+1 through the corner point O_i + a_i·x_i, which is where the
     // modified-DH offset a_i (along x_i) ends and d_{i+1} (along z_{i+1}) begins (in standard
-    // DH, `LinkCorner::AlongZ`: O_i + d_{i+1}·z_i, then a_{i+1} along x_{i+1}). Ends that sit
+    // DH: O_i + d_{i+1}·z_i, then a_{i+1} along x_{i+1}). Ends that sit
     // on a joint centre are pulled back to just inside that joint, so the painter's sort never
     // has to order a link against the inside of the joint it plugs into.
-    let corner_axis = match opt.link_corner() {
-        LinkCorner::AlongX => 0,
-        LinkCorner::AlongZ => 2,
-    };
+    let corner_axis = pose.convention.link_corner_axis();
     for i in 0..n {
         let (p, q) = (origin[i], origin[i + 1]);
         let x = axis(&world[i], corner_axis);
@@ -446,7 +443,7 @@ mod tests {
     //! kinematics crate's `capsules_in_world`, a dev-dependency here) as cylinders: the same
     //! segments and radii, body for body.
     use super::*;
-    use crate::options::BodyShapes;
+    use crate::options::{BodyShapes, FrameConvention};
     use puma_kinematics::{BodySizes, DhConvention, Robot};
 
     fn solids_of(robot: &Robot, q: &[f64]) -> (Vec<Solid>, BodySizes, Vec<Vector3<f64>>) {
@@ -458,16 +455,16 @@ mod tests {
                 hub_length: sizes.hub_length.to_vec(),
                 pedestal_radius: sizes.pedestal_radius,
                 floor_z: sizes.floor_z,
-                corner: match robot.convention() {
-                    DhConvention::Modified => LinkCorner::AlongX,
-                    DhConvention::Standard => LinkCorner::AlongZ,
-                },
             }),
             ..SceneOptions::default()
         };
         let pose = ArmPose {
             base: *robot.base(),
             frames: robot.link_frames(q).unwrap(),
+            convention: match robot.convention() {
+                DhConvention::Modified => FrameConvention::Modified,
+                DhConvention::Standard => FrameConvention::Standard,
+            },
         };
         let c = Rgba::new(0, 0, 0, 255);
         let look = Look {

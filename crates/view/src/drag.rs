@@ -409,7 +409,7 @@ impl ViewState {
 
     /// What dragging `grab` from CSS px `from` to `to` asks for; `None` when the move says
     /// nothing (no motion, an axis seen end-on, a point behind the eye, a point not finite or
-    /// beyond ±[`MAX_POINTER_PX`]).
+    /// beyond ±10⁶ px).
     ///
     /// - [`Grab::Tool`]: the world vector that moves the tool origin with the pointer in the
     ///   plane through it facing the camera.
@@ -476,7 +476,8 @@ impl ViewState {
                     return None; // no joint to turn
                 }
                 let k = k.clamp(1, last);
-                let frame = self.pose().world(usize::from(k));
+                // About joint k's own axis: frame k's z in modified DH, frame k − 1's in standard.
+                let frame = self.pose().joint_frame(usize::from(k));
                 let a = axis(&frame, 2);
                 let angle = turn(&translation(&frame), &a)?;
                 Some(DragStep::Joint { joint: k, angle })

@@ -65,7 +65,7 @@ pub use display::{
 pub use drag::{DragStep, Grab, Pointer, GRAB_PX, RING_SCALE, TOOL_GRAB_PX, TOUCH_TARGET_PX};
 pub use framing::{Reach, FRAME_MARGIN, SIDE_REACH};
 pub use ghosts::{GhostArm, GhostArmError, GhostStyle, FADED_GHOST_ALPHA, MAX_GHOST_ARMS};
-pub use options::{BodyShapes, LinkCorner, SceneOptions};
+pub use options::{BodyShapes, FrameConvention, SceneOptions};
 pub use scene::{lambert, ArmPose, Scene};
 pub use shell::{WorkspaceShell, MERIDIANS, RING_STEP_DEG};
 pub use state::ViewState;

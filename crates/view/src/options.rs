@@ -192,27 +192,43 @@ impl Default for SceneOptions {
     }
 }
 
-/// Which axis of frame `k` a link leaves frame `k`'s origin along, to the corner where it turns
-/// towards frame `k + 1`'s origin (the foot of the perpendicular from there).
+/// The DH convention of an [`crate::ArmPose`]'s frames (the kinematics crate's `DhConvention`,
+/// which this crate does not depend on): which frame's z is a joint's axis, and which axis of
+/// frame `k` a link leaves frame `k`'s origin along, to the corner where it turns towards frame
+/// `k + 1`'s origin (the foot of the perpendicular from there).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum LinkCorner {
-    /// Along `x_k`: modified DH, where the offset `a_k` comes first (the PUMA560 of Table 1;
-    /// what the view draws without [`SceneOptions::bodies`]).
+pub enum FrameConvention {
+    /// Modified DH (the PUMA560 of Table 1): joint `k` turns about `z_k`; a link leaves along
+    /// `x_k`, where the offset `a_k` comes first.
     #[default]
-    AlongX,
-    /// Along `z_k`: standard DH, where the offset `d_{k+1}` comes first.
-    AlongZ,
+    Modified,
+    /// Standard DH: joint `k` turns about `z_(k−1)`; a link leaves along `z_k`, where the offset
+    /// `d_(k+1)` comes first.
+    Standard,
+}
+
+impl FrameConvention {
+    /// The axis (0 = x, 2 = z) of frame `k` a link leaves frame `k`'s origin along.
+    #[must_use]
+    pub fn link_corner_axis(self) -> usize {
+        match self {
+            FrameConvention::Modified => 0,
+            FrameConvention::Standard => 2,
+        }
+    }
 }
 
 /// The arm's bodies, the shapes the collision check's capsules have (the kinematics crate's
 /// `BodySizes`): all lengths metres, the per-joint lists joint 1 first. A list shorter than the
 /// arm's joints repeats its last value (an empty one draws nothing of that kind).
 ///
-/// Joint `k`'s hub is a cylinder along `z_k`, centred on frame `k`'s origin (the last joint's
+/// Body `k`'s hub is a cylinder along `z_k`, centred on frame `k`'s origin (joint `k`'s axis in
+/// modified DH, joint `k + 1`'s in standard DH, where it is that joint's housing; the last one's
 /// is drawn as a flange disc past frame `n` when that origin is also joint `n − 2`'s, inside the
 /// wrist: the PUMA560's spherical wrist). The link from frame `k` to frame `k + 1` (and the one
-/// from frame 0 to frame 1, with joint 1's radius) runs along [`BodyShapes::corner`] to the
-/// corner, then on to frame `k + 1`'s origin. The pedestal is a vertical column from the floor
+/// from frame 0 to frame 1, with joint 1's radius) runs along the axis
+/// [`FrameConvention::link_corner_axis`] of the pose's convention to the corner, then on to
+/// frame `k + 1`'s origin. The pedestal is a vertical column from the floor
 /// up to half joint 1's hub length below frame 0.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BodyShapes {
@@ -226,9 +242,6 @@ pub struct BodyShapes {
     pub pedestal_radius: f64,
     /// World z of the floor, metres.
     pub floor_z: f64,
-    /// The axis each link leaves its frame along: [`LinkCorner::AlongX`] for modified DH,
-    /// [`LinkCorner::AlongZ`] for standard DH.
-    pub corner: LinkCorner,
 }
 
 /// `values[i]`, or the last value for an `i` past the end; 0 for no values.
@@ -280,15 +293,6 @@ impl SceneOptions {
         }
     }
 
-    /// The axis the links leave their frames along ([`BodyShapes::corner`]; x without
-    /// `bodies`).
-    #[must_use]
-    pub fn link_corner(&self) -> LinkCorner {
-        self.bodies
-            .as_ref()
-            .map_or(LinkCorner::AlongX, |b| b.corner)
-    }
-
     /// The bodies drawn for an arm of `n` joints, whether from `bodies` or from the PUMA560's
     /// defaults: every size the drawing, grabbing, framing and tinting read.
     #[must_use]
@@ -299,7 +303,6 @@ impl SceneOptions {
             hub_length: (0..n).map(|j| self.hub_length(j)).collect(),
             pedestal_radius: self.drawn_pedestal_radius(),
             floor_z: self.drawn_floor_z(),
-            corner: self.link_corner(),
         }
     }
 }

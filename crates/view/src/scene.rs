@@ -6,7 +6,7 @@ use crate::arm::Solid;
 use crate::camera::{Camera, View};
 use crate::color::Rgba;
 use crate::display::{DisplayList, Layer, Part, Primitive, ScreenPoint, Stroke};
-use crate::options::SceneOptions;
+use crate::options::{FrameConvention, SceneOptions};
 
 /// The pose of the arm as transforms — the view does no kinematics.
 ///
@@ -14,7 +14,8 @@ use crate::options::SceneOptions;
 /// - `base`: the world pose of frame 0 (identity puts frame 0, the shoulder, at the world
 ///   origin, which is the paper's convention).
 /// - `frames[i]` = ⁰T₍ᵢ₊₁₎, the pose of link frame `i + 1` **relative to frame 0** (modified DH:
-///   the z axis of `frames[i]` is the axis of joint `i + 1` and its origin lies on that axis),
+///   the z axis of `frames[i]` is the axis of joint `i + 1` and its origin lies on that axis;
+///   standard DH: that of joint `i + 2`, joint 1's being frame 0's z, see `convention`),
 ///   one per joint (the kinematics crate's `link_frames`: six for the PUMA560, 1 to 12 for any
 ///   arm). The last, `frames[n − 1]`, is the tool/end-effector frame `n` (frame 6 of the PUMA560).
 ///   For the PUMA560 this is exactly the `frames` array of the kinematics fixtures.
@@ -24,6 +25,9 @@ pub struct ArmPose {
     pub base: Matrix4<f64>,
     /// ⁰T₁ … ⁰Tₙ.
     pub frames: Vec<Matrix4<f64>>,
+    /// The DH convention of the frames: which frame's z is a joint's axis
+    /// ([`ArmPose::joint_frame`]).
+    pub convention: FrameConvention,
 }
 
 impl ArmPose {
@@ -34,6 +38,7 @@ impl ArmPose {
         Self {
             base: Matrix4::identity(),
             frames: frames.into(),
+            convention: FrameConvention::Modified,
         }
     }
 
@@ -50,6 +55,16 @@ impl ArmPose {
             self.base
         } else {
             self.base * self.frames[i - 1]
+        }
+    }
+
+    /// World pose of the frame whose z axis is joint `j`'s axis (1–n), its origin on that axis:
+    /// frame `j` in modified DH, frame `j − 1` in standard DH. Panics if `j > n`.
+    #[must_use]
+    pub fn joint_frame(&self, j: usize) -> Matrix4<f64> {
+        match self.convention {
+            FrameConvention::Modified => self.world(j),
+            FrameConvention::Standard => self.world(j.saturating_sub(1)),
         }
     }
 
@@ -80,6 +95,7 @@ impl Default for ArmPose {
         Self {
             base: Matrix4::identity(),
             frames: vec![Matrix4::identity(); 6],
+            convention: FrameConvention::Modified,
         }
     }
 }

@@ -8,28 +8,24 @@ mod common;
 use common::{camera, puma_pose, puma_status, q_a, q_b};
 use puma_kinematics::{BodySizes, DhConvention, IkSolver, Robot};
 use puma_view::{
-    ArmPose, BodyShapes, DisplayList, GhostArm, GhostStyle, LinkCorner, Part, Pointer, Reach,
+    ArmPose, BodyShapes, DisplayList, FrameConvention, GhostArm, GhostStyle, Part, Pointer, Reach,
     Scene, SceneOptions, ViewState,
 };
 
 /// What the wasm adapter's `Viewer` tells the view about `robot`'s bodies.
-fn shapes_of(sizes: &BodySizes, convention: DhConvention) -> BodyShapes {
+fn shapes_of(sizes: &BodySizes) -> BodyShapes {
     BodyShapes {
         link_radius: sizes.link_radius.to_vec(),
         hub_radius: sizes.hub_radius.to_vec(),
         hub_length: sizes.hub_length.to_vec(),
         pedestal_radius: sizes.pedestal_radius,
         floor_z: sizes.floor_z,
-        corner: match convention {
-            DhConvention::Modified => LinkCorner::AlongX,
-            DhConvention::Standard => LinkCorner::AlongZ,
-        },
     }
 }
 
 fn puma_bodies() -> SceneOptions {
     SceneOptions {
-        bodies: Some(shapes_of(&BodySizes::puma560(), DhConvention::Modified)),
+        bodies: Some(shapes_of(&BodySizes::puma560())),
         ..SceneOptions::default()
     }
 }
@@ -89,8 +85,7 @@ fn the_views_defaults_are_the_puma560s_bodies() {
         "pedestal radius"
     );
     assert_eq!(drawn.floor_z, puma.floor_z, "floor height");
-    assert_eq!(drawn.corner, LinkCorner::AlongX, "modified DH");
-    assert_eq!(drawn, shapes_of(&puma, DhConvention::Modified));
+    assert_eq!(drawn, shapes_of(&puma));
     assert_eq!(SceneOptions::default().contact_clearance, puma.clearance);
     // and the sizes given are the sizes drawn
     assert_eq!(puma_bodies().body_shapes(6), drawn);
@@ -186,6 +181,10 @@ fn pose_of(robot: &Robot, q: &[f64]) -> ArmPose {
     ArmPose {
         base: *robot.base(),
         frames: robot.link_frames(q).unwrap(),
+        convention: match robot.convention() {
+            DhConvention::Modified => FrameConvention::Modified,
+            DhConvention::Standard => FrameConvention::Standard,
+        },
     }
 }
 
@@ -214,7 +213,7 @@ fn another_arm_is_drawn_with_its_derived_bodies() {
     let robot = ur5();
     let sizes = *robot.body_sizes();
     assert_ne!(sizes, BodySizes::puma560(), "derived, not the PUMA's");
-    let shapes = shapes_of(&sizes, robot.convention());
+    let shapes = shapes_of(&sizes);
     let options = SceneOptions {
         bodies: Some(shapes.clone()),
         ..SceneOptions::default()
@@ -255,7 +254,7 @@ fn another_arm_is_drawn_with_its_derived_bodies() {
 #[test]
 fn the_floor_is_drawn_where_the_bodies_put_it() {
     let robot = ur5();
-    let shapes = shapes_of(robot.body_sizes(), robot.convention());
+    let shapes = shapes_of(robot.body_sizes());
     let pose = pose_of(&robot, &[0.0; 6]);
     let floor_at = |z: f64| {
         let options = SceneOptions {

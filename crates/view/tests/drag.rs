@@ -216,3 +216,88 @@ fn a_drag_to_or_from_a_huge_point_asks_for_nothing_and_every_step_is_finite() {
         }
     }
 }
+
+/// The UR5 (standard DH, where joint k turns about frame k − 1's z) at a pose in plain view.
+fn ur5_state() -> (ViewState, puma_kinematics::Robot, Vec<f64>) {
+    let robot = puma_kinematics::Robot::bundled("ur5").unwrap();
+    let q = vec![0.3, -1.0, 1.2, -0.6, 0.8, 0.4];
+    let mut s = ViewState::new(800.0, 600.0, 1.0);
+    s.set_pose(puma_view::ArmPose {
+        base: *robot.base(),
+        frames: robot.link_frames(&q).unwrap(),
+        convention: puma_view::FrameConvention::Standard,
+    });
+    (s, robot, q)
+}
+
+#[test]
+fn a_joints_axis_in_the_view_is_the_one_the_kinematics_turns_it_about_in_either_convention() {
+    // jacob0's angular rows of a revolute joint are its axis in the world; its linear rows are
+    // that axis × (tool − a point on it).
+    for name in ["puma560", "ur5", "panda", "stanford", "irb140"] {
+        let robot = puma_kinematics::Robot::bundled(name).unwrap();
+        let q: Vec<f64> = robot
+            .qlim()
+            .iter()
+            .map(|l| 0.3 * l[0] + 0.7 * l[1])
+            .collect();
+        let pose = puma_view::ArmPose {
+            base: *robot.base(),
+            frames: robot.link_frames(&q).unwrap(),
+            convention: match robot.convention() {
+                puma_kinematics::DhConvention::Modified => puma_view::FrameConvention::Modified,
+                puma_kinematics::DhConvention::Standard => puma_view::FrameConvention::Standard,
+            },
+        };
+        let j = robot.jacob0(&q).unwrap();
+        let t = robot.fkine(&q).unwrap();
+        let tool = v(t[(0, 3)], t[(1, 3)], t[(2, 3)]);
+        for (k, link) in robot.chain().model().links.iter().enumerate() {
+            if link.kind != puma_kinematics::JointKind::Revolute {
+                continue;
+            }
+            let f = pose.joint_frame(k + 1);
+            let (o, z) = (
+                v(f[(0, 3)], f[(1, 3)], f[(2, 3)]),
+                v(f[(0, 2)], f[(1, 2)], f[(2, 2)]),
+            );
+            let s = if link.flip { -1.0 } else { 1.0 };
+            let angular = v(j[(3, k)], j[(4, k)], j[(5, k)]);
+            let linear = v(j[(0, k)], j[(1, k)], j[(2, k)]);
+            assert!(
+                (angular - z * s).norm() < 1e-12,
+                "{name} joint {}: axis",
+                k + 1
+            );
+            assert!(
+                (linear - (z * s).cross(&(tool - o))).norm() < 1e-12,
+                "{name} joint {}: a point on the axis",
+                k + 1
+            );
+        }
+    }
+}
+
+#[test]
+fn dragging_a_standard_dh_arms_link_turns_it_about_its_own_joints_axis() {
+    let (s, _, _) = ur5_state();
+    let forward = s.camera().view().forward;
+    let t = 10f64.to_radians();
+    for k in 1..=5u8 {
+        let f = s.pose().joint_frame(usize::from(k));
+        let (o, z) = (
+            v(f[(0, 3)], f[(1, 3)], f[(2, 3)]),
+            v(f[(0, 2)], f[(1, 2)], f[(2, 2)]),
+        );
+        let c = css(&s, &o);
+        // 40 px from where joint k's axis is drawn, turned 10° anticlockwise on the screen
+        let from = (c.0 + 40.0, c.1);
+        let to = (c.0 + 40.0 * t.cos(), c.1 - 40.0 * t.sin());
+        let Some(DragStep::Joint { joint, angle }) = s.drag_step(Grab::Link(k), from, to) else {
+            panic!("joint {k}")
+        };
+        assert_eq!(joint, k);
+        let want = if z.dot(&forward) <= 0.0 { t } else { -t };
+        assert!((angle - want).abs() < 1e-12, "joint {k}: {angle} vs {want}");
+    }
+}

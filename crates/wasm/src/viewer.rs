@@ -5,8 +5,8 @@ use js_sys::Float64Array;
 use puma_kinematics::nalgebra::Vector3;
 use puma_kinematics::{Body, Singularities};
 use puma_view::{
-    canvas, ArmPose, ArmStatus, BodyShapes, DragStep, GhostArm, GhostArmError, GhostStyle, Grab,
-    LinkCorner, Pointer, SingularityDistance, SingularityStatus, ViewState, WorkspaceShell,
+    canvas, ArmPose, ArmStatus, BodyShapes, DragStep, FrameConvention, GhostArm, GhostArmError,
+    GhostStyle, Grab, Pointer, SingularityDistance, SingularityStatus, ViewState, WorkspaceShell,
     MAX_GHOST_ARMS,
 };
 use wasm_bindgen::prelude::*;
@@ -119,6 +119,7 @@ impl Viewer {
         self.state.set_pose(ArmPose {
             base: *core.base(),
             frames,
+            convention: frame_convention(core),
         });
         if new_model {
             self.model = Some(core.clone());
@@ -204,6 +205,7 @@ impl Viewer {
                 pose: ArmPose {
                     base: *core.base(),
                     frames,
+                    convention: frame_convention(core),
                 },
                 style,
                 highlight: entry[14] != 0.0,
@@ -527,10 +529,6 @@ impl Viewer {
     /// and marks as near the bodies within its clearance.
     fn set_bodies(&mut self, core: &puma_kinematics::Robot) {
         let sizes = core.body_sizes();
-        let corner = match core.convention() {
-            puma_kinematics::DhConvention::Modified => LinkCorner::AlongX,
-            puma_kinematics::DhConvention::Standard => LinkCorner::AlongZ,
-        };
         let mut options = self.state.options().clone();
         options.bodies = Some(BodyShapes {
             link_radius: sizes.link_radius.to_vec(),
@@ -538,7 +536,6 @@ impl Viewer {
             hub_length: sizes.hub_length.to_vec(),
             pedestal_radius: sizes.pedestal_radius,
             floor_z: sizes.floor_z,
-            corner,
         });
         options.contact_clearance = sizes.clearance;
         self.state.set_options(options);
@@ -635,5 +632,13 @@ fn sane_dpr(dpr: f64) -> f64 {
         dpr.max(0.5).min(4.0)
     } else {
         1.0
+    }
+}
+
+/// The view's name for the robot's DH convention (the view does not depend on the kinematics).
+fn frame_convention(core: &puma_kinematics::Robot) -> FrameConvention {
+    match core.convention() {
+        puma_kinematics::DhConvention::Modified => FrameConvention::Modified,
+        puma_kinematics::DhConvention::Standard => FrameConvention::Standard,
     }
 }
