@@ -203,14 +203,7 @@ impl Chain {
     /// # Errors
     /// [`KinematicsError::WrongLength`], [`KinematicsError::NotFinite`].
     pub fn check_q(&self, q: &[f64]) -> Result<()> {
-        if q.len() != self.dof() {
-            return Err(KinematicsError::WrongLength {
-                what: "joint vector q",
-                expected: self.dof(),
-                length: q.len(),
-            });
-        }
-        crate::error::check_finite("joint vector q", q)
+        crate::joints::joints_of("joint vector q", q, self.dof()).map(drop)
     }
 
     /// Link `i`'s transform `A_i` (0-based `i`) at joint value `qi` (rad, or m), equation (1)

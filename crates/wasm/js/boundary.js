@@ -417,16 +417,15 @@ export function programCheck(problems) {
 const GHOST_STYLES = ['goal', 'solution', 'outOfLimits'];
 
 /**
- * Viewer.setGhostArms' list `[{ q, style, highlight? }, …]` (at most `max`) read into
- * one Float64Array of 8 numbers an arm: q (six, rad; finiteness is the kinematics' to check),
- * the style's code (index into GHOST_STYLES) and 1/0 for highlight. Throws a named
- * `WrongType`, `WrongLength`, `TooManyGhostArms`, `UnknownStyle` or `Unreadable` error; then
- * nothing was read.
+ * Viewer.setGhostArms' list `[{ q, style, highlight? }, …]` (at most `max`) read into one
+ * Float64Array of `slots + 3` numbers an arm (viewer.rs reads that layout, and gives `slots`,
+ * the most joints an arm has): its number of joints, q in `slots` places (rad or m;
+ * finiteness and length are the kinematics' to check), the style's code (index into
+ * GHOST_STYLES) and 1/0 for highlight. Throws a named `WrongType`, `WrongLength`,
+ * `TooManyGhostArms`, `UnknownStyle` or `Unreadable` error; then nothing was read.
  */
-/** Numbers a ghost arm takes in ghostArmsValue's result (viewer.rs reads the same layout). */
-const GHOST_STRIDE = 15;
-
-export function ghostArmsValue(list, max) {
+export function ghostArmsValue(list, max, slots) {
+  const stride = slots + 3;
   const what = 'the ghost arm list';
   if (!Array.isArray(list)) {
     throw kinError('WrongType', '{what} must be {expected}, not {got}',
@@ -441,8 +440,7 @@ export function ghostArmsValue(list, max) {
   if (n > max) {
     throw kinError('TooManyGhostArms', '{count} ghost arms given, at most {max} are drawn', ['count', n, 'max', max]);
   }
-  // Per arm: its number of joints, 12 slots of joints, the style code and the highlight flag.
-  const out = new Float64Array(GHOST_STRIDE * n);
+  const out = new Float64Array(stride * n);
   for (let i = 0; i < n; i++) {
     const entry = `ghost arm ${i}`;
     let item, q, style, highlight;
@@ -459,7 +457,7 @@ export function ghostArmsValue(list, max) {
     let joints;
     try {
       // any length here: the Viewer checks it against the robot's joints
-      joints = readNumbers(q, 0, 1, 12);
+      joints = readNumbers(q, 0, 1, slots);
     } catch (e) {
       throw nameError(e, `${entry} q`);
     }
@@ -472,10 +470,10 @@ export function ghostArmsValue(list, max) {
       throw kinError('WrongType', '{what} must be {expected}, not {got}',
         ['what', `${entry} highlight`, 'expected', 'true, false or absent', 'got', typeName(highlight), 'index', i]);
     }
-    out[GHOST_STRIDE * i] = joints.length;
-    out.set(joints, GHOST_STRIDE * i + 1);
-    out[GHOST_STRIDE * i + 13] = code;
-    out[GHOST_STRIDE * i + 14] = highlight ? 1 : 0;
+    out[stride * i] = joints.length;
+    out.set(joints, stride * i + 1);
+    out[stride * i + 1 + slots] = code;
+    out[stride * i + 2 + slots] = highlight ? 1 : 0;
   }
   return out;
 }

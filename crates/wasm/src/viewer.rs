@@ -3,6 +3,7 @@
 
 use js_sys::Float64Array;
 use puma_kinematics::nalgebra::Vector3;
+use puma_kinematics::MAX_LINKS;
 use puma_kinematics::{Body, Singularities};
 use puma_view::{
     canvas, ArmPose, ArmStatus, BodyShapes, DragStep, FrameConvention, GhostArm, GhostArmError,
@@ -21,7 +22,7 @@ use crate::robot::Robot;
 #[wasm_bindgen(module = "/js/boundary.js")]
 extern "C" {
     #[wasm_bindgen(catch, js_name = ghostArmsValue)]
-    fn ghost_arms_value(list: &JsValue, max: u32) -> Result<Float64Array, JsValue>;
+    fn ghost_arms_value(list: &JsValue, max: u32, slots: u32) -> Result<Float64Array, JsValue>;
 
     #[wasm_bindgen(js_name = armBounds)]
     fn arm_bounds_obj(x: f64, y: f64, w: f64, h: f64, canvas_w: f64, canvas_h: f64) -> JsValue;
@@ -190,15 +191,15 @@ impl Viewer {
         robot: &Robot,
         #[wasm_bindgen(unchecked_param_type = "GhostArmSpec[]")] list: JsValue,
     ) -> JsResult<()> {
-        let flat = ghost_arms_value(&list, MAX_GHOST_ARMS as u32)?.to_vec();
+        let flat = ghost_arms_value(&list, MAX_GHOST_ARMS as u32, MAX_LINKS as u32)?.to_vec();
         let core = robot.core();
-        // [joints n, q (12 slots), style, highlight] per arm (boundary.js's ghostArmsValue)
+        // [joints n, q (MAX_LINKS slots), style, highlight] per arm (boundary.js's ghostArmsValue)
         let mut arms = Vec::with_capacity(flat.len() / GHOST_STRIDE);
         for entry in flat.chunks_exact(GHOST_STRIDE) {
-            let n = (entry[0] as usize).min(puma_kinematics::MAX_LINKS);
+            let n = (entry[0] as usize).min(MAX_LINKS);
             let frames = core.link_frames(&entry[1..1 + n]).js()?;
             let style = GHOST_STYLES
-                .get(entry[13] as usize)
+                .get(entry[1 + MAX_LINKS] as usize)
                 .and_then(|name| GhostStyle::from_name(name))
                 .unwrap_or_default();
             arms.push(GhostArm {
@@ -208,7 +209,7 @@ impl Viewer {
                     convention: frame_convention(core),
                 },
                 style,
-                highlight: entry[14] != 0.0,
+                highlight: entry[2 + MAX_LINKS] != 0.0,
             });
         }
         self.state.set_ghost_arms(arms).map_err(|e| match e {
@@ -582,8 +583,9 @@ impl Viewer {
     }
 }
 
-/// Numbers a ghost arm takes in `ghostArmsValue`'s result (js/boundary.js's `GHOST_STRIDE`).
-const GHOST_STRIDE: usize = 15;
+/// Numbers a ghost arm takes in `ghostArmsValue`'s result: its joints' count, `MAX_LINKS`
+/// joint values, the style's code and the highlight flag.
+const GHOST_STRIDE: usize = MAX_LINKS + 3;
 
 /// How close `q` is to the limits, to self-collision and to the singularities,
 /// for the view's tints and labels: the joints' limit margins, each body's
