@@ -43,7 +43,7 @@ async function shot(page, name) {
 }
 
 test('parsePanels: names in any order and case, unknown ones reported, never throws', () => {
-  assert.deepEqual(Object.keys(PANELS).sort(), ['exercise', 'ik', 'jog', 'joints', 'plots', 'program', 'readout', 'view']);
+  assert.deepEqual(Object.keys(PANELS).sort(), ['chain', 'exercise', 'ik', 'jog', 'joints', 'plots', 'program', 'readout', 'view']);
   assert.deepEqual(parsePanels(null), { panels: null, problems: [] });
   assert.deepEqual(parsePanels('readout,VIEW, joints'), { panels: ['view', 'joints', 'readout'], problems: [] });
   assert.deepEqual(parsePanels('joints,joints'), { panels: ['joints'], problems: [] });

@@ -57,6 +57,11 @@ test('a Viewer survives throwing, detached and wrong-typed arguments, and a free
     }
     each('setVisible 5', () => viewer.setVisible(5, true));
     each('setVisible "yes"', () => viewer.setVisible('trail', 'yes'));
+    each('markFrames "x"', () => viewer.markFrames('x'));
+    each('markFrames [7]', () => viewer.markFrames([7]));
+    each('markFrames [1.5]', () => viewer.markFrames([1.5]));
+    each('markFrames [NaN]', () => viewer.markFrames([NaN]));
+    each('markFrames ×14', () => viewer.markFrames(new Array(14).fill(1)));
     each('setSingularityNames 5', () => viewer.setSingularityNames('wrist', 5, 'shoulder'));
     each('setPose {}', () => viewer.setPose({}, [0, 0, 0, 0, 0, 0]));
     each('new Viewer({})', () => new api.Viewer({}, 1));
@@ -77,7 +82,7 @@ test('a Viewer survives throwing, detached and wrong-typed arguments, and a free
     robot.free();
     return { kinds: [...kinds].sort(), got, freed, drew, unchanged, clean };
   });
-  assert.deepEqual(result.kinds, ['Freed', 'Unreadable', 'WrongThis', 'WrongType']);
+  assert.deepEqual(result.kinds, ['BadJointIndex', 'Freed', 'Unreadable', 'WrongLength', 'WrongThis', 'WrongType']);
   assert.deepEqual(result.got, {
     'setPose throwing': 'Unreadable',
     'setPose detached': 'Unreadable',
@@ -85,6 +90,11 @@ test('a Viewer survives throwing, detached and wrong-typed arguments, and a free
     'setGhost detached': 'Unreadable',
     'setVisible 5': 'WrongType',
     'setVisible "yes"': 'WrongType',
+    'markFrames "x"': 'WrongType',
+    'markFrames [7]': 'BadJointIndex',
+    'markFrames [1.5]': 'BadJointIndex',
+    'markFrames [NaN]': 'BadJointIndex',
+    'markFrames ×14': 'WrongLength',
     'setSingularityNames 5': 'WrongType',
     'setPose {}': 'WrongThis',
     'new Viewer({})': 'WrongType',

@@ -11,6 +11,7 @@ import { createView } from './view.js';
 import { createJointPanel } from './joints.js';
 import { createJogPanel } from './jog.js';
 import { createReadout } from './readout.js';
+import { createChainPanel } from './chain.js';
 import { createPresets, describeClamps } from './presets.js';
 import { createIkPanel } from './ik.js';
 import { createPlayback } from './playback.js';
@@ -60,6 +61,7 @@ export function start(pkg, status) {
   createJogPanel($('jog-panel'), { state, prefs, notices, flush, drawWith: view.drawWith });
   const presets = createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices: jointNotices, flush });
   createReadout($('readout-panel'), { state, prefs, notices: notices.at($('readout-notices')) });
+  createChainPanel($('chain-panel'), { state, prefs, view });
   const ghosts = createGhosts(view);
   createIkPanel($('ik-panel'), { state, prefs, notices: notices.at($('ik-notices')), flush, view, ghosts });
 
@@ -173,6 +175,8 @@ export function start(pkg, status) {
       getQ: () => state.q,
       /** The drawn arm's box in the canvas (CSS px) and the canvas size: how big the arm shows. */
       armBounds: () => view.armBounds(),
+      /** The frames the view marks (the chain panel's hovered link: i − 1 and i). */
+      markedFrames: () => view.markedFrames(),
       /** What a press at CSS px (x, y) of the canvas would grab (`touch`: a finger's; a plain value), or null. */
       grabAt: (x, y, touch = false) => view.grabAt(x, y, touch === true),
       /** The taught points and program as program JSON (a copy). */

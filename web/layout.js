@@ -11,6 +11,7 @@ export const PANELS = Object.freeze({
   joints: Object.freeze(['#joints-panel']),
   jog: Object.freeze(['#jog-panel']),
   readout: Object.freeze(['#readout-panel']),
+  chain: Object.freeze(['#chain-panel']),
   ik: Object.freeze(['#ik-panel']),
   plots: Object.freeze(['#traj-panel']),
   program: Object.freeze(['#points-panel', '#program-panel']),

@@ -6,6 +6,7 @@
 
 import { tr2rpy, tr2eul } from './pkg/puma560.js';
 import { ANGLE, LENGTH, fmt, fmtAngle, fmtSig, matrixText, setText } from './format.js';
+import { createMatrix } from './matrix.js';
 import { t } from './i18n/index.js';
 
 /** Manipulability below this is rounding noise: shown as 0 and flagged singular. */
@@ -51,44 +52,8 @@ export function createReadout(root, { state, prefs, notices }) {
     noaCells.push(cells);
   }
   const orientNote = $('orient-note');
-  // T as a real table, so assistive technology can say "row 2, column o":
-  // column headers n, o, a, p and row headers, visually hidden (and left out
-  // of a text selection, so the Copy fallback selects only the numbers).
-  const matrix = $('pose-matrix');
-  matrix.setAttribute('aria-label', t('readout.matrixLabel'));
-  const head = document.createElement('thead');
-  const headRow = document.createElement('tr');
-  const corner = document.createElement('td');
-  corner.className = 'visually-hidden';
-  headRow.append(corner);
-  for (const name of t('readout.matrixCols')) {
-    const th = document.createElement('th');
-    th.scope = 'col';
-    th.className = 'visually-hidden';
-    th.textContent = name;
-    headRow.append(th);
-  }
-  head.append(headRow);
-  const body = document.createElement('tbody');
-  const cells = [];
-  t('readout.matrixRows').forEach((name, r) => {
-    const tr = document.createElement('tr');
-    const th = document.createElement('th');
-    th.scope = 'row';
-    th.className = 'visually-hidden';
-    th.textContent = name;
-    tr.append(th);
-    for (let c = 0; c < 4; c++) {
-      const td = document.createElement('td');
-      td.className = 'm-cell num';
-      if (c === 3) td.classList.add('m-trans');
-      if (r === 3) td.classList.add('m-last');
-      tr.append(td);
-      cells.push(td);
-    }
-    body.append(tr);
-  });
-  matrix.append(head, body);
+  // T (always in metres: the numbers of the paper's equations; a copy pastes them as they are).
+  const matrix = createMatrix($('pose-matrix'), { label: t('readout.matrixLabel') });
   const manip = $('manipulability');
   const manipFlag = $('manip-singular');
   setText(manipFlag, t('readout.singular'));
@@ -125,7 +90,7 @@ export function createReadout(root, { state, prefs, notices }) {
     }
     setText(orientNote, t(`readout.orient.${form}`));
 
-    for (let k = 0; k < 16; k++) setText(cells[k], fmt(T[k], 4));
+    matrix.show(T, LENGTH.m);
 
     // |det J| of a singular pose comes out as rounding noise (3.8e-20 at
     // q5 = 0): below SINGULAR_MANIP it is shown as 0, flagged singular.
@@ -183,7 +148,7 @@ export function createReadout(root, { state, prefs, notices }) {
     } catch {
       const sel = window.getSelection();
       const range = document.createRange();
-      range.selectNodeContents(matrix);
+      range.selectNodeContents(matrix.table);
       sel.removeAllRanges();
       sel.addRange(range);
       notices.warn(t('readout.copyRefused'));

@@ -291,6 +291,15 @@ export function createView(canvas, state) {
       viewer.resetView();
       request();
     },
+    /** Marks frames `frames` (0 … n) in the view, labelled with their numbers; `[]` for none. */
+    markFrames(frames) {
+      viewer.markFrames(frames);
+      request();
+    },
+    /** The frames marked now, in increasing order. */
+    markedFrames() {
+      return Array.from(viewer.markedFrames());
+    },
     setVisible(part, on) {
       viewer.setVisible(part, on);
       request();

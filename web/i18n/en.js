@@ -289,6 +289,21 @@ const text = {
   'presets.switchedClamped': ({ model, list }) => `Switched to “${model}”: the pose was outside its limits, ${list}.`,
   'presets.switched': ({ model }) => `Switched to “${model}”.`,
 
+  // The DH chain panel (chain.js)
+  'chain.title': 'The DH chain',
+  'chain.modified': 'modified DH (Craig)',
+  'chain.standard': 'standard DH',
+  'chain.eqModified': 'Equation (1): Aᵢ = Rot(x, αᵢ₋₁) Trans(x, aᵢ₋₁) Rot(z, θᵢ) Trans(z, dᵢ).',
+  'chain.eqStandard': 'In standard DH: Aᵢ = Rot(z, θᵢ) Trans(z, dᵢ) Trans(x, aᵢ) Rot(x, αᵢ).',
+  'chain.allFrames': 'Show every link frame',
+  'chain.note': 'Each link’s transform at the current joint values, and their product from the base: ⁰Tₙ = A₁A₂…Aₙ is the tool pose. Point at a link to see its frames in the view.',
+  'chain.link': ({ i }) => `Link ${i}`,
+  'chain.revolute': 'revolute',
+  'chain.prismatic': 'prismatic',
+  'chain.offset': 'offset',
+  'chain.aLabel': ({ i }) => `Link transform A${i}, 4 by 4, row by row`,
+  'chain.tLabel': ({ i }) => `Frame ${i} in frame 0, 4 by 4, row by row`,
+
   // DH table
   'dh.title': 'DH parameters',
   'dh.subtitle': 'modified DH (Craig), paper Table 1',

@@ -298,6 +298,21 @@ const text = {
   'presets.switchedClamped': ({ model, list: l }) => `已切换到“${model}”：当前位姿超出其关节限位，${l}。`,
   'presets.switched': ({ model }) => `已切换到“${model}”。`,
 
+  // DH 链面板（chain.js）
+  'chain.title': 'D-H 连杆链',
+  'chain.modified': '改进 D-H（Craig）',
+  'chain.standard': '标准 D-H',
+  'chain.eqModified': '式 (1)：Aᵢ = Rot(x, αᵢ₋₁) Trans(x, aᵢ₋₁) Rot(z, θᵢ) Trans(z, dᵢ)。',
+  'chain.eqStandard': '标准 D-H 下：Aᵢ = Rot(z, θᵢ) Trans(z, dᵢ) Trans(x, aᵢ) Rot(x, αᵢ)。',
+  'chain.allFrames': '显示全部连杆坐标系',
+  'chain.note': '当前关节变量下每个连杆的变换矩阵，以及从基坐标系起的连乘：⁰Tₙ = A₁A₂…Aₙ 即工具位姿。指向某一连杆，可在视图中看到它的坐标系。',
+  'chain.link': ({ i }) => `连杆 ${i}`,
+  'chain.revolute': '转动关节',
+  'chain.prismatic': '移动关节',
+  'chain.offset': '偏置',
+  'chain.aLabel': ({ i }) => `连杆变换矩阵 A${i}，4 × 4，逐行`,
+  'chain.tLabel': ({ i }) => `坐标系 ${i} 相对于坐标系 0，4 × 4，逐行`,
+
   // DH table
   'dh.title': 'DH 参数',
   'dh.subtitle': '改进 DH（Craig），论文表 1',

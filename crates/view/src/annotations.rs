@@ -13,17 +13,20 @@ impl Builder<'_> {
     /// An axis triad at `m` (world): x, y, z in the palette's axis colours, with `alpha` when
     /// given, or all three in `tint` when given (the goal). Labelled x/y/z when labels are on,
     /// the triad is opaque and untinted, and it is frame 0 or 6 (or `label_all_frames`).
+    /// A frame's x, y, z axes at `m` (world). `mark`: the frame's number, for a marked frame
+    /// ([`crate::SceneOptions::marked_frames`]): drawn thicker and labelled `x₃ y₃ z₃`.
     pub(crate) fn triad(
         &mut self,
         m: &Matrix4<f64>,
         kind: TriadKind,
         alpha: Option<u8>,
         tint: Option<Rgba>,
+        mark: Option<usize>,
     ) {
         let pal = self.opt.palette;
         let o = translation(m);
         let len = self.opt.triad_length;
-        let width = self.px(self.opt.line_width);
+        let width = self.px(self.opt.line_width * if mark.is_some() { 1.6 } else { 1.0 });
         let layer = self.annotation_layer();
         let part = Part::Triad(kind);
         let colors = [pal.axis_x, pal.axis_y, pal.axis_z];
@@ -32,7 +35,7 @@ impl Builder<'_> {
         let labelled = self.opt.show_labels
             && alpha.is_none()
             && tint.is_none()
-            && (end_frame || self.opt.label_all_frames);
+            && (end_frame || self.opt.label_all_frames || mark.is_some());
         for c in 0..3 {
             let color = match (tint, alpha) {
                 (Some(t), _) => t,
@@ -51,7 +54,10 @@ impl Builder<'_> {
                         d,
                         Primitive::Text {
                             at: ScreenPoint::new(x, y),
-                            text: Cow::Borrowed(NAMES[c]),
+                            text: match mark {
+                                Some(i) => Cow::Owned(format!("{}{}", NAMES[c], subscript(i))),
+                                None => Cow::Borrowed(NAMES[c]),
+                            },
                             color,
                             size,
                         },
@@ -81,19 +87,28 @@ impl Builder<'_> {
                 );
             }
         }
-        if self.opt.show_base_triad {
-            self.triad(&pose.base, TriadKind::Base, None, None);
+        let marks = self.opt.marked_frames;
+        let mark = |i: usize| (i < 16 && marks & (1 << i) != 0).then_some(i);
+        if self.opt.show_base_triad || mark(0).is_some() {
+            self.triad(&pose.base, TriadKind::Base, None, None, mark(0));
         }
-        if self.opt.show_link_triads {
-            for i in 1..pose.joints() {
-                self.triad(&pose.world(i), TriadKind::Link(i as u8), None, None);
+        for i in 1..pose.joints() {
+            if self.opt.show_link_triads || mark(i).is_some() {
+                self.triad(
+                    &pose.world(i),
+                    TriadKind::Link(i as u8),
+                    None,
+                    None,
+                    mark(i),
+                );
             }
         }
-        if self.opt.show_tool_triad {
-            self.triad(&pose.tool(), TriadKind::Tool, None, None);
-            if self.opt.show_drag_rings {
-                self.drag_rings(&pose.tool());
-            }
+        let n = pose.joints();
+        if self.opt.show_tool_triad || mark(n).is_some() {
+            self.triad(&pose.tool(), TriadKind::Tool, None, None, mark(n));
+        }
+        if self.opt.show_tool_triad && self.opt.show_drag_rings {
+            self.drag_rings(&pose.tool());
         }
         if let Some(g) = self.opt.goal {
             if g.iter().all(|v| v.is_finite()) {
@@ -104,7 +119,7 @@ impl Builder<'_> {
             if g.iter().all(|v| v.is_finite()) {
                 let m = pose.base * g;
                 let alpha = self.opt.palette.ghost_alpha;
-                self.triad(&m, TriadKind::Ghost, Some(alpha), None);
+                self.triad(&m, TriadKind::Ghost, Some(alpha), None, None);
                 if let Some((x, y, d)) = self.view.project(&translation(&m)) {
                     let stroke = Stroke {
                         color: self.opt.palette.joint.with_alpha(alpha.saturating_add(60)),
@@ -130,7 +145,7 @@ impl Builder<'_> {
     /// filled ring at its origin.
     fn goal(&mut self, m: &Matrix4<f64>) {
         let color = self.opt.palette.goal;
-        self.triad(m, TriadKind::Goal, None, Some(color));
+        self.triad(m, TriadKind::Goal, None, Some(color), None);
         if let Some((x, y, d)) = self.view.project(&translation(m)) {
             let stroke = Stroke {
                 color,
@@ -150,4 +165,12 @@ impl Builder<'_> {
             );
         }
     }
+}
+
+/// `i` in subscript digits (`3` → `₃`, `12` → `₁₂`), for a marked frame's axis labels.
+fn subscript(i: usize) -> String {
+    i.to_string()
+        .chars()
+        .map(|c| char::from_u32(0x2080 + c.to_digit(10).unwrap_or(0)).unwrap_or(c))
+        .collect()
 }

@@ -99,6 +99,10 @@ pub struct SceneOptions {
     pub ghost_arms: Vec<GhostArm>,
     /// Draw the triads of link frames 1–5 too (default false).
     pub show_link_triads: bool,
+    /// Frames drawn and labelled with their number (`x₃ y₃ z₃`, thicker) whatever the other
+    /// triad options say: bit `i` for frame `i` (0, the base, to `n`, the tool). What the chain
+    /// panel's hovered row shows (frames `i − 1` and `i`). Default 0, none.
+    pub marked_frames: u16,
     /// Label the axes of every drawn frame triad; by default (false) only frames 0 and 6 are
     /// labelled, which keeps the shoulder readable. `show_labels` off hides all labels.
     pub label_all_frames: bool,
@@ -171,6 +175,7 @@ impl Default for SceneOptions {
             goal: None,
             ghost_arms: Vec::new(),
             show_link_triads: false,
+            marked_frames: 0,
             label_all_frames: false,
             show_drag_rings: true,
             show_workspace: false,

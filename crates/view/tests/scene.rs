@@ -861,3 +861,57 @@ fn arms_of_one_to_twelve_joints_are_drawn_grabbed_and_tinted_per_joint() {
         assert!(!state.build().is_empty());
     }
 }
+
+#[test]
+fn marked_frames_are_drawn_and_labelled_with_their_number_whatever_the_triad_options() {
+    let pose = puma_pose(q_a());
+    let cam = camera();
+    let mut opt = SceneOptions::default();
+    opt.show_base_triad = false;
+    opt.show_tool_triad = false;
+    let plain = build(&pose, &cam, &opt, &[]);
+    for i in 0..=6u8 {
+        let kind = match i {
+            0 => TriadKind::Base,
+            6 => TriadKind::Tool,
+            _ => TriadKind::Link(i),
+        };
+        assert_eq!(lines_of(&plain, Part::Triad(kind)), 0, "frame {i} hidden");
+    }
+    // The chain panel's row 3: frames 2 and 3.
+    opt.marked_frames = (1 << 2) | (1 << 3);
+    let marked = build(&pose, &cam, &opt, &[]);
+    for (i, shown) in [(1u8, false), (2, true), (3, true), (4, false)] {
+        let part = Part::Triad(TriadKind::Link(i));
+        assert_eq!(
+            lines_of(&marked, part),
+            if shown { 3 } else { 0 },
+            "frame {i}"
+        );
+        let want: Vec<String> = if shown {
+            ["x", "y", "z"]
+                .iter()
+                .map(|a| format!("{a}{}", ['₂', '₃'][usize::from(i) - 2]))
+                .collect()
+        } else {
+            Vec::new()
+        };
+        assert_eq!(texts_of(&marked, part), want, "frame {i}'s labels");
+    }
+    // The base and the tool, marked, are numbered too: 0 and n.
+    opt.marked_frames = 1 | (1 << 6);
+    let ends = build(&pose, &cam, &opt, &[]);
+    assert_eq!(
+        texts_of(&ends, Part::Triad(TriadKind::Base)),
+        ["x₀", "y₀", "z₀"]
+    );
+    assert_eq!(
+        texts_of(&ends, Part::Triad(TriadKind::Tool)),
+        ["x₆", "y₆", "z₆"]
+    );
+    // No labels at all keeps marked frames unlabelled, still drawn.
+    opt.show_labels = false;
+    let quiet = build(&pose, &cam, &opt, &[]);
+    assert_eq!(lines_of(&quiet, Part::Triad(TriadKind::Tool)), 3);
+    assert!(texts_of(&quiet, Part::Triad(TriadKind::Tool)).is_empty());
+}

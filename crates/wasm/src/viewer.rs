@@ -511,6 +511,44 @@ impl Viewer {
         Ok(())
     }
 
+    /// Marks frames `frames` (numbers 0, the base, to n, the tool): each is drawn, thicker, and
+    /// labelled with its number (`x₃ y₃ z₃`) whatever `setVisible` says of the triads. What the
+    /// chain panel shows for a hovered link: frames i − 1 and i. `[]` clears the marks. Throws
+    /// `WrongType` for what is not an array of numbers and `BadJointIndex` for a number that
+    /// is not a frame of the current arm.
+    #[wasm_bindgen(js_name = markFrames)]
+    pub fn mark_frames(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "number[]")] frames: JsValue,
+    ) -> JsResult<()> {
+        let values = numbers("frames", &frames, Len::Multiple(1, 1 + MAX_LINKS as u32))?;
+        let n = self.state.pose().joints();
+        let mut bits = 0u16;
+        for &f in &values {
+            if !(f >= 0.0 && f <= n as f64 && f.fract() == 0.0) {
+                return Err(error(
+                    "BadJointIndex",
+                    "frame {index} does not exist: the arm has frames 0 to {dof}",
+                    &[("index", f.into()), ("dof", (n as f64).into())],
+                ));
+            }
+            bits |= 1 << (f as u16);
+        }
+        let mut options = self.state.options().clone();
+        if options.marked_frames != bits {
+            options.marked_frames = bits;
+            self.state.set_options(options);
+        }
+        Ok(())
+    }
+
+    /// The frames `markFrames` marked, in increasing order.
+    #[wasm_bindgen(js_name = markedFrames)]
+    pub fn marked_frames(&self) -> Vec<u32> {
+        let bits = self.state.options().marked_frames;
+        (0..16).filter(|i| bits & (1 << i) != 0).collect()
+    }
+
     /// Whether the next `draw()` would draw.
     #[wasm_bindgen(js_name = needsRedraw)]
     pub fn needs_redraw(&self) -> bool {
