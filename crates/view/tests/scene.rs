@@ -866,9 +866,11 @@ fn arms_of_one_to_twelve_joints_are_drawn_grabbed_and_tinted_per_joint() {
 fn marked_frames_are_drawn_and_labelled_with_their_number_whatever_the_triad_options() {
     let pose = puma_pose(q_a());
     let cam = camera();
-    let mut opt = SceneOptions::default();
-    opt.show_base_triad = false;
-    opt.show_tool_triad = false;
+    let mut opt = SceneOptions {
+        show_base_triad: false,
+        show_tool_triad: false,
+        ..SceneOptions::default()
+    };
     let plain = build(&pose, &cam, &opt, &[]);
     for i in 0..=6u8 {
         let kind = match i {
