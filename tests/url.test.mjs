@@ -35,7 +35,7 @@ test('every malformed parameter is reported and ignored, the rest applies', () =
     'tol=5': 'tol=',
     'lock=0': 'lock=',
     'lock=1.5': 'lock=',
-    'model=ur5': 'model=',
+    'model=ur6': 'model=',
     'length=ft': 'length=',
     'origin=javascript:alert(1)': 'origin=',
     'origin=https://a.example/path': 'origin=',

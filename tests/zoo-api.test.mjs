@@ -37,6 +37,16 @@ test('Robot.models names the paper\'s two tables and the toolbox\'s 24 DH models
   assert.equal(Robot.model('table1AsPrinted').toJson(), Robot.puma560AsPrinted().toJson());
   const err = throwsKind(() => Robot.model('ur6'), 'UnknownModel', { model: 'ur6' });
   assert.ok(err.known.includes('ur5') && err.known.includes('table1'));
+  // modelJson: each model's own text, which fromJson reads back into the same robot.
+  for (const name of names) {
+    const text = Robot.modelJson(name);
+    const [a, b] = [Robot.model(name), Robot.fromJson(text)];
+    assert.equal(b.toJson(), a.toJson(), name);
+    assert.equal(JSON.parse(text).name, a.name, name);
+    a.free();
+    b.free();
+  }
+  throwsKind(() => Robot.modelJson('ur6'), 'UnknownModel', { model: 'ur6' });
 });
 
 test('every bundled arm: fkine to 1e-12, jacob0 to 1e-10 and manipulability equal the toolbox\'s', () => {

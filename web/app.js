@@ -2,17 +2,17 @@
 // around it. Panels talk to each other only through the state (q, model)
 // and the display preferences.
 
-import { Robot } from './pkg/puma560.js';
 import { createState, createPrefs } from './state.js';
 import { createNotices } from './notices.js';
 import { parseQuery } from './url.js';
-import { ANGLE, fmtAngle, setText } from './format.js';
+import { ANGLE, LENGTH, fmtAngle, setText } from './format.js';
 import { createView } from './view.js';
 import { createJointPanel } from './joints.js';
 import { createJogPanel } from './jog.js';
 import { createReadout } from './readout.js';
 import { createChainPanel } from './chain.js';
 import { createPresets, describeClamps } from './presets.js';
+import { models, makeRobot } from './models.js';
 import { createIkPanel } from './ik.js';
 import { createPlayback } from './playback.js';
 import { createPlots } from './plots.js';
@@ -37,7 +37,7 @@ export function start(pkg, status) {
   const $ = (id) => document.getElementById(id);
   startLanguage(); // before anything builds its words
   const notices = createNotices($('notices'));
-  const query = parseQuery(location.search);
+  const query = parseQuery(location.search, { models: models() });
 
   if (query.embed) {
     document.body.classList.add('embed');
@@ -47,9 +47,12 @@ export function start(pkg, status) {
   $('app').hidden = false;
   status.hidden = true;
 
-  const robot = Robot.puma560();
+  // The arm the link names (the paper's Table 1 by default), at the paper's pose A or the arm's first named pose.
+  const modelId = query.model ?? 'used';
+  const robot = makeRobot(modelId);
   const prefs = createPrefs({ angle: query.unit, length: query.length });
-  const state = createState(robot, robot.named('qA'));
+  const poses = robot.namedPoses();
+  const state = createState(robot, (poses.find((p) => p.name === 'qA') ?? poses[0])?.q ?? new Float64Array(robot.dof));
 
   const view = createView($('view'), state);
   const flush = view.flush;
@@ -59,7 +62,7 @@ export function start(pkg, status) {
   const jointNotices = notices.at($('joints-notices'));
   createJointPanel($('joint-rows'), { state, prefs, notices: jointNotices, flush, drawWith: view.drawWith });
   createJogPanel($('jog-panel'), { state, prefs, notices, flush, drawWith: view.drawWith });
-  const presets = createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices: jointNotices, flush });
+  const presets = createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices: jointNotices, flush, model: modelId });
   createReadout($('readout-panel'), { state, prefs, notices: notices.at($('readout-notices')) });
   createChainPanel($('chain-panel'), { state, prefs, view });
   const ghosts = createGhosts(view);
@@ -135,10 +138,9 @@ export function start(pkg, status) {
   // The state in the URL: model, pose (clamped into the limits), exercise, program.
   // One notice for all of the link's problems (the page shows three notices at most).
   if (query.problems.length > 0) notices.warn(query.problems.join(' '));
-  if (query.model) presets.setModel(query.model);
   if (query.q) {
     const clamped = state.set(query.q, 'url');
-    if (clamped.length > 0) notices.warn(t('url.clamped', { list: describeClamps(clamped, ANGLE[prefs.get('angle')]) }));
+    if (clamped.length > 0) notices.warn(t('url.clamped', { list: describeClamps(clamped, ANGLE[prefs.get('angle')], { robot: state.robot, length: LENGTH[prefs.get('length')] }) }));
   }
   if (query.goal) {
     try {

@@ -14,7 +14,8 @@ export const APPROACH_DT = 1 / 120;
 
 /** Whether two joint vectors are the same to the last bit. */
 export function sameQ(a, b) {
-  for (let i = 0; i < 6; i++) if (a[i] !== b[i]) return false;
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
   return true;
 }
 

@@ -35,10 +35,18 @@ export function createExercisePanel(root, overlay, { state, prefs, goal, link, n
   const tolAngUnit = el('span', { className: 'unit' });
   for (const box of [tolPos, tolAng]) box.addEventListener('change', readTolerance);
 
-  const locks = [1, 2, 3, 4, 5, 6].map((j) => {
-    const box = el('input', { type: 'checkbox', id: `lock-${j}`, on: { change: readLocks } });
-    return { box, label: el('label', { className: 'check', htmlFor: `lock-${j}`, title: t('exercise.lockTitle', { joint: j }) }, box, ` J${j}`) };
-  });
+  // One lock box per joint of the arm (rebuilt for an arm of other joints).
+  let locks = [];
+  const lockRow = el('fieldset', { className: 'lock-row' });
+  function buildLocks() {
+    locks = Array.from({ length: state.dof }, (_, k) => {
+      const j = k + 1;
+      const box = el('input', { type: 'checkbox', id: `lock-${j}`, on: { change: readLocks } });
+      return { box, label: el('label', { className: 'check', htmlFor: `lock-${j}`, title: t('exercise.lockTitle', { joint: j }) }, box, ` J${j}`) };
+    });
+    lockRow.replaceChildren(el('legend', { textContent: t('exercise.lock') }), ...locks.map((l) => l.label));
+  }
+  buildLocks();
 
   const copy = button(t('exercise.copyLink'), { title: t('exercise.copyLinkTitle'), onClick: () => share(false) });
   copy.id = 'copy-link';
@@ -56,7 +64,7 @@ export function createExercisePanel(root, overlay, { state, prefs, goal, link, n
     el('div', { className: 'button-row' },
       el('span', { className: 'inline-field', textContent: t('exercise.tolerance') }),
       tolPos, tolPosUnit, tolAng, tolAngUnit),
-    el('fieldset', { className: 'lock-row' }, el('legend', { textContent: t('exercise.lock') }), ...locks.map((l) => l.label)),
+    lockRow,
     el('div', { className: 'button-row' }, copy, shareBtn),
     linkRow,
     noticeArea,
@@ -145,7 +153,10 @@ export function createExercisePanel(root, overlay, { state, prefs, goal, link, n
 
   goal.subscribe(render);
   prefs.subscribe(render);
-  state.subscribe((_, { source }) => source === 'lock' && renderLocks());
+  state.subscribe((_, { source, robotChanged }) => {
+    if (robotChanged && locks.length !== state.dof) buildLocks();
+    if (source === 'lock' || robotChanged) renderLocks();
+  });
   render();
   renderLocks();
 }

@@ -90,6 +90,24 @@ export const LENGTH = {
   mm: { id: 'mm', symbol: 'mm', digits: 1, fromM: (x) => x * 1000, toM: (x) => x / 1000 },
 };
 
+/**
+ * The unit a joint's value is shown in: its angle unit for a revolute joint, its length unit
+ * for a prismatic one, as one shape — `from(q)` and `to(v)` between the joint's SI value (rad
+ * or m) and the shown one, `format(q)` with the symbol, the key steps of a slider (`step`, and
+ * `fineStep` with Shift, `bigStep` with Page Up/Down: in the shown unit) and `digits`.
+ */
+export function jointUnit(kind, angle, length) {
+  if (kind === 'prismatic') {
+    const u = LENGTH[length] ?? LENGTH.m;
+    const k = u.id === 'mm' ? 1000 : 1;
+    return { id: u.id, symbol: u.symbol, digits: u.id === 'mm' ? 1 : 4, step: 0.001 * k, fineStep: 0.01 * k, bigStep: 0.1 * k,
+      from: u.fromM, to: u.toM, format: (q) => `${fmt(u.fromM(q), u.id === 'mm' ? 1 : 4)} ${u.symbol}` };
+  }
+  const a = ANGLE[angle] ?? ANGLE.deg;
+  return { id: a.id, symbol: a.symbol, digits: a.digits, step: a.step, fineStep: a.fineStep, bigStep: a.bigStep,
+    from: a.fromRad, to: a.toRad, format: (q) => fmtAngle(q, a) };
+}
+
 /** An angle (rad) for display in `unit`, with its symbol: "−225.0°", "1.5708 rad". */
 export function fmtAngle(rad, unit, digits = unit.digits) {
   const v = fmt(unit.fromRad(rad), digits);

@@ -83,7 +83,7 @@ export function startHost(ctx) {
   // --- requests --------------------------------------------------------------
   const handlers = {
     set(msg) {
-      const q = joints(msg.q, msg.unit);
+      const q = joints(state.robot, msg.q, msg.unit);
       state.robot.checkLimits(q); // OutOfLimits: nothing moves
       state.set(q, 'host');
       return { q: Array.from(state.q) };
@@ -93,9 +93,9 @@ export function startHost(ctx) {
     },
     goal(msg) {
       const tol = msg.tol === undefined ? undefined : tolerance(msg.tol);
-      if (msg.q !== undefined) goal.set({ q: joints(msg.q, msg.unit), tol });
+      if (msg.q !== undefined) goal.set({ q: joints(state.robot, msg.q, msg.unit), tol });
       else if (msg.T !== undefined) goal.set({ T: numbers(msg.T, 16, 'T'), tol });
-      else throw bad('goal needs T (16 numbers) or q (6 joint angles)', 'MissingField', 'T');
+      else throw bad(`goal needs T (16 numbers) or q (${state.robot.dof} joint values)`, 'MissingField', 'T');
       return goal.status;
     },
     clearGoal() {
@@ -117,8 +117,8 @@ export function startHost(ctx) {
         changes.panels = parsed.panels;
       }
       if (msg.lock !== undefined) {
-        if (!Array.isArray(msg.lock) || !msg.lock.every((j) => Number.isInteger(j) && j >= 1 && j <= 6)) {
-          throw bad('lock must be a list of joint numbers 1 to 6', 'BadValue', 'lock');
+        if (!Array.isArray(msg.lock) || !msg.lock.every((j) => Number.isInteger(j) && j >= 1 && j <= state.robot.dof)) {
+          throw bad(`lock must be a list of joint numbers 1 to ${state.robot.dof}`, 'BadValue', 'lock');
         }
         changes.lock = msg.lock.map((j) => j - 1);
       }
@@ -199,7 +199,7 @@ export function startHost(ctx) {
   }
 
   window.addEventListener('message', onMessage);
-  post({ type: 'ready', version: ctx.version, dof: 6, lang: language() });
+  post({ type: 'ready', version: ctx.version, dof: state.robot.dof, lang: language() });
   post({ type: 'pose', ...pose() });
 
   return () => {
@@ -209,11 +209,15 @@ export function startHost(ctx) {
   };
 }
 
-/** A joint vector from a message: six finite numbers, in rad (or deg with `unit: "deg"`). */
-function joints(value, unit = 'rad') {
+/**
+ * A joint vector of `robot` from a message: its dof finite numbers, in rad (or deg with
+ * `unit: "deg"`; a prismatic joint's value is in m either way).
+ */
+function joints(robot, value, unit = 'rad') {
   if (unit !== 'rad' && unit !== 'deg') throw bad('unit must be "deg" or "rad"', 'BadValue', 'unit');
-  const q = numbers(value, 6, 'q');
-  return unit === 'deg' ? q.map((v) => v / DEG_PER_RAD) : q;
+  const q = numbers(value, robot.dof, 'q');
+  const kinds = robot.joints().map((j) => j.kind);
+  return unit === 'deg' ? q.map((v, i) => (kinds[i] === 'prismatic' ? v : v / DEG_PER_RAD)) : q;
 }
 
 function numbers(value, n, field) {

@@ -5,7 +5,8 @@
 // through the state module.
 
 import { tr2rpy, xyzRpy2tr } from './pkg/puma560.js';
-import { ANGLE, LENGTH, fmt, fmtInput, matrixText, parseNumber, parseNumberList, setText } from './format.js';
+import { ANGLE, LENGTH, fmt, fmtInput, jointUnit, matrixText, parseNumber, parseNumberList, setText } from './format.js';
+import { el } from './dom.js';
 import { describeClamps } from './presets.js';
 import { t, describeError, describeStop, outsideWorkspace } from './i18n/index.js';
 
@@ -13,6 +14,7 @@ const FIELD_NAMES = ['x', 'y', 'z', 'roll', 'pitch', 'yaw'];
 
 /** "lun" → "shoulder left, elbow up, no flip" (in the page's language). */
 export function configLabel(config) {
+  if (!config) return t('ik.numericLabel'); // an arm without the closed form's labels
   const words = t('ik.configWords');
   const [s, e, w] = config;
   return [words[s], words[e], words[w]].filter(Boolean).join(t('list.sep'));
@@ -68,15 +70,17 @@ function wristSingularNote(config) {
  * @param {import('./pkg/puma560.js').IkSolution} s
  * @param {object} o {index, unit, current, outside (joints outside the limits), onApply}
  */
-function solutionRow(s, { index, unit, current, outside, onApply }) {
+function solutionRow(s, { index, units, current, outside, onApply }) {
   const tr = document.createElement('tr');
-  tr.dataset.config = s.config;
+  // A numeric solution has no configuration: it is named by its number.
+  const name = s.config ?? `#${index + 1}`;
+  tr.dataset.config = name;
   if (current) tr.classList.add('current');
 
   const cfg = document.createElement('th');
   cfg.scope = 'row';
   const code = document.createElement('code');
-  code.textContent = s.config;
+  code.textContent = name;
   const lbl = document.createElement('span');
   lbl.className = 'cfg-label';
   lbl.textContent = configLabel(s.config);
@@ -93,12 +97,13 @@ function solutionRow(s, { index, unit, current, outside, onApply }) {
   cfg.append(code, lbl, badges);
   tr.append(cfg);
 
-  for (let i = 0; i < 6; i++) {
+  s.q.forEach((v, i) => {
     const td = document.createElement('td');
     td.className = 'num';
-    td.textContent = fmt(unit.fromRad(s.q[i]), unit.id === 'deg' ? 1 : 3);
+    const u = units[i];
+    td.textContent = fmt(u.from(v), u.id === 'deg' || u.id === 'mm' ? 1 : 3);
     tr.append(td);
-  }
+  });
 
   const act = document.createElement('td');
   const btn = document.createElement('button');
@@ -106,7 +111,7 @@ function solutionRow(s, { index, unit, current, outside, onApply }) {
   btn.className = 'small';
   btn.textContent = t('ik.apply');
   btn.disabled = !s.withinLimits;
-  btn.setAttribute('aria-label', t('ik.applyLabel', { n: index + 1, config: s.config, label: configLabel(s.config) }));
+  btn.setAttribute('aria-label', t('ik.applyLabel', { n: index + 1, config: name, label: configLabel(s.config) }));
   btn.addEventListener('click', onApply);
   act.append(btn);
   tr.append(act);
@@ -301,10 +306,23 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
     if (!s) return;
     if (!s.withinLimits) {
       const out = state.robot.clamp(s.q).clamped.map((c) => `J${c.joint}`).join(' ');
-      notices.warn(t('ik.ghostOutside', { config: s.config, joints: out }));
+      notices.warn(t('ik.ghostOutside', { config: s.config ?? `#${i + 1}`, joints: out }));
       return;
     }
     apply(s);
+  }
+
+  /** One column per joint of the arm (its angle, or its length for a prismatic joint): their units. */
+  function jointColumns() {
+    const units = state.robot.joints().map((j) => jointUnit(j.kind, shownAngle, shownLength));
+    const head = root.querySelector('.ik-table thead tr');
+    const columns = [...head.querySelectorAll('th.q-col')];
+    if (columns.length !== units.length) {
+      for (const th of columns) th.remove();
+      const last = head.lastElementChild;
+      for (let j = 1; j <= units.length; j++) head.insertBefore(el('th', { scope: 'col', className: 'num q-col', textContent: `q${j}` }), last);
+    }
+    return units;
   }
 
   function render() {
@@ -312,12 +330,12 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
     currentRow = findCurrent();
     hoveredRow = -1;
     showGhosts();
-    const unit = au();
+    const units = jointColumns();
     tbody.replaceChildren(
       ...solutions.map((s, index) =>
         solutionRow(s, {
           index,
-          unit,
+          units,
           current: index === currentRow,
           outside: s.withinLimits ? [] : state.robot.clamp(s.q).clamped.map((c) => c.joint),
           onApply: () => apply(s),
@@ -403,6 +421,16 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
     // A new model has other limits (and clamped q): the listed badges and
     // Apply buttons would be stale, so solve the same target again.
     if (robotChanged) {
+      jointColumns();
+      // Another arm of other joints: its own target, the old list means nothing for it.
+      if (solutions.length > 0 && solutions[0].q.length !== state.dof) {
+        solutions = [];
+        solved = false;
+        render();
+        setMessage('', 'info');
+        captureCurrent();
+        return;
+      }
       if (solved) solve(t('ik.solvedAgain', { model: state.robot.name }));
       return;
     }
@@ -417,6 +445,7 @@ export function createIkPanel(root, { state, prefs, notices, flush, view, ghosts
     if (source !== 'playback' && findCurrent() !== currentRow) markCurrent();
   });
 
+  jointColumns();
   captureCurrent();
   engaged = false;
   updateGhost();

@@ -196,17 +196,33 @@ export function createJogPanel(root, { state, prefs, notices, flush, drawWith, s
     jogButton({ kind: 'cart', axis, sign: 1, key: axis.keys[0], labelEl: name }, row);
     cartPad.append(row);
   }
-  for (let j = 1; j <= 6; j++) {
-    const row = el('div', 'jog-row');
-    const name = el('span', 'jog-axis');
-    const dot = el('span', 'joint-dot');
-    dot.style.backgroundColor = JOINT_COLORS[j - 1];
-    name.append(dot, t('jog.jointName', { joint: j }));
-    row.append(name);
-    jogButton({ kind: 'joint', joint: j, sign: -1, labelEl: name }, row);
-    jogButton({ kind: 'joint', joint: j, sign: 1, labelEl: name }, row);
-    jointPad.append(row);
+  /** Whether joint `j` (1-based) of the current arm slides: it is jogged by the linear step. */
+  const slides = (target) => target.kind === 'joint' && state.robot.joints()[target.joint - 1]?.kind === 'prismatic';
+  /** The step or rate that applies to `target`: linear for a Cartesian move or a sliding joint. */
+  const linear = (target) => (target.kind === 'cart' ? !target.axis.angular : slides(target));
+
+  /** One row of ± buttons per joint of the current arm (rebuilt for an arm of other joints). */
+  let jointCount = 0;
+  function buildJointRows() {
+    if (state.dof === jointCount) return;
+    jointCount = state.dof;
+    for (let k = targets.length - 1; k >= 0; k--) {
+      if (targets[k].kind === 'joint') targets.splice(k, 1);
+    }
+    jointPad.replaceChildren();
+    for (let j = 1; j <= jointCount; j++) {
+      const row = el('div', 'jog-row');
+      const name = el('span', 'jog-axis');
+      const dot = el('span', 'joint-dot');
+      dot.style.backgroundColor = JOINT_COLORS[j - 1];
+      name.append(dot, t('jog.jointName', { joint: j }));
+      row.append(name);
+      jogButton({ kind: 'joint', joint: j, sign: -1, labelEl: name }, row);
+      jogButton({ kind: 'joint', joint: j, sign: 1, labelEl: name }, row);
+      jointPad.append(row);
+    }
   }
+  buildJointRows();
 
   // --- units and words ------------------------------------------------------------------
   const au = () => ANGLE[prefs.get('angle')];
@@ -258,9 +274,10 @@ export function createJogPanel(root, { state, prefs, notices, flush, drawWith, s
       target.button.setAttribute('aria-label', t('jog.buttonLabel', { move, key }));
       let tip;
       if (target.kind === 'joint') {
+        const sliding = slides(target);
         tip = hold
-          ? t('jog.tipJointHold', { move, joint: target.joint, rate: `${angleText(v.angular)}/s` })
-          : t('jog.tipJointStep', { move, joint: target.joint, amount: angleText(step.angular) });
+          ? t('jog.tipJointHold', { move, joint: target.joint, rate: `${sliding ? lengthText(v.linear) : angleText(v.angular)}/s` })
+          : t('jog.tipJointStep', { move, joint: target.joint, amount: sliding ? lengthText(step.linear) : angleText(step.angular) });
       } else if (target.axis.angular) {
         const args = { move, axis: t(`jog.axis.${target.axis.id}`), about: target.axis.about, frame: frameWord, key, sign: target.sign > 0 ? PLUS : MINUS };
         tip = hold ? t('jog.tipTurnHold', { ...args, rate: `${angleText(v.angular)}/s` })
@@ -320,7 +337,8 @@ export function createJogPanel(root, { state, prefs, notices, flush, drawWith, s
         return true;
       }
       const c = clamped[0];
-      const limit = fmtAngle(c.limit, au(), au().id === 'deg' ? 1 : 3); // as the joint panel's clamp notices
+      // as the joint panel's clamp notices
+      const limit = slides(target) ? lengthText(c.limit) : fmtAngle(c.limit, au(), au().id === 'deg' ? 1 : 3);
       stopped(target, t('jog.jointLimit', { move: moveName(target), joint: c.joint, bound: c.bound, limit }));
       return false;
     }
@@ -352,7 +370,7 @@ export function createJogPanel(root, { state, prefs, notices, flush, drawWith, s
 
   function step(target) {
     const size = stepSize();
-    move(target, target.kind === 'cart' && !target.axis.angular ? size.linear : size.angular);
+    move(target, linear(target) ? size.linear : size.angular);
     flush();
   }
 
@@ -388,7 +406,7 @@ export function createJogPanel(root, { state, prefs, notices, flush, drawWith, s
       const v = rate();
       let ok = false;
       drawWith(() => {
-        ok = move(target, (target.kind === 'cart' && !target.axis.angular ? v.linear : v.angular) * dt);
+        ok = move(target, (linear(target) ? v.linear : v.angular) * dt);
       });
       // This frame's work, and how far it moved (read by the tests and the page benchmark).
       performance.measure('pendant:jog-frame', { start, detail: { dt, moved: ok } });
@@ -476,7 +494,13 @@ export function createJogPanel(root, { state, prefs, notices, flush, drawWith, s
   });
 
   // Anything else moving the arm (a slider, a preset, playback) ends a hold.
-  state.subscribe((q, { source }) => source !== 'jog' && endHold());
+  state.subscribe((q, { source, robotChanged }) => {
+    if (source !== 'jog') endHold();
+    if (robotChanged) {
+      buildJointRows();
+      words();
+    }
+  });
   prefs.subscribe((key) => (key === 'angle' || key === 'length') && words());
   words();
 

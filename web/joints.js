@@ -1,6 +1,7 @@
-// The joint panel: for each joint a slider over the model's limits, a
-// number box and the unit. Values go through the state module, which
-// clamps them; the panel only converts units and reports what was clamped.
+// The joint panel: for each joint of the model (1 to 12) a slider over its limits, a number
+// box and the unit (the angle unit, or the length unit for a prismatic joint). Values go
+// through the state module, which clamps them; the panel only converts units and reports what
+// was clamped. A model of other joints rebuilds the rows.
 //
 // A range input snaps its value to min + k·step, so a slider over
 // −160°…160° in steps of 0.002 rad could not reach +160°, and stepping
@@ -10,7 +11,7 @@
 // itself: a step followed by the opposite step restores the value from
 // before it exactly.
 
-import { ANGLE, LENGTH, fmt, fmtInput, fmtAngle, parseNumber, setText } from './format.js';
+import { LENGTH, fmt, fmtInput, jointUnit, parseNumber, setText } from './format.js';
 import { JOINT_COLORS } from './palette.js';
 import { describeClamps } from './presets.js';
 import { t, describeError } from './i18n/index.js';
@@ -21,14 +22,14 @@ const MAX_PAIRS = 3;
 /** Steps remembered per joint for exact reversal. */
 const MAX_UNDO = 1000;
 
-/** q (rad) of slider index k over `grid` {lo, hi, n}: the ends are the limits exactly. */
+/** q (rad or m) of slider index k over `grid` {lo, hi, n}: the ends are the limits exactly. */
 function fromIndex(grid, k) {
   if (!(k > 0)) return grid.lo;
   if (k >= grid.n) return grid.hi;
   return grid.lo + ((grid.hi - grid.lo) * k) / grid.n;
 }
 
-/** The slider index nearest to q (rad). */
+/** The slider index nearest to q (rad or m). */
 function toIndex(grid, q) {
   if (!(grid.hi > grid.lo)) return 0;
   const k = Math.round(((q - grid.lo) / (grid.hi - grid.lo)) * grid.n);
@@ -46,10 +47,22 @@ function toIndex(grid, q) {
  *   the panels update (a slider input)
  */
 export function createJointPanel(root, { state, prefs, notices, flush, drawWith }) {
-  const unit = () => ANGLE[prefs.get('angle')];
-  const rows = [];
+  let kinds = [];
+  /** The unit joint `i` (0-based) is shown in. */
+  const unit = (i) => jointUnit(kinds[i], prefs.get('angle'), prefs.get('length'));
+  /** Joint `i`'s word: the paper's name (waist, shoulder, …) for the PUMA560's six, else its kind. */
+  const jointName = (i) => (state.robot.name.startsWith('PUMA560') ? t('joints.names')[i] : t(kinds[i] === 'prismatic' ? 'chain.prismatic' : 'chain.revolute'));
+  let rows = [];
 
-  for (let i = 0; i < 6; i++) {
+  /** One row per joint of the current model (all new: the old rows and their handlers go). */
+  function buildRows() {
+    kinds = state.robot.joints().map((j) => j.kind);
+    rows = [];
+    root.replaceChildren();
+    kinds.forEach((_, i) => buildRow(i));
+  }
+
+  function buildRow(i) {
     const n = i + 1;
     const row = document.createElement('div');
     row.className = 'joint-row';
@@ -64,7 +77,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
     name.className = 'joint-name';
     const strong = document.createElement('b');
     strong.textContent = `J${n}`;
-    name.append(strong, ` ${t('joints.names')[i]}`);
+    name.append(strong, ` ${jointName(i)}`);
     const limits = document.createElement('span');
     limits.className = 'joint-limits';
     label.append(dot, name, limits);
@@ -107,7 +120,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
     });
 
     slider.addEventListener('keydown', (e) => {
-      const u = unit();
+      const u = unit(i);
       const up = e.key === 'ArrowUp' || e.key === 'ArrowRight';
       const down = e.key === 'ArrowDown' || e.key === 'ArrowLeft';
       if (e.key === 'Home' || e.key === 'End') {
@@ -138,7 +151,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
       } else if (e.key === 'ArrowUp' || e.key === 'ArrowDown') {
         // Step like the slider: from q while the box shows it, else from the typed value.
         e.preventDefault();
-        const u = unit();
+        const u = unit(i);
         const step = (e.shiftKey ? u.fineStep : u.step) * (e.key === 'ArrowUp' ? 1 : -1);
         const typed = parseNumber(box.value);
         if (r.dirty && !Number.isNaN(typed)) {
@@ -154,7 +167,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
     box.addEventListener('change', () => {
       const typed = parseNumber(box.value);
       if (Number.isNaN(typed)) {
-        notices.warn(t('joints.notNumber', { joint: n, typed: box.value.trim().slice(0, 24), kept: fmtAngle(state.q[i], unit()) }));
+        notices.warn(t('joints.notNumber', { joint: n, typed: box.value.trim().slice(0, 24), kept: unit(i).format(state.q[i]) }));
         r.dirty = false;
         show(state.q);
         return;
@@ -183,7 +196,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
       showStop(i, state.moveJoint(i, last.before, 'slider').collision);
       return;
     }
-    showStop(i, state.moveJoint(i, q + unit().toRad(delta), 'slider').collision);
+    showStop(i, state.moveJoint(i, q + unit(i).to(delta), 'slider').collision);
     const after = state.q[i];
     if (after !== q) {
       r.undo.push({ before: q, after, delta });
@@ -192,11 +205,14 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
   }
 
   function commit(i, typedInUnit) {
-    const u = unit();
+    const u = unit(i);
     rows[i].dirty = false;
     rows[i].undo.length = 0;
-    const { clamped, collision } = state.moveJoint(i, u.toRad(typedInUnit), 'box');
-    if (clamped.length > 0) notices.warn(t('joints.clampedNotice', { list: describeClamps(clamped, u) }));
+    const { clamped, collision } = state.moveJoint(i, u.to(typedInUnit), 'box');
+    if (clamped.length > 0) {
+      const list = describeClamps(clamped, jointUnit('revolute', prefs.get('angle')), { robot: state.robot, length: LENGTH[prefs.get('length')] });
+      notices.warn(t('joints.clampedNotice', { list }));
+    }
     showStop(i, collision);
     show(state.q); // also when clamping left q unchanged
     flush();
@@ -207,38 +223,41 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
     if (++measures % 1000 === 0) performance.clearMeasures('pendant:input-to-frame');
   }
 
-  /** Sets slider grids and unit labels from the model and unit. */
+  /** Sets slider grids and unit labels from the model and units (new rows for other joints). */
   function configure() {
-    const u = unit();
+    const next = state.robot.joints().map((j) => j.kind);
+    if (next.join() !== kinds.join()) buildRows();
     const qlim = state.robot.qlim();
     rows.forEach((r, i) => {
+      const u = unit(i);
       const lo = qlim[2 * i];
       const hi = qlim[2 * i + 1];
       // About one unit step per index; a whole number of steps when the span is one (0.1° over 320°).
-      const n = Math.max(1, Math.round((u.fromRad(hi) - u.fromRad(lo)) / u.step));
+      const n = Math.max(1, Math.round((u.from(hi) - u.from(lo)) / u.step));
       r.grid = { lo, hi, n };
       r.undo.length = 0;
       r.slider.max = String(n);
       setText(r.unitEl, u.symbol);
-      const d = u.id === 'deg' ? 0 : 3;
-      setText(r.limits, `${fmt(u.fromRad(lo), d)} … ${fmt(u.fromRad(hi), d)}${u.id === 'deg' ? '°' : ' rad'}`);
-      r.box.setAttribute('aria-label', t('joints.boxLabel', { joint: i + 1, name: t('joints.names')[i], unit: t(`unit.${u.id}`) }));
-      r.slider.setAttribute('aria-label', t('joints.sliderLabel', { joint: i + 1, name: t('joints.names')[i], unit: t(`unit.${u.id}`) }));
+      const d = u.id === 'deg' || u.id === 'mm' ? 0 : 3;
+      setText(r.limits, `${fmt(u.from(lo), d)} … ${fmt(u.from(hi), d)}${u.id === 'deg' ? '°' : ` ${u.symbol}`}`);
+      const words = { joint: i + 1, name: jointName(i), unit: t(`unit.${u.id}`) };
+      r.box.setAttribute('aria-label', t('joints.boxLabel', words));
+      r.slider.setAttribute('aria-label', t('joints.sliderLabel', words));
     });
     show(state.q, true);
   }
 
   /** Shows `q` in sliders and boxes (a box being edited keeps its text). */
   function show(q, force = false) {
-    const u = unit();
     rows.forEach((r, i) => {
+      const u = unit(i);
       const k = toIndex(r.grid, q[i]);
       if (force || r.slider.valueAsNumber !== k) r.slider.value = String(k);
-      const vt = fmtAngle(q[i], u);
+      const vt = u.format(q[i]);
       if (r.slider.getAttribute('aria-valuetext') !== vt) r.slider.setAttribute('aria-valuetext', vt);
       const editing = r.dirty && document.activeElement === r.box;
       if (!editing) {
-        const text = fmtInput(u.fromRad(q[i]), u.digits);
+        const text = fmtInput(u.from(q[i]), u.digits);
         if (r.box.value !== text) r.box.value = text;
       }
     });
@@ -297,7 +316,9 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
     const len = (m) => `${fmt(lu.fromM(m), lu.id === 'm' ? 3 : 0)} ${lu.symbol}`;
     const names = t('collision.bodies');
     const list = shown.slice(0, MAX_PAIRS).map(({ a, b, distance }) => {
-      const words = { a: names[a] ?? a, b: names[b] ?? b };
+      // Links past the PUMA560's six by their number ("Link 7").
+      const word = (x) => names[x] ?? x.replace(/^link(\d+)$/, (_, i) => t('chain.link', { i }));
+      const words = { a: word(a), b: word(b) };
       return contact
         ? t('collision.contact', { ...words, depth: len(-distance) })
         : t('collision.near', { ...words, gap: len(distance) });
@@ -318,7 +339,10 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
   });
   prefs.subscribe((key) => {
     if (key === 'angle') configure();
-    if (key === 'length') showCollisions();
+    if (key === 'length') {
+      if (kinds.includes('prismatic')) configure();
+      showCollisions();
+    }
   });
   configure();
   showLocks();

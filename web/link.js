@@ -79,10 +79,13 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep, f
     if (presets.model !== 'used') p.set('model', presets.model);
     const panels = extra.panels ?? (layout.isDefault(embed) ? null : layout.current);
     if (panels) p.set('panels', panels.join(','));
-    p.set('q', list(Array.from(state.q, au.fromRad)));
+    // Each joint in the page's unit for it: an angle, or a prismatic joint's length.
+    const kinds = state.robot.joints().map((j) => j.kind);
+    const joints = (q) => list(Array.from(q, (v, i) => (kinds[i] === 'prismatic' ? lu.fromM(v) : au.fromRad(v))));
+    p.set('q', joints(state.q));
     const g = goal.goal;
     if (g) {
-      if (g.q) p.set('goalq', list(Array.from(g.q, au.fromRad)));
+      if (g.q) p.set('goalq', joints(g.q));
       else {
         const rpy = tr2rpy(g.T, 'zyx');
         p.set('goal', list([g.T[3], g.T[7], g.T[11]].map(lu.fromM).concat(Array.from(rpy, au.fromRad))));

@@ -11,9 +11,9 @@
 // time.
 
 import { colon, jtraj, trapezoidal, timeVector } from './pkg/puma560.js';
-import { ANGLE, fmt, parseNumber, setText } from './format.js';
+import { ANGLE, LENGTH, fmt, parseNumber, setText } from './format.js';
 import { PRESETS } from './presets.js';
-import { createTransport, thinTipPath } from './transport.js';
+import { createTransport, sampleRow, thinTipPath } from './transport.js';
 import { planApproach } from './approach.js';
 import { download } from './files.js';
 import { t as msg, describeError } from './i18n/index.js';
@@ -89,7 +89,7 @@ function limitViolations(robot, plan) {
   let count = 0;
   const joints = new Set();
   for (let k = 0; k < plan.n; k++) {
-    const qk = plan.q.subarray(k * 6, k * 6 + 6);
+    const qk = sampleRow(plan.q, plan.n, k);
     if (!robot.withinLimits(qk)) {
       if (first < 0) first = k;
       count++;
@@ -114,15 +114,16 @@ function summaryText(plan) {
 
 // --- CSV export -------------------------------------------------------------------
 
-/** The plan as CSV: t, q1…q6, qd1…qd6, qdd1…qdd6, x, y, z (SI units), one row per sample. */
+/** The plan as CSV: t, q1…qn, qd1…qdn, qdd1…qddn, x, y, z (SI units), one row per sample. */
 function planCsv(plan) {
+  const dof = plan.q.length / plan.n;
   const head = ['t'];
-  for (const p of ['q', 'qd', 'qdd']) for (let j = 1; j <= 6; j++) head.push(`${p}${j}`);
+  for (const p of ['q', 'qd', 'qdd']) for (let j = 1; j <= dof; j++) head.push(`${p}${j}`);
   head.push('x', 'y', 'z');
   const lines = [head.join(',')];
   for (let k = 0; k < plan.n; k++) {
     const row = [plan.t[k]];
-    for (const arr of [plan.q, plan.qd, plan.qdd]) for (let j = 0; j < 6; j++) row.push(arr[k * 6 + j]);
+    for (const arr of [plan.q, plan.qd, plan.qdd]) for (let j = 0; j < dof; j++) row.push(arr[k * dof + j]);
     for (let c = 0; c < 3; c++) row.push(plan.tip[k * 3 + c]);
     lines.push(row.map((v) => String(v)).join(','));
   }
@@ -131,12 +132,18 @@ function planCsv(plan) {
 
 // --- the panel --------------------------------------------------------------------
 
-/** Fills an endpoint select with the named poses and a hidden "captured pose" option. */
-function endpointOptions(select) {
-  for (const p of PRESETS) {
+/**
+ * Fills an endpoint select with the named poses (the paper's six with their labels, else the
+ * arm's own) and a hidden "captured pose" option, which it returns.
+ */
+function endpointOptions(select, robot) {
+  select.replaceChildren();
+  const names = new Set(robot.namedPoses().map((p) => p.name));
+  const paper = PRESETS.every((p) => names.has(p.name));
+  for (const p of paper ? PRESETS : [...names].map((name) => ({ name, label: name }))) {
     const o = document.createElement('option');
     o.value = p.name;
-    o.textContent = msg('traj.poseOption', { name: p.name, label: p.label, hint: p.hint });
+    o.textContent = paper ? msg('traj.poseOption', { name: p.name, label: p.label, hint: p.hint }) : p.name;
     select.append(o);
   }
   const o = document.createElement('option');
@@ -182,7 +189,30 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
   );
 
   const au = () => ANGLE[prefs.get('angle')];
-  for (const end of Object.values(ends)) end.customOption = endpointOptions(end.select);
+  /** The endpoint lists for the current arm; endpoints it has no pose of go to its first and last. */
+  function fillEndpoints() {
+    const names = state.robot.namedPoses().map((p) => p.name);
+    for (const [which, end] of Object.entries(ends)) {
+      const was = end.select.value;
+      const keep = end.custom && end.custom.length === state.dof; // a captured pose of an arm of these joints
+      if (!keep) end.custom = null;
+      end.customOption = endpointOptions(end.select, state.robot);
+      if (keep) {
+        end.customOption.hidden = false;
+        end.customOption.disabled = false;
+        end.customOption.textContent = msg('traj.capturedAt', { end: which.toUpperCase() });
+      }
+      end.select.value = (keep && was === 'custom') || names.includes(was) ? was : (which === 'a' ? names[0] : names.at(-1)) ?? 'custom';
+      if (end.select.value === 'custom' || end.select.value === '') {
+        // An arm without named poses: both ends at the current pose until one is captured.
+        end.custom = state.q;
+        end.customOption.hidden = false;
+        end.customOption.disabled = false;
+        end.select.value = 'custom';
+      }
+    }
+  }
+  fillEndpoints();
 
   let plan = null; // see planMotion, plus a label for the CSV file name
 
@@ -194,9 +224,13 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
 
   function showEndpointValues() {
     const u = au();
+    const kinds = state.robot.joints().map((j) => j.kind);
+    const lu = LENGTH[prefs.get('length')];
     for (const which of ['a', 'b']) {
       const q = endpoint(which);
-      setText(ends[which].values, `[${Array.from(q, (v) => fmt(u.fromRad(v), u.id === 'deg' ? 1 : 3)).join(', ')}]${u.id === 'deg' ? '°' : ' rad'}`);
+      // Angles in the angle unit (said once at the end), a prismatic joint's length with its unit.
+      const values = Array.from(q, (v, i) => (kinds[i] === 'prismatic' ? `${fmt(lu.fromM(v), lu.digits)} ${lu.symbol}` : fmt(u.fromRad(v), u.id === 'deg' ? 1 : 3)));
+      setText(ends[which].values, `[${values.join(', ')}]${u.id === 'deg' ? '°' : ' rad'}`);
     }
   }
 
@@ -237,7 +271,7 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
     const name = (which) => (ends[which].select.value === 'custom' ? which.toUpperCase() : ends[which].select.value);
     plan = { ...next, label: `${name('a')}-to-${name('b')}` };
     view.setTrail(plan.trail);
-    plots.setTrajectory(plan, plan.tip);
+    plots.setTrajectory(plan, plan.tip, { kinds: state.robot.joints().map((j) => j.kind) });
     transport.load(plan, { plots });
     checkLimits();
     setText(summary, summaryText(plan));
@@ -279,16 +313,23 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
   }
   for (const el of [durationBox, stepBox, timeSelect, profileSelect]) el.addEventListener('change', () => replan());
   $('traj-paper').addEventListener('click', () => {
+    if (!state.robot.namedPoses().some((p) => p.name === PAPER.a)) return; // the paper's run is the PUMA560's
     setForm(PAPER);
     if (replan()) transport.scrubTo(0);
   });
   $('traj-export').addEventListener('click', exportCsv);
 
   // (The transport pauses itself when anything else moves the arm.)
-  state.subscribe((_, { robotChanged }) => robotChanged && replan());
-  prefs.subscribe((key) => key === 'angle' && showEndpointValues());
+  state.subscribe((_, { robotChanged }) => {
+    if (!robotChanged) return;
+    fillEndpoints();
+    $('traj-paper').disabled = !state.robot.namedPoses().some((p) => p.name === PAPER.a);
+    replan();
+  });
+  prefs.subscribe((key) => (key === 'angle' || key === 'length') && showEndpointValues());
 
-  setForm(PAPER);
+  if (state.robot.namedPoses().some((p) => p.name === PAPER.a)) setForm(PAPER);
+  else $('traj-paper').disabled = true;
   replan();
 
   return {

@@ -120,8 +120,9 @@ export function createPlots(root, { prefs, onScrub }) {
   }
 
   function columns(flat, n, j, scale) {
+    const dof = flat.length / n;
     const out = new Array(n);
-    for (let k = 0; k < n; k++) out[k] = flat[k * 6 + j] * scale;
+    for (let k = 0; k < n; k++) out[k] = flat[k * dof + j] * scale;
     return out;
   }
 
@@ -133,16 +134,22 @@ export function createPlots(root, { prefs, onScrub }) {
     const t = Array.from(data.t);
     const aUnit = au.id === 'deg' ? '°' : 'rad';
     const aDigits = au.id === 'deg' ? 2 : 4;
-    const joints = (flat) => [0, 1, 2, 3, 4, 5].map((j) => columns(flat, n, j, aScale));
+    // One curve per joint: an angle in the angle unit, a prismatic joint's length in the length unit.
+    const kinds = data.kinds ?? Array(data.q.length / n).fill('revolute');
+    const lScale = lu.fromM(1);
+    const joints = (flat) => kinds.map((kind, j) => columns(flat, n, j, kind === 'prismatic' ? lScale : aScale));
+    const sliding = kinds.includes('prismatic');
+    const jointUnit = sliding ? `${aUnit} | ${lu.symbol}` : aUnit;
+    const names = (prefix) => kinds.map((_, j) => `${prefix}${j + 1}`);
     const xyz = [0, 1, 2].map((c) => {
       const out = new Array(n);
       for (let k = 0; k < n; k++) out[k] = lu.fromM(data.tip[k * 3 + c]);
       return out;
     });
     return [
-      { key: 'q', yLabel: msg('plots.jointAngle', { unit: aUnit }), names: ['q1', 'q2', 'q3', 'q4', 'q5', 'q6'],
+      { key: 'q', yLabel: msg('plots.jointAngle', { unit: jointUnit }), names: names('q'),
         colors: JOINT_COLORS, cols: joints(data.q), digits: aDigits },
-      { key: 'qd', yLabel: msg('plots.jointVelocity', { unit: aUnit }), names: ['qd1', 'qd2', 'qd3', 'qd4', 'qd5', 'qd6'],
+      { key: 'qd', yLabel: msg('plots.jointVelocity', { unit: jointUnit }), names: names('qd'),
         colors: JOINT_COLORS, cols: joints(data.qd), digits: aDigits },
       { key: 'xyz', yLabel: msg('plots.tip', { unit: lu.symbol }), names: ['x', 'y', 'z'],
         colors: XYZ_COLORS, cols: xyz, digits: lu.digits },
@@ -249,12 +256,13 @@ export function createPlots(root, { prefs, onScrub }) {
   return {
     load,
     /**
-     * New trajectory: coarse samples `traj` ({n, t, q, qd}) and tip
-     * positions n×3; `ends` (s), when given, are drawn as move boundaries.
+     * New trajectory: coarse samples `traj` ({n, t, q, qd}, n×dof) and tip
+     * positions n×3; `ends` (s), when given, are drawn as move boundaries;
+     * `kinds` (one per joint) says which joints are prismatic (plotted in the length unit).
      * Drawn once `load` has loaded uPlot.
      */
-    setTrajectory(traj, tip, { ends = null } = {}) {
-      data = { n: traj.n, t: traj.t, q: traj.q, qd: traj.qd, tip, ends: ends ? Array.from(ends) : null };
+    setTrajectory(traj, tip, { ends = null, kinds = null } = {}) {
+      data = { n: traj.n, t: traj.t, q: traj.q, qd: traj.qd, tip, ends: ends ? Array.from(ends) : null, kinds };
       rebuild();
     },
     /** Moves the playhead to time `t` (s) and the legend to sample `k`. */

@@ -185,7 +185,14 @@ export function createPointsPanel(root, { state, prefs, notices, store, goTo, gh
 
   // A move's edit changes no point row: only the points' own changes rebuild the list.
   store.subscribe(({ reason }) => reason !== 'moves' && render());
-  state.subscribe((_, { robotChanged }) => robotChanged && render());
+  // The paper's poses A and B are the PUMA560's: another arm has no such button.
+  const hasPaperPoses = () => ['qA', 'qB'].every((n) => state.robot.namedPoses().some((p) => p.name === n));
+  addPaper.hidden = !hasPaperPoses();
+  state.subscribe((_, { robotChanged }) => {
+    if (!robotChanged) return;
+    addPaper.hidden = !hasPaperPoses();
+    render();
+  });
   prefs.subscribe((key) => key === 'angle' && render());
   render();
 }

@@ -1,11 +1,12 @@
-// Named poses (from robot.namedPoses), the model choice ("Table 1 (limits
-// we use)" / "Table 1 as printed") and the DH table with the errata note.
+// Named poses (the model's own, robot.namedPoses), the model choice (the paper's two tables,
+// then every Robotics Toolbox arm the module bundles: models.js) and the DH table with the
+// errata note.
 
-import { Robot } from './pkg/puma560.js';
-import { ANGLE, fmt, fmtAngle, setText } from './format.js';
+import { ANGLE, LENGTH, fmt, fmtAngle, setText } from './format.js';
+import { models, modelInfo, makeRobot } from './models.js';
 import { t } from './i18n/index.js';
 
-/** Button labels for the named poses, in display order. */
+/** Button labels for the paper's named poses, in display order (another arm's are its own). */
 // Labels, hints and descriptions are looked up in the catalogue (presets.label.<name>, …) when shown.
 export const PRESETS = [
   { name: 'qA', get label() { return 'A'; }, get hint() { return t('presets.paper'); } },
@@ -16,20 +17,24 @@ export const PRESETS = [
   { name: 'qn', get label() { return t('presets.label.qn'); } },
 ];
 
-export const MODELS = {
-  used: { get label() { return t('presets.model.used'); }, make: () => Robot.puma560() },
-  printed: { get label() { return t('presets.model.printed'); }, make: () => Robot.puma560AsPrinted() },
-};
-
 /** A named pose's description in the page's language (the module's English one for an unknown pose). */
 export function poseDescription(name, fallback) {
   return t('presets.desc')[name] ?? fallback ?? name;
 }
 
-/** Explains each clamped joint: "J3 clamped to −45.0° (its lower limit)". */
-export function describeClamps(clamped, unit) {
+/**
+ * Explains each clamped joint: "J3 clamped to −45.0° (its lower limit)". `unit` the angle
+ * unit; `robot` (optional) says which joints are prismatic, whose limits are lengths (shown in
+ * `length`, metres by default).
+ */
+export function describeClamps(clamped, unit, { robot = null, length = LENGTH.m } = {}) {
+  const prismatic = robot ? robot.joints().map((j) => j.kind === 'prismatic') : [];
   return clamped
-    .map((c) => t('joints.clamped', { joint: c.joint, limit: fmtAngle(c.limit, unit, unit.id === 'deg' ? 1 : 3), bound: c.bound }))
+    .map((c) => t('joints.clamped', {
+      joint: c.joint,
+      limit: prismatic[c.joint - 1] ? `${fmt(length.fromM(c.limit), length.digits)} ${length.symbol}` : fmtAngle(c.limit, unit, unit.id === 'deg' ? 1 : 3),
+      bound: c.bound,
+    }))
     .join(', ');
 }
 
@@ -37,58 +42,76 @@ export function describeClamps(clamped, unit) {
  * @param {object} els {buttons, modelSelect, dhBody}
  * @param {object} deps {state, prefs, notices, flush}
  */
-export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, notices, flush }) {
+export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, notices, flush, model = 'used' }) {
   const unit = () => ANGLE[prefs.get('angle')];
-  const descriptions = new Map(state.robot.namedPoses().map((p) => [p.name, p.description]));
+  const clamps = (clamped) => describeClamps(clamped, unit(), { robot: state.robot, length: LENGTH[prefs.get('length')] });
+  let current = model; // the page id of state.robot's model
+  const label = () => modelInfo(current)?.label ?? current;
 
-  for (const p of PRESETS) {
-    const b = document.createElement('button');
-    b.type = 'button';
-    b.className = 'preset';
-    b.dataset.pose = p.name;
-    b.textContent = p.label;
-    if (p.hint) {
-      const s = document.createElement('small');
-      s.textContent = p.hint;
-      b.append(' ', s);
+  /** One button per named pose of the current model: the paper's six in its order, else the model's own. */
+  function renderPoses() {
+    const poses = state.robot.namedPoses();
+    const descriptions = new Map(poses.map((p) => [p.name, p.description]));
+    const paper = modelInfo(current)?.group === 'paper';
+    const list = paper ? PRESETS : poses.map((p) => ({ name: p.name, label: p.name }));
+    buttons.replaceChildren(...list.map((p) => {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.className = 'preset';
+      b.dataset.pose = p.name;
+      b.textContent = p.label;
+      if (p.hint) {
+        const small = document.createElement('small');
+        small.textContent = p.hint;
+        b.append(' ', small);
+      }
+      const desc = poseDescription(p.name, descriptions.get(p.name) || p.label);
+      b.title = `${p.name}: ${desc}`;
+      b.setAttribute('aria-label', t('presets.poseLabel', { name: p.name, desc }));
+      b.addEventListener('click', () => {
+        const q = state.robot.named(p.name);
+        const lockedJoint = state.lockedChange(q);
+        if (lockedJoint) {
+          notices.warn(t('exercise.lockedRefused', { joint: lockedJoint }));
+          return;
+        }
+        const clamped = state.set(q, 'preset');
+        if (clamped.length > 0) notices.warn(t('presets.outside', { name: p.name, model: label(), list: clamps(clamped) }));
+        flush();
+      });
+      return b;
+    }));
+  }
+
+  // The paper's two tables first, then the toolbox's arms, each group under its heading.
+  for (const group of ['paper', 'toolbox']) {
+    const og = document.createElement('optgroup');
+    og.label = t(`presets.group.${group}`);
+    for (const m of models().filter((x) => x.group === group)) {
+      const o = document.createElement('option');
+      o.value = m.id;
+      o.textContent = m.label;
+      og.append(o);
     }
-    const desc = poseDescription(p.name, descriptions.get(p.name) ?? p.label);
-    b.title = `${p.name}: ${desc}`;
-    b.setAttribute('aria-label', t('presets.poseLabel', { name: p.name, desc }));
-    b.addEventListener('click', () => {
-      const lockedJoint = state.lockedChange(state.robot.named(p.name));
-      if (lockedJoint) {
-        notices.warn(t('exercise.lockedRefused', { joint: lockedJoint }));
-        return;
-      }
-      const clamped = state.set(state.robot.named(p.name), 'preset');
-      if (clamped.length > 0) {
-        notices.warn(t('presets.outside', { name: p.name, model: MODELS[modelSelect.value].label, list: describeClamps(clamped, unit()) }));
-      }
-      flush();
-    });
-    buttons.append(b);
+    modelSelect.append(og);
   }
-
-  for (const [id, m] of Object.entries(MODELS)) {
-    const o = document.createElement('option');
-    o.value = id;
-    o.textContent = m.label;
-    modelSelect.append(o);
-  }
-  modelSelect.value = 'used';
+  modelSelect.value = current;
   modelSelect.addEventListener('change', () => switchModel());
 
   /** Replaces the model with the one `modelSelect` names, saying what it clamped. */
   function switchModel() {
-    const next = MODELS[modelSelect.value].make();
+    const id = modelSelect.value;
+    const next = makeRobot(id);
     const old = state.robot;
-    const clamped = state.setRobot(next);
+    // The paper's other table keeps the pose (so the two can be compared); another arm starts at its own.
+    const keepQ = modelInfo(current)?.group === 'paper' && modelInfo(id)?.group === 'paper';
+    current = id;
+    const clamped = state.setRobot(next, 'model', { keepQ });
     old.free();
     if (clamped.length > 0) {
-      notices.warn(t('presets.switchedClamped', { model: MODELS[modelSelect.value].label, list: describeClamps(clamped, unit()) }));
+      notices.warn(t('presets.switchedClamped', { model: label(), list: clamps(clamped) }));
     } else {
-      notices.info(t('presets.switched', { model: MODELS[modelSelect.value].label }));
+      notices.info(t('presets.switched', { model: label() }));
     }
     flush();
   }
@@ -104,13 +127,16 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
     dhBody.replaceChildren();
     rows.forEach((row, i) => {
       const tr = document.createElement('tr');
+      // A prismatic joint's variable is d (its offset and limits in m); θ is then fixed.
+      const prismatic = row.kind === 'prismatic';
+      const joint = (v) => (prismatic ? `${fmt(v, 4)} m` : fmt(u.fromRad(v), d));
       const cells = [
         String(i + 1),
         fmt(u.fromRad(row.alpha), d),
         fmt(row.a, 4),
-        fmt(row.d, 4),
-        fmt(u.fromRad(row.offset), d),
-        `${fmt(u.fromRad(row.qlim[0]), d)} … ${fmt(u.fromRad(row.qlim[1]), d)}`,
+        prismatic ? `q${i + 1} (θ ${fmt(u.fromRad(row.theta), d)})` : fmt(row.d, 4),
+        joint(row.offset),
+        `${joint(row.qlim[0])} … ${joint(row.qlim[1])}`,
       ];
       cells.forEach((text, k) => {
         const td = document.createElement(k === 0 ? 'th' : 'td');
@@ -123,18 +149,23 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
     });
   }
 
-  state.subscribe((_, { robotChanged }) => robotChanged && renderDh());
-  prefs.subscribe((key) => key === 'angle' && renderDh());
+  state.subscribe((_, { robotChanged }) => {
+    if (!robotChanged) return;
+    renderDh();
+    renderPoses();
+  });
+  prefs.subscribe((key) => (key === 'angle' || key === 'length') && renderDh());
   renderDh();
+  renderPoses();
 
   return {
-    /** The model's id in MODELS ("used", "printed"). */
+    /** The model's page id (models.js: "used", "printed", "ur5", …). */
     get model() {
-      return modelSelect.value;
+      return current;
     },
-    /** Switches to model `id` of MODELS (as the select does); false for an unknown id. */
+    /** Switches to the model with page id `id` (as the select does); false for an unknown id. */
     setModel(id) {
-      if (!Object.hasOwn(MODELS, id)) return false;
+      if (!modelInfo(id)) return false;
       if (modelSelect.value !== id) {
         modelSelect.value = id;
         switchModel();

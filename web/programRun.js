@@ -107,7 +107,7 @@ export function createProgramRunner(els, { state, prefs, view, store, notices, o
   }
 
   /** The joint speed limits (rad/s, six) of a speed limit (rad/s, or null). */
-  const qdmax = (limit) => (limit === null ? null : Array(6).fill(limit));
+  const qdmax = (limit) => (limit === null ? null : Array(state.robot.dof).fill(limit));
 
   /** The check's options: the step (coarser for a long program) and the joint speed limit. */
   function options(limit) {
@@ -198,7 +198,7 @@ export function createProgramRunner(els, { state, prefs, view, store, notices, o
     if (plan && plan.n > 1) {
       motion = { ...plan, tmax: plan.t[plan.n - 1] };
       const p = plots.get();
-      p.setTrajectory(plan, out.tips, { ends: plan.ends });
+      p.setTrajectory(plan, out.tips, { ends: plan.ends, kinds: state.robot.joints().map((j) => j.kind) });
       p.load();
       view.setTrail(out.trail);
     } else {

@@ -109,6 +109,11 @@ export function createReadout(root, { state, prefs, notices }) {
    * the J1 axis along the shoulder offset (m).
    */
   function showSingularities(s, au, lu) {
+    // An arm whose geometry names no singularities (any but the PUMA family's): no chips;
+    // its measure is the manipulability above.
+    const chips = sing.wrist.parentElement;
+    chips.hidden = s === null;
+    if (s === null) return;
     const angle = (x) => fmtAngle(Math.abs(x), au, au.id === 'deg' ? 1 : 3);
     chip(sing.wrist, 'wrist', s.nearWrist, t('readout.wristDetail', { angle: angle(s.wrist), near: s.nearWrist }));
     chip(sing.elbow, 'elbow', s.nearElbow, t('readout.elbowDetail', { angle: angle(s.elbow) }));

@@ -1,4 +1,5 @@
-// The one place that owns the joint vector q (rad) and the robot model.
+// The one place that owns the joint vector q (rad, or m for a prismatic joint; the model's
+// dof values) and the robot model.
 // Every source — slider, number box, URL, preset, IK "Apply", playback,
 // model switch — goes through `set`/`setJoint`/`setRobot`, which clamp into
 // the model's limits with robot.clamp (Rust) and then notify subscribers.
@@ -33,8 +34,8 @@ export function createState(robot, q0) {
   /** `next` with the locked joints kept (for a student's source), clamped: robot.clamp's `{q, clamped}`. */
   function clampedFor(next, source) {
     const arr = Float64Array.from(next);
-    if (arr.length !== 6 || !arr.every(Number.isFinite)) {
-      throw new Error('a joint vector needs six finite numbers');
+    if (arr.length !== model.dof || !arr.every(Number.isFinite)) {
+      throw new Error(`a joint vector needs ${model.dof} finite numbers`);
     }
     if (locked.size > 0 && !TEACHER_SOURCES.has(source)) {
       for (const i of locked) arr[i] = q[i];
@@ -44,8 +45,8 @@ export function createState(robot, q0) {
 
   /** Makes `next` (inside the limits) the joint vector and notifies when it changed. */
   function moveTo(next, source) {
-    let changed = false;
-    for (let i = 0; i < 6; i++) {
+    let changed = next.length !== q.length;
+    for (let i = 0; i < next.length; i++) {
       if (next[i] !== q[i]) changed = true;
     }
     q = Float64Array.from(next);
@@ -62,8 +63,8 @@ export function createState(robot, q0) {
       return q.slice();
     },
     /**
-     * Moves to `next` (6 numbers, rad), clamped into the limits. Throws a
-     * readable Error for a vector that is not six finite numbers.
+     * Moves to `next` (dof numbers, rad or m), clamped into the limits. Throws a
+     * readable Error for a vector that is not dof finite numbers.
      * @returns {{joint:number,bound:'min'|'max',limit:number}[]} the limits that applied
      */
     set(next, source = 'api') {
@@ -78,7 +79,7 @@ export function createState(robot, q0) {
       return this.set(next, source);
     },
     /**
-     * Moves towards `next` (6 numbers, rad) as the arm itself would: a
+     * Moves towards `next` (dof numbers, rad or m) as the arm itself would: a
      * slider drag, a typed value, a joint jog, a link drag. Like `set`
      * (clamped, locked joints kept for a student's source), and then along
      * the straight line in joint space only as far as two bodies can go
@@ -100,15 +101,29 @@ export function createState(robot, q0) {
       return this.move(next, source);
     },
     /**
-     * Replaces the model (e.g. "Table 1 as printed") and clamps q into its
-     * limits. The caller frees the old model after this returns.
+     * Replaces the model (e.g. "Table 1 as printed", the UR5) and clamps q into its limits.
+     * With `keepQ` false (another arm, not another table of the same one), or for an arm of
+     * another number of joints, q starts at the new model's first named pose (else at zero)
+     * and the locks are dropped. The caller frees the old model after this returns.
+     * @returns the limits that applied to the kept q (none for a new start)
      */
-    setRobot(next, source = 'model') {
+    setRobot(next, source = 'model', { keepQ = true } = {}) {
+      const sameJoints = keepQ && next.dof === model.dof;
       model = next;
-      const { q: clamped, clamped: which } = model.clamp(q);
+      let start = q;
+      if (!sameJoints) {
+        const poses = model.namedPoses();
+        start = poses.length > 0 ? poses[0].q : new Float64Array(model.dof);
+        locked = new Set();
+      }
+      const { q: clamped, clamped: which } = model.clamp(start);
       q = Float64Array.from(clamped);
       notify(source, true);
-      return which;
+      return sameJoints ? which : [];
+    },
+    /** The number of joints of the current model. */
+    get dof() {
+      return model.dof;
     },
     /** The locked joints, 0-based indices in increasing order. */
     get locked() {
@@ -116,12 +131,12 @@ export function createState(robot, q0) {
     },
     /**
      * Locks exactly the joints `indices` (0-based; others unlocked) and
-     * notifies with source 'lock'. Throws for an index that is not 0…5.
+     * notifies with source 'lock'. Throws for an index that is not a joint's (0 … dof − 1).
      */
     lock(indices) {
       const next = new Set();
       for (const i of indices) {
-        if (!Number.isInteger(i) || i < 0 || i > 5) throw new Error(`joint ${i + 1} does not exist (joints 1 to 6)`);
+        if (!Number.isInteger(i) || i < 0 || i >= model.dof) throw new Error(`joint ${i + 1} does not exist (joints 1 to ${model.dof})`);
         next.add(i);
       }
       const same = next.size === locked.size && [...next].every((i) => locked.has(i));

@@ -31,18 +31,25 @@ export function lastAtOrBefore(times, t) {
   return lo;
 }
 
+/** Joint vector `k` of `qs`, the n×dof samples of a motion with `count` samples (a view, not a copy). */
+export function sampleRow(qs, count, k) {
+  const dof = qs.length / count;
+  return qs.subarray(k * dof, k * dof + dof);
+}
+
 /**
- * The tool path through the joint vectors `qs` (n×6) as at most `max`
+ * The tool path through the joint vectors `qs` (n×dof) as at most `max`
  * points (n×3, m), sampled evenly over the n vectors, first and last kept.
  */
 export function thinTipPath(robot, qs, max = MAX_TRAIL) {
-  const n = qs.length / 6;
+  const dof = robot.dof;
+  const n = qs.length / dof;
   if (n <= max) return robot.tipPositions(qs);
   const m = Math.max(2, max);
-  const picked = new Float64Array(m * 6);
+  const picked = new Float64Array(m * dof);
   for (let i = 0; i < m; i++) {
     const k = Math.round((i * (n - 1)) / (m - 1));
-    picked.set(qs.subarray(k * 6, k * 6 + 6), i * 6);
+    picked.set(qs.subarray(k * dof, k * dof + dof), i * dof);
   }
   return robot.tipPositions(picked);
 }
@@ -94,13 +101,13 @@ export function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub,
 
   /** The joints the motion shows at time t (as showAt). */
   function sampleAt(t) {
-    if (t >= motion.tmax) return motion.q.subarray((motion.n - 1) * 6, motion.n * 6);
+    if (t >= motion.tmax) return sampleRow(motion.q, motion.n, motion.n - 1);
     if (motion.denseT) {
       const d = lastAtOrBefore(motion.denseT, t);
-      return motion.denseQ.subarray(d * 6, d * 6 + 6);
+      return sampleRow(motion.denseQ, motion.denseT.length, d);
     }
     const k = lastAtOrBefore(motion.t, t);
-    return motion.q.subarray(k * 6, k * 6 + 6);
+    return sampleRow(motion.q, motion.n, k);
   }
 
   /**
@@ -125,21 +132,14 @@ export function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub,
   function showLeg(time) {
     const m = leg.motion;
     const k = lastAtOrBefore(m.t, time);
-    setState(m.q.subarray(k * 6, k * 6 + 6));
+    setState(sampleRow(m.q, m.t.length, k));
     setText(timeOut, t('transport.approach', { t: fmt(Math.min(time, m.tmax), 2), of: fmt(m.tmax, 2) }));
   }
 
   /** Shows the motion at time t during playback (dense samples when there are). */
   function showAt(t) {
     const k = lastAtOrBefore(motion.t, t);
-    if (t >= motion.tmax) {
-      setState(motion.q.subarray((motion.n - 1) * 6, motion.n * 6));
-    } else if (motion.denseT) {
-      const d = lastAtOrBefore(motion.denseT, t);
-      setState(motion.denseQ.subarray(d * 6, d * 6 + 6));
-    } else {
-      setState(motion.q.subarray(k * 6, k * 6 + 6));
-    }
+    setState(sampleAt(t));
     shownT = t;
     if (scrub.valueAsNumber !== k) scrub.value = String(k);
     shown(t, k);
@@ -149,7 +149,7 @@ export function createTransport({ playBtn, stopBtn, speedSelect, loopBox, scrub,
   function showSample(k) {
     if (!motion) return [];
     const kk = Math.max(0, Math.min(motion.n - 1, k));
-    const clamped = setState(motion.q.subarray(kk * 6, kk * 6 + 6));
+    const clamped = setState(sampleRow(motion.q, motion.n, kk));
     shownT = motion.t[kk];
     scrub.value = String(kk);
     shown(shownT, kk);

@@ -4,11 +4,13 @@
 // page's units: angles in `unit` (deg unless unit=rad), lengths in
 // `length` (m unless length=mm).
 //
-//   q=0,-45,-30,0,45,0        the pose (six joint angles)
-//   unit=deg|rad  length=m|mm lang=zh|en  model=used|printed
+//   q=0,-45,-30,0,45,0        the pose (one value per joint: an angle, or a length for a
+//                             prismatic joint)
+//   unit=deg|rad  length=m|mm lang=zh|en
+//   model=used|printed|ur5|…  the arm (the paper's two tables or a bundled model)
 //   embed=1  panels=…  origin=https://host.example (the host page allowed to drive it)
 //   goal=x,y,z,roll,pitch,yaw an exercise's goal pose (RPY zyx, as the readout)
-//   goalq=…                   or its goal joints (six angles; the goal arm is drawn)
+//   goalq=…                   or its goal joints (one value per joint; the goal arm is drawn)
 //   tol=pos,ang               how near counts as reached (default 5 mm, 2°)
 //   lock=4,5,6                joints the student cannot move (1-based)
 //   prog=…                    the taught program, compressed (see programLink.js)
@@ -28,14 +30,20 @@ export function queryLanguage(search) {
 const TRUE = new Set(['', '1', 'true', 'yes', 'on']);
 const FALSE = new Set(['0', 'false', 'no', 'off']);
 
+/** The models parseQuery knows without the module: the paper's two tables, six revolute joints. */
+export const PAPER_MODELS = Object.freeze(['used', 'printed'].map((id) => Object.freeze({ id, kinds: Object.freeze(Array(6).fill('revolute')) })));
+
 /**
  * @param {string} search location.search
+ * @param {{models?: {id: string, kinds: string[]}[]}} [options] the arms `model=` may name
+ *   (the page's models.js; the paper's two by default) and their joints' kinds, which say how
+ *   many values `q=` and `goalq=` hold and which are lengths
  * @returns {{q: Float64Array|null, unit: 'deg'|'rad', length: 'm'|'mm', embed: boolean,
  *   panels: string[]|null, lang: string|null, model: string|null, goal: object|null,
  *   tol: {pos, ang}|null, lock: number[], origin: string|null, prog: string|null,
  *   problems: string[]}} `panels` null: the defaults for `embed`
  */
-export function parseQuery(search) {
+export function parseQuery(search, { models = PAPER_MODELS } = {}) {
   const params = new URLSearchParams(search);
   const problems = [];
 
@@ -48,18 +56,6 @@ export function parseQuery(search) {
     else problems.push(t('url.badUnit', { given: clip(rawUnit) }));
   }
 
-  let q = null;
-  const rawQ = params.get('q');
-  if (rawQ !== null) {
-    const { values, bad } = parseNumberList(rawQ);
-    if (bad !== null) {
-      problems.push(t('url.qNotNumber', { given: clip(rawQ), bad: clip(bad), unit: t(`unit.${unit}`) }));
-    } else if (values.length !== 6) {
-      problems.push(t('url.qCount', { given: clip(rawQ), count: values.length }));
-    } else {
-      q = Float64Array.from(values, (v) => (unit === 'rad' ? v : v / DEG_PER_RAD));
-    }
-  }
 
   let embed = false;
   const rawEmbed = params.get('embed');
@@ -92,8 +88,25 @@ export function parseQuery(search) {
   const rawModel = params.get('model');
   if (rawModel !== null) {
     const m = rawModel.trim().toLowerCase();
-    if (MODEL_IDS.includes(m)) model = m;
-    else problems.push(t('url.badModel', { given: clip(rawModel), known: MODEL_IDS.map((id) => `model=${id}`) }));
+    if (models.some((x) => x.id === m)) model = m;
+    else problems.push(t('url.badModel', { given: clip(rawModel), known: models.map((x) => `model=${x.id}`) }));
+  }
+  // The arm's joints: how many values q= and goalq= hold, and which are lengths.
+  const kinds = (models.find((x) => x.id === (model ?? 'used')) ?? PAPER_MODELS[0]).kinds;
+  const dof = kinds.length;
+  const toJoint = (v, i) => (kinds[i] === 'prismatic' ? toM(v) : toRad(v));
+
+  let q = null;
+  const rawQ = params.get('q');
+  if (rawQ !== null) {
+    const { values, bad } = parseNumberList(rawQ);
+    if (bad !== null) {
+      problems.push(t('url.qNotNumber', { given: clip(rawQ), bad: clip(bad), unit: t(`unit.${unit}`) }));
+    } else if (values.length !== dof) {
+      problems.push(t('url.qCount', { given: clip(rawQ), count: values.length, dof }));
+    } else {
+      q = Float64Array.from(values, toJoint);
+    }
   }
 
   // The exercise: a goal pose or goal joints, its tolerance, locked joints.
@@ -103,11 +116,11 @@ export function parseQuery(search) {
   if (rawGoal !== null && rawGoalQ !== null) {
     problems.push(t('url.twoGoals'));
   } else if (rawGoal !== null) {
-    const v = sixNumbers(rawGoal, 'goal', problems);
+    const v = someNumbers(rawGoal, 'goal', 6, problems);
     if (v) goal = { xyz: v.slice(0, 3).map(toM), rpy: v.slice(3).map(toRad) };
   } else if (rawGoalQ !== null) {
-    const v = sixNumbers(rawGoalQ, 'goalq', problems);
-    if (v) goal = { q: v.map(toRad) };
+    const v = someNumbers(rawGoalQ, 'goalq', dof, problems);
+    if (v) goal = { q: v.map(toJoint) };
   }
 
   let tol = null;
@@ -125,8 +138,8 @@ export function parseQuery(search) {
   const rawLock = params.get('lock');
   if (rawLock !== null && rawLock.trim() !== '') {
     const { values, bad } = parseNumberList(rawLock);
-    if (bad !== null || !values.every((v) => Number.isInteger(v) && v >= 1 && v <= 6)) {
-      problems.push(t('url.badLock', { given: clip(rawLock) }));
+    if (bad !== null || !values.every((v) => Number.isInteger(v) && v >= 1 && v <= dof)) {
+      problems.push(t('url.badLock', { given: clip(rawLock), dof }));
     } else {
       lock = [...new Set(values.map((v) => v - 1))].sort((a, b) => a - b);
     }
@@ -145,14 +158,11 @@ export function parseQuery(search) {
   return { q, unit, length, embed, panels, lang, model, goal, tol, lock, origin, prog, problems };
 }
 
-/** The page's models (MODELS in presets.js), by id. */
-export const MODEL_IDS = ['used', 'printed'];
-
-/** Six numbers from `raw`, or null with a problem for parameter `name`. */
-function sixNumbers(raw, name, problems) {
+/** `count` numbers from `raw`, or null with a problem for parameter `name`. */
+function someNumbers(raw, name, count, problems) {
   const { values, bad } = parseNumberList(raw);
-  if (bad !== null || values.length !== 6 || !values.every(Number.isFinite)) {
-    problems.push(t('url.badSix', { name, given: clip(raw) }));
+  if (bad !== null || values.length !== count || !values.every(Number.isFinite)) {
+    problems.push(t('url.badSix', { name, given: clip(raw), count }));
     return null;
   }
   return values;

@@ -93,8 +93,11 @@ const BODIES = {
 
 /** A body of selfCollisions and Collision ("link3", "pedestal", …) in words. */
 const body = (name) => {
-  if (!Object.hasOwn(BODIES, name)) throw new Error(`no words for ${name}`);
-  return BODIES[name];
+  if (Object.hasOwn(BODIES, name)) return BODIES[name];
+  // Links past the PUMA560's six (a redundant arm, a snake) by their number.
+  const m = /^link(\d{1,2})$/.exec(name);
+  if (!m) throw new Error(`no words for ${name}`);
+  return `link ${m[1]}`;
 };
 
 const SINGULARITY = {
@@ -208,11 +211,11 @@ const text = {
   'exercise.awayShort': ({ pos, ang }) => `Goal: ${pos} · ${ang} away`,
   'joints.locked': ({ joint }) => `J${joint} is locked in this exercise`,
   'url.badLength': ({ given }) => `Ignored length=${given}: use length=m or length=mm.`,
-  'url.badModel': ({ given, known }) => `Ignored model=${given}: use ${known.join(' or ')}.`,
+  'url.badModel': ({ given, known }) => `Ignored model=${given}: use one of ${known.join(', ')}.`,
   'url.twoGoals': 'Ignored goal= and goalq=: a link gives the goal one way, as a pose or as joints.',
-  'url.badSix': ({ name, given }) => `Ignored ${name}=${given}: expected six numbers.`,
+  'url.badSix': ({ name, given, count }) => `Ignored ${name}=${given}: expected ${count === 6 ? 'six' : count} numbers.`,
   'url.badTol': ({ given }) => `Ignored tol=${given}: expected two positive numbers, position and angle; using 5 mm and 2°.`,
-  'url.badLock': ({ given }) => `Ignored lock=${given}: expected joint numbers from 1 to 6.`,
+  'url.badLock': ({ given, dof }) => `Ignored lock=${given}: expected joint numbers from 1 to ${dof}.`,
   'url.badOrigin': ({ given }) => `Ignored origin=${given}: expected an origin such as https://course.example; the host page cannot drive this pendant.`,
   'url.goalRefused': ({ detail }) => `Ignored the link's goal: ${detail}`,
   'url.programIgnored': ({ detail }) => `Ignored the link's program: ${detail}`,
@@ -239,7 +242,7 @@ const text = {
   // the page's link (?q=, ?unit=, ?embed=, ?lang=)
   'url.badUnit': ({ given }) => `Ignored unit=${given}: use unit=deg or unit=rad; reading q in degrees.`,
   'url.qNotNumber': ({ given, bad, unit }) => `Ignored q=${given}: “${bad}” is not a number. Expected six comma-separated joint angles in ${unit}; showing the default pose.`,
-  'url.qCount': ({ given, count }) => `Ignored q=${given}: expected six joint angles, got ${count}; showing the default pose.`,
+  'url.qCount': ({ given, count, dof }) => `Ignored q=${given}: expected ${dof === 6 ? 'six' : dof} joint values, got ${count}; showing the default pose.`,
   'url.badEmbed': ({ given }) => `Ignored embed=${given}: use embed=1.`,
   'url.badLang': ({ given, known }) => `Ignored lang=${given}: use ${known.join(' or ')}.`,
   // layout.js: ?panels= (the names are the URL's own words)
@@ -285,6 +288,9 @@ const text = {
   'presets.poseLabel': ({ name, desc }) => `Pose ${name}: ${desc}`,
   'presets.model.used': 'Table 1 (limits we use)',
   'presets.model.printed': 'Table 1 as printed',
+  'presets.model.toolbox': ({ name, n }) => `${name} (${n} joints)`,
+  'presets.group.paper': 'The paper’s PUMA560',
+  'presets.group.toolbox': 'Robotics Toolbox models',
   'presets.outside': ({ name, model, list }) => `${name} is outside the limits of “${model}”: ${list}.`,
   'presets.switchedClamped': ({ model, list }) => `Switched to “${model}”: the pose was outside its limits, ${list}.`,
   'presets.switched': ({ model }) => `Switched to “${model}”.`,
@@ -296,7 +302,7 @@ const text = {
   'chain.eqModified': 'Equation (1): Aᵢ = Rot(x, αᵢ₋₁) Trans(x, aᵢ₋₁) Rot(z, θᵢ) Trans(z, dᵢ).',
   'chain.eqStandard': 'In standard DH: Aᵢ = Rot(z, θᵢ) Trans(z, dᵢ) Trans(x, aᵢ) Rot(x, αᵢ).',
   'chain.allFrames': 'Show every link frame',
-  'chain.note': 'Each link’s transform at the current joint values, and their product from the base: ⁰Tₙ = A₁A₂…Aₙ is the tool pose. Point at a link to see its frames in the view.',
+  'chain.note': 'Each link’s transform at the current joint values, and their product from the base: ⁰Tₙ = A₁A₂…Aₙ, the tool pose T (times the model’s tool transform, when it has one). Point at a link to see its frames in the view.',
   'chain.link': ({ i }) => `Link ${i}`,
   'chain.revolute': 'revolute',
   'chain.prismatic': 'prismatic',
@@ -513,6 +519,7 @@ const text = {
   'ik.valuesIn': 'Joint values in',
   'ik.valuesNote': '. Every listed solution reproduces the target T.',
   'ik.notices': 'Inverse kinematics notices',
+  'ik.numericLabel': 'found by the numerical solver (this arm has no closed form)',
   'ik.configWords': { l: 'shoulder left', r: 'shoulder right', u: 'elbow up', d: 'elbow down', n: 'no flip', f: 'wrist flipped' },
   'ik.matrixNotNumber': ({ bad }) => `The matrix has “${bad}”, which is not a number.`,
   'ik.matrixCount': ({ count }) => `A 4×4 T needs 16 numbers (row by row); this has ${count}.`,

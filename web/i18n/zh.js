@@ -94,8 +94,11 @@ const BODIES = {
 
 /** A body of selfCollisions and Collision ("link3", "pedestal", …) in words. */
 const body = (name) => {
-  if (!Object.hasOwn(BODIES, name)) throw new Error(`no words for ${name}`);
-  return BODIES[name];
+  if (Object.hasOwn(BODIES, name)) return BODIES[name];
+  // Links past the PUMA560's six (a redundant arm, a snake) by their number.
+  const m = /^link(\d{1,2})$/.exec(name);
+  if (!m) throw new Error(`no words for ${name}`);
+  return `连杆 ${m[1]}`;
 };
 
 const SINGULARITY = {
@@ -218,11 +221,11 @@ const text = {
   'exercise.awayShort': ({ pos, ang }) => `距目标 ${pos} · ${ang}`,
   'joints.locked': ({ joint }) => `本练习锁定了 J${joint}`,
   'url.badLength': ({ given }) => `已忽略 length=${given}：请用 length=m 或 length=mm。`,
-  'url.badModel': ({ given, known }) => `已忽略 model=${given}：请用 ${known.join(' 或 ')}。`,
+  'url.badModel': ({ given, known }) => `已忽略 model=${given}：请用 ${known.join('、')} 之一。`,
   'url.twoGoals': '已忽略 goal= 和 goalq=：链接只能以一种方式给出目标，位姿或关节角。',
-  'url.badSix': ({ name, given }) => `已忽略 ${name}=${given}：需要六个数。`,
+  'url.badSix': ({ name, given, count }) => `已忽略 ${name}=${given}：需要 ${count} 个数。`,
   'url.badTol': ({ given }) => `已忽略 tol=${given}：需要两个正数（位置和角度）；使用 5 mm 和 2°。`,
-  'url.badLock': ({ given }) => `已忽略 lock=${given}：需要 1 到 6 的关节编号。`,
+  'url.badLock': ({ given, dof }) => `已忽略 lock=${given}：需要 1 到 ${dof} 的关节编号。`,
   'url.badOrigin': ({ given }) => `已忽略 origin=${given}：需要形如 https://course.example 的源；宿主页面无法控制本示教器。`,
   'url.goalRefused': ({ detail }) => `已忽略链接中的目标：${detail}`,
   'url.programIgnored': ({ detail }) => `已忽略链接中的程序：${detail}`,
@@ -248,7 +251,7 @@ const text = {
   // the page's link
   'url.badUnit': ({ given }) => `已忽略 unit=${given}：请用 unit=deg 或 unit=rad；q 按度读取。`,
   'url.qNotNumber': ({ given, bad, unit }) => `已忽略 q=${given}：“${bad}”不是数值。应为六个以逗号分隔的关节角（单位：${unit}）；显示默认位姿。`,
-  'url.qCount': ({ given, count }) => `已忽略 q=${given}：应为六个关节角，实际为 ${count} 个；显示默认位姿。`,
+  'url.qCount': ({ given, count, dof }) => `已忽略 q=${given}：应为 ${dof} 个关节变量，实际为 ${count} 个；显示默认位姿。`,
   'url.badEmbed': ({ given }) => `已忽略 embed=${given}：请用 embed=1。`,
   'url.badLang': ({ given, known }) => `已忽略 lang=${given}：请用 ${known.join(' 或 ')}。`,
   // layout.js: ?panels=（名称是网址里的原词）
@@ -294,6 +297,9 @@ const text = {
   'presets.poseLabel': ({ name, desc }) => `位姿 ${name}：${desc}`,
   'presets.model.used': '表 1（本页采用的关节限位）',
   'presets.model.printed': '按原文印刷的表 1',
+  'presets.model.toolbox': ({ name, n }) => `${name}（${n} 个关节）`,
+  'presets.group.paper': '论文中的 PUMA560',
+  'presets.group.toolbox': 'Robotics Toolbox 模型',
   'presets.outside': ({ name, model, list: l }) => `${name} 超出“${model}”的关节限位：${l}。`,
   'presets.switchedClamped': ({ model, list: l }) => `已切换到“${model}”：当前位姿超出其关节限位，${l}。`,
   'presets.switched': ({ model }) => `已切换到“${model}”。`,
@@ -305,7 +311,7 @@ const text = {
   'chain.eqModified': '式 (1)：Aᵢ = Rot(x, αᵢ₋₁) Trans(x, aᵢ₋₁) Rot(z, θᵢ) Trans(z, dᵢ)。',
   'chain.eqStandard': '标准 D-H 下：Aᵢ = Rot(z, θᵢ) Trans(z, dᵢ) Trans(x, aᵢ) Rot(x, αᵢ)。',
   'chain.allFrames': '显示全部连杆坐标系',
-  'chain.note': '当前关节变量下每个连杆的变换矩阵，以及从基坐标系起的连乘：⁰Tₙ = A₁A₂…Aₙ 即工具位姿。指向某一连杆，可在视图中看到它的坐标系。',
+  'chain.note': '当前关节变量下每个连杆的变换矩阵，以及从基坐标系起的连乘：⁰Tₙ = A₁A₂…Aₙ，即工具位姿 T（模型带工具变换时再乘以它）。指向某一连杆，可在视图中看到它的坐标系。',
   'chain.link': ({ i }) => `连杆 ${i}`,
   'chain.revolute': '转动关节',
   'chain.prismatic': '移动关节',
@@ -518,6 +524,7 @@ const text = {
   'ik.valuesIn': '关节值单位：',
   'ik.valuesNote': '。列出的每个解都能复现目标 T。',
   'ik.notices': '逆运动学提示',
+  'ik.numericLabel': '由数值解法求得（该机械臂没有封闭解）',
   'ik.configWords': { l: '左肩', r: '右肩', u: '肘上', d: '肘下', n: '腕部不翻转', f: '腕部翻转' },
   'ik.matrixNotNumber': ({ bad }) => `矩阵中的“${bad}”不是数值。`,
   'ik.matrixCount': ({ count }) => `4×4 的 T 需要 16 个数（逐行）；这里有 ${count} 个。`,

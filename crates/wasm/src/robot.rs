@@ -135,6 +135,23 @@ impl Robot {
             .js()
     }
 
+    /// The JSON text of the model called `name` (one of `Robot.models()`), the form `fromJson`
+    /// reads: what a page lists (its `name`, its links) without building every robot (about
+    /// 1 ms each), and the starting point of an edited table. Throws `UnknownModel`.
+    #[wasm_bindgen(js_name = modelJson)]
+    pub fn model_json(
+        #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+    ) -> JsResult<String> {
+        let name = string("model name", &name)?;
+        match name.as_str() {
+            "table1" => Robot::puma560().to_json(),
+            "table1AsPrinted" => Robot::puma560_as_printed().to_json(),
+            _ => core::bundled_model_json(&name)
+                .map(str::to_owned)
+                .ok_or_else(|| js_err(core::unknown_model(&name, &PAPER_MODELS))),
+        }
+    }
+
     /// A robot from JSON text (the form `toJson` writes). Throws on bad JSON
     /// or an invalid model.
     #[wasm_bindgen(js_name = fromJson)]

@@ -1,0 +1,52 @@
+// The arms the page offers: the paper's two tables (ids "used" and "printed", as its links have
+// always named them), then the Robotics Toolbox's 24 DH models by their toolbox names ("ur5",
+// "panda", …). Each is read from the module's own JSON (Robot.modelJson: its name and its
+// joints' kinds), and a robot is built (about 1 ms) only when it is chosen.
+
+import { Robot } from './pkg/puma560.js';
+import { t } from './i18n/index.js';
+
+/** The page's ids of the paper's two tables, and the module's names for them. */
+const PAPER = Object.freeze({ used: 'table1', printed: 'table1AsPrinted' });
+
+/**
+ * One arm the page offers: `id` (the `model=` value), `module` (its Robot.models() name),
+ * `group` ("paper" or "toolbox"), `name` (the model's own), `kinds` (one per joint,
+ * "revolute" or "prismatic") and `label` in the page's language.
+ * @typedef {{id: string, module: string, group: 'paper'|'toolbox', name: string, kinds: string[], label: string}} ModelInfo
+ */
+
+let catalogue = null;
+
+/** Every arm the page offers, the paper's first. */
+export function models() {
+  catalogue ??= Robot.models().map((module) => {
+    const id = Object.keys(PAPER).find((k) => PAPER[k] === module) ?? module;
+    const model = JSON.parse(Robot.modelJson(module));
+    const kinds = model.links.map((l) => l.kind ?? 'revolute');
+    const group = id === module ? 'toolbox' : 'paper';
+    return Object.freeze({
+      id,
+      module,
+      group,
+      name: model.name,
+      kinds: Object.freeze(kinds),
+      get label() {
+        return group === 'paper' ? t(`presets.model.${id}`) : t('presets.model.toolbox', { name: model.name, n: kinds.length });
+      },
+    });
+  });
+  return catalogue;
+}
+
+/** The arm with page id `id`, or null. */
+export function modelInfo(id) {
+  return models().find((m) => m.id === id) ?? null;
+}
+
+/** A new Robot of the arm with page id `id` (the caller frees it). Throws for an unknown id. */
+export function makeRobot(id) {
+  const info = modelInfo(id);
+  if (!info) throw new Error(`no model "${id}"`);
+  return Robot.model(info.module);
+}
