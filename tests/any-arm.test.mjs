@@ -152,3 +152,28 @@ test('the any-arm page in Chinese: the model groups and a prismatic joint\'s wor
     assert.equal(await page.locator('#model option[value="panda"]').textContent(), 'Panda（7 个关节）');
   });
 });
+
+test('each arm keeps its own taught points; a program of another arm is refused, saying which', async () => {
+  await withPage('/?panels=view,joints,program', async ({ page }) => {
+    const names = () => page.$$eval('#point-list li:not(.list-gap)', (rows) => rows.map((r) => r.dataset.name ?? r.querySelector('input')?.value));
+    await page.click('#points-teach');
+    await page.click('#points-teach');
+    assert.equal((await names()).length, 2, 'two points on Table 1');
+    await page.selectOption('#model', 'ur5');
+    assert.equal((await names()).length, 0, 'the UR5 has none of its own');
+    await page.click('#points-teach');
+    assert.equal((await names()).length, 1);
+    await page.selectOption('#model', 'used');
+    assert.equal((await names()).length, 2, 'Table 1\'s two are back');
+    await page.selectOption('#model', 'ur5');
+    assert.equal((await names()).length, 1, 'and the UR5\'s one');
+  });
+  // A Table 1 program in a link, opened on the UR5: refused with the reason, nothing loaded.
+  const { packProgram } = await import('../web/programLink.js');
+  const program = { format: 'puma-pendant-program', version: 1, robot: 'puma560', points: [{ name: 'P1', q: [0, 0, 0, 0, 0, 0] }], start: 'P1', moves: [] };
+  const prog = await packProgram(JSON.stringify(program));
+  await withPage(`/?model=ur5&prog=${prog}`, async ({ page }) => {
+    await page.waitForFunction(() => document.querySelector('#notices')?.textContent.includes('taught on'));
+    assert.match(await page.locator('#notices').textContent(), /taught on Table 1 \(limits we use\), and the pendant drives UR5 \(6 joints\)/);
+  });
+});

@@ -12,7 +12,7 @@ import { createJogPanel } from './jog.js';
 import { createReadout } from './readout.js';
 import { createChainPanel } from './chain.js';
 import { createPresets, describeClamps } from './presets.js';
-import { models, makeRobot } from './models.js';
+import { models, makeRobot, programRobot } from './models.js';
 import { createIkPanel } from './ik.js';
 import { createPlayback } from './playback.js';
 import { createPlots } from './plots.js';
@@ -73,7 +73,7 @@ export function start(pkg, status) {
   playback = createPlayback($('traj-panel'), { state, prefs, notices: notices.at($('traj-notices')), view, plots });
 
   // Taught points and the program built from them, kept in this browser.
-  const store = createProgramStore();
+  const store = createProgramStore({ robot: () => programRobot(presets.model) });
   const program = createProgramPanel($('program-panel'), { state, prefs, notices, flush, view, store });
   createPointsPanel($('points-panel'), { state, prefs, notices, flush, view, store, goTo: program.goTo, ghosts });
   // A framed pendant (a course page's embed) keeps its program in the frame: it
@@ -84,6 +84,8 @@ export function start(pkg, status) {
   // on a reload of the page's own link the kept one is the newer.
   const linkProgram = query.prog !== null && (framed || !isOwnProgram(query.prog));
   if (!linkProgram) storage.restore();
+  // Each arm keeps its own taught points and program (programStorage.js).
+  state.subscribe((_, { robotChanged }) => robotChanged && storage.switchArm());
 
   // Which panels show (?panels=, or the host's config).
   let panels = query.panels ?? defaultPanels(query.embed);
@@ -152,7 +154,7 @@ export function start(pkg, status) {
   if (query.lock.length > 0) state.lock(query.lock);
   if (linkProgram) {
     unpackProgram(query.prog).then((text) => {
-      const read = readProgram(state.robot, text, { allowNoMoves: true });
+      const read = readProgram(state.robot, text, { allowNoMoves: true, robotName: store.robot });
       if (read.problem) throw read.problem;
       // Listed in a task of its own: reading a program at the limits takes 25 ms, listing it
       // 60, and in one task they kept a caller waiting past 100 ms (tests/program-limits).

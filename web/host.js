@@ -138,7 +138,7 @@ export function startHost(ctx) {
       let text = msg.program;
       if (text !== null && typeof text === 'object') text = JSON.stringify(text);
       if (typeof text !== 'string') throw bad('load needs a program (an object or JSON text)', 'MissingField', 'program');
-      const read = readProgram(state.robot, text);
+      const read = readProgram(state.robot, text, { robotName: ctx.store.robot });
       if (read.problem) throw read.problem;
       ctx.store.replace(read.program, 'host');
       return {};

@@ -44,6 +44,21 @@ export function modelInfo(id) {
   return models().find((m) => m.id === id) ?? null;
 }
 
+/**
+ * The `robot` a program taught on the arm with page id `id` names: "puma560" for the paper's
+ * tables (as every program has said), `toolbox:<id>` for a toolbox arm (its Puma560 is another
+ * model than Table 1, so not "puma560").
+ */
+export function programRobot(id) {
+  return modelInfo(id)?.group === 'paper' ? 'puma560' : `toolbox:${id}`;
+}
+
+/** The arm a program's `robot` names, in words (its label, or the name itself when unknown). */
+export function programRobotLabel(name) {
+  const id = name === 'puma560' ? 'used' : String(name).replace(/^toolbox:/, '');
+  return (programRobot(id) === name && modelInfo(id)?.label) || String(name);
+}
+
 /** A new Robot of the arm with page id `id` (the caller frees it). Throws for an unknown id. */
 export function makeRobot(id) {
   const info = modelInfo(id);

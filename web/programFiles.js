@@ -51,7 +51,7 @@ export function createProgramFiles(box, { state, prefs, notices, store }) {
     }
     let read;
     try {
-      read = readProgram(state.robot, await file.text(), { allowNoMoves: true });
+      read = readProgram(state.robot, await file.text(), { allowNoMoves: true, robotName: store.robot });
     } catch (e) {
       read = { problem: e };
     }

@@ -13,9 +13,15 @@
 
 import { describeError, t } from './i18n/index.js';
 import { webStorage } from './webStorage.js';
+import { programRobotLabel } from './models.js';
 
 /** The localStorage entry holding the current points and program (program JSON). */
 export const STORAGE_KEY = 'puma560-pendant.program';
+
+/** The storage key of the program taught on arm `robot` (a program's `robot`): one per arm. */
+export function storageKey(robot) {
+  return robot === 'puma560' ? STORAGE_KEY : `${STORAGE_KEY}.${robot}`;
+}
 /** The largest program file read, in bytes (a program of 1000 points and 10 000 moves is about 1 MB). */
 export const MAX_FILE_BYTES = 4 * 1024 * 1024;
 const SAVE_DELAY_MS = 300;
@@ -26,12 +32,22 @@ const SAVE_DELAY_MS = 300;
  * describeError words). `allowNoMoves` accepts a program without moves
  * (taught points only: what the page saves before there is a program).
  */
-export function readProgram(robot, text, { allowNoMoves = false } = {}) {
+export function readProgram(robot, text, { allowNoMoves = false, robotName = null } = {}) {
+  // A program of another arm first: its points are that arm's joints, not this one's.
+  let program = null;
+  try {
+    program = JSON.parse(text);
+  } catch {
+    program = null; // validateProgram words it
+  }
+  if (robotName && program && typeof program === 'object' && typeof program.robot === 'string' && program.robot !== robotName) {
+    return { problem: { kind: 'OtherRobot', message: t('program.otherRobot', { program: programRobotLabel(program.robot), robot: programRobotLabel(robotName) }) } };
+  }
   // Only the program's form (its motion is checked when it is run or checked).
   const { problems } = robot.validateProgram(text);
   const invalid = problems.filter((p) => p.kind === 'InvalidProgram' && !(allowNoMoves && p.problem === 'NoMoves'));
   if (invalid.length > 0) return { problem: invalid[0] };
-  return { program: JSON.parse(text) };
+  return { program };
 }
 
 /**
@@ -48,6 +64,7 @@ export function createProgramStorage({ store, robot, notices, framed }) {
   let timer = null;
   let broken = false; // storage refused once: say so once
   let told = false; // the framed notice, once
+  let savedFor = store.robot; // the arm whose entry the store's content belongs to
 
   function unavailable(e) {
     if (!broken) notices.warn(t('program.storageUnavailable', { detail: describeError(e) }));
@@ -59,8 +76,9 @@ export function createProgramStorage({ store, robot, notices, framed }) {
     timer = null;
     if (!storage) return;
     try {
-      if (store.empty) storage.removeItem(STORAGE_KEY);
-      else storage.setItem(STORAGE_KEY, JSON.stringify(store.toProgram()));
+      const key = storageKey(savedFor);
+      if (store.empty) storage.removeItem(key);
+      else storage.setItem(key, JSON.stringify(store.toProgram(savedFor)));
       broken = false;
     } catch (e) {
       if (!broken) notices.warn(t('program.saveFailed', { detail: describeError(e) }));
@@ -91,7 +109,7 @@ export function createProgramStorage({ store, robot, notices, framed }) {
     let text;
     try {
       if (!storage) throw refused;
-      text = storage.getItem(STORAGE_KEY);
+      text = storage.getItem(storageKey(store.robot));
     } catch (e) {
       unavailable(e);
       return false;
@@ -99,7 +117,7 @@ export function createProgramStorage({ store, robot, notices, framed }) {
     if (text === null) return false;
     let read;
     try {
-      read = readProgram(robot(), text, { allowNoMoves: true });
+      read = readProgram(robot(), text, { allowNoMoves: true, robotName: store.robot });
     } catch (e) {
       read = { problem: e };
     }
@@ -111,10 +129,23 @@ export function createProgramStorage({ store, robot, notices, framed }) {
     return true;
   }
 
+  /**
+   * After the page's arm changed: the points and program of the arm before are kept under its
+   * own entry, and the new arm's own (if it has one saved) come back; another table of the
+   * same arm (the paper's two) keeps them. Framed: the store only empties for another arm.
+   */
+  function switchArm() {
+    if (store.robot === savedFor) return;
+    if (!framed) save();
+    savedFor = store.robot;
+    store.replace({ points: [], moves: [], start: '' }, 'restore');
+    if (!framed) restore();
+  }
+
   store.subscribe(changed);
   const flush = () => timer !== null && save();
   addEventListener('pagehide', flush);
   document.addEventListener('visibilitychange', () => document.visibilityState === 'hidden' && flush());
 
-  return { restore, save, flush };
+  return { restore, save, flush, switchArm };
 }

@@ -28,8 +28,12 @@ function refuse(message) {
 /** Characters of `name` as the core counts them (Unicode scalar values). */
 const length = (name) => [...name].length;
 
-export function createProgramStore() {
-  let points = []; // {name, q: number[6]}
+/**
+ * @param {{robot?: () => string}} [options] `robot`: the name a program of this store is taught
+ *   on (its `robot` field: models.js's programRobot of the page's arm; "puma560" by default)
+ */
+export function createProgramStore({ robot: robotName = () => 'puma560' } = {}) {
+  let points = []; // {name, q: number[dof]}
   let moves = []; // {id, type, to?, duration}
   let start = null; // a point name, or null when there are no points
   let nextId = 1;
@@ -216,7 +220,11 @@ export function createProgramStore() {
     },
 
     /** The program as a plain value of the program format (what is checked, planned, saved and exported). */
-    toProgram(robot = 'puma560') {
+    /** The `robot` this store's programs name (the page's arm). */
+    get robot() {
+      return robotName();
+    },
+    toProgram(robot = robotName()) {
       return {
         format: PROGRAM_FORMAT,
         version: PROGRAM_VERSION,

@@ -635,6 +635,7 @@ const text = {
   'program.jump': 'Show',
   'program.jumpLabel': ({ t }) => `Show the arm at t = ${t} s`,
   'program.jumpedClamped': ({ t, list }) => `At t = ${t} s the plan leaves the limits; the arm is shown at the limit (${list}).`,
+  'program.otherRobot': ({ program, robot }) => `This program was taught on ${program}, and the pendant drives ${robot}: choose ${program} in the model list first.`,
   'program.more': ({ n }) => `${n} more problem${n === 1 ? '' : 's'}`,
   'program.run': 'Run',
   'program.pause': 'Pause',

@@ -640,6 +640,7 @@ const text = {
   'program.jump': '显示',
   'program.jumpLabel': ({ t }) => `显示手臂在 t = ${t} s 时的位姿`,
   'program.jumpedClamped': ({ t, list: l }) => `在 t = ${t} s 时规划超出关节限位；手臂显示在限位处（${l}）。`,
+  'program.otherRobot': ({ program, robot }) => `该程序是在 ${program} 上示教的，而示教器当前驱动的是 ${robot}：请先在模型列表中选择 ${program}。`,
   'program.more': ({ n }) => `另有 ${n} 个问题`,
   'program.run': '运行',
   'program.pause': '暂停',
