@@ -11,6 +11,7 @@ import { createJointPanel } from './joints.js';
 import { createJogPanel } from './jog.js';
 import { createReadout } from './readout.js';
 import { createChainPanel } from './chain.js';
+import { createDhEditor } from './dhEditor.js';
 import { createPresets, describeClamps } from './presets.js';
 import { models, makeRobot, programRobot } from './models.js';
 import { createIkPanel } from './ik.js';
@@ -65,6 +66,7 @@ export function start(pkg, status) {
   const presets = createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices: jointNotices, flush, model: modelId });
   createReadout($('readout-panel'), { state, prefs, notices: notices.at($('readout-notices')) });
   createChainPanel($('chain-panel'), { state, prefs, view });
+  createDhEditor($('dh-editor'), { state, prefs, presets, notices });
   const ghosts = createGhosts(view);
   createIkPanel($('ik-panel'), { state, prefs, notices: notices.at($('ik-notices')), flush, view, ghosts });
 

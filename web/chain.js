@@ -33,6 +33,8 @@ export function createChainPanel(root, { state, prefs, view }) {
       el('h2', { id: 'chain-title' }, t('chain.title'), ' ', subtitle),
       el('label', { className: 'check' }, allFrames, ' ', t('chain.allFrames'))),
     equation,
+    // The editable DH table (dhEditor.js, mounted by app.js).
+    el('div', { className: 'dh-editor', id: 'dh-editor' }),
     el('p', { className: 'note', textContent: t('chain.note') }),
     list,
   );

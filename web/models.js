@@ -17,6 +17,8 @@ const PAPER = Object.freeze({ used: 'table1', printed: 'table1AsPrinted' });
  */
 
 let catalogue = null;
+/** The table being edited (dhEditor.js), as a model the page offers: id "edited". */
+let edited = null;
 
 /** Every arm the page offers, the paper's first. */
 export function models() {
@@ -39,9 +41,26 @@ export function models() {
   return catalogue;
 }
 
-/** The arm with page id `id`, or null. */
+/** The arm with page id `id` (the edited table's is "edited"), or null. */
 export function modelInfo(id) {
+  if (id === 'edited') return edited;
   return models().find((m) => m.id === id) ?? null;
+}
+
+/** Records the edited table's model (its `name`, its joints' `kinds`, its JSON): the page's arm "edited". */
+export function setEditedModel({ name, kinds, json }) {
+  edited = Object.freeze({
+    id: 'edited',
+    module: null,
+    group: 'edited',
+    json,
+    name,
+    kinds: Object.freeze([...kinds]),
+    get label() {
+      return t('presets.model.edited', { name, n: kinds.length });
+    },
+  });
+  return edited;
 }
 
 /**
@@ -50,6 +69,7 @@ export function modelInfo(id) {
  * model than Table 1, so not "puma560").
  */
 export function programRobot(id) {
+  if (id === 'edited') return 'edited';
   return modelInfo(id)?.group === 'paper' ? 'puma560' : `toolbox:${id}`;
 }
 
@@ -63,5 +83,5 @@ export function programRobotLabel(name) {
 export function makeRobot(id) {
   const info = modelInfo(id);
   if (!info) throw new Error(`no model "${id}"`);
-  return Robot.model(info.module);
+  return info.json ? Robot.fromJson(info.json) : Robot.model(info.module);
 }

@@ -3,7 +3,7 @@
 // errata note.
 
 import { ANGLE, LENGTH, fmt, fmtAngle, setText } from './format.js';
-import { models, modelInfo, makeRobot } from './models.js';
+import { models, modelInfo, makeRobot, setEditedModel } from './models.js';
 import { t } from './i18n/index.js';
 
 /** Button labels for the paper's named poses, in display order (another arm's are its own). */
@@ -95,6 +95,11 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
     }
     modelSelect.append(og);
   }
+  // The edited table (the chain panel's editor), listed first once there is one.
+  const editedOption = document.createElement('option');
+  editedOption.value = 'edited';
+  editedOption.hidden = true;
+  modelSelect.prepend(editedOption);
   modelSelect.value = current;
   modelSelect.addEventListener('change', () => switchModel());
 
@@ -158,7 +163,24 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
   renderDh();
   renderPoses();
 
+  /**
+   * Makes `robot`, built from the edited DH table, the page's arm (id "edited"): the pose is
+   * kept (clamped) when the joints are the same, and no notice is given (it happens per key).
+   */
+  function setEdited(robot) {
+    const info = setEditedModel({ name: robot.name, kinds: robot.joints().map((j) => j.kind), json: robot.toJson() });
+    editedOption.textContent = info.label;
+    editedOption.hidden = false;
+    current = 'edited';
+    modelSelect.value = 'edited';
+    const old = state.robot;
+    state.setRobot(robot, 'model', { keepQ: true });
+    old.free();
+    flush();
+  }
+
   return {
+    setEdited,
     /** The model's page id (models.js: "used", "printed", "ur5", …). */
     get model() {
       return current;
