@@ -109,3 +109,28 @@ test('the refused cell\'s words in Chinese', async () => {
     assert.equal(await page.locator('#dh-error').textContent(), '“x1”不是数。');
   });
 });
+
+test('an edited table travels in the link (dh=) and opens as it was, at the same pose', async () => {
+  let url;
+  await withPage('/?panels=view,joints,readout,chain&q=5,-30,-40,10,30,20', async ({ page }) => {
+    await cell(page, 3, 'a').fill('0.5');
+    await cell(page, 1, 'kind').selectOption('prismatic');
+    await cell(page, 1, 'max').fill('0.8');
+    await page.waitForFunction(() => /[?&]dh=/.test(location.search) && !/[?&]model=/.test(location.search));
+    // The address bar is written a moment after the last change.
+    await page.waitForFunction((t) => new URLSearchParams(location.search).get('q') !== null && performance.now() > t, await page.evaluate(() => performance.now() + 400));
+    url = await page.evaluate(() => location.pathname + location.search);
+  });
+  await withPage(url, async ({ page }) => {
+    await page.waitForFunction(() => document.getElementById('model').value === 'edited');
+    const edited = table1With((m) => {
+      m.links[2].a = 0.5;
+      Object.assign(m.links[0], { kind: 'prismatic', theta: 0, offset: 0, qlim: [0, 0.8] });
+      delete m.links[0].d;
+    });
+    assert.equal(await cell(page, 1, 'kind').inputValue(), 'prismatic');
+    assert.equal(await cell(page, 3, 'a').inputValue(), '0.5');
+    await assertPose(page, edited);
+    edited.free();
+  });
+});

@@ -4,7 +4,7 @@
 
 import { createState, createPrefs } from './state.js';
 import { createNotices } from './notices.js';
-import { parseQuery } from './url.js';
+import { parseQuery, jointValues } from './url.js';
 import { ANGLE, LENGTH, fmtAngle, setText } from './format.js';
 import { createView } from './view.js';
 import { createJointPanel } from './joints.js';
@@ -14,6 +14,7 @@ import { createChainPanel } from './chain.js';
 import { createDhEditor } from './dhEditor.js';
 import { createPresets, describeClamps } from './presets.js';
 import { models, makeRobot, programRobot } from './models.js';
+import { Robot } from './pkg/puma560.js';
 import { createIkPanel } from './ik.js';
 import { createPlayback } from './playback.js';
 import { createPlots } from './plots.js';
@@ -154,8 +155,18 @@ export function start(pkg, status) {
     }
   }
   if (query.lock.length > 0) state.lock(query.lock);
+  // An edited DH table in the link (dh=): the arm first, then its pose (q= of its joints), then its program.
+  const armReady = query.dh === null ? Promise.resolve() : unpackProgram(query.dh).then((text) => {
+    presets.setEdited(Robot.fromJson(text));
+    if (query.rawQ !== null) {
+      const read = jointValues(query.rawQ, state.robot.joints().map((j) => j.kind), { unit: query.unit, length: query.length });
+      if (read.problem) notices.warn(read.problem);
+      else state.set(read.q, 'url');
+    }
+    flush();
+  }).catch((e) => notices.warn(t('url.dhIgnored', { detail: describeError(e, prefs) })));
   if (linkProgram) {
-    unpackProgram(query.prog).then((text) => {
+    armReady.then(() => unpackProgram(query.prog)).then((text) => {
       const read = readProgram(state.robot, text, { allowNoMoves: true, robotName: store.robot });
       if (read.problem) throw read.problem;
       // Listed in a task of its own: reading a program at the limits takes 25 ms, listing it
@@ -167,7 +178,7 @@ export function start(pkg, status) {
 
   // A host page (the embedding course page) may drive the pendant through messages.
   startHost({
-    state, prefs, goal, layout, store, program, version: pkg.version(), origin: query.origin,
+    state, prefs, goal, layout, store, program, presets, version: pkg.version(), origin: query.origin,
     languages: Object.keys(CATALOGUES), relaunch,
   });
 

@@ -144,6 +144,20 @@ export function embedPendant(element, options = {}) {
       return request('load', { program: value });
     },
     /**
+     * Changes the arm: a bundled arm's name (`"ur5"`, `"panda"`, `"used"` for Table 1, …) or a
+     * model (an object or JSON text, the form `Robot.toJson` writes: an edited DH table).
+     * Resolves to `{dof}`.
+     */
+    model(model) {
+      let value = model;
+      try {
+        if (typeof model !== 'string') value = JSON.parse(JSON.stringify(model));
+      } catch (err) {
+        return Promise.reject(badMessage(`the model is not JSON data (${err})`, 'model'));
+      }
+      return request('load', { model: value });
+    },
+    /**
      * Checks and runs the loaded program. When it cannot run, rejects with kind `NotRunnable`: `problem` is the
      * first problem's kind (`Collision`, `OutOfLimits`, …, or `NoProgram`), `move` its move, `message` its words.
      */

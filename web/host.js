@@ -18,6 +18,8 @@
 import { describeError, language } from './i18n/index.js';
 import { DEG_PER_RAD } from './format.js';
 import { readProgram } from './programStorage.js';
+import { models } from './models.js';
+import { Robot } from './pkg/puma560.js';
 
 /** The protocol's version: the `pendant` field of every message. */
 export const PROTOCOL = 1;
@@ -30,7 +32,7 @@ export const MAX_MESSAGE_DEPTH = 32;
  * Starts answering the parent page, if there is one (a page that is not in
  * a frame has no host and nothing happens). Returns a `stop` function.
  *
- * @param {object} ctx {state, prefs, goal, layout: {apply(panels), parse(raw)}, store,
+ * @param {object} ctx {state, prefs, goal, layout: {apply(panels), parse(raw)}, store, presets,
  *   program: {check(), runner}, version, origin (from ?origin=, or null),
  *   relaunch(changes) (reloads the page with changed URL state, for `lang`)}
  */
@@ -38,6 +40,7 @@ export function startHost(ctx) {
   const parent = window.parent;
   if (!parent || parent === window) return () => {};
   const { state, goal, origin } = ctx;
+  const loadModel = (model) => loadModelInto(ctx, model);
   const target = origin ?? '*';
 
   function post(msg) {
@@ -135,13 +138,20 @@ export function startHost(ctx) {
       return { reloading: Boolean(relaunch) };
     },
     load(msg) {
+      // `model` first (a bundled arm's name, or a model object or JSON text: an edited table),
+      // then the `program` taught on it; either may come alone.
+      if (msg.model === undefined && msg.program === undefined) {
+        throw bad('load needs a model (a bundled arm\'s name or a model) or a program (an object or JSON text)', 'MissingField', 'program');
+      }
+      if (msg.model !== undefined) loadModel(msg.model);
+      if (msg.program === undefined) return { dof: state.robot.dof };
       let text = msg.program;
       if (text !== null && typeof text === 'object') text = JSON.stringify(text);
       if (typeof text !== 'string') throw bad('load needs a program (an object or JSON text)', 'MissingField', 'program');
       const read = readProgram(state.robot, text, { robotName: ctx.store.robot });
       if (read.problem) throw read.problem;
       ctx.store.replace(read.program, 'host');
-      return {};
+      return { dof: state.robot.dof };
     },
     run() {
       const go = (result) => {
@@ -207,6 +217,24 @@ export function startHost(ctx) {
     unsubscribePose();
     unsubscribeGoal();
   };
+}
+
+/**
+ * Makes `model` the pendant's arm: a name of models.js's list ("ur5", "used", …), or a model
+ * (an object or JSON text, the form Robot.toJson writes) which becomes the edited table. The
+ * module's own error (Json, InvalidModel) for a model it cannot build; BadValue for a name.
+ */
+function loadModelInto(ctx, model) {
+  if (typeof model === 'string' && !model.trimStart().startsWith('{')) {
+    if (!ctx.presets.setModel(model)) {
+      throw bad(`model must be one of ${models().map((m) => m.id).join(', ')}, or a model object`, 'BadValue', 'model');
+    }
+    return;
+  }
+  let text = model;
+  if (model !== null && typeof model === 'object') text = JSON.stringify(model);
+  if (typeof text !== 'string') throw bad('model must be a name or a model (an object or JSON text)', 'BadValue', 'model');
+  ctx.presets.setEdited(Robot.fromJson(text));
 }
 
 /**

@@ -64,6 +64,8 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep, f
   let timer = null;
   let packed = { text: null, value: null }; // the program last packed
   let packing = null;
+  let packedModel = { text: null, value: null }; // the edited DH table last packed (dh=)
+  let packingModel = null;
 
   /** The query string for the state as it is now (the program as last packed). */
   function query(extra = {}) {
@@ -76,7 +78,10 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep, f
     p.set('lang', extra.lang ?? language());
     if (au.id !== 'deg') p.set('unit', au.id);
     if (lu.id !== 'm') p.set('length', lu.id);
-    if (presets.model !== 'used') p.set('model', presets.model);
+    // An edited table goes whole (dh=, packed as prog= is); a listed arm by its name.
+    if (presets.model === 'edited') {
+      if (packedModel.value !== null) p.set('dh', packedModel.value);
+    } else if (presets.model !== 'used') p.set('model', presets.model);
     const panels = extra.panels ?? (layout.isDefault(embed) ? null : layout.current);
     if (panels) p.set('panels', panels.join(','));
     // Each joint in the page's unit for it: an angle, or a prismatic joint's length.
@@ -141,6 +146,27 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep, f
     packing = job;
   }
 
+  /** Packs the edited table (once per change) when the arm is one, then writes the link. */
+  function modelChanged() {
+    if (presets.model !== 'edited') {
+      packedModel = { text: null, value: null };
+      return;
+    }
+    const text = state.robot.toJson();
+    if (text === packedModel.text) return;
+    const job = packProgram(text).then((value) => {
+      if (packingModel === job) {
+        packedModel = { text, value };
+        packingModel = null;
+        schedule();
+      }
+    }, () => {
+      packingModel = null; // no CompressionStream: the link names no arm
+    });
+    packingModel = job;
+  }
+
+  state.subscribe((_, { robotChanged } = {}) => robotChanged && modelChanged());
   state.subscribe(schedule);
   prefs.subscribe(schedule);
   goal.subscribe((status, info) => (status === null || info?.changed) && schedule());
@@ -153,12 +179,12 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep, f
     schedule,
     /** The link to this state now, once the program is packed; `extra` overrides (embed, lang, panels, program: false, origin: false). */
     async href(extra) {
-      await packing;
+      await Promise.all([packing, packingModel]);
       return href(extra);
     },
     /** Writes the address bar now (before a copy or a reload). */
     async flush() {
-      await packing;
+      await Promise.all([packing, packingModel]);
       clearTimeout(timer);
       write();
     },

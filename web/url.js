@@ -14,6 +14,8 @@
 //   tol=pos,ang               how near counts as reached (default 5 mm, 2°)
 //   lock=4,5,6                joints the student cannot move (1-based)
 //   prog=…                    the taught program, compressed (see programLink.js)
+//   dh=…                      an edited DH table (a model's JSON), compressed the same way;
+//                             it wins over model=, and q= is read against its joints
 
 import { parseNumberList, DEG_PER_RAD, LENGTH } from './format.js';
 import { CATALOGUES, t } from './i18n/index.js';
@@ -91,22 +93,19 @@ export function parseQuery(search, { models = PAPER_MODELS } = {}) {
     if (models.some((x) => x.id === m)) model = m;
     else problems.push(t('url.badModel', { given: clip(rawModel), known: models.map((x) => `model=${x.id}`) }));
   }
-  // The arm's joints: how many values q= and goalq= hold, and which are lengths.
+  // The arm's joints: how many values q= and goalq= hold, and which are lengths. With dh= the
+  // arm is known only once the table is unpacked: q= is read then (jointValues), not here.
+  const dh = params.get('dh');
   const kinds = (models.find((x) => x.id === (model ?? 'used')) ?? PAPER_MODELS[0]).kinds;
-  const dof = kinds.length;
+  const dof = dh === null ? kinds.length : 12;
   const toJoint = (v, i) => (kinds[i] === 'prismatic' ? toM(v) : toRad(v));
 
   let q = null;
   const rawQ = params.get('q');
-  if (rawQ !== null) {
-    const { values, bad } = parseNumberList(rawQ);
-    if (bad !== null) {
-      problems.push(t('url.qNotNumber', { given: clip(rawQ), bad: clip(bad), unit: t(`unit.${unit}`) }));
-    } else if (values.length !== dof) {
-      problems.push(t('url.qCount', { given: clip(rawQ), count: values.length, dof }));
-    } else {
-      q = Float64Array.from(values, toJoint);
-    }
+  if (rawQ !== null && dh === null) {
+    const read = jointValues(rawQ, kinds, { unit, length });
+    if (read.problem) problems.push(read.problem);
+    else q = read.q;
   }
 
   // The exercise: a goal pose or goal joints, its tolerance, locked joints.
@@ -155,7 +154,20 @@ export function parseQuery(search, { models = PAPER_MODELS } = {}) {
 
   const prog = params.get('prog');
 
-  return { q, unit, length, embed, panels, lang, model, goal, tol, lock, origin, prog, problems };
+  return { q, rawQ, unit, length, embed, panels, lang, model, goal, tol, lock, origin, prog, dh, problems };
+}
+
+/**
+ * The joint vector `raw` (a `q=` value) of an arm whose joints are `kinds`, in the link's units
+ * (`unit` for angles, `length` for a prismatic joint's value): `{q}` (rad, m), or `{problem}`
+ * in words.
+ */
+export function jointValues(raw, kinds, { unit = 'deg', length = 'm' } = {}) {
+  const { values, bad } = parseNumberList(raw);
+  if (bad !== null) return { problem: t('url.qNotNumber', { given: clip(raw), bad: clip(bad), unit: t(`unit.${unit}`) }) };
+  if (values.length !== kinds.length) return { problem: t('url.qCount', { given: clip(raw), count: values.length, dof: kinds.length }) };
+  const toM = LENGTH[length].toM;
+  return { q: Float64Array.from(values, (v, i) => (kinds[i] === 'prismatic' ? toM(v) : unit === 'rad' ? v : v / DEG_PER_RAD)) };
 }
 
 /** `count` numbers from `raw`, or null with a problem for parameter `name`. */

@@ -211,6 +211,7 @@ const text = {
   'exercise.awayShort': ({ pos, ang }) => `Goal: ${pos} · ${ang} away`,
   'joints.locked': ({ joint }) => `J${joint} is locked in this exercise`,
   'url.badLength': ({ given }) => `Ignored length=${given}: use length=m or length=mm.`,
+  'url.dhIgnored': ({ detail }) => `Ignored the DH table in the link (dh=): ${detail}`,
   'url.badModel': ({ given, known }) => `Ignored model=${given}: use one of ${known.join(', ')}.`,
   'url.twoGoals': 'Ignored goal= and goalq=: a link gives the goal one way, as a pose or as joints.',
   'url.badSix': ({ name, given, count }) => `Ignored ${name}=${given}: expected ${count === 6 ? 'six' : count} numbers.`,

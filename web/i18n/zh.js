@@ -221,6 +221,7 @@ const text = {
   'exercise.awayShort': ({ pos, ang }) => `距目标 ${pos} · ${ang}`,
   'joints.locked': ({ joint }) => `本练习锁定了 J${joint}`,
   'url.badLength': ({ given }) => `已忽略 length=${given}：请用 length=m 或 length=mm。`,
+  'url.dhIgnored': ({ detail }) => `已忽略链接中的 D-H 表（dh=）：${detail}`,
   'url.badModel': ({ given, known }) => `已忽略 model=${given}：请用 ${known.join('、')} 之一。`,
   'url.twoGoals': '已忽略 goal= 和 goalq=：链接只能以一种方式给出目标，位姿或关节角。',
   'url.badSix': ({ name, given, count }) => `已忽略 ${name}=${given}：需要 ${count} 个数。`,
