@@ -410,3 +410,43 @@ test('the README\u2019s host example runs as written, importing embed.js from th
     await context.close();
   }
 });
+
+test('the host changes the arm: a bundled name, then a model object (an edited table), each driven at its own length', async () => {
+  const panda = P.Robot.model('panda');
+  const edited = JSON.parse(P.Robot.modelJson('ur5'));
+  edited.links[1].a = -0.5;
+  const ur5 = P.Robot.fromJson(JSON.stringify(edited));
+  try {
+    await withCourse(async ({ page }) => {
+      const chosen = await call(page, 0, 'model', 'panda');
+      assert.ok(chosen.ok, JSON.stringify(chosen.error));
+      assert.deepEqual(chosen.value, { dof: 7 });
+      const q = [0.1, -0.4, 0.2, -2.0, 0.3, 1.8, 0.5];
+      assert.ok((await call(page, 0, 'set', q)).ok);
+      const got = (await call(page, 0, 'get')).value;
+      assert.ok(maxDiff(got.T, Array.from(panda.fkine(q))) <= 1e-9, 'the Panda\'s fkine');
+      assert.equal(got.q.length, 7);
+      // Six values for a seven-joint arm: refused by field.
+      const six = await call(page, 0, 'set', [0, 0, 0, 0, 0, 0]);
+      assert.equal(six.error.field, 'q');
+      // An edited table as an object.
+      const table = await call(page, 0, 'model', edited);
+      assert.ok(table.ok, JSON.stringify(table.error));
+      assert.deepEqual(table.value, { dof: 6 });
+      const q6 = [0.2, -1.0, 1.1, -0.5, 0.9, 0.3];
+      assert.ok((await call(page, 0, 'set', q6)).ok);
+      assert.ok(maxDiff((await call(page, 0, 'get')).value.T, Array.from(ur5.fkine(q6))) <= 1e-9, 'the edited UR5\'s fkine');
+      // A name the pendant does not know, and a model the module refuses.
+      const unknown = await call(page, 0, 'model', 'ur6');
+      assert.deepEqual([unknown.ok, unknown.error.kind, unknown.error.field], [false, 'BadMessage', 'model']);
+      const bad = await call(page, 0, 'model', { name: 'x', links: [] });
+      assert.equal(bad.ok, false);
+      assert.equal(bad.error.kind, 'InvalidModel', JSON.stringify(bad.error));
+      // The second pendant is untouched.
+      assert.equal((await call(page, 1, 'get')).value.q.length, 6);
+    });
+  } finally {
+    panda.free();
+    ur5.free();
+  }
+});
