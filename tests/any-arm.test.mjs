@@ -169,7 +169,7 @@ test('each arm keeps its own taught points; a program of another arm is refused,
     assert.equal((await names()).length, 1, 'and the UR5\'s one');
   });
   // A Table 1 program in a link, opened on the UR5: refused with the reason, nothing loaded.
-  const { packProgram } = await import('../web/programLink.js');
+  const { packProgram } = await import('../web/program/packing.js');
   const program = { format: 'puma-pendant-program', version: 1, robot: 'puma560', points: [{ name: 'P1', q: [0, 0, 0, 0, 0, 0] }], start: 'P1', moves: [] };
   const prog = await packProgram(JSON.stringify(program));
   await withPage(`/?model=ur5&prog=${prog}`, async ({ page }) => {

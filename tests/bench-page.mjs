@@ -28,7 +28,7 @@ import { gzipSync } from 'node:zlib';
 
 import { launchBrowser, openPage } from './support/browser.mjs';
 import { programAtLimits, watch, longTasksSinceFirstFrame } from './support/limits.mjs';
-import { packProgram } from '../web/programLink.js';
+import { packProgram } from '../web/program/packing.js';
 
 const RUNS = Number(process.env.BENCH_RUNS || 5);
 const DRAG_MOVES = Number(process.env.BENCH_DRAG_MOVES || 240);

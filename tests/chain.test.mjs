@@ -87,9 +87,10 @@ test('pointing at a link marks its two frames in the view, and leaving it clears
     await page.mouse.move(5, 5);
     assert.deepEqual(await page.evaluate(() => window.pendant.markedFrames()), []);
     // The keyboard: Tab onto a link marks it too.
-    await page.locator('#chain-all-frames').focus();
-    await page.keyboard.press('Tab');
-    assert.deepEqual(await page.evaluate(() => window.pendant.markedFrames()), [0, 1], 'Tab onto link 1');
+    await page.locator('#chain-list li[data-link="2"]').focus();
+    assert.deepEqual(await page.evaluate(() => window.pendant.markedFrames()), [1, 2], 'focus on link 2');
+    await page.keyboard.press('Shift+Tab');
+    assert.deepEqual(await page.evaluate(() => window.pendant.markedFrames()), [0, 1], 'Shift+Tab onto link 1');
     assert.deepEqual(errors, []);
   } finally {
     await context.close();

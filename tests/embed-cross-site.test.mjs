@@ -15,7 +15,7 @@ import { chromium } from 'playwright-core';
 import { CHROMIUM_ARGS, launchBrowser, openPage, pendantUrl } from './support/browser.mjs';
 import { startCourseServer, withCourse, call, maxDiff } from './support/course.mjs';
 import { loadWasm } from './support/pendant.mjs';
-import { STORAGE_KEY } from '../web/programStorage.js';
+import { STORAGE_KEY } from '../web/program/storage.js';
 import en from '../web/i18n/en.js';
 
 const executablePath = process.env.CHROMIUM_PATH || '/usr/bin/chromium';

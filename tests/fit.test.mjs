@@ -16,7 +16,7 @@ import { fileURLToPath } from 'node:url';
 
 import { launchBrowser, pendantUrl } from './support/browser.mjs';
 import { pageRunner, ready } from './support/pendant.mjs';
-import { PANELS, parsePanels, defaultPanels } from '../web/layout.js';
+import { PANELS, parsePanels, defaultPanels } from '../web/core/layout.js';
 
 const DOCS = fileURLToPath(new URL('../docs/screenshots/', import.meta.url));
 const SAVE = process.env.PENDANT_SCREENSHOTS === '1';

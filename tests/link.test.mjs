@@ -9,7 +9,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 
 import { launchWithOracle, closeOracle, DEG, jointBoxes, readout, noticeTexts, brokenText, pageRunner, frames } from './support/pendant.mjs';
-import { unpackProgram } from '../web/programLink.js';
+import { unpackProgram } from '../web/program/packing.js';
 
 let browser;
 let P;

@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 
 import { launchWithOracle, closeOracle, pageRunner, DEG } from './support/pendant.mjs';
 import { describeError, setLanguage } from '../web/i18n/index.js';
-import { packProgram } from '../web/programLink.js';
+import { packProgram } from '../web/program/packing.js';
 
 let browser;
 let robot;

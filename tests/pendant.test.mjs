@@ -421,7 +421,7 @@ test('Export CSV downloads every sample with t, q, qd, qdd and the tip position'
 });
 
 test('the tip path for the view is thinned evenly to the Viewer\u2019s 2000 points, ends kept', async () => {
-  const { thinTipPath, MAX_TRAIL } = await import('../web/playback.js');
+  const { thinTipPath, MAX_TRAIL } = await import('../web/panels/playback.js');
   assert.equal(MAX_TRAIL, 2000);
   const robot = P.Robot.puma560();
   try {

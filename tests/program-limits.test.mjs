@@ -12,7 +12,7 @@ import assert from 'node:assert/strict';
 
 import { launchBrowser, openPage } from './support/browser.mjs';
 import { ready, loadWasm } from './support/pendant.mjs';
-import { packProgram } from '../web/programLink.js';
+import { packProgram } from '../web/program/packing.js';
 import { MAX_POINTS, MAX_MOVES, programAtLimits, watch, longTasksSinceFirstFrame as longTasks } from './support/limits.mjs';
 
 /** The longest the page may leave a caller waiting, ms: a guard against a return to seconds. */

@@ -13,7 +13,7 @@ import { fileURLToPath } from 'node:url';
 import { launchBrowser, openPage } from './support/browser.mjs';
 import { loadWasm, DEG, shown, shownInput, ready, jointBoxes, noticeTexts, brokenText, pageRunner } from './support/pendant.mjs';
 import { describeError } from '../web/i18n/index.js';
-import { LIFETIME_MS } from '../web/notices.js';
+import { LIFETIME_MS } from '../web/core/notices.js';
 
 const SHOTS = join(dirname(fileURLToPath(import.meta.url)), 'screenshots');
 const PHONE = { width: 390, height: 844 };

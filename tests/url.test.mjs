@@ -6,10 +6,10 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
-import { parseQuery, parseOrigin } from '../web/url.js';
-import { packProgram, unpackProgram, MAX_LINK_PROGRAM_BYTES } from '../web/programLink.js';
-import { linkNumber } from '../web/link.js';
-import { createState } from '../web/state.js';
+import { parseQuery, parseOrigin } from '../web/core/url.js';
+import { packProgram, unpackProgram, MAX_LINK_PROGRAM_BYTES } from '../web/program/packing.js';
+import { linkNumber } from '../web/course/link.js';
+import { createState } from '../web/core/state.js';
 import { loadWasm, DEG } from './support/pendant.mjs';
 
 test('a full exercise link reads in the page units', () => {

@@ -1,7 +1,7 @@
 // A taught program at the page's limits, shared by tests/program-limits.test.mjs and the page
 // benchmark (tests/bench-page.mjs): the largest input the page promises to keep answering with.
 
-import { MAX_POINTS, MAX_MOVES } from '../../web/programStore.js';
+import { MAX_POINTS, MAX_MOVES } from '../../web/program/store.js';
 
 export { MAX_POINTS, MAX_MOVES };
 

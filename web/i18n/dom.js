@@ -9,7 +9,7 @@
 // text for a page without JavaScript.
 
 import { CATALOGUES, language, setLanguage, t } from './index.js';
-import { queryLanguage } from '../url.js';
+import { queryLanguage } from '../core/url.js';
 
 /** `<html lang>` for each catalogue. */
 export const HTML_LANG = { en: 'en', zh: 'zh-Hans' };

@@ -2,7 +2,7 @@
 // the language: angles and lengths in the page's units, and the checks that
 // make describeError fall back to the message when a field is missing.
 
-import { ANGLE, LENGTH, fmt, fmtAngle } from '../format.js';
+import { ANGLE, LENGTH, fmt, fmtAngle } from '../core/format.js';
 
 /** An angle (rad) in the page's unit: "160.0°", "2.793 rad". */
 export const angle = (rad, p, degDigits = 1, radDigits = 3) =>
