@@ -38,7 +38,7 @@ const DRAG_PAGES = Number(process.env.BENCH_DRAG_PAGES || 3);
 const RESULTS = join(dirname(fileURLToPath(import.meta.url)), 'results', 'bench-page.json');
 
 const JOG_MS = Number(process.env.BENCH_JOG_MS || 3000);
-const BUDGET = { firstFrameMs: 500, inputP95Ms: 4, longTasks: 0, gzipKiB: 150, jogIntervalP95Ms: 20, limitsAnswerMs: 100 };
+const BUDGET = { firstFrameMs: 500, inputP95Ms: 4, longTasks: 0, gzipKiB: 150, jogIntervalP95Ms: 20, limitsAnswerMs: 100, dhEditMs: 16 };
 
 const waitFirstFrame = (page) =>
   page.waitForFunction(() => performance.getEntriesByName('first-frame').length > 0, null, { timeout: 30_000 });
@@ -279,6 +279,27 @@ async function limitsOnce(browser, prog) {
   }
 }
 
+/**
+ * The DH table edited by typing (the full page, every panel on): the time from each keystroke
+ * in a cell to the drawn frame, the page's `pendant:dh-edit` measure, over a few typed values.
+ */
+async function dhEditStats(browser) {
+  const { page, context, errors } = await openPage(browser, '/');
+  try {
+    await waitFirstFrame(page);
+    const input = page.locator('#dh-edit [data-link="3"][data-param="a"]');
+    for (const value of ['0.4', '0.45', '0.5', '0.35', '0.4318']) {
+      await input.fill('');
+      await input.pressSequentially(value);
+    }
+    await input.press('Tab');
+    const samples = await page.evaluate(() => performance.getEntriesByName('pendant:dh-edit').map((e) => e.duration));
+    return { samples, errors };
+  } finally {
+    await context.close();
+  }
+}
+
 async function limitsStats(browser) {
   const prog = await packProgram(JSON.stringify(programAtLimits()));
   const runs = [];
@@ -309,8 +330,9 @@ async function main() {
     const dragFull = await pooledDragSamples(browser, { full: true });
     const playFull = await playbackStats(browser, { full: true });
     const limits = await limitsStats(browser);
+    const dh = await dhEditStats(browser);
     const stolen = stolenShare(cpu0, cpuTimes());
-    const errors = [...runs.flatMap((r) => r.errors), ...drag.errors, ...play.errors, ...jog.errors, ...dragFull.errors, ...playFull.errors, ...limits.errors];
+    const errors = [...runs.flatMap((r) => r.errors), ...drag.errors, ...play.errors, ...jog.errors, ...dragFull.errors, ...playFull.errors, ...limits.errors, ...dh.errors];
 
     const frames = runs.map((r) => r.firstFrameMs);
     const { files } = runs[0];
@@ -350,6 +372,9 @@ async function main() {
       [`program at the limits: longest task / slowest slider key, median of ${RUNS}`,
         `${ms(median(limits.longest))} / ${ms(median(limits.keys))}`, `≤ ${BUDGET.limitsAnswerMs} ms`,
         median(limits.longest) <= BUDGET.limitsAnswerMs && median(limits.keys) <= BUDGET.limitsAnswerMs],
+      [`DH table edit → drawn frame median / p95 (${dh.samples.length} keystrokes, every panel on)`,
+        `${ms(median(dh.samples))} / ${ms(quantile(dh.samples, 0.95))}`, `≤ ${BUDGET.dhEditMs} ms`,
+        quantile(dh.samples, 0.95) <= BUDGET.dhEditMs],
       ['bytes shipped, gzip', kib(totalGzip), `≤ ${BUDGET.gzipKiB} KiB`, totalGzip / 1024 <= BUDGET.gzipKiB],
       ['CPU stolen by the hypervisor during the timed runs', stolen === null ? 'n/a' : `${(100 * stolen).toFixed(1)} %`, '', true],
     ];
@@ -392,6 +417,7 @@ async function main() {
         longest_task_ms: { median: median(limits.longest), all: limits.longest },
         slowest_key_ms: { median: median(limits.keys), all: limits.keys },
       },
+      dh_edit_ms: { samples: dh.samples.length, median: median(dh.samples), p95: quantile(dh.samples, 0.95) },
       transfer: { bytes: total, gzip_bytes: totalGzip, files },
       budgets: BUDGET,
       cpu_stolen_share: stolen,

@@ -64,7 +64,7 @@ export function start(pkg, status) {
   const jointNotices = notices.at($('joints-notices'));
   createJointPanel($('joint-rows'), { state, prefs, notices: jointNotices, flush, drawWith: view.drawWith });
   createJogPanel($('jog-panel'), { state, prefs, notices, flush, drawWith: view.drawWith });
-  const presets = createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices: jointNotices, flush, model: modelId });
+  const presets = createPresets({ buttons: $('presets'), modelSelect: $('model'), dhBody: $('dh-body') }, { state, prefs, notices: jointNotices, flush, drawWith: view.drawWith, model: modelId });
   createReadout($('readout-panel'), { state, prefs, notices: notices.at($('readout-notices')) });
   createChainPanel($('chain-panel'), { state, prefs, view });
   createDhEditor($('dh-editor'), { state, prefs, presets, notices });

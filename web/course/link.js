@@ -110,6 +110,10 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep, f
 
   function write() {
     timer = null;
+    if (modelStale) {
+      modelStale = false;
+      modelChanged(); // packs, then writes again with the table
+    }
     if (!framed) rememberProgram(packed.value);
     const next = href();
     if (next !== location.href) {
@@ -166,7 +170,12 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep, f
     packingModel = job;
   }
 
-  state.subscribe((_, { robotChanged } = {}) => robotChanged && modelChanged());
+  // The table is packed when the link is next written (LINK_DELAY_MS after the last change),
+  // not at every keystroke of an edit: packing costs about 2 ms.
+  let modelStale = false;
+  state.subscribe((_, { robotChanged } = {}) => {
+    if (robotChanged) modelStale = true;
+  });
   state.subscribe(schedule);
   prefs.subscribe(schedule);
   goal.subscribe((status, info) => (status === null || info?.changed) && schedule());
@@ -179,11 +188,19 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep, f
     schedule,
     /** The link to this state now, once the program is packed; `extra` overrides (embed, lang, panels, program: false, origin: false). */
     async href(extra) {
+      if (modelStale) {
+        modelStale = false;
+        modelChanged();
+      }
       await Promise.all([packing, packingModel]);
       return href(extra);
     },
     /** Writes the address bar now (before a copy or a reload). */
     async flush() {
+      if (modelStale) {
+        modelStale = false;
+        modelChanged();
+      }
       await Promise.all([packing, packingModel]);
       clearTimeout(timer);
       write();

@@ -105,9 +105,11 @@ export function createChainPanel(root, { state, prefs, view }) {
     const q = state.q;
     const frames = robot.fkineAll(q);
     const lu = lengthUnit();
+    // The rows as the model has them now: an edited table changes their numbers in place.
+    const rows = robot.dhTable();
     for (const l of links) {
       const k = l.index - 1;
-      const { row } = l;
+      const row = rows[k];
       const s = row.flip ? -1 : 1;
       const v = s * q[k] + row.offset; // θ_i (rad) or d_i (m): what A(i, q_i) substitutes
       setText(l.variable, l.prismatic ? length(v) : angle(v));
@@ -120,8 +122,9 @@ export function createChainPanel(root, { state, prefs, view }) {
     }
   }
 
+  /** New items only for a chain of another shape (joints, kinds, convention); numbers change in place. */
   function rebuildIfNeeded() {
-    const next = `${state.robot.convention} ${JSON.stringify(state.robot.dhTable())}`;
+    const next = `${state.robot.convention} ${state.robot.joints().map((j) => j.kind).join()}`;
     if (next !== shape) {
       shape = next;
       build();

@@ -60,7 +60,7 @@ export function createDhEditor(root, { state, prefs, presets, notices }) {
   const error = el('p', { className: 'message dh-error', id: 'dh-error', attrs: { role: 'status' }, hidden: true, dataset: { kind: 'error' } });
   root.replaceChildren(
     el('div', { className: 'dh-tools' }, el('label', {}, t('dh.convention'), ' ', convention), add, remove, undo, reset, printed, copyPython, copyMatlab),
-    el('div', { className: 'table-scroll' }, el('table', { className: 'dh dh-edit', id: 'dh-edit' }, head, body)),
+    el('div', { className: 'table-scroll' }, el('table', { className: 'dh-edit', id: 'dh-edit' }, head, body)),
     error,
   );
 
@@ -146,25 +146,33 @@ export function createDhEditor(root, { state, prefs, presets, notices }) {
     return next;
   }
 
-  /** Builds the robot of `next`, or throws the module's error. */
+  /** The robot of `next` and its JSON text, or throws the module's error. */
   function build(next) {
-    return Robot.fromJson(JSON.stringify(next));
+    const json = JSON.stringify(next);
+    return { robot: Robot.fromJson(json), json };
   }
 
-  /** An edit of one cell, as it is typed: applied at once when the module takes it. */
+  /**
+   * An edit of one cell, as it is typed: applied at once when the module takes it. The time
+   * from the keystroke to the drawn frame (the arm rebuilt, every panel updated, the view drawn:
+   * setEdited flushes it) is measured as `pendant:dh-edit` for the page benchmark.
+   */
   function edit(k, param, input) {
+    performance.mark('pendant:dh-edit');
     let next;
-    let robot;
+    let built;
     try {
       next = edited(k, param, input.value);
-      robot = build(next);
+      built = build(next);
     } catch (e) {
       // The page's own word on the text (not a number), else the module's on the model.
       mark(input, e?.cell ?? describeError(e, prefs));
       return;
     }
     clearMark(input);
-    commit(next, robot);
+    commit(next, built);
+    performance.measure('pendant:dh-edit', 'pendant:dh-edit');
+    performance.clearMarks('pendant:dh-edit');
   }
 
   /** When the cell is left: a refused value goes back to the model's. */
@@ -189,14 +197,14 @@ export function createDhEditor(root, { state, prefs, presets, notices }) {
     error.hidden = true;
   }
 
-  /** Makes `next` (built into `robot`) the page's model; the one before goes on the undo list. */
-  function commit(next, robot) {
+  /** Makes `next` (`built`: its robot and JSON) the page's model; the one before goes on the undo list. */
+  function commit(next, { robot, json }) {
     history.push(model);
     if (history.length > MAX_UNDO) history.shift();
     model = next;
     editing = true;
     try {
-      presets.setEdited(robot);
+      presets.setEdited(robot, json);
     } finally {
       editing = false;
     }
@@ -221,11 +229,11 @@ export function createDhEditor(root, { state, prefs, presets, notices }) {
   function undoLast() {
     const before = history.pop();
     if (!before) return;
-    const robot = build(before);
+    const { robot, json } = build(before);
     model = before;
     editing = true;
     try {
-      presets.setEdited(robot);
+      presets.setEdited(robot, json);
     } finally {
       editing = false;
     }

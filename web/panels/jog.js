@@ -494,9 +494,13 @@ export function createJogPanel(root, { state, prefs, notices, flush, drawWith, s
   });
 
   // Anything else moving the arm (a slider, a preset, playback) ends a hold.
+  let shownKinds = state.robot.joints().map((j) => j.kind).join();
   state.subscribe((q, { source, robotChanged }) => {
     if (source !== 'jog') endHold();
-    if (robotChanged) {
+    // Other joints (their number or kinds) change the buttons and their words; other numbers do not.
+    const kinds = state.robot.joints().map((j) => j.kind).join();
+    if (robotChanged && kinds !== shownKinds) {
+      shownKinds = kinds;
       buildJointRows();
       words();
     }

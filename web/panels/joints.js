@@ -11,7 +11,7 @@
 // itself: a step followed by the opposite step restores the value from
 // before it exactly.
 
-import { LENGTH, fmt, fmtInput, jointUnit, parseNumber, setText } from '../core/format.js';
+import { ANGLE, LENGTH, fmt, fmtInput, jointUnit, parseNumber, setText } from '../core/format.js';
 import { JOINT_COLORS } from '../core/palette.js';
 import { describeClamps } from './presets.js';
 import { t, describeError } from '../i18n/index.js';
@@ -210,7 +210,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
     rows[i].undo.length = 0;
     const { clamped, collision } = state.moveJoint(i, u.to(typedInUnit), 'box');
     if (clamped.length > 0) {
-      const list = describeClamps(clamped, jointUnit('revolute', prefs.get('angle')), { robot: state.robot, length: LENGTH[prefs.get('length')] });
+      const list = describeClamps(clamped, ANGLE[prefs.get('angle')], { robot: state.robot, length: LENGTH[prefs.get('length')] });
       notices.warn(t('joints.clampedNotice', { list }));
     }
     showStop(i, collision);

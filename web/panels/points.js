@@ -188,9 +188,16 @@ export function createPointsPanel(root, { state, prefs, notices, store, goTo, gh
   // The paper's poses A and B are the PUMA560's: another arm has no such button.
   const hasPaperPoses = () => ['qA', 'qB'].every((n) => state.robot.namedPoses().some((p) => p.name === n));
   addPaper.hidden = !hasPaperPoses();
+  // The rows show joint values in units of their kinds and badges for the limits: other numbers
+  // of the table (an edited a or α) change nothing in them.
+  const shape = () => `${state.robot.joints().map((j) => j.kind).join()} ${Array.from(state.robot.qlim()).join()}`;
+  let shown = shape();
   state.subscribe((_, { robotChanged }) => {
     if (!robotChanged) return;
     addPaper.hidden = !hasPaperPoses();
+    const next = shape();
+    if (next === shown) return;
+    shown = next;
     render();
   });
   prefs.subscribe((key) => key === 'angle' && render());

@@ -42,7 +42,7 @@ export function describeClamps(clamped, unit, { robot = null, length = LENGTH.m 
  * @param {object} els {buttons, modelSelect, dhBody}
  * @param {object} deps {state, prefs, notices, flush}
  */
-export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, notices, flush, model = 'used' }) {
+export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, notices, flush, drawWith = (change) => change(), model = 'used' }) {
   const unit = () => ANGLE[prefs.get('angle')];
   const clamps = (clamped) => describeClamps(clamped, unit(), { robot: state.robot, length: LENGTH[prefs.get('length')] });
   let current = model; // the page id of state.robot's model
@@ -154,10 +154,14 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
     });
   }
 
+  let shownPoses = '';
   state.subscribe((_, { robotChanged }) => {
     if (!robotChanged) return;
     renderDh();
-    renderPoses();
+    // The buttons only for other poses (an edited table keeps its model's).
+    const poses = `${current} ${state.robot.namedPoses().map((p) => p.name).join()}`;
+    if (poses !== shownPoses) renderPoses();
+    shownPoses = poses;
   });
   prefs.subscribe((key) => (key === 'angle' || key === 'length') && renderDh());
   renderDh();
@@ -167,16 +171,17 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
    * Makes `robot`, built from the edited DH table, the page's arm (id "edited"): the pose is
    * kept (clamped) when the joints are the same, and no notice is given (it happens per key).
    */
-  function setEdited(robot) {
-    const info = setEditedModel({ name: robot.name, kinds: robot.joints().map((j) => j.kind), json: robot.toJson() });
-    editedOption.textContent = info.label;
+  function setEdited(robot, json = robot.toJson()) {
+    const info = setEditedModel({ name: robot.name, kinds: robot.joints().map((j) => j.kind), json });
+    if (editedOption.textContent !== info.label) editedOption.textContent = info.label;
     editedOption.hidden = false;
     current = 'edited';
     modelSelect.value = 'edited';
     const old = state.robot;
-    state.setRobot(robot, 'model', { keepQ: true });
+    // Drawn as the state changes, before the panels write their text (view.js's drawWith):
+    // what they change in the view after (the trail) follows in the next animation frame.
+    drawWith(() => state.setRobot(robot, 'model', { keepQ: true }));
     old.free();
-    flush();
   }
 
   return {
