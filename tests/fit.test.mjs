@@ -123,7 +123,7 @@ for (const [name, path] of [
 test('applyPanels can be called again: the frame still fits, the chosen panels show', async () => {
   await withPage(`${README_IFRAME}&lang=zh`, async ({ page }) => {
     await shot(page, 'embed-640x480-zh');
-    const apply = (panels) => page.evaluate(async (p) => (await import('./layout.js')).applyPanels(p, { embed: true }), panels);
+    const apply = (panels) => page.evaluate(async (p) => (await import('./core/layout.js')).applyPanels(p, { embed: true }), panels);
     assert.deepEqual(await apply(['readout', 'joints', 'view']), ['view', 'joints', 'readout']);
     assertFits(await fitReport(page), 'again, with the readout');
     assert.ok(await page.locator('#pose-x').isVisible());

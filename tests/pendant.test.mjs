@@ -568,9 +568,11 @@ test('the 3D view orbits, pans and zooms with the mouse and resets', async () =>
     await page.click('#reset-view');
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     assert.equal(await snap(), initial, 'reset view restores the default camera');
-    await page.uncheck('#show-jointAxes');
+    // The joint axes are off at first (an uncluttered first view); showing them redraws.
+    assert.equal(await page.isChecked('#show-jointAxes'), false);
+    await page.check('#show-jointAxes');
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-    assert.notEqual(await snap(), initial, 'hiding joint axes redraws');
+    assert.notEqual(await snap(), initial, 'showing the joint axes redraws');
   });
 });
 

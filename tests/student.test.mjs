@@ -309,6 +309,14 @@ function layout(page) {
     return {
       controls: controls.map(box),
       notices: [...document.querySelectorAll('.notice')].filter(visible).map(box),
+      // The notices on top where they are: one scrolled under the phone's sticky view covers nothing.
+      onTop: [...document.querySelectorAll('.notice')].filter(visible).filter((n) => {
+        const r = n.getBoundingClientRect();
+        const x = r.left + r.width / 2;
+        const y = r.top + r.height / 2;
+        if (x < 0 || y < 0 || x >= innerWidth || y >= innerHeight) return true;
+        return document.elementFromPoint(x, y)?.closest('.notice') === n;
+      }).map(box),
       // Each control's centre is not under something else (a notice).
       covered: controls
         .filter((el) => {
@@ -346,9 +354,9 @@ for (const viewport of [DESKTOP, PHONE]) {
 
       for (const scroll of [false, true]) {
         if (scroll) await page.locator('#sing-wrist').scrollIntoViewIfNeeded();
-        const { controls, notices, covered } = await layout(page);
+        const { controls, notices, onTop, covered } = await layout(page);
         assert.ok(notices.length >= 3);
-        for (const n of notices) {
+        for (const n of onTop) {
           for (const c of controls) assert.ok(!overlaps(n, c), `a notice overlaps ${c.what}`);
         }
         assert.deepEqual(covered, []);

@@ -15,6 +15,8 @@ import { t, describeError } from '../i18n/index.js';
 
 /** The most joints a model may have (the module's MAX_LINKS). */
 export const MAX_JOINTS = 12;
+/** Below this width (CSS px) the table's rows wrap (`.dh-narrow`). */
+const NARROW_PX = 500;
 /** Edits remembered for Undo. */
 const MAX_UNDO = 100;
 
@@ -64,6 +66,12 @@ export function createDhEditor(root, { state, prefs, presets, notices }) {
     error,
   );
 
+  // Narrow (a phone): each row's cells wrap under their labels instead of one wide table
+  // (style.css `.dh-narrow`), so nothing leaves the panel.
+  new ResizeObserver(([entry]) => {
+    root.classList.toggle('dh-narrow', entry.contentRect.width < NARROW_PX);
+  }).observe(root);
+
   let model = null; // the model shown (a plain object: robot.toJson()'s form, SI units)
   const history = []; // models before each edit, for Undo
   let editing = false; // the page's robot is changing because of this editor
@@ -105,7 +113,7 @@ export function createDhEditor(root, { state, prefs, presets, notices }) {
             el('option', { value: 'prismatic', textContent: t('chain.prismatic') }));
           select.value = kind;
           select.addEventListener('change', () => structural((m) => setKind(m.links[k], select.value)));
-          return el('td', {}, select);
+          return el('td', { dataset: { label: paramName(param) } }, select);
         }
         // The joint variable's cell (θ of a revolute joint, d of a prismatic one) holds no number.
         const variable = (param === 'theta' && kind === 'revolute') || (param === 'd' && kind === 'prismatic');
@@ -117,7 +125,7 @@ export function createDhEditor(root, { state, prefs, presets, notices }) {
         });
         input.addEventListener('input', () => edit(k, param, input));
         input.addEventListener('change', () => settle(input, k, param));
-        return el('td', {}, input);
+        return el('td', { dataset: { label: paramName(param) } }, input);
       });
       return el('tr', { dataset: { link: i } }, el('th', { scope: 'row', textContent: String(i) }), ...cells);
     }));

@@ -183,6 +183,13 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
     { state, view },
     {
       describe: (t, k, p) => msg('traj.time', { t: fmt(t, 3), of: fmt(p.tmax, 3), k: k + 1, n: p.n }),
+      // The planned path is drawn once the motion is first shown (played, stepped, scrubbed):
+      // the first view is the arm and its frames, not a path nobody has asked for yet.
+      onShow: (t) => {
+        if (t === null || trailShown || !plan) return; // (a motion loaded is not yet shown)
+        trailShown = true;
+        view.setTrail(plan.trail);
+      },
       approach: (from, to) => planApproach(state.robot, from, to),
       onRefuse: (problem) => notices.warn(msg('transport.refused', { reason: describeError(problem, prefs) })),
     },
@@ -215,6 +222,7 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
   fillEndpoints();
 
   let plan = null; // see planMotion, plus a label for the CSV file name
+  let trailShown = false; // the path is drawn once the motion has been shown
 
   function endpoint(which) {
     const end = ends[which];
@@ -270,7 +278,7 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
     }
     const name = (which) => (ends[which].select.value === 'custom' ? which.toUpperCase() : ends[which].select.value);
     plan = { ...next, label: `${name('a')}-to-${name('b')}` };
-    view.setTrail(plan.trail);
+    if (trailShown) view.setTrail(plan.trail);
     plots.setTrajectory(plan, plan.tip, { kinds: state.robot.joints().map((j) => j.kind) });
     transport.load(plan, { plots });
     checkLimits();
