@@ -7,6 +7,8 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { mkdir } from 'node:fs/promises';
+import { fileURLToPath } from 'node:url';
 
 import { launchWithOracle, closeOracle, pageRunner, readout, shown, DEG } from './support/pendant.mjs';
 
@@ -17,6 +19,8 @@ before(async () => ({ browser, P, robot } = await launchWithOracle()));
 after(() => closeOracle({ browser, robot }));
 
 const withPage = pageRunner(() => browser, 'any-arm');
+const DOCS = fileURLToPath(new URL('../docs/screenshots/', import.meta.url));
+const SAVE = process.env.PENDANT_SCREENSHOTS === '1';
 const getQ = (page) => page.evaluate(() => Array.from(window.pendant.getQ()));
 
 /** The readout's T is the module's fkine of the page's q for `model` (a Robot.models() name). */
@@ -108,7 +112,11 @@ test('a link opens an arm at its own pose (q= of its length, a prismatic value i
     const q = await assertPose(page, 'panda');
     assert.deepEqual(q.map((v) => Math.round(v * DEG)), [10, -20, 30, -120, 40, 90, 45]);
     assert.equal(await page.inputValue('#model'), 'panda');
-  });
+    if (SAVE) {
+      await mkdir(DOCS, { recursive: true });
+      await page.screenshot({ path: `${DOCS}any-arm-panda.png` });
+    }
+  }, { viewport: { width: 1280, height: 800 } });
   await withPage('/?model=stanford&length=mm&q=0,10,500,0,20,0', async ({ page }) => {
     const q = await getQ(page);
     assert.ok(Math.abs(q[2] - 0.5) < 1e-12, `d3 = 500 mm: ${q[2]}`);

@@ -7,6 +7,8 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { mkdir } from 'node:fs/promises';
+import { fileURLToPath } from 'node:url';
 
 import { launchWithOracle, closeOracle, pageRunner, readout, shown } from './support/pendant.mjs';
 
@@ -17,6 +19,8 @@ before(async () => ({ browser, P, robot } = await launchWithOracle()));
 after(() => closeOracle({ browser, robot }));
 
 const withPage = pageRunner(() => browser, 'dh-editor');
+const DOCS = fileURLToPath(new URL('../docs/screenshots/', import.meta.url));
+const SAVE = process.env.PENDANT_SCREENSHOTS === '1';
 const getQ = (page) => page.evaluate(() => Array.from(window.pendant.getQ()));
 const cell = (page, link, param) => page.locator(`#dh-edit [data-link="${link}"][data-param="${param}"]`);
 const T06 = (page) => page.$$eval('[data-matrix="T06"] td.m-cell', (c) => c.map((x) => x.textContent));
@@ -59,6 +63,7 @@ test('typing a of link 2 rebuilds the arm at once: 0T6 is the edited model\'s fk
 
 test('a cell the module refuses is marked with its words and changes nothing', async () => {
   await withPage('/?panels=view,joints,readout,chain', async ({ page }) => {
+    await page.setViewportSize({ width: 1280, height: 800 });
     const before = await T06(page);
     const q = await getQ(page);
     await cell(page, 3, 'a').fill('abc');
@@ -69,6 +74,11 @@ test('a cell the module refuses is marked with its words and changes nothing', a
     assert.equal(await cell(page, 3, 'a').inputValue(), '0.4318');
     await cell(page, 3, 'min').fill('100');
     assert.equal(await cell(page, 3, 'min').getAttribute('aria-invalid'), 'true');
+    if (SAVE) {
+      await mkdir(DOCS, { recursive: true });
+      await page.locator('#chain-panel').scrollIntoViewIfNeeded();
+      await page.screenshot({ path: `${DOCS}dh-editor-en.png` });
+    }
     const reversed = await page.locator('#dh-error').textContent();
     assert.match(reversed, /limit/i);
     assert.ok(!/undefined|NaN|\{/.test(reversed), reversed);

@@ -35,6 +35,9 @@ const ALLOWED = new Set([
   'mm', 'rad', 'deg', 'PUMA', 'PUMA560', 'MoveJ', 'MoveL', 'Wait', 'JSON', 'Python', 'MATLAB', 'CSV', 'RPY',
   'ZYX', 'XYZ', 'ZYZ', 'zyx', 'xyz', 'zyz', 'qA', 'qB', 'Rust', 'WebAssembly', 'jtraj', 'mtraj', 'Craig',
   'Robotics', 'Toolbox', 'Trans', 'Rot', 'det', 'max', 'Esc', 'Ctrl', 'Shift', 'lang', 'unit', 'embed',
+  // The toolbox's arms by their own names (the model list).
+  'Puma', 'Stanford', 'IRB', 'Panda', 'LWR', 'Sawyer', 'Baxter', 'Jaco', 'Mico', 'Cobra', 'Orion', 'Planar',
+  'TwoLink', 'Hyper', 'Coil', 'Ball', 'DHRobot', 'SerialLink',
 ]);
 /** Configuration labels (lun, rdf, …) and file names (puma560-qA-to-qB-quintic.csv). */
 const ALLOWED_RE = [/^[lr][ud][nf]$/];

@@ -420,7 +420,7 @@ const text = {
 
   // readout
   'readout.title': 'Tool pose',
-  'readout.subtitle': 'frame 6 in frame 0',
+  'readout.subtitle': ({ n }) => `frame ${n} in frame 0`,
   'readout.orientAs': 'Orientation as',
   'readout.optEul': 'ZYZ Euler',
   'readout.optNoa': 'n, o, a vectors',

@@ -427,7 +427,7 @@ const text = {
 
   // readout
   'readout.title': '工具位姿',
-  'readout.subtitle': '坐标系 6 相对于坐标系 0',
+  'readout.subtitle': ({ n }) => `坐标系 ${n} 相对于坐标系 0`,
   'readout.orientAs': '姿态表示',
   'readout.optEul': 'ZYZ 欧拉角',
   'readout.optNoa': 'n、o、a 向量',

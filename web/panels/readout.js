@@ -160,6 +160,13 @@ export function createReadout(root, { state, prefs, notices }) {
     }
   });
 
+  // The tool frame is frame n, the arm's last (6 for the PUMA560, 7 for the Panda).
+  function showFrame() {
+    setText($('readout-subtitle'), t('readout.subtitle', { n: state.robot.dof }));
+    setText($('readout-n'), String(state.robot.dof));
+  }
+  showFrame();
+  state.subscribe((_, { robotChanged } = {}) => robotChanged && showFrame());
   state.subscribe(update);
   prefs.subscribe(unitsChanged);
   unitsChanged();
