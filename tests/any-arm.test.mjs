@@ -117,6 +117,13 @@ test('a link opens an arm at its own pose (q= of its length, a prismatic value i
       await page.screenshot({ path: `${DOCS}any-arm-panda.png` });
     }
   }, { viewport: { width: 1280, height: 800 } });
+  // At its qr the Panda's hand is near its link 5: another arm's links are numbered, not named
+  // as the PUMA560's (its link 5 is no "wrist").
+  await withPage('/?model=panda&panels=view,joints', async ({ page }) => {
+    const near = await page.locator('#joints-collision').textContent();
+    assert.match(near, /Link 7 is [\d.]+ m from Link 5/);
+    assert.doesNotMatch(near, /wrist|waist|forearm/);
+  });
   await withPage('/?model=stanford&length=mm&q=0,10,500,0,20,0', async ({ page }) => {
     const q = await getQ(page);
     assert.ok(Math.abs(q[2] - 0.5) < 1e-12, `d3 = 500 mm: ${q[2]}`);

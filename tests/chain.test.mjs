@@ -112,3 +112,25 @@ test('the chain panel in Chinese and English (the README\'s screenshot)', async 
     }
   }, { viewport: { width: 1280, height: 800 } });
 });
+
+test('a course page\'s 640×480 embed with panels=view,joints,chain: the chain panel shows and nothing leaves it', async () => {
+  const { page, context, errors } = await openPage(browser, '/?embed=1&panels=view,joints,chain', { viewport: { width: 640, height: 480 } });
+  try {
+    await ready(page, errors);
+    assert.ok(await page.locator('#chain-panel').isVisible());
+    assert.ok(await page.locator('#dh-edit').isVisible());
+    const out = await page.evaluate(() => {
+      const panel = document.getElementById('chain-panel').getBoundingClientRect();
+      const bad = [...document.querySelectorAll('#chain-panel *')].filter((el) => {
+        if (el.closest('.visually-hidden')) return false;
+        const r = el.getBoundingClientRect();
+        return (r.width > 0 || r.height > 0) && (r.left < panel.left - 0.5 || r.right > panel.right + 0.5);
+      }).map((el) => el.tagName);
+      return { bad, overflow: document.documentElement.scrollWidth - innerWidth };
+    });
+    assert.deepEqual(out, { bad: [], overflow: 0 });
+    assert.deepEqual(errors, []);
+  } finally {
+    await context.close();
+  }
+});

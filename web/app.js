@@ -13,7 +13,7 @@ import { createReadout } from './panels/readout.js';
 import { createChainPanel } from './panels/chain.js';
 import { createDhEditor } from './panels/dhEditor.js';
 import { createPresets, describeClamps } from './panels/presets.js';
-import { models, makeRobot, programRobot } from './core/models.js';
+import { models, makeRobot, modelInfo, programRobot } from './core/models.js';
 import { Robot } from './pkg/puma560.js';
 import { createIkPanel } from './panels/ik.js';
 import { createPlayback } from './panels/playback.js';
@@ -32,7 +32,7 @@ import { startHost } from './course/host.js';
 import { readProgram } from './program/storage.js';
 import { unpackProgram } from './program/packing.js';
 import { parsePanels, defaultPanels, applyPanels } from './core/layout.js';
-import { CATALOGUES, t, describeError } from './i18n/index.js';
+import { CATALOGUES, t, describeError, setArmWords } from './i18n/index.js';
 import { startLanguage, wireLanguageSwitch } from './i18n/dom.js';
 
 export function start(pkg, status) {
@@ -52,6 +52,7 @@ export function start(pkg, status) {
   // The arm the link names (the paper's Table 1 by default), at the paper's pose A or the arm's first named pose.
   const modelId = query.model ?? 'used';
   const robot = makeRobot(modelId);
+  setArmWords({ paper: modelInfo(modelId)?.group === 'paper' }); // before any panel words the arm
   const prefs = createPrefs({ angle: query.unit, length: query.length });
   const poses = robot.namedPoses();
   const state = createState(robot, (poses.find((p) => p.name === 'qA') ?? poses[0])?.q ?? new Float64Array(robot.dof));

@@ -5,7 +5,7 @@
 // 'm'|'mm'} and return the text; a function that throws, or returns '',
 // makes describeError fall back to the Error's message.
 
-import { angle, length, int, str, numbers, secondsUp, nearLimit } from './words.js';
+import { angle, length, int, str, numbers, secondsUp, nearLimit, arm } from './words.js';
 
 const { nonFinite, num } = numbers({ infinite: 'infinite', minusInfinite: 'minus infinity', notANumber: 'not a number' });
 
@@ -93,9 +93,9 @@ const BODIES = {
 
 /** A body of selfCollisions and Collision ("link3", "pedestal", …) in words. */
 const body = (name) => {
-  if (Object.hasOwn(BODIES, name)) return BODIES[name];
-  // Links past the PUMA560's six (a redundant arm, a snake) by their number.
+  // Another arm's links are numbered (the PUMA560's names would be wrong for them), as are links past six.
   const m = /^link(\d{1,2})$/.exec(name);
+  if (Object.hasOwn(BODIES, name) && (arm.paper || !m)) return BODIES[name];
   if (!m) throw new Error(`no words for ${name}`);
   return `link ${m[1]}`;
 };

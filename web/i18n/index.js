@@ -10,7 +10,7 @@
 // from the page itself), describeError falls back to the Error's message.
 
 import en from './en.js';
-import { length } from './words.js';
+import { length, arm } from './words.js';
 import zh from './zh.js';
 
 /** Every catalogue, by language code. A new language adds one line here. */
@@ -22,6 +22,16 @@ let current = en;
 export function setLanguage(code) {
   if (CATALOGUES[code]) current = CATALOGUES[code];
   return current.lang;
+}
+
+/** Words for the paper's PUMA560 (named bodies) or for another arm (numbered links). */
+export function setArmWords({ paper }) {
+  arm.paper = Boolean(paper);
+}
+
+/** Which arm the words are for now: `{paper}`. */
+export function armWords() {
+  return { paper: arm.paper };
 }
 
 /** The code of the current language, e.g. "en". */

@@ -4,6 +4,13 @@
 
 import { ANGLE, LENGTH, fmt, fmtAngle } from '../core/format.js';
 
+/**
+ * Which arm the words are for: `paper` while it is the paper's PUMA560 (its bodies have names:
+ * the waist, the upper arm, …), false for any other arm (its links are numbered). Set by the
+ * page when the arm changes (i18n/index.js `setArmWords`).
+ */
+export const arm = { paper: true };
+
 /** An angle (rad) in the page's unit: "160.0°", "2.793 rad". */
 export const angle = (rad, p, degDigits = 1, radDigits = 3) =>
   fmtAngle(rad, ANGLE[p.angle], p.angle === 'deg' ? degDigits : radDigits);

@@ -7,7 +7,7 @@
 // preferences, as in en.js; field values that are names or paths from the
 // module (`what`, `field`, `path`, JSON details) are shown as they are.
 
-import { angle, length, int, str, numbers, secondsUp, nearLimit } from './words.js';
+import { angle, length, int, str, numbers, secondsUp, nearLimit, arm } from './words.js';
 
 const { nonFinite, num } = numbers({ infinite: '无穷大', minusInfinite: '负无穷大', notANumber: '非数值' });
 
@@ -94,9 +94,9 @@ const BODIES = {
 
 /** A body of selfCollisions and Collision ("link3", "pedestal", …) in words. */
 const body = (name) => {
-  if (Object.hasOwn(BODIES, name)) return BODIES[name];
-  // Links past the PUMA560's six (a redundant arm, a snake) by their number.
+  // Another arm's links are numbered (the PUMA560's names would be wrong for them), as are links past six.
   const m = /^link(\d{1,2})$/.exec(name);
+  if (Object.hasOwn(BODIES, name) && (arm.paper || !m)) return BODIES[name];
   if (!m) throw new Error(`no words for ${name}`);
   return `连杆 ${m[1]}`;
 };

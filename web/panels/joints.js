@@ -14,7 +14,7 @@
 import { ANGLE, LENGTH, fmt, fmtInput, jointUnit, parseNumber, setText } from '../core/format.js';
 import { JOINT_COLORS } from '../core/palette.js';
 import { describeClamps } from './presets.js';
-import { t, describeError } from '../i18n/index.js';
+import { t, describeError, armWords } from '../i18n/index.js';
 
 /** Pairs named in the collision line; more are counted. */
 const MAX_PAIRS = 3;
@@ -51,7 +51,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
   /** The unit joint `i` (0-based) is shown in. */
   const unit = (i) => jointUnit(kinds[i], prefs.get('angle'), prefs.get('length'));
   /** Joint `i`'s word: the paper's name (waist, shoulder, …) for the PUMA560's six, else its kind. */
-  const jointName = (i) => (state.robot.name.startsWith('PUMA560') ? t('joints.names')[i] : t(kinds[i] === 'prismatic' ? 'chain.prismatic' : 'chain.revolute'));
+  const jointName = (i) => (armWords().paper ? t('joints.names')[i] : t(kinds[i] === 'prismatic' ? 'chain.prismatic' : 'chain.revolute'));
   let rows = [];
 
   /** One row per joint of the current model (all new: the old rows and their handlers go). */
@@ -77,7 +77,8 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
     name.className = 'joint-name';
     const strong = document.createElement('b');
     strong.textContent = `J${n}`;
-    name.append(strong, ` ${jointName(i)}`);
+    const nameText = document.createTextNode(` ${jointName(i)}`);
+    name.append(strong, nameText);
     const limits = document.createElement('span');
     limits.className = 'joint-limits';
     label.append(dot, name, limits);
@@ -105,7 +106,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
 
     row.append(label, slider, box, unitEl);
     root.append(row);
-    const r = { row, slider, box, unitEl, limits, dirty: false, grid: { lo: 0, hi: 0, n: 1 }, undo: [] };
+    const r = { row, slider, box, unitEl, limits, nameText, dirty: false, grid: { lo: 0, hi: 0, n: 1 }, undo: [] };
     rows.push(r);
 
     slider.addEventListener('input', () => {
@@ -241,6 +242,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
       const d = u.id === 'deg' || u.id === 'mm' ? 0 : 3;
       setText(r.limits, `${fmt(u.from(lo), d)} … ${fmt(u.from(hi), d)}${u.id === 'deg' ? '°' : ` ${u.symbol}`}`);
       const words = { joint: i + 1, name: jointName(i), unit: t(`unit.${u.id}`) };
+      if (r.nameText.data !== ` ${words.name}`) r.nameText.data = ` ${words.name}`;
       r.box.setAttribute('aria-label', t('joints.boxLabel', words));
       r.slider.setAttribute('aria-label', t('joints.sliderLabel', words));
     });
@@ -316,8 +318,9 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
     const len = (m) => `${fmt(lu.fromM(m), lu.id === 'm' ? 3 : 0)} ${lu.symbol}`;
     const names = t('collision.bodies');
     const list = shown.slice(0, MAX_PAIRS).map(({ a, b, distance }) => {
-      // Links past the PUMA560's six by their number ("Link 7").
-      const word = (x) => names[x] ?? x.replace(/^link(\d+)$/, (_, i) => t('chain.link', { i }));
+      // Another arm's links, and links past the PUMA560's six, by their number ("Link 7").
+      const numbered = (x) => x.replace(/^link(\d+)$/, (_, i) => t('chain.link', { i }));
+      const word = (x) => (armWords().paper || !/^link/.test(x) ? names[x] ?? numbered(x) : numbered(x));
       const words = { a: word(a), b: word(b) };
       return contact
         ? t('collision.contact', { ...words, depth: len(-distance) })

@@ -4,7 +4,7 @@
 
 import { ANGLE, LENGTH, fmt, fmtAngle, setText } from '../core/format.js';
 import { models, modelInfo, makeRobot, setEditedModel } from '../core/models.js';
-import { t } from '../i18n/index.js';
+import { t, setArmWords } from '../i18n/index.js';
 
 /** Button labels for the paper's named poses, in display order (another arm's are its own). */
 // Labels, hints and descriptions are looked up in the catalogue (presets.label.<name>, …) when shown.
@@ -46,6 +46,10 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
   const unit = () => ANGLE[prefs.get('angle')];
   const clamps = (clamped) => describeClamps(clamped, unit(), { robot: state.robot, length: LENGTH[prefs.get('length')] });
   let current = model; // the page id of state.robot's model
+  // The words follow the arm: the paper's PUMA560 has named bodies, another arm numbered links.
+  // Set before the state changes, so that every panel words the new arm.
+  const wordsFor = (id) => setArmWords({ paper: modelInfo(id)?.group === 'paper' });
+  wordsFor(current);
   const label = () => modelInfo(current)?.label ?? current;
 
   /** One button per named pose of the current model: the paper's six in its order, else the model's own. */
@@ -111,6 +115,7 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
     // The paper's other table keeps the pose (so the two can be compared); another arm starts at its own.
     const keepQ = modelInfo(current)?.group === 'paper' && modelInfo(id)?.group === 'paper';
     current = id;
+    wordsFor(id);
     const clamped = state.setRobot(next, 'model', { keepQ });
     old.free();
     if (clamped.length > 0) {
@@ -176,6 +181,7 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
     if (editedOption.textContent !== info.label) editedOption.textContent = info.label;
     editedOption.hidden = false;
     current = 'edited';
+    wordsFor(current);
     modelSelect.value = 'edited';
     const old = state.robot;
     // Drawn as the state changes, before the panels write their text (view.js's drawWith):
