@@ -13,7 +13,7 @@ import { createReadout } from './panels/readout.js';
 import { createChainPanel } from './panels/chain.js';
 import { createDhEditor } from './panels/dhEditor.js';
 import { createPresets, describeClamps } from './panels/presets.js';
-import { models, makeRobot, modelInfo, programRobot } from './core/models.js';
+import { models, makeRobot, modelInfo, programRobot, jointKinds } from './core/models.js';
 import { Robot } from './pkg/puma560.js';
 import { createIkPanel } from './panels/ik.js';
 import { createPlayback } from './panels/playback.js';
@@ -160,7 +160,7 @@ export function start(pkg, status) {
   const armReady = query.dh === null ? Promise.resolve() : unpackProgram(query.dh).then((text) => {
     presets.setEdited(Robot.fromJson(text));
     if (query.rawQ !== null) {
-      const read = jointValues(query.rawQ, state.robot.joints().map((j) => j.kind), { unit: query.unit, length: query.length });
+      const read = jointValues(query.rawQ, jointKinds(state.robot), { unit: query.unit, length: query.length });
       if (read.problem) notices.warn(read.problem);
       else state.set(read.q, 'url');
     }

@@ -41,6 +41,11 @@ export function models() {
   return catalogue;
 }
 
+/** The kinds of `robot`'s joints, in order: "revolute" or "prismatic" each. */
+export function jointKinds(robot) {
+  return robot.joints().map((j) => j.kind);
+}
+
 /** The arm with page id `id` (the edited table's is "edited"), or null. */
 export function modelInfo(id) {
   if (id === 'edited') return edited;

@@ -18,7 +18,7 @@
 import { describeError, language } from '../i18n/index.js';
 import { DEG_PER_RAD } from '../core/format.js';
 import { readProgram } from '../program/storage.js';
-import { models } from '../core/models.js';
+import { models, jointKinds } from '../core/models.js';
 import { Robot } from '../pkg/puma560.js';
 
 /** The protocol's version: the `pendant` field of every message. */
@@ -244,7 +244,7 @@ function loadModelInto(ctx, model) {
 function joints(robot, value, unit = 'rad') {
   if (unit !== 'rad' && unit !== 'deg') throw bad('unit must be "deg" or "rad"', 'BadValue', 'unit');
   const q = numbers(value, robot.dof, 'q');
-  const kinds = robot.joints().map((j) => j.kind);
+  const kinds = jointKinds(robot);
   return unit === 'deg' ? q.map((v, i) => (kinds[i] === 'prismatic' ? v : v / DEG_PER_RAD)) : q;
 }
 

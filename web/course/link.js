@@ -11,6 +11,7 @@ import { language } from '../i18n/index.js';
 import { packProgram } from '../program/packing.js';
 import { DEFAULT_TOL } from './goal.js';
 import { webStorage } from '../core/webStorage.js';
+import { jointKinds } from '../core/models.js';
 
 /**
  * The `prog=` this tab last wrote into its address bar (sessionStorage, per
@@ -85,7 +86,7 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep, f
     const panels = extra.panels ?? (layout.isDefault(embed) ? null : layout.current);
     if (panels) p.set('panels', panels.join(','));
     // Each joint in the page's unit for it: an angle, or a prismatic joint's length.
-    const kinds = state.robot.joints().map((j) => j.kind);
+    const kinds = jointKinds(state.robot);
     const joints = (q) => list(Array.from(q, (v, i) => (kinds[i] === 'prismatic' ? lu.fromM(v) : au.fromRad(v))));
     p.set('q', joints(state.q));
     const g = goal.goal;

@@ -10,6 +10,7 @@ import { el } from '../core/dom.js';
 import { ANGLE, LENGTH, fmt, setText } from '../core/format.js';
 import { createMatrix } from '../core/matrix.js';
 import { t } from '../i18n/index.js';
+import { jointKinds } from '../core/models.js';
 
 /** `name` with subscript `index` (and superscript `sup` before it): ⁰T₃, A₃, θ₃. */
 function symbol(name, index, sup) {
@@ -124,7 +125,7 @@ export function createChainPanel(root, { state, prefs, view }) {
 
   /** New items only for a chain of another shape (joints, kinds, convention); numbers change in place. */
   function rebuildIfNeeded() {
-    const next = `${state.robot.convention} ${state.robot.joints().map((j) => j.kind).join()}`;
+    const next = `${state.robot.convention} ${jointKinds(state.robot).join()}`;
     if (next !== shape) {
       shape = next;
       build();

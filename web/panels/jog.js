@@ -14,6 +14,7 @@
 import { ANGLE, LENGTH, fmtAngle, setText } from '../core/format.js';
 import { JOINT_COLORS } from '../core/palette.js';
 import { describeError, describeStop, t } from '../i18n/index.js';
+import { jointKinds } from '../core/models.js';
 
 /** The increments, in mm for lengths and degrees for angles. */
 export const INCREMENTS = [0.1, 1, 10];
@@ -494,11 +495,11 @@ export function createJogPanel(root, { state, prefs, notices, flush, drawWith, s
   });
 
   // Anything else moving the arm (a slider, a preset, playback) ends a hold.
-  let shownKinds = state.robot.joints().map((j) => j.kind).join();
+  let shownKinds = jointKinds(state.robot).join();
   state.subscribe((q, { source, robotChanged }) => {
     if (source !== 'jog') endHold();
     // Other joints (their number or kinds) change the buttons and their words; other numbers do not.
-    const kinds = state.robot.joints().map((j) => j.kind).join();
+    const kinds = jointKinds(state.robot).join();
     if (robotChanged && kinds !== shownKinds) {
       shownKinds = kinds;
       buildJointRows();

@@ -15,6 +15,7 @@ import { ANGLE, LENGTH, fmt, fmtInput, jointUnit, parseNumber, setText } from '.
 import { JOINT_COLORS } from '../core/palette.js';
 import { describeClamps } from './presets.js';
 import { t, describeError, armWords } from '../i18n/index.js';
+import { jointKinds } from '../core/models.js';
 
 /** Pairs named in the collision line; more are counted. */
 const MAX_PAIRS = 3;
@@ -56,7 +57,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
 
   /** One row per joint of the current model (all new: the old rows and their handlers go). */
   function buildRows() {
-    kinds = state.robot.joints().map((j) => j.kind);
+    kinds = jointKinds(state.robot);
     rows = [];
     root.replaceChildren();
     kinds.forEach((_, i) => buildRow(i));
@@ -226,7 +227,7 @@ export function createJointPanel(root, { state, prefs, notices, flush, drawWith 
 
   /** Sets slider grids and unit labels from the model and units (new rows for other joints). */
   function configure() {
-    const next = state.robot.joints().map((j) => j.kind);
+    const next = jointKinds(state.robot);
     if (next.join() !== kinds.join()) buildRows();
     const qlim = state.robot.qlim();
     rows.forEach((r, i) => {

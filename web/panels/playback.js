@@ -17,6 +17,7 @@ import { createTransport, sampleRow, thinTipPath } from '../motion/transport.js'
 import { planApproach } from '../motion/approach.js';
 import { download } from '../core/files.js';
 import { t as msg, describeError } from '../i18n/index.js';
+import { jointKinds } from '../core/models.js';
 
 const DENSE_RATE_HZ = 120;
 const MAX_SAMPLES = 5000;
@@ -232,7 +233,7 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
 
   function showEndpointValues() {
     const u = au();
-    const kinds = state.robot.joints().map((j) => j.kind);
+    const kinds = jointKinds(state.robot);
     const lu = LENGTH[prefs.get('length')];
     for (const which of ['a', 'b']) {
       const q = endpoint(which);
@@ -279,7 +280,7 @@ export function createPlayback(root, { state, prefs, notices, view, plots }) {
     const name = (which) => (ends[which].select.value === 'custom' ? which.toUpperCase() : ends[which].select.value);
     plan = { ...next, label: `${name('a')}-to-${name('b')}` };
     if (trailShown) view.setTrail(plan.trail);
-    plots.setTrajectory(plan, plan.tip, { kinds: state.robot.joints().map((j) => j.kind) });
+    plots.setTrajectory(plan, plan.tip, { kinds: jointKinds(state.robot) });
     transport.load(plan, { plots });
     checkLimits();
     setText(summary, summaryText(plan));

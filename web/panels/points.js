@@ -10,6 +10,7 @@
 import { ANGLE, fmt } from '../core/format.js';
 import { el, button, rebuild, windowedList, focusedKey } from '../core/dom.js';
 import { t, describeError } from '../i18n/index.js';
+import { jointKinds } from '../core/models.js';
 
 const SINGULARITIES = [
   ['nearWrist', 'points.singWrist'],
@@ -190,7 +191,7 @@ export function createPointsPanel(root, { state, prefs, notices, store, goTo, gh
   addPaper.hidden = !hasPaperPoses();
   // The rows show joint values in units of their kinds and badges for the limits: other numbers
   // of the table (an edited a or α) change nothing in them.
-  const shape = () => `${state.robot.joints().map((j) => j.kind).join()} ${Array.from(state.robot.qlim()).join()}`;
+  const shape = () => `${jointKinds(state.robot).join()} ${Array.from(state.robot.qlim()).join()}`;
   let shown = shape();
   state.subscribe((_, { robotChanged }) => {
     if (!robotChanged) return;

@@ -3,7 +3,7 @@
 // errata note.
 
 import { ANGLE, LENGTH, fmt, fmtAngle, setText } from '../core/format.js';
-import { models, modelInfo, makeRobot, setEditedModel } from '../core/models.js';
+import { models, modelInfo, makeRobot, setEditedModel, jointKinds } from '../core/models.js';
 import { t, setArmWords } from '../i18n/index.js';
 
 /** Button labels for the paper's named poses, in display order (another arm's are its own). */
@@ -177,7 +177,7 @@ export function createPresets({ buttons, modelSelect, dhBody }, { state, prefs, 
    * kept (clamped) when the joints are the same, and no notice is given (it happens per key).
    */
   function setEdited(robot, json = robot.toJson()) {
-    const info = setEditedModel({ name: robot.name, kinds: robot.joints().map((j) => j.kind), json });
+    const info = setEditedModel({ name: robot.name, kinds: jointKinds(robot), json });
     if (editedOption.textContent !== info.label) editedOption.textContent = info.label;
     editedOption.hidden = false;
     current = 'edited';

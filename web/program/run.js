@@ -15,6 +15,7 @@ import { checkAndPlan, sampleCount } from './check.js';
 import { t, describeError } from '../i18n/index.js';
 import { severity } from '../core/problems.js';
 import { planApproach, sameQ } from '../motion/approach.js';
+import { jointKinds } from '../core/models.js';
 
 /** The sample step of a checked program, s (the module's default). */
 export const PLAN_DT = 0.01;
@@ -198,7 +199,7 @@ export function createProgramRunner(els, { state, prefs, view, store, notices, o
     if (plan && plan.n > 1) {
       motion = { ...plan, tmax: plan.t[plan.n - 1] };
       const p = plots.get();
-      p.setTrajectory(plan, out.tips, { ends: plan.ends, kinds: state.robot.joints().map((j) => j.kind) });
+      p.setTrajectory(plan, out.tips, { ends: plan.ends, kinds: jointKinds(state.robot) });
       p.load();
       view.setTrail(out.trail);
     } else {
