@@ -191,6 +191,8 @@ export function start(pkg, status) {
   Object.defineProperty(window, 'pendant', {
     value: Object.freeze({
       getQ: () => state.q,
+      /** The model the page drives now, as JSON text (Robot.toJson's form): a copy. */
+      model: () => state.robot.toJson(),
       /** The drawn arm's box in the canvas (CSS px) and the canvas size: how big the arm shows. */
       armBounds: () => view.armBounds(),
       /** The frames the view marks (the chain panel's hovered link: i − 1 and i). */

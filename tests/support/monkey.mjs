@@ -189,10 +189,18 @@ async function gesture(page, rng) {
   }
 }
 
-/** q (rad) from the page, and whether each joint is inside the limits. */
-async function checkLimits(page, qlim) {
-  const q = await page.evaluate(() => Array.from(window.pendant.getQ()));
-  assert.equal(q.length, 6);
+/**
+ * q from the page, and whether each joint is inside the limits of the arm the page drives now
+ * (the model list and the DH table change it: its model is read from the page and its limits
+ * computed here, by the module in Node).
+ */
+async function checkLimits(page, P) {
+  const [q, json] = await page.evaluate(() => [Array.from(window.pendant.getQ()), window.pendant.model()]);
+  const arm = P.Robot.fromJson(json);
+  const qlim = Array.from(arm.qlim());
+  const dof = arm.dof;
+  arm.free();
+  assert.equal(q.length, dof);
   q.forEach((v, j) => {
     assert.ok(Number.isFinite(v), `J${j + 1} is ${v}`);
     assert.ok(v >= qlim[2 * j] && v <= qlim[2 * j + 1], `J${j + 1} = ${v} outside [${qlim[2 * j]}, ${qlim[2 * j + 1]}]`);
@@ -206,7 +214,6 @@ async function checkLimits(page, qlim) {
 export async function monkey(oracle, path, seedOffset, { viewport } = {}) {
   const seed = SEED + seedOffset;
   const rng = generator(seed);
-  const qlim = Array.from(oracle.robot.qlim());
   const { page, context, errors } = await openPage(oracle.browser, path, {
     viewport,
     context: { permissions: ['clipboard-read', 'clipboard-write'] },
@@ -219,10 +226,10 @@ export async function monkey(oracle, path, seedOffset, { viewport } = {}) {
       // A reload (language switch, a link) is waited for before the next gesture.
       await page.waitForFunction(() => window.pendant && performance.getEntriesByName('first-frame').length > 0, null, { timeout: 20_000 });
       log.push(`${step}: ${await gesture(page, rng)}`);
-      if (step % 10 === 9) await checkLimits(page, qlim);
+      if (step % 10 === 9) await checkLimits(page, oracle.P);
       assert.deepEqual(errors, [], 'no page or console error');
     }
-    await checkLimits(page, qlim);
+    await checkLimits(page, oracle.P);
     assert.deepEqual(errors, []);
   } catch (e) {
     e.message += `\nseed ${seed}; last gestures:\n${log.slice(-15).join('\n')}\nerrors: ${JSON.stringify(errors.slice(0, 5))}`;
