@@ -465,6 +465,7 @@ mod tests {
                 DhConvention::Modified => FrameConvention::Modified,
                 DhConvention::Standard => FrameConvention::Standard,
             },
+            sliding: 0,
         };
         let c = Rgba::new(0, 0, 0, 255);
         let look = Look {

@@ -75,11 +75,12 @@ pub enum DragStep {
     Translate(Vector3<f64>),
     /// Turn the tool about its origin by this world rotation vector (axis × angle, rad).
     Rotate(Vector3<f64>),
-    /// Turn joint `joint` (1–n) by `angle`, rad.
+    /// Move joint `joint` (1–n) by `angle`: a turn (rad), or for a sliding joint
+    /// ([`crate::ArmPose::sliding`]) a slide along its axis (m).
     Joint {
         /// The joint, 1-based.
         joint: u8,
-        /// The change of its angle, rad.
+        /// The change of its value: rad, or m for a sliding joint.
         angle: f64,
     },
 }
@@ -479,6 +480,20 @@ impl ViewState {
                 // About joint k's own axis: frame k's z in modified DH, frame k − 1's in standard.
                 let frame = self.pose().joint_frame(usize::from(k));
                 let a = axis(&frame, 2);
+                if self.pose().slides(usize::from(k)) {
+                    // Along the joint's axis with the pointer, as a tool handle moves the tool.
+                    let o = translation(&frame);
+                    let len = self.options().triad_length;
+                    let (x0, y0, _) = view.project(&o)?;
+                    let (x1, y1, _) = view.project(&(o + a * len))?;
+                    let (sx, sy) = (x1 - x0, y1 - y0);
+                    let s2 = sx * sx + sy * sy;
+                    if s2 < 4.0 {
+                        return None; // end-on: no direction to drag along
+                    }
+                    let angle = (dx * sx + dy * sy) / s2 * len;
+                    return Some(DragStep::Joint { joint: k, angle });
+                }
                 let angle = turn(&translation(&frame), &a)?;
                 Some(DragStep::Joint { joint: k, angle })
             }

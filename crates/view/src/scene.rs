@@ -28,6 +28,9 @@ pub struct ArmPose {
     /// The DH convention of the frames: which frame's z is a joint's axis
     /// ([`ArmPose::joint_frame`]).
     pub convention: FrameConvention,
+    /// The prismatic joints: bit `k − 1` set when joint `k` slides along its axis (a link drag
+    /// then moves it along the axis, m, instead of turning it). 0: every joint turns.
+    pub sliding: u16,
 }
 
 impl ArmPose {
@@ -39,7 +42,14 @@ impl ArmPose {
             base: Matrix4::identity(),
             frames: frames.into(),
             convention: FrameConvention::Modified,
+            sliding: 0,
         }
+    }
+
+    /// Whether joint `k` (1-based) slides (see [`ArmPose::sliding`]).
+    #[must_use]
+    pub fn slides(&self, k: usize) -> bool {
+        (1..=16).contains(&k) && self.sliding & (1 << (k - 1)) != 0
     }
 
     /// The number of joints `n` (link frames).
@@ -96,6 +106,7 @@ impl Default for ArmPose {
             base: Matrix4::identity(),
             frames: vec![Matrix4::identity(); 6],
             convention: FrameConvention::Modified,
+            sliding: 0,
         }
     }
 }

@@ -185,6 +185,7 @@ fn pose_of(robot: &Robot, q: &[f64]) -> ArmPose {
             DhConvention::Modified => FrameConvention::Modified,
             DhConvention::Standard => FrameConvention::Standard,
         },
+        sliding: 0,
     }
 }
 

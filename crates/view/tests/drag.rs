@@ -226,6 +226,7 @@ fn ur5_state() -> (ViewState, puma_kinematics::Robot, Vec<f64>) {
         base: *robot.base(),
         frames: robot.link_frames(&q).unwrap(),
         convention: puma_view::FrameConvention::Standard,
+        sliding: 0,
     });
     (s, robot, q)
 }
@@ -248,6 +249,7 @@ fn a_joints_axis_in_the_view_is_the_one_the_kinematics_turns_it_about_in_either_
                 puma_kinematics::DhConvention::Modified => puma_view::FrameConvention::Modified,
                 puma_kinematics::DhConvention::Standard => puma_view::FrameConvention::Standard,
             },
+            sliding: 0,
         };
         let j = robot.jacob0(&q).unwrap();
         let t = robot.fkine(&q).unwrap();
@@ -300,4 +302,55 @@ fn dragging_a_standard_dh_arms_link_turns_it_about_its_own_joints_axis() {
         let want = if z.dot(&forward) <= 0.0 { t } else { -t };
         assert!((angle - want).abs() < 1e-12, "joint {k}: {angle} vs {want}");
     }
+}
+
+#[test]
+fn dragging_a_sliding_joints_link_moves_it_along_its_axis_with_the_pointer() {
+    // The Stanford arm: joint 3 slides (standard DH: along frame 2's z).
+    let robot = puma_kinematics::Robot::bundled("stanford").unwrap();
+    let q = vec![0.3, 0.8, 0.6, 0.2, 0.5, 0.1];
+    let mut s = ViewState::new(800.0, 600.0, 1.0);
+    s.set_pose(puma_view::ArmPose {
+        base: *robot.base(),
+        frames: robot.link_frames(&q).unwrap(),
+        convention: puma_view::FrameConvention::Standard,
+        sliding: 1 << 2,
+    });
+    let f = s.pose().joint_frame(3);
+    let (o, a) = (
+        v(f[(0, 3)], f[(1, 3)], f[(2, 3)]),
+        v(f[(0, 2)], f[(1, 2)], f[(2, 2)]),
+    );
+    let len = s.options().triad_length;
+    let (p0, p1) = (css(&s, &o), css(&s, &(o + a * len)));
+    let (sx, sy) = (p1.0 - p0.0, p1.1 - p0.1);
+    let n = sx.hypot(sy);
+    // 12 px along the drawn axis (and 5 across, ignored): a slide of 12/n of the axis length.
+    let from = (p0.0 + 30.0, p0.1 + 10.0);
+    let to = (
+        from.0 + 12.0 * sx / n - 5.0 * sy / n,
+        from.1 + 12.0 * sy / n + 5.0 * sx / n,
+    );
+    let Some(DragStep::Joint { joint, angle }) = s.drag_step(Grab::Link(3), from, to) else {
+        panic!("a joint step")
+    };
+    assert_eq!(joint, 3);
+    assert!(
+        (angle - 12.0 / n * len).abs() < 1e-12,
+        "{angle} m vs {}",
+        12.0 / n * len
+    );
+    // Joint 2 of the same arm still turns.
+    let f2 = s.pose().joint_frame(2);
+    let c = css(&s, &v(f2[(0, 3)], f2[(1, 3)], f2[(2, 3)]));
+    let t = 10f64.to_radians();
+    let turn = s.drag_step(
+        Grab::Link(2),
+        (c.0 + 40.0, c.1),
+        (c.0 + 40.0 * t.cos(), c.1 - 40.0 * t.sin()),
+    );
+    let Some(DragStep::Joint { angle, .. }) = turn else {
+        panic!("a turn")
+    };
+    assert!((angle.abs() - t).abs() < 1e-12);
 }

@@ -121,6 +121,7 @@ impl Viewer {
             base: *core.base(),
             frames,
             convention: frame_convention(core),
+            sliding: sliding_joints(core),
         });
         if new_model {
             self.model = Some(core.clone());
@@ -207,6 +208,7 @@ impl Viewer {
                     base: *core.base(),
                     frames,
                     convention: frame_convention(core),
+                    sliding: sliding_joints(core),
                 },
                 style,
                 highlight: entry[2 + MAX_LINKS] != 0.0,
@@ -681,4 +683,13 @@ fn frame_convention(core: &puma_kinematics::Robot) -> FrameConvention {
         puma_kinematics::DhConvention::Modified => FrameConvention::Modified,
         puma_kinematics::DhConvention::Standard => FrameConvention::Standard,
     }
+}
+
+/// The view's mask of `core`'s prismatic joints (bit k − 1 for joint k).
+fn sliding_joints(core: &puma_kinematics::Robot) -> u16 {
+    core.links()
+        .iter()
+        .enumerate()
+        .filter(|(_, l)| l.kind == puma_kinematics::JointKind::Prismatic)
+        .fold(0, |m, (k, _)| m | (1 << k))
 }
