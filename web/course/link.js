@@ -63,10 +63,38 @@ const list = (values) => values.map(linkNumber).join(',');
  */
 export function createLink({ state, prefs, goal, store, presets, layout, keep, framed = false }) {
   let timer = null;
-  let packed = { text: null, value: null }; // the program last packed
-  let packing = null;
-  let packedModel = { text: null, value: null }; // the edited DH table last packed (dh=)
-  let packingModel = null;
+  /**
+   * Text packed for the link (programLink.js's deflate + base64url), once per change of the
+   * text: `value` the last packed (null: none), `pending` the packing under way; the link is
+   * written again when a packing ends. Without CompressionStream the link goes without it.
+   */
+  function packer() {
+    const p = {
+      text: null,
+      value: null,
+      pending: null,
+      /** Packs `text` (null: nothing to carry). */
+      set(text) {
+        if (text === null) {
+          Object.assign(p, { text: null, value: null, pending: null });
+          return;
+        }
+        if (text === p.text) return;
+        const job = packProgram(text).then((value) => {
+          if (p.pending === job) {
+            Object.assign(p, { text, value, pending: null });
+            schedule();
+          }
+        }, () => {
+          p.pending = null;
+        });
+        p.pending = job;
+      },
+    };
+    return p;
+  }
+  const packed = packer(); // the program (prog=)
+  const packedModel = packer(); // the edited DH table (dh=)
 
   /** The query string for the state as it is now (the program as last packed). */
   function query(extra = {}) {
@@ -111,10 +139,7 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep, f
 
   function write() {
     timer = null;
-    if (modelStale) {
-      modelStale = false;
-      modelChanged(); // packs, then writes again with the table
-    }
+    modelChanged(); // when the table changed: packs, then writes again with it
     if (!framed) rememberProgram(packed.value);
     const next = href();
     if (next !== location.href) {
@@ -132,48 +157,22 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep, f
 
   /** Packs the store's program (once per change), then writes the link. */
   function programChanged() {
-    if (store.empty) {
-      packed = { text: null, value: null };
-      schedule();
-      return;
-    }
-    const text = JSON.stringify(store.toProgram());
-    if (text === packed.text) return;
-    const job = packProgram(text).then((value) => {
-      if (packing === job) {
-        packed = { text, value };
-        packing = null;
-        schedule();
-      }
-    }, () => {
-      packing = null; // no CompressionStream: the link goes without the program
-    });
-    packing = job;
+    packed.set(store.empty ? null : JSON.stringify(store.toProgram()));
+    if (store.empty) schedule();
   }
 
-  /** Packs the edited table (once per change) when the arm is one, then writes the link. */
+  /**
+   * Packs the edited table when the arm is one and it changed since (once per change), then
+   * writes the link. Called when the link is written, not at every keystroke of an edit:
+   * packing costs about 2 ms.
+   */
+  let modelStale = true;
   function modelChanged() {
-    if (presets.model !== 'edited') {
-      packedModel = { text: null, value: null };
-      return;
-    }
-    const text = state.robot.toJson();
-    if (text === packedModel.text) return;
-    const job = packProgram(text).then((value) => {
-      if (packingModel === job) {
-        packedModel = { text, value };
-        packingModel = null;
-        schedule();
-      }
-    }, () => {
-      packingModel = null; // no CompressionStream: the link names no arm
-    });
-    packingModel = job;
+    if (!modelStale) return;
+    modelStale = false;
+    packedModel.set(presets.model === 'edited' ? state.robot.toJson() : null);
   }
 
-  // The table is packed when the link is next written (LINK_DELAY_MS after the last change),
-  // not at every keystroke of an edit: packing costs about 2 ms.
-  let modelStale = false;
   state.subscribe((_, { robotChanged } = {}) => {
     if (robotChanged) modelStale = true;
   });
@@ -189,20 +188,14 @@ export function createLink({ state, prefs, goal, store, presets, layout, keep, f
     schedule,
     /** The link to this state now, once the program is packed; `extra` overrides (embed, lang, panels, program: false, origin: false). */
     async href(extra) {
-      if (modelStale) {
-        modelStale = false;
-        modelChanged();
-      }
-      await Promise.all([packing, packingModel]);
+      modelChanged();
+      await Promise.all([packed.pending, packedModel.pending]);
       return href(extra);
     },
     /** Writes the address bar now (before a copy or a reload). */
     async flush() {
-      if (modelStale) {
-        modelStale = false;
-        modelChanged();
-      }
-      await Promise.all([packing, packingModel]);
+      modelChanged();
+      await Promise.all([packed.pending, packedModel.pending]);
       clearTimeout(timer);
       write();
     },

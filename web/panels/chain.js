@@ -89,7 +89,7 @@ export function createChainPanel(root, { state, prefs, view }) {
       li.addEventListener('focus', () => mark(i));
       li.addEventListener('pointerleave', () => document.activeElement !== li && mark(0));
       li.addEventListener('blur', () => mark(0));
-      return { index: i, li, row, prismatic, modified, variable, values, a, T };
+      return { index: i, li, prismatic, modified, variable, values, a, T };
     });
     list.replaceChildren(...links.map((l) => l.li));
   }

@@ -92,8 +92,9 @@ fn pose_gap(a: &Matrix4<f64>, b: &Matrix4<f64>) -> f64 {
     (a - b).abs().max()
 }
 
-/// The `k`-th point (from 1) of the Halton sequence in base `base`, in (0, 1).
-fn halton(mut k: usize, base: usize) -> f64 {
+/// The `k`-th point (from 1) of the Halton sequence in base `base`, in (0, 1): the restarts'
+/// seeds here, the reach envelope's samples (`reach.rs`).
+pub(crate) fn halton(mut k: usize, base: usize) -> f64 {
     let (mut f, mut x) = (1.0, 0.0);
     while k > 0 {
         f /= base as f64;
@@ -103,7 +104,8 @@ fn halton(mut k: usize, base: usize) -> f64 {
     x
 }
 
-const PRIMES: [usize; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
+/// The first twelve primes: one Halton base per joint.
+pub(crate) const PRIMES: [usize; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
 
 /// What the solver needs of an arm: its links (kinds and limits), its tool pose and its world
 /// Jacobian. [`Chain`] gives them by 4 × 4 products; [`crate::Robot`] by its link-frame updates,
@@ -303,4 +305,16 @@ pub(crate) fn solve(
     // Vec<Vec<f64>> cost the wasm module 15 KB (twiggy, 2026-12-21).
     crate::math::sort_small_by(&mut found, |a, b| dist(a) < dist(b));
     found
+}
+
+#[cfg(test)]
+mod tests {
+    use super::halton;
+
+    #[test]
+    fn halton_is_the_radical_inverse() {
+        assert_eq!(halton(1, 2), 0.5);
+        assert_eq!(halton(3, 2), 0.75);
+        assert!((halton(5, 3) - 7.0 / 9.0).abs() < 1e-15);
+    }
 }

@@ -2,6 +2,7 @@
 
 use nalgebra::{Matrix4, Vector3};
 
+use crate::numeric_ik::{halton, PRIMES};
 use crate::{Result, Robot};
 
 /// The sampled reach envelope: where the tool point of any arm goes within its joint limits.
@@ -25,20 +26,6 @@ pub struct ReachEnvelope {
     frame: Matrix4<f64>,
     frame_inv: Matrix4<f64>,
 }
-
-/// The radical inverse of `i` in base `b` (the Halton sequence's coordinate), in [0, 1).
-fn radical_inverse(mut i: u64, b: u64) -> f64 {
-    let (mut f, mut x) = (1.0, 0.0);
-    while i > 0 {
-        f /= b as f64;
-        x += f * (i % b) as f64;
-        i /= b;
-    }
-    x
-}
-
-/// The first twelve primes: one Halton base per joint.
-const PRIMES: [u64; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
 
 impl Robot {
     /// The sampled reach envelope of this arm's tool point ([`ReachEnvelope::SAMPLES`] joint
@@ -72,7 +59,7 @@ impl ReachEnvelope {
         for i in 0..samples {
             for (j, (qj, lim)) in q.iter_mut().zip(qlim.iter()).enumerate() {
                 // Index i + 1: the sequence's 0 would put every joint at its lower limit.
-                *qj = lim[0] + (lim[1] - lim[0]) * radical_inverse(i as u64 + 1, PRIMES[j]);
+                *qj = lim[0] + (lim[1] - lim[0]) * halton(i + 1, PRIMES[j]);
             }
             // q is inside the limits and of the arm's length, so fkine does not fail.
             if let Ok(t) = robot.fkine(&q) {
@@ -253,13 +240,6 @@ fn contains(points: &[[f64; 2]], p: [f64; 2]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn radical_inverse_is_halton() {
-        assert_eq!(radical_inverse(1, 2), 0.5);
-        assert_eq!(radical_inverse(3, 2), 0.75);
-        assert!((radical_inverse(5, 3) - 7.0 / 9.0).abs() < 1e-15);
-    }
 
     #[test]
     fn azimuth_of_a_half_turn_and_of_a_full_one() {

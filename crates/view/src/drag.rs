@@ -434,6 +434,16 @@ impl ViewState {
         let (dx, dy) = ((to.0 - from.0) * dpr, (to.1 - from.1) * dpr);
         let tool = self.pose().tool();
         let o = translation(&tool);
+        let len = self.options().triad_length;
+        // How far (m) the pointer moved along the axis `a` through `o`, as drawn `len` long;
+        // None end-on (no direction to drag along).
+        let along = |o: &Vector3<f64>, a: &Vector3<f64>| -> Option<f64> {
+            let (x0, y0, _) = view.project(o)?;
+            let (x1, y1, _) = view.project(&(o + a * len))?;
+            let (sx, sy) = (x1 - x0, y1 - y0);
+            let s2 = sx * sx + sy * sy;
+            (s2 >= 4.0).then(|| (dx * sx + dy * sy) / s2 * len)
+        };
         let turn = |centre: &Vector3<f64>, a: &Vector3<f64>| -> Option<f64> {
             let (cx, cy, _) = view.project(centre)?;
             let (ax, ay) = (from.0 * dpr - cx, cy - from.1 * dpr);
@@ -457,15 +467,7 @@ impl ViewState {
             }
             Grab::Axis(c) => {
                 let a = axis(&tool, usize::from(c.min(2)));
-                let len = self.options().triad_length;
-                let (x0, y0, _) = view.project(&o)?;
-                let (x1, y1, _) = view.project(&(o + a * len))?;
-                let (sx, sy) = (x1 - x0, y1 - y0);
-                let s2 = sx * sx + sy * sy;
-                if s2 < 4.0 {
-                    return None; // end-on: no direction to drag along
-                }
-                Some(DragStep::Translate(a * ((dx * sx + dy * sy) / s2 * len)))
+                Some(DragStep::Translate(a * along(&o, &a)?))
             }
             Grab::Ring(c) => {
                 let a = axis(&tool, usize::from(c.min(2)));
@@ -480,21 +482,12 @@ impl ViewState {
                 // About joint k's own axis: frame k's z in modified DH, frame k − 1's in standard.
                 let frame = self.pose().joint_frame(usize::from(k));
                 let a = axis(&frame, 2);
-                if self.pose().slides(usize::from(k)) {
-                    // Along the joint's axis with the pointer, as a tool handle moves the tool.
-                    let o = translation(&frame);
-                    let len = self.options().triad_length;
-                    let (x0, y0, _) = view.project(&o)?;
-                    let (x1, y1, _) = view.project(&(o + a * len))?;
-                    let (sx, sy) = (x1 - x0, y1 - y0);
-                    let s2 = sx * sx + sy * sy;
-                    if s2 < 4.0 {
-                        return None; // end-on: no direction to drag along
-                    }
-                    let angle = (dx * sx + dy * sy) / s2 * len;
-                    return Some(DragStep::Joint { joint: k, angle });
-                }
-                let angle = turn(&translation(&frame), &a)?;
+                // A sliding joint along its axis with the pointer, as a tool handle moves the tool.
+                let angle = if self.pose().slides(usize::from(k)) {
+                    along(&translation(&frame), &a)?
+                } else {
+                    turn(&translation(&frame), &a)?
+                };
                 Some(DragStep::Joint { joint: k, angle })
             }
         }
